@@ -1,0 +1,74 @@
+// The WNS front end (the paper's Fig. 2, sensor side): raw IMU samples in,
+// step events (time, frequency, length, heading increment) out.
+//
+//   sample -> validator -> tilt compensation (gravity from low-passed accel)
+//          -> vertical accel -> low-pass -> step detector -> features
+//          -> step-length model;  gyro -> yaw rate about the vertical
+//          -> heading integrated at the gyro rate -> increment per step.
+// Accelerometer-only input works: the heading increments are then zero.
+#pragma once
+
+#include "wns/nav/types.hpp"
+#include "wns/pdr/imu_sample.hpp"
+#include "wns/pdr/low_pass.hpp"
+#include "wns/pdr/sample_validator.hpp"
+#include "wns/pdr/step_detector.hpp"
+#include "wns/pdr/step_length.hpp"
+#include "wns/pdr/tilt.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace wns::pdr {
+
+struct FrontEndOptions {
+  ValidatorOptions validator;
+  TiltOptions tilt;
+  double step_signal_cutoff_hz = 3.0;  ///< low-pass of the vertical acceleration
+  DetectorOptions detector;
+};
+
+/// A released step with what produced it (for training and reports).
+struct StepRecord {
+  nav::StepEvent event;
+  StepFeatures features;
+  double heading_rad = 0.0;  ///< integrated heading at the step (bias not removed)
+};
+
+class FrontEnd {
+ public:
+  /// length_model must outlive the front end.
+  FrontEnd(const FrontEndOptions& options, const StepLengthModel& length_model);
+
+  /// Processes one sample; returns its verdict. Released steps go to steps().
+  SampleVerdict process(const ImuSample& sample);
+  /// End of input: closes the current bout.
+  void finish() { detector_.finish(); }
+
+  const std::vector<StepRecord>& steps() const { return steps_; }
+  std::vector<StepRecord> take_steps();
+  const ValidationCounters& validation() const { return validator_.counters(); }
+  const DetectorCounters& detection() const { return detector_.counters(); }
+  double heading_rad() const { return heading_.heading_rad(); }
+
+ private:
+  void emit(const DetectedStep& d);
+
+  FrontEndOptions options_;
+  const StepLengthModel& length_model_;
+  SampleValidator validator_;
+  TiltCompensator tilt_;
+  SecondOrderLowPass<double> step_signal_;
+  HeadingIntegrator heading_;
+  StepDetector detector_;
+  std::vector<DetectedStep> detected_;
+  std::vector<StepRecord> steps_;
+  bool has_last_ = false;
+  double last_t_s_ = 0.0;
+  bool has_emitted_ = false;
+  double last_step_t_s_ = 0.0;
+  double last_step_heading_rad_ = 0.0;
+  std::uint64_t step_index_ = 0;
+};
+
+}  // namespace wns::pdr
