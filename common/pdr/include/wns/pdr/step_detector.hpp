@@ -25,7 +25,7 @@ namespace wns::pdr {
 struct DetectorOptions {
   double min_step_interval_s = 1.0 / 3.0;  ///< 3 Hz
   double max_step_interval_s = 1.0 / 0.8;  ///< 0.8 Hz
-  double min_peak_mps2 = 0.6;              ///< absolute floor of the upper threshold
+  double min_peak_mps2 = 0.3;              ///< absolute floor of the upper threshold
   double peak_ratio = 0.4;                 ///< upper threshold relative to the typical peak
   double valley_ratio = 0.2;               ///< lower threshold below zero, relative to upper
   double peak_average_weight = 0.2;        ///< weight of a new peak in the running peak mean
