@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+project(wns_gps VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+
+option(WNS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WNS_BUILD_TESTS "Build the tests" ON)
+option(WNS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Warnings and sanitizers as an interface target every project target links.
+add_library(wns_warnings INTERFACE)
+target_compile_options(wns_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(WNS_SANITIZE)
+  target_compile_options(wns_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(wns_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GeographicLib REQUIRED MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
+set_target_properties(GeographicLib::GeographicLib PROPERTIES
+  IMPORTED_LOCATION "${GeographicLib_LIBRARIES}"
+  INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}")
+
+add_subdirectory(common/nav)
+add_subdirectory(common/sim)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/common/pdr/CMakeLists.txt)
+  add_subdirectory(common/pdr)
+endif()
+
+add_subdirectory(services/wns-sim)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/services/wns-pdr/CMakeLists.txt)
+  add_subdirectory(services/wns-pdr)
+endif()
+
+if(WNS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(WNS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/bench)
+endif()

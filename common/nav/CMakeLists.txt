@@ -1,0 +1,10 @@
+# The navigation core: Eigen and GeographicLib only (no DDS, no logging).
+add_library(wns_nav
+  src/chi2.cpp
+  src/filter.cpp
+  src/geodesy.cpp
+  src/mechanization.cpp
+  src/range_model.cpp
+  src/spp.cpp)
+target_include_directories(wns_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(wns_nav PUBLIC Eigen3::Eigen PRIVATE GeographicLib::GeographicLib wns_warnings)

@@ -1,0 +1,33 @@
+// Single-point positioning: iterated weighted least squares on pseudoranges
+// for the receiver position (ECEF) and clock bias. Used by the loosely
+// coupled baseline, which needs 4 or more satellites.
+#pragma once
+
+#include "wns/nav/state_index.hpp"
+#include "wns/nav/types.hpp"
+
+#include <string>
+
+namespace wns::nav {
+
+struct SppOptions {
+  double pseudorange_sigma_m = 1.5;
+  int max_iterations = 10;
+  double convergence_m = 1e-4;
+};
+
+struct SppResult {
+  bool ok = false;
+  Vec3 r_ecef_m = Vec3::Zero();
+  double clock_bias_m = 0.0;
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();  ///< of [x, y, z, clock bias], m^2
+  int satellites = 0;
+  double residual_rms_m = 0.0;
+  std::string error;  ///< why ok is false
+};
+
+/// Solves from the initial guess (ECEF position, clock bias); needs 4 or more valid satellites.
+SppResult solve_spp(const GnssEpoch& epoch, const Vec3& r_guess_ecef_m, double clock_guess_m,
+                    const SppOptions& options);
+
+}  // namespace wns::nav

@@ -1,0 +1,53 @@
+// Plain input and output structs of the navigation core.
+//
+// Conventions (written once, used in every name of the core):
+//   - frames: n = local NED at the start point P0, b = body (x forward,
+//     y right, z down), ecef = WGS-84 Earth-centred Earth-fixed;
+//   - a suffix names the unit: _m, _mps, _rad, _radps, _s, _hz, _deg;
+//   - times are GPS time of week in seconds (t_s) unless named otherwise;
+//   - the filter's error state is nominal minus truth, except the gyro bias
+//     state which is the residual bias not yet compensated (see state_index.hpp).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wns::nav {
+
+/// One detected step, as the WNS front end delivers it to the filter.
+struct StepEvent {
+  double t_s = 0.0;                 ///< detection time (end of the step interval), GPS time of week
+  std::uint64_t index = 0;          ///< running step number, 1 for the first step
+  double frequency_hz = 0.0;        ///< step frequency from the step interval
+  double length_m = 0.0;            ///< step length from the step-length model (uncorrected)
+  double heading_increment_rad = 0.0;  ///< integral of the (tilt-compensated) yaw rate over the step, bias not removed
+  double duration_s = 0.0;          ///< length of the interval the heading increment covers
+  double quality = 1.0;             ///< detector confidence in [0, 1]
+};
+
+/// One satellite's measurement at a GNSS epoch, with the satellite state at
+/// transmission time already computed (from the broadcast ephemeris or a simulator).
+struct SatelliteMeasurement {
+  int prn = 0;                       ///< PRN (or system-wide satellite number)
+  char system = 'G';                 ///< RINEX system letter: G, E, C, R, J
+  double pseudorange_m = 0.0;        ///< measured pseudorange
+  bool has_doppler = false;
+  double pseudorange_rate_mps = 0.0; ///< -lambda * Doppler, when has_doppler
+  double cn0_dbhz = 0.0;             ///< carrier-to-noise density, 0 when unknown
+  Eigen::Vector3d r_sat_ecef_m = Eigen::Vector3d::Zero();    ///< satellite position at transmission, ECEF at transmission time
+  Eigen::Vector3d v_sat_ecef_mps = Eigen::Vector3d::Zero();  ///< satellite velocity, ECEF
+  double sat_clock_m = 0.0;          ///< satellite clock correction times c (added to the satellite time)
+  double elevation_rad = -1.0;       ///< elevation at the receiver if known (< 0 when unknown)
+  double extra_delay_m = 0.0;        ///< modelled atmosphere delays to add to the predicted range
+};
+
+/// All satellites of one receiver epoch.
+struct GnssEpoch {
+  double t_s = 0.0;  ///< receiver time of the epoch, GPS time of week
+  std::vector<SatelliteMeasurement> satellites;
+};
+
+}  // namespace wns::nav

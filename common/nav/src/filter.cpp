@@ -1,0 +1,293 @@
+#include "wns/nav/filter.hpp"
+
+#include "wns/nav/chi2.hpp"
+#include "wns/nav/range_model.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+namespace wns::nav {
+
+std::vector<std::string> validate(const FilterOptions& o) {
+  std::vector<std::string> errors;
+  auto positive = [&errors](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) errors.push_back(std::string(name) + " must be a finite positive number");
+  };
+  auto non_negative = [&errors](double v, const char* name) {
+    if (!(v >= 0.0) || !std::isfinite(v)) errors.push_back(std::string(name) + " must be a finite number >= 0");
+  };
+  positive(o.init_position_sigma_m, "init_position_sigma_m");
+  positive(o.init_velocity_sigma_mps, "init_velocity_sigma_mps");
+  positive(o.init_heading_sigma_rad, "init_heading_sigma_rad");
+  positive(o.init_step_length_sigma_m, "init_step_length_sigma_m");
+  positive(o.init_gyro_bias_sigma_radps, "init_gyro_bias_sigma_radps");
+  positive(o.init_clock_bias_sigma_m, "init_clock_bias_sigma_m");
+  positive(o.init_clock_drift_sigma_mps, "init_clock_drift_sigma_mps");
+  non_negative(o.noise.heading_psd_rad2_per_s, "noise.heading_psd_rad2_per_s");
+  non_negative(o.noise.gyro_bias_psd_rad2_per_s3, "noise.gyro_bias_psd_rad2_per_s3");
+  non_negative(o.noise.step_length_white_sigma_m, "noise.step_length_white_sigma_m");
+  non_negative(o.noise.step_length_bias_psd_m2_per_s, "noise.step_length_bias_psd_m2_per_s");
+  non_negative(o.noise.step_time_sigma_s, "noise.step_time_sigma_s");
+  non_negative(o.noise.clock_bias_psd_m2_per_s, "noise.clock_bias_psd_m2_per_s");
+  non_negative(o.noise.clock_drift_psd_m2_per_s3, "noise.clock_drift_psd_m2_per_s3");
+  positive(o.pseudorange_sigma_m, "pseudorange_sigma_m");
+  positive(o.pseudorange_rate_sigma_mps, "pseudorange_rate_sigma_mps");
+  positive(o.standing_after_s, "standing_after_s");
+  if (!(o.gate_alpha > 0.0 && o.gate_alpha < 1.0)) errors.push_back("gate_alpha must lie in (0, 1)");
+  return errors;
+}
+
+WnsGpsFilter::WnsGpsFilter(const FilterOptions& options, const LocalFrame& frame, const FilterStart& start)
+    : options_(options), frame_(frame), pseudorange_gate_(chi2_1dof_threshold(options.gate_alpha)) {
+  nominal_.t_s = start.t_s;
+  nominal_.d_ne_m = start.d_ne_m;
+  nominal_.heading_rad = start.heading_rad;
+  nominal_.clock_bias_m = start.clock_bias_m;
+  nominal_.clock_drift_mps = start.clock_drift_mps;
+  Vec9 sigma;
+  sigma << options.init_position_sigma_m, options.init_position_sigma_m, options.init_velocity_sigma_mps,
+      options.init_velocity_sigma_mps, options.init_heading_sigma_rad, options.init_step_length_sigma_m,
+      options.init_gyro_bias_sigma_radps, options.init_clock_bias_sigma_m, options.init_clock_drift_sigma_mps;
+  p_ = sigma.cwiseAbs2().asDiagonal();
+}
+
+StepReport WnsGpsFilter::on_step(const StepEvent& step) {
+  StepReport report;
+  if (!(step.t_s > nominal_.t_s) || !(step.frequency_hz > 0.0) || !(step.duration_s > 0.0) ||
+      !std::isfinite(step.length_m) || !std::isfinite(step.heading_increment_rad)) {
+    report.warnings.push_back("step " + std::to_string(step.index) +
+                              " rejected: time not after the last step, or a non-finite or non-positive field");
+    return report;
+  }
+  const WnsNominal before = nominal_;
+  nominal_ = mechanize_step(nominal_, step);
+  const StepMotion motion = step_motion(before, nominal_);
+  Mat9 phi;
+  Mat9 qd;
+  if (options_.discretization == Discretization::kPaperContinuous) {
+    paper_discrete_transition(motion, options_.noise, phi, qd);
+  } else {
+    exact_step_transition(motion, options_.noise, phi, qd);
+  }
+  // (16) discretized: P_k = Phi P Phi^T + Qd.
+  p_ = phi * p_ * phi.transpose() + qd;
+  p_ = 0.5 * (p_ + p_.transpose());
+
+  // Epochs held for this step: those at or before its time.
+  std::vector<GnssEpoch> still_held;
+  for (const GnssEpoch& e : held_) {
+    if (e.t_s <= nominal_.t_s) {
+      report.updates.push_back(apply_epoch(e));
+    } else {
+      still_held.push_back(e);
+    }
+  }
+  held_.swap(still_held);
+  return report;
+}
+
+UpdateReport WnsGpsFilter::on_epoch(const GnssEpoch& epoch) {
+  if (options_.epoch_timing == EpochTiming::kInterpolateNextStep && epoch.t_s > nominal_.t_s &&
+      epoch.t_s - nominal_.t_s <= options_.standing_after_s) {
+    held_.push_back(epoch);
+    UpdateReport held;
+    held.t_s = epoch.t_s;
+    held.held = true;
+    return held;
+  }
+  // Epochs held longer than the standing time are applied now, the walker standing still.
+  std::vector<GnssEpoch> stale;
+  stale.swap(held_);
+  UpdateReport report;
+  for (const GnssEpoch& e : stale) {
+    const UpdateReport r = apply_epoch(e);
+    report.used += r.used;
+    report.rejected += r.rejected;
+    report.rejected_prns.insert(report.rejected_prns.end(), r.rejected_prns.begin(), r.rejected_prns.end());
+  }
+  if (!stale.empty()) {
+    report.warnings.push_back(std::to_string(stale.size()) + " held epochs applied without a step (standing)");
+  }
+  const UpdateReport now = apply_epoch(epoch);
+  report.t_s = now.t_s;
+  report.used += now.used;
+  report.rejected += now.rejected;
+  report.rejected_prns.insert(report.rejected_prns.end(), now.rejected_prns.begin(), now.rejected_prns.end());
+  report.nis = now.nis;
+  report.nis_dof = now.nis_dof;
+  report.warnings.insert(report.warnings.end(), now.warnings.begin(), now.warnings.end());
+  return report;
+}
+
+double WnsGpsFilter::lever_s(double t_s) const {
+  const double dt = t_s - nominal_.t_s;
+  // The walker moves with the last step's velocity while steps keep coming.
+  return (dt <= options_.standing_after_s && nominal_.step_duration_s > 0.0) ? dt : 0.0;
+}
+
+UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
+  UpdateReport report;
+  report.t_s = epoch.t_s;
+  const double dt_clock = epoch.t_s - nominal_.t_s;
+  const double dt_move = lever_s(epoch.t_s);
+  if (dt_clock < -nominal_.step_duration_s - 1e-9) {
+    report.warnings.push_back("epoch older than the last step interval: ignored");
+    return report;
+  }
+  // Position carried to the epoch with the velocity states: D(t) = D_k + V_k (t - t_k).
+  const Vec2 d_epoch = nominal_.d_ne_m + nominal_.v_ne_mps * dt_move;
+  const Vec3 r_user = frame_.ecef_from_moved(d_epoch);
+  const Eigen::Matrix<double, 3, 2> dr_dd = frame_.d_ecef_d_moved(d_epoch);
+  const Vec3 v_user = dr_dd * nominal_.v_ne_mps;
+  const double cb = nominal_.clock_bias_m + nominal_.clock_drift_mps * dt_clock;
+  const Eigen::Matrix2d q_clock = clock_process_noise(options_.noise, std::abs(dt_clock));
+  const Vec3 down = [&] {
+    const Geodetic g = frame_.geodetic_from_moved(d_epoch);
+    return down_unit_ecef(g.lat_rad, g.lon_rad);
+  }();
+
+  const int n_rows_max = static_cast<int>(epoch.satellites.size()) * (options_.use_doppler ? 2 : 1);
+  if (n_rows_max > kMaxSatellites) {
+    report.warnings.push_back("epoch with more measurements than " + std::to_string(kMaxSatellites) +
+                              ": only the first ones used");
+  }
+  MatH h(std::min(n_rows_max, static_cast<int>(kMaxSatellites)), kStateSize);
+  VecZ z(h.rows());
+  VecZ r(h.rows());
+  int n = 0;
+  for (const SatelliteMeasurement& sat : epoch.satellites) {
+    if (n >= h.rows()) break;
+    if (!std::isfinite(sat.pseudorange_m) || !sat.r_sat_ecef_m.allFinite()) {
+      report.warnings.push_back("satellite " + std::to_string(sat.prn) + ": non-finite measurement ignored");
+      continue;
+    }
+    const RangeGeometry g = range_geometry(sat.r_sat_ecef_m, r_user);
+    // (28) H_i = [e.dr/dD_N, e.dr/dD_E, (t-t_k) e.dr/dD_N, (t-t_k) e.dr/dD_E, 0, 0, 0, 1, (t-t_k)]
+    Eigen::Matrix<double, 1, kStateSize> row = Eigen::Matrix<double, 1, kStateSize>::Zero();
+    const Eigen::RowVector2d e_d = g.los_sat_to_user.transpose() * dr_dd;
+    row.segment<2>(kDn) = e_d;
+    row.segment<2>(kVn) = e_d * dt_move;
+    row(kCb) = 1.0;
+    row(kCd) = dt_clock;
+    // (29) z = rho_WNS - rho_GPS
+    const double zi = predicted_pseudorange_m(g, cb, sat.sat_clock_m, sat.extra_delay_m) - sat.pseudorange_m;
+    double sigma = options_.pseudorange_sigma_m;
+    if (options_.elevation_weighting) {
+      const double el = sat.elevation_rad >= 0.0 ? sat.elevation_rad : std::asin(g.los_sat_to_user.dot(down));
+      sigma /= std::max(std::sin(el), 0.1);
+    }
+    const double ri = sigma * sigma + q_clock(0, 0);
+    // Per-satellite gate: z^2 / S <= chi2_1(1 - alpha).
+    const double s_ii = row * p_ * row.transpose() + ri;
+    if (zi * zi / s_ii > pseudorange_gate_) {
+      ++report.rejected;
+      report.rejected_prns.push_back(sat.prn);
+      continue;
+    }
+    h.row(n) = row;
+    z(n) = zi;
+    r(n) = ri;
+    ++n;
+    if (options_.use_doppler && sat.has_doppler && n < h.rows()) {
+      Eigen::Matrix<double, 1, kStateSize> rate_row = Eigen::Matrix<double, 1, kStateSize>::Zero();
+      rate_row.segment<2>(kVn) = e_d;
+      rate_row(kCd) = 1.0;
+      const double zr = predicted_pseudorange_rate_mps(g, sat.v_sat_ecef_mps, v_user, nominal_.clock_drift_mps) -
+                        sat.pseudorange_rate_mps;
+      const double rr = options_.pseudorange_rate_sigma_mps * options_.pseudorange_rate_sigma_mps;
+      const double s_rr = rate_row * p_ * rate_row.transpose() + rr;
+      if (zr * zr / s_rr <= pseudorange_gate_) {
+        h.row(n) = rate_row;
+        z(n) = zr;
+        r(n) = rr;
+        ++n;
+      }
+    }
+  }
+  if (n == 0) return report;
+  h.conservativeResize(n, kStateSize);
+  z.conservativeResize(n);
+  r.conservativeResize(n);
+  joseph_update(h, z, r, report);
+  return report;
+}
+
+UpdateReport WnsGpsFilter::on_position_fix(double t_s, const Vec2& d_ne_m, const Mat2& covariance_m2,
+                                           double gate_alpha) {
+  UpdateReport report;
+  report.t_s = t_s;
+  const double dt_move = lever_s(t_s);
+  MatH h = MatH::Zero(2, kStateSize);
+  h(0, kDn) = 1.0;
+  h(1, kDe) = 1.0;
+  h(0, kVn) = dt_move;
+  h(1, kVe) = dt_move;
+  VecZ z = nominal_.d_ne_m + nominal_.v_ne_mps * dt_move - d_ne_m;
+  const Mat2 s = h * p_ * h.transpose() + covariance_m2;
+  const double d2 = z.dot(s.llt().solve(Vec2(z)));
+  if (d2 > chi2_2dof_threshold(gate_alpha)) {
+    report.rejected = 1;
+    return report;
+  }
+  // R is full for a fix; the Joseph update below takes the diagonal, so decorrelate first.
+  const Eigen::LLT<Mat2> llt(covariance_m2);
+  const Mat2 l_inv = llt.matrixL().solve(Mat2::Identity());
+  MatH hw = l_inv * h;
+  VecZ zw = l_inv * z;
+  VecZ rw = VecZ::Ones(2);
+  joseph_update(hw, zw, rw, report);
+  return report;
+}
+
+void WnsGpsFilter::joseph_update(const MatH& h, const VecZ& z, const VecZ& r_diag, UpdateReport& report) {
+  const int m = static_cast<int>(h.rows());
+  MatZ s = h * p_ * h.transpose();
+  s.diagonal() += r_diag;
+  const Eigen::LLT<MatZ> llt(s);
+  if (llt.info() != Eigen::Success) {
+    report.warnings.push_back("innovation covariance not positive definite: update skipped");
+    return;
+  }
+  // K = P H^T S^-1, through the Cholesky factor of S.
+  const MatK k = llt.solve(h * p_).transpose();
+  const Vec9 dx = k * z;
+  // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T.
+  const Mat9 ikh = Mat9::Identity() - k * h;
+  p_ = ikh * p_ * ikh.transpose() + k * r_diag.asDiagonal() * k.transpose();
+  p_ = 0.5 * (p_ + p_.transpose());
+  report.used += m;
+  report.nis = z.dot(llt.solve(z));
+  report.nis_dof = m;
+  correct(dx);
+}
+
+void WnsGpsFilter::correct(const Vec9& dx) {
+  // Closed loop: nominal minus error, the residual gyro bias added to the compensated one.
+  nominal_.d_ne_m -= dx.segment<2>(kDn);
+  nominal_.v_ne_mps -= dx.segment<2>(kVn);
+  nominal_.heading_rad -= dx(kPsi);
+  nominal_.step_length_correction_m += dx(kL);
+  nominal_.step_length_m -= dx(kL);
+  nominal_.gyro_bias_radps += dx(kEps);
+  nominal_.clock_bias_m -= dx(kCb);
+  nominal_.clock_drift_mps -= dx(kCd);
+}
+
+NavSolution WnsGpsFilter::solution() const {
+  NavSolution s;
+  s.t_s = nominal_.t_s;
+  s.d_ne_m = nominal_.d_ne_m;
+  s.position = frame_.geodetic_from_moved(nominal_.d_ne_m);
+  s.v_ne_mps = nominal_.v_ne_mps;
+  s.heading_rad = nominal_.heading_rad;
+  s.step_length_m = nominal_.step_length_m;
+  s.step_length_correction_m = nominal_.step_length_correction_m;
+  s.gyro_bias_radps = nominal_.gyro_bias_radps;
+  s.clock_bias_m = nominal_.clock_bias_m;
+  s.clock_drift_mps = nominal_.clock_drift_mps;
+  s.covariance = p_;
+  return s;
+}
+
+}  // namespace wns::nav

@@ -1,0 +1,266 @@
+#include "wns/sim/generator.hpp"
+
+#include "wns/nav/mechanization.hpp"
+#include "wns/nav/range_model.hpp"
+#include "wns/sim/random.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace wns::sim {
+
+namespace {
+
+using nav::kDegToRad;
+using nav::Vec2;
+using nav::Vec3;
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * nav::kPi); }
+
+/// True walk: step end times, headings, lengths and positions.
+std::vector<TruthStep> true_walk(const Scenario& s) {
+  std::vector<TruthStep> out;
+  double t = s.gps_tow_s;
+  Vec2 d = Vec2::Zero();
+  std::size_t part = 0;
+  int used_in_part = 0;
+  for (std::size_t leg = 0; leg < s.legs.size(); ++leg) {
+    // The gait's parts restart in every leg.
+    part = 0;
+    used_in_part = 0;
+    for (int k = 0; k < s.legs[leg].steps; ++k) {
+      if (used_in_part == s.gait[part].steps) {
+        part = (part + 1) % s.gait.size();
+        used_in_part = 0;
+      }
+      ++used_in_part;
+      TruthStep st;
+      st.frequency_hz = s.gait[part].frequency_hz;
+      st.length_m = s.gait[part].length_m;
+      st.heading_rad = s.legs[leg].heading_deg * kDegToRad;
+      t += 1.0 / st.frequency_hz;
+      st.t_s = t;
+      d += st.length_m * Vec2(std::cos(st.heading_rad), std::sin(st.heading_rad));
+      st.d_ne_m = d;
+      st.leg = static_cast<int>(leg);
+      out.push_back(st);
+    }
+  }
+  return out;
+}
+
+/// True position at time t: uniform motion along each step's displacement.
+Vec2 true_position(const std::vector<TruthStep>& walk, double t0_s, double t_s, std::size_t& hint) {
+  while (hint < walk.size() && walk[hint].t_s < t_s) ++hint;
+  if (hint >= walk.size()) return walk.back().d_ne_m;
+  const double t_begin = hint == 0 ? t0_s : walk[hint - 1].t_s;
+  const Vec2 d_begin = hint == 0 ? Vec2::Zero() : walk[hint - 1].d_ne_m;
+  const double frac = (t_s - t_begin) / (walk[hint].t_s - t_begin);
+  return d_begin + frac * (walk[hint].d_ne_m - d_begin);
+}
+
+/// True heading change carried by each step (the turn happens during a leg's first step).
+double turn_of_step(const std::vector<TruthStep>& walk, std::size_t k) {
+  if (k == 0) return 0.0;
+  return wrap_pi(walk[k].heading_rad - walk[k - 1].heading_rad);
+}
+
+}  // namespace
+
+SatelliteSky::SatelliteSky(const Scenario& s, const nav::LocalFrame& frame) : frame_(frame), t0_s_(s.gps_tow_s) {}
+
+Vec3 SatelliteSky::position_ecef_m(const SatelliteSpec& sat, double t_s) const {
+  const double dt = t_s - t0_s_;
+  const double az = (sat.azimuth_deg + sat.azimuth_rate_dps * dt) * kDegToRad;
+  const double el = (sat.elevation_deg + sat.elevation_rate_dps * dt) * kDegToRad;
+  const nav::Geodetic& p0 = frame_.origin();
+  const Vec3 u = nav::north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
+                 nav::east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
+                 nav::down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
+  // |r0 + rho u| = R_orbit, rho > 0.
+  const Vec3& r0 = frame_.origin_ecef_m();
+  const double b = r0.dot(u);
+  const double rho = -b + std::sqrt(b * b - r0.squaredNorm() + kGpsOrbitRadius_m * kGpsOrbitRadius_m);
+  return r0 + rho * u;
+}
+
+double SatelliteSky::elevation_rad(const SatelliteSpec& sat, double t_s) const {
+  return (sat.elevation_deg + sat.elevation_rate_dps * (t_s - t0_s_)) * kDegToRad;
+}
+
+RunData generate_run(const Scenario& s, const nav::LocalFrame& frame, int run, std::uint64_t seed) {
+  const ErrorModel& e = s.errors;
+  RunData out;
+  out.truth = true_walk(s);
+  const std::vector<TruthStep>& walk = out.truth;
+  const double t0 = s.gps_tow_s;
+  const auto run_id = static_cast<std::uint64_t>(run);
+
+  Rng biases(seed, run_id, Stream::kBiases);
+  out.gyro_bias_radps = biases.normal(e.gyro_bias_sigma_dps * kDegToRad);
+  out.step_length_bias_m = biases.normal(e.step_length_bias_sigma_m);
+  out.troposphere_zenith_m = biases.normal(e.troposphere_residual_zenith_m);
+  out.true_start_heading_rad = walk.front().heading_rad;
+  out.start_heading_rad = out.true_start_heading_rad + e.initial_heading_error_deg * kDegToRad;
+
+  // Detected step instants and step lengths from the step-length model.
+  Rng step_rng(seed, run_id, Stream::kSteps);
+  std::vector<double> t_detect(walk.size());
+  std::vector<double> length_model(walk.size());
+  for (std::size_t k = 0; k < walk.size(); ++k) {
+    t_detect[k] = walk[k].t_s + step_rng.normal(e.step_time_jitter_sigma_s);
+    length_model[k] = walk[k].length_m + out.step_length_bias_m + step_rng.normal(e.step_length_white_sigma_m);
+  }
+
+  // Gyro at its sample rate: each sample is the mean true yaw rate over its
+  // interval plus the bias plus white noise of sigma = ARW sqrt(rate).
+  Rng gyro_rng(seed, run_id, Stream::kGyro);
+  const double fs = e.gyro_rate_hz;
+  const double dt_gyro = 1.0 / fs;
+  const double sigma_gyro = e.gyro_white_noise_dps_rthz * kDegToRad * std::sqrt(fs);
+  out.steps.resize(walk.size());
+  std::size_t turn_step = 0;  // step whose true interval contains the sample
+  std::size_t delivering = 0;  // step whose detected interval collects the sample
+  double increment = 0.0;
+  int samples_in_step = 0;
+  auto finish_step = [&](std::size_t k) {
+    nav::StepEvent& ev = out.steps[k];
+    const double t_prev = k == 0 ? t0 : t_detect[k - 1];
+    ev.t_s = t_detect[k];
+    ev.index = k + 1;
+    ev.frequency_hz = 1.0 / (t_detect[k] - t_prev);
+    ev.length_m = length_model[k];
+    ev.heading_increment_rad = increment;
+    ev.duration_s = samples_in_step * dt_gyro;
+    ev.quality = 1.0;
+    increment = 0.0;
+    samples_in_step = 0;
+  };
+  for (long j = 1; delivering < walk.size(); ++j) {
+    const double t_end = t0 + static_cast<double>(j) * dt_gyro;
+    const double t_begin = t_end - dt_gyro;
+    // Mean true rate over (t_begin, t_end]: turn steps carry their heading change uniformly.
+    double angle = 0.0;
+    while (turn_step < walk.size() && walk[turn_step].t_s <= t_begin) ++turn_step;
+    for (std::size_t k = turn_step; k < walk.size(); ++k) {
+      const double a = k == 0 ? t0 : walk[k - 1].t_s;
+      const double b = walk[k].t_s;
+      if (a >= t_end) break;
+      const double turn = turn_of_step(walk, k);
+      if (turn != 0.0) {
+        const double overlap = std::min(b, t_end) - std::max(a, t_begin);
+        if (overlap > 0.0) angle += turn * overlap / (b - a);
+      }
+    }
+    const double rate = angle / dt_gyro + out.gyro_bias_radps + gyro_rng.normal(sigma_gyro);
+    while (delivering < walk.size() && t_end > t_detect[delivering]) finish_step(delivering++);
+    if (delivering >= walk.size()) break;
+    increment += rate * dt_gyro;
+    ++samples_in_step;
+  }
+
+  // GNSS epochs at multiples of the interval after the start, up to the last step.
+  const double t_last = t_detect.back();
+  std::vector<double> t_epochs;
+  for (long m = 0;; ++m) {
+    const double t = t0 + static_cast<double>(m) * s.epoch_interval_s;
+    if (t > t_last) break;
+    t_epochs.push_back(t);
+  }
+
+  // Receiver clock: a two-state random walk, sampled on the merged timeline of epochs and steps.
+  Rng clock_rng(seed, run_id, Stream::kClock);
+  std::map<double, Eigen::Vector2d> clock_at;
+  {
+    std::vector<double> times = t_epochs;
+    times.insert(times.end(), t_detect.begin(), t_detect.end());
+    std::sort(times.begin(), times.end());
+    nav::ProcessNoise q;
+    q.clock_bias_psd_m2_per_s = e.clock_bias_psd_m2_per_s;
+    q.clock_drift_psd_m2_per_s3 = e.clock_drift_psd_m2_per_s3;
+    Eigen::Vector2d x(clock_rng.normal(e.clock_initial_bias_sigma_m), clock_rng.normal(e.clock_initial_drift_sigma_mps));
+    double t_prev = t0;
+    for (double t : times) {
+      const double dt = t - t_prev;
+      if (dt > 0.0) {
+        const Eigen::Matrix2d qd = nav::clock_process_noise(q, dt);
+        const Eigen::LLT<Eigen::Matrix2d> llt(qd);
+        const Eigen::Vector2d w = llt.matrixL() * Eigen::Vector2d(clock_rng.normal(), clock_rng.normal());
+        x = Eigen::Vector2d(x(0) + x(1) * dt, x(1)) + (llt.info() == Eigen::Success ? w : Eigen::Vector2d::Zero());
+        t_prev = t;
+      }
+      clock_at[t] = x;
+    }
+    // Draws for t == t0 (the first epoch) leave the initial state as it is.
+  }
+  for (double t : t_detect) {
+    out.clock_bias_at_step_m.push_back(clock_at.at(t)(0));
+    out.clock_drift_at_step_mps.push_back(clock_at.at(t)(1));
+  }
+
+  // Per-satellite multipath: first-order Gauss-Markov, steady-state sigma.
+  Rng mp_rng(seed, run_id, Stream::kMultipath);
+  Rng pr_rng(seed, run_id, Stream::kPseudorange);
+  std::vector<double> multipath(s.satellites.size());
+  for (double& m : multipath) m = mp_rng.normal(e.multipath_sigma_m);
+  const SatelliteSky sky(s, frame);
+
+  // Leg in force at each epoch: from the first epoch at or after the leg's first step.
+  std::vector<double> leg_first_step_t;
+  {
+    std::size_t k = 0;
+    for (const Leg& leg : s.legs) {
+      leg_first_step_t.push_back(walk[k].t_s);
+      k += static_cast<std::size_t>(leg.steps);
+    }
+  }
+
+  std::size_t hint = 0;
+  double t_prev_epoch = t0;
+  for (double t : t_epochs) {
+    const double a = std::exp(-(t - t_prev_epoch) / e.multipath_correlation_s);
+    for (double& m : multipath) m = a * m + std::sqrt(1.0 - a * a) * mp_rng.normal(e.multipath_sigma_m);
+    t_prev_epoch = t;
+
+    std::size_t leg = 0;
+    while (leg + 1 < s.legs.size() && leg_first_step_t[leg + 1] <= t) ++leg;
+    const Vec2 d_true = true_position(walk, t0, t, hint);
+    const Vec3 r_user = frame.ecef_from_moved(d_true);
+    const double cb = clock_at.at(t)(0);
+
+    nav::GnssEpoch epoch;
+    epoch.t_s = t;
+    for (std::size_t i = 0; i < s.satellites.size(); ++i) {
+      const SatelliteSpec& spec = s.satellites[i];
+      const double white = pr_rng.normal(e.pseudorange_white_sigma_m);
+      const auto& vis = s.legs[leg].visible;
+      if (std::find(vis.begin(), vis.end(), spec.prn) == vis.end()) continue;
+      // The satellite at transmission time: iterate the time of flight.
+      double tau = 0.075;
+      Vec3 r_sat = sky.position_ecef_m(spec, t - tau);
+      nav::RangeGeometry g;
+      for (int it = 0; it < 3; ++it) {
+        g = nav::range_geometry(r_sat, r_user);
+        tau = g.range_m / nav::kSpeedOfLight_mps;
+        r_sat = sky.position_ecef_m(spec, t - tau);
+      }
+      g = nav::range_geometry(r_sat, r_user);
+      const double el = sky.elevation_rad(spec, t);
+      nav::SatelliteMeasurement meas;
+      meas.prn = spec.prn;
+      meas.system = 'G';
+      meas.r_sat_ecef_m = r_sat;
+      meas.elevation_rad = el;
+      meas.pseudorange_m = g.range_m + cb + out.troposphere_zenith_m / std::sin(el) + multipath[i] + white;
+      epoch.satellites.push_back(meas);
+    }
+    out.epochs.push_back(epoch);
+    out.epoch_truth_d_ne_m.push_back(d_true);
+  }
+  return out;
+}
+
+}  // namespace wns::sim

@@ -1,0 +1,287 @@
+#include "wns/sim/runner.hpp"
+
+#include "wns/nav/spp.hpp"
+
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+namespace wns::sim {
+
+namespace {
+
+using nav::kDegToRad;
+using nav::kRadToDeg;
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * nav::kPi); }
+
+double chi2_quantile(double dof, double p) {
+  return boost::math::quantile(boost::math::chi_squared(dof), p);
+}
+
+}  // namespace
+
+nav::FilterOptions paper_filter_options(const Scenario& s) {
+  const ErrorModel& e = s.errors;
+  nav::FilterOptions o;
+  o.discretization = nav::Discretization::kPaperContinuous;
+  o.epoch_timing = nav::EpochTiming::kExtrapolateLastStep;
+  o.init_position_sigma_m = 0.1;
+  o.init_velocity_sigma_mps = 0.05;
+  // The initial heading offset is a fixed value; the filter is told its size as 1 sigma.
+  o.init_heading_sigma_rad = std::max(std::abs(e.initial_heading_error_deg), 1.0) * kDegToRad;
+  o.init_step_length_sigma_m = std::max(e.step_length_bias_sigma_m, 1e-3);
+  o.init_gyro_bias_sigma_radps = std::max(e.gyro_bias_sigma_dps, 1e-3) * kDegToRad;
+  o.init_clock_bias_sigma_m = std::max(e.clock_initial_bias_sigma_m, 1.0);
+  o.init_clock_drift_sigma_mps = std::max(e.clock_initial_drift_sigma_mps, 0.01);
+  o.noise.heading_psd_rad2_per_s = std::pow(e.gyro_white_noise_dps_rthz * kDegToRad, 2);
+  o.noise.step_length_white_sigma_m = e.step_length_white_sigma_m;
+  o.noise.step_time_sigma_s = e.step_time_jitter_sigma_s;
+  o.noise.clock_bias_psd_m2_per_s = e.clock_bias_psd_m2_per_s;
+  o.noise.clock_drift_psd_m2_per_s3 = e.clock_drift_psd_m2_per_s3;
+  // The paper's velocity random walk is not fixed by the scenario's error
+  // statistics; 3e-4 m^2/s^3 was the best of a sweep on paper_a (1e-4, 3e-4,
+  // 1e-3 and the step-derived ~7e-3) for heading and gyro bias (README).
+  o.noise.velocity_psd_m2_per_s3 = 3.0e-4;
+  // The paper treats every pseudorange error as white.
+  o.pseudorange_sigma_m = std::sqrt(e.pseudorange_white_sigma_m * e.pseudorange_white_sigma_m +
+                                    e.multipath_sigma_m * e.multipath_sigma_m +
+                                    e.troposphere_residual_zenith_m * e.troposphere_residual_zenith_m);
+  o.pseudorange_sigma_m = std::max(o.pseudorange_sigma_m, 0.05);
+  return o;
+}
+
+std::vector<FilterSetup> default_filters(const Scenario& s) {
+  const nav::FilterOptions paper = paper_filter_options(s);
+  std::vector<FilterSetup> out;
+  out.push_back({"tightly_coupled", Aiding::kPseudoranges, paper});
+  out.push_back({"loosely_coupled", Aiding::kPositionFixes, paper});
+  out.push_back({"wns_only", Aiding::kNone, paper});
+  nav::FilterOptions exact = paper;
+  exact.discretization = nav::Discretization::kExactStep;
+  exact.epoch_timing = nav::EpochTiming::kInterpolateNextStep;
+  out.push_back({"tightly_coupled_exact", Aiding::kPseudoranges, exact});
+  return out;
+}
+
+RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::LocalFrame& frame, const RunData& data) {
+  nav::FilterStart start;
+  start.t_s = s.gps_tow_s;
+  start.heading_rad = data.start_heading_rad;
+  nav::WnsGpsFilter filter(setup.options, frame, start);
+
+  RunScore score;
+  const bool clock_estimated = setup.aiding == Aiding::kPseudoranges;
+  score.nees_dof = clock_estimated ? 7 : 5;
+  score.nis.assign(data.epochs.size(), 0.0);
+  score.nis_dof.assign(data.epochs.size(), 0);
+  const auto epoch_index = [&](double t_s) {
+    return static_cast<std::size_t>(std::lround((t_s - s.gps_tow_s) / s.epoch_interval_s));
+  };
+  const auto account = [&](const nav::UpdateReport& r) {
+    if (r.held) return;
+    score.warnings += static_cast<int>(r.warnings.size());
+    score.measurements_used += r.used;
+    score.measurements_rejected += r.rejected;
+    if (r.used > 0) {
+      ++score.updates;
+      const std::size_t i = epoch_index(r.t_s);
+      if (i < score.nis.size()) {
+        score.nis[i] = r.nis;
+        score.nis_dof[i] = r.nis_dof;
+      }
+    } else {
+      ++score.epochs_without_update;
+    }
+  };
+
+  const nav::SppOptions spp{setup.options.pseudorange_sigma_m, 10, 1e-4};
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < data.steps.size(); ++k) {
+    const nav::StepEvent& step = data.steps[k];
+    for (; j < data.epochs.size() && data.epochs[j].t_s <= step.t_s; ++j) {
+      const nav::GnssEpoch& epoch = data.epochs[j];
+      if (setup.aiding == Aiding::kPseudoranges) {
+        account(filter.on_epoch(epoch));
+      } else if (setup.aiding == Aiding::kPositionFixes) {
+        if (epoch.satellites.size() < 4) {
+          ++score.epochs_without_update;
+          continue;
+        }
+        const nav::WnsNominal& x = filter.nominal();
+        const nav::SppResult fix =
+            nav::solve_spp(epoch, frame.ecef_from_moved(x.d_ne_m), x.clock_bias_m, spp);
+        if (!fix.ok) {
+          ++score.epochs_without_update;
+          continue;
+        }
+        const nav::Geodetic g = nav::geodetic_from_ecef(fix.r_ecef_m);
+        const Eigen::Matrix3d r_ned = nav::LocalFrame::ned_from_ecef_rotation(g);
+        const nav::Mat2 cov = (r_ned * fix.covariance.topLeftCorner<3, 3>() * r_ned.transpose()).topLeftCorner<2, 2>();
+        account(filter.on_position_fix(epoch.t_s, frame.moved_from_geodetic(g), cov, setup.options.gate_alpha));
+      }
+    }
+    const nav::StepReport step_report = filter.on_step(step);
+    score.warnings += static_cast<int>(step_report.warnings.size());
+    for (const nav::UpdateReport& r : step_report.updates) account(r);
+
+    // Errors at this step.
+    const nav::WnsNominal& x = filter.nominal();
+    const TruthStep& truth = data.truth[k];
+    Eigen::Matrix<double, 7, 1> err;
+    err << x.d_ne_m - truth.d_ne_m, wrap_pi(x.heading_rad - truth.heading_rad),
+        data.step_length_bias_m - x.step_length_correction_m, data.gyro_bias_radps - x.gyro_bias_radps,
+        x.clock_bias_m - data.clock_bias_at_step_m[k], x.clock_drift_mps - data.clock_drift_at_step_mps[k];
+    score.horizontal_error_m.push_back(err.head<2>().norm());
+    score.heading_error_rad.push_back(err(2));
+    score.gyro_bias_error_radps.push_back(-err(4));
+    score.gyro_bias_estimate_radps.push_back(x.gyro_bias_radps);
+
+    static const int kIdx[7] = {nav::kDn, nav::kDe, nav::kPsi, nav::kL, nav::kEps, nav::kCb, nav::kCd};
+    const int n = score.nees_dof;
+    Eigen::MatrixXd p(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) p(a, b) = filter.covariance()(kIdx[a], kIdx[b]);
+    const Eigen::VectorXd e = err.head(n);
+    score.nees.push_back(e.dot(p.ldlt().solve(e)));
+  }
+  return score;
+}
+
+MonteCarloResult run_monte_carlo(const Scenario& s, const std::vector<FilterSetup>& filters, int runs,
+                                 std::uint64_t seed, int threads, const Progress& progress) {
+  const nav::LocalFrame frame(nav::Geodetic{s.lat_deg * kDegToRad, s.lon_deg * kDegToRad, s.height_m});
+  std::vector<std::vector<RunScore>> scores(static_cast<std::size_t>(runs));
+  MonteCarloResult result;
+  result.scenario = s.name;
+  result.runs = runs;
+  result.seed = seed;
+
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  std::vector<double> example_visible_t;
+  auto worker = [&]() {
+    for (int r = next++; r < runs; r = next++) {
+      const RunData data = generate_run(s, frame, r, seed);
+      std::vector<RunScore>& row = scores[static_cast<std::size_t>(r)];
+      for (const FilterSetup& f : filters) row.push_back(run_filter(f, s, frame, data));
+      if (r == 0) {
+        result.example_gyro_bias_true_dps = data.gyro_bias_radps * kRadToDeg;
+        std::size_t j = 0;
+        int visible = 0;
+        for (const nav::StepEvent& st : data.steps) {
+          for (; j < data.epochs.size() && data.epochs[j].t_s <= st.t_s; ++j) {
+            visible = static_cast<int>(data.epochs[j].satellites.size());
+          }
+          result.visible_per_step.push_back(visible);
+        }
+      }
+      const int d = ++done;
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(d, runs);
+      }
+    }
+  };
+  const int n_threads = std::max(1, std::min(threads, runs));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n_threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+
+  const std::size_t n_steps = scores.front().front().horizontal_error_m.size();
+  const double n_runs = static_cast<double>(runs);
+  for (std::size_t fi = 0; fi < filters.size(); ++fi) {
+    FilterSummary sum;
+    sum.name = filters[fi].name;
+    const Aiding aiding = filters[fi].aiding;
+    std::vector<double> all_h;
+    double nees_total = 0.0;
+    int steps_in_band = 0;
+    const int nees_dof = scores[0][fi].nees_dof;
+    sum.nees_dof = nees_dof;
+    sum.nees_band_low = chi2_quantile(n_runs * nees_dof, 0.025) / n_runs;
+    sum.nees_band_high = chi2_quantile(n_runs * nees_dof, 0.975) / n_runs;
+    for (std::size_t k = 0; k < n_steps; ++k) {
+      double h = 0.0;
+      double psi = 0.0;
+      double bias2 = 0.0;
+      double nees = 0.0;
+      for (int r = 0; r < runs; ++r) {
+        const RunScore& sc = scores[static_cast<std::size_t>(r)][fi];
+        h += sc.horizontal_error_m[k];
+        psi += std::abs(sc.heading_error_rad[k]);
+        bias2 += sc.gyro_bias_error_radps[k] * sc.gyro_bias_error_radps[k];
+        nees += sc.nees[k];
+        all_h.push_back(sc.horizontal_error_m[k]);
+      }
+      sum.mean_horizontal_error_m.push_back(h / n_runs);
+      sum.mean_abs_heading_error_deg.push_back(psi / n_runs * kRadToDeg);
+      sum.rms_gyro_bias_error_dps.push_back(std::sqrt(bias2 / n_runs) * kRadToDeg);
+      sum.example_gyro_bias_estimate_dps.push_back(scores[0][fi].gyro_bias_estimate_radps[k] * kRadToDeg);
+      const double anees = nees / n_runs;
+      nees_total += anees;
+      if (anees >= sum.nees_band_low && anees <= sum.nees_band_high) ++steps_in_band;
+    }
+    sum.max_mean_horizontal_error_m =
+        *std::max_element(sum.mean_horizontal_error_m.begin(), sum.mean_horizontal_error_m.end());
+    double sq = 0.0;
+    for (double v : all_h) sq += v * v;
+    sum.rms_horizontal_error_m = std::sqrt(sq / static_cast<double>(all_h.size()));
+    std::sort(all_h.begin(), all_h.end());
+    sum.p95_horizontal_error_m = all_h[static_cast<std::size_t>(std::ceil(0.95 * all_h.size())) - 1];
+    double psi2 = 0.0;
+    double b2 = 0.0;
+    for (int r = 0; r < runs; ++r) {
+      const RunScore& sc = scores[static_cast<std::size_t>(r)][fi];
+      psi2 += sc.heading_error_rad.back() * sc.heading_error_rad.back();
+      b2 += sc.gyro_bias_error_radps.back() * sc.gyro_bias_error_radps.back();
+      sum.updates += sc.updates;
+      sum.measurements_used += sc.measurements_used;
+      sum.measurements_rejected += sc.measurements_rejected;
+      sum.epochs_without_update += sc.epochs_without_update;
+    }
+    sum.final_heading_error_deg_rms = std::sqrt(psi2 / n_runs) * kRadToDeg;
+    if (aiding != Aiding::kNone) sum.final_gyro_bias_error_dps_rms = std::sqrt(b2 / n_runs) * kRadToDeg;
+    sum.nees_mean = nees_total / static_cast<double>(n_steps);
+    sum.nees_steps_in_band_fraction = static_cast<double>(steps_in_band) / static_cast<double>(n_steps);
+
+    if (aiding != Aiding::kNone) {
+      // NIS per degree of freedom, averaged over runs at each epoch, then over epochs.
+      const std::size_t n_epochs = scores[0][fi].nis.size();
+      double total = 0.0;
+      double dof_total = 0.0;
+      int epochs_used = 0;
+      for (std::size_t i = 0; i < n_epochs; ++i) {
+        double nis = 0.0;
+        double dof = 0.0;
+        for (int r = 0; r < runs; ++r) {
+          nis += scores[static_cast<std::size_t>(r)][fi].nis[i];
+          dof += scores[static_cast<std::size_t>(r)][fi].nis_dof[i];
+        }
+        if (dof > 0.0) {
+          total += nis / dof;
+          dof_total += dof;
+          ++epochs_used;
+        }
+      }
+      if (epochs_used > 0) {
+        sum.nis_mean = total / epochs_used;
+        const double dof_per_epoch = dof_total / epochs_used;
+        sum.nis_band_low = chi2_quantile(dof_per_epoch, 0.025) / dof_per_epoch;
+        sum.nis_band_high = chi2_quantile(dof_per_epoch, 0.975) / dof_per_epoch;
+      }
+    }
+    result.filters.push_back(std::move(sum));
+  }
+  return result;
+}
+
+}  // namespace wns::sim

@@ -1,0 +1,154 @@
+// wns-sim: Monte Carlo simulation of a wns-scenario/1 walk with the
+// tightly coupled filter, its baselines and variants.
+#include "plot.hpp"
+#include "wns/sim/report.hpp"
+#include "wns/sim/runner.hpp"
+#include "wns/sim/scenario.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: wns-sim --scenario FILE [--runs N] [--seed S] [--threads T] --report OUT.json [--plot OUT.png]\n"
+    "\n"
+    "Runs N Monte Carlo runs (default: the scenario's monte_carlo.runs) of the walk in FILE\n"
+    "(format wns-scenario/1) through the filters tightly_coupled (the paper's), loosely_coupled,\n"
+    "wns_only and tightly_coupled_exact, prints a summary table, writes the wns-sim-report/1\n"
+    "JSON to OUT.json and, with --plot, a PNG of the errors against step (gnuplot).\n"
+    "\n"
+    "exit status: 0 success, 2 bad command line, 3 bad scenario, 4 cannot write an output\n";
+
+enum Exit { kOk = 0, kUsageError = 2, kScenarioError = 3, kOutputError = 4 };
+
+struct Args {
+  std::string scenario;
+  std::string report;
+  std::string plot;
+  std::optional<int> runs;
+  std::optional<unsigned long long> seed;
+  int threads = 0;
+};
+
+bool parse_int(const std::string& s, long long& out) {
+  try {
+    std::size_t pos = 0;
+    out = std::stoll(s, &pos);
+    return pos == s.size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::optional<Args> parse_args(int argc, char** argv, std::string& error) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::cout << kUsage;
+      std::exit(kOk);
+    }
+    if (flag == "--version") {
+      std::cout << "wns-sim 0.1.0\n";
+      std::exit(kOk);
+    }
+    if (i + 1 >= argc) {
+      error = "option " + flag + " needs a value";
+      return std::nullopt;
+    }
+    const std::string value = argv[++i];
+    long long n = 0;
+    if (flag == "--scenario") {
+      a.scenario = value;
+    } else if (flag == "--report") {
+      a.report = value;
+    } else if (flag == "--plot") {
+      a.plot = value;
+    } else if (flag == "--runs") {
+      if (!parse_int(value, n) || n < 1 || n > 1000000) {
+        error = "--runs must be a positive integer, got '" + value + "'";
+        return std::nullopt;
+      }
+      a.runs = static_cast<int>(n);
+    } else if (flag == "--seed") {
+      if (!parse_int(value, n) || n < 0) {
+        error = "--seed must be a non-negative integer, got '" + value + "'";
+        return std::nullopt;
+      }
+      a.seed = static_cast<unsigned long long>(n);
+    } else if (flag == "--threads") {
+      if (!parse_int(value, n) || n < 1 || n > 256) {
+        error = "--threads must be an integer in 1..256, got '" + value + "'";
+        return std::nullopt;
+      }
+      a.threads = static_cast<int>(n);
+    } else {
+      error = "unknown option " + flag;
+      return std::nullopt;
+    }
+  }
+  if (a.scenario.empty()) error = "--scenario is required";
+  else if (a.report.empty()) error = "--report is required";
+  if (!error.empty()) return std::nullopt;
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string error;
+  const std::optional<Args> args = parse_args(argc, argv, error);
+  if (!args) {
+    std::cerr << "wns-sim: " << error << "\n\n" << kUsage;
+    return kUsageError;
+  }
+  wns::sim::Scenario scenario;
+  try {
+    scenario = wns::sim::load_scenario(args->scenario);
+  } catch (const wns::sim::ScenarioError& e) {
+    std::cerr << "wns-sim: " << e.what() << '\n';
+    return kScenarioError;
+  }
+  const int runs = args->runs.value_or(scenario.runs);
+  const std::uint64_t seed = args->seed.value_or(scenario.seed);
+  const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  const auto t_start = std::chrono::steady_clock::now();
+  bool showed_progress = false;
+  const auto progress = [&](int done, int total) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (elapsed < 1.0 && done < total) return;
+    if (elapsed < 1.0 && !showed_progress) return;
+    showed_progress = true;
+    std::fprintf(stderr, "\rwns-sim: run %d/%d (%.1f s)%s", done, total, elapsed, done == total ? "\n" : "");
+  };
+  const wns::sim::MonteCarloResult result =
+      wns::sim::run_monte_carlo(scenario, wns::sim::default_filters(scenario), runs, seed, threads, progress);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+
+  std::cout << wns::sim::summary_table(result);
+  std::cout << "wall time " << elapsed << " s\n";
+
+  std::ofstream out(args->report);
+  out << wns::sim::report_json(result);
+  out.close();
+  if (!out) {
+    std::cerr << "wns-sim: cannot write report " << args->report << '\n';
+    return kOutputError;
+  }
+  if (!args->plot.empty()) {
+    const std::string plot_error = wns::sim::plot_report(result, args->plot);
+    if (!plot_error.empty()) {
+      std::cerr << "wns-sim: plot " << args->plot << ": " << plot_error << '\n';
+      return kOutputError;
+    }
+  }
+  return kOk;
+}
