@@ -15,6 +15,11 @@ double StepDetector::upper_threshold_mps2() const {
 
 void StepDetector::update(double t_s, double a, double heading_rad, std::vector<DetectedStep>& out) {
   window_.add(a);
+  const double silence = has_last_ && last_interval_s_ > 0.0 ? options_.silence_ratio * last_interval_s_
+                                                              : options_.max_step_interval_s;
+  if (peak_mean_mps2_ > 0.0 && t_s - last_candidate_t_s_ > silence && t_s > last_update_t_s_)
+    peak_mean_mps2_ *= std::exp(-(t_s - last_update_t_s_) / options_.peak_decay_s);
+  last_update_t_s_ = t_s;
   // A silence longer than the longest step ends the bout.
   if (has_last_ && t_s - last_.t_s > options_.max_step_interval_s && state_ == PeakState::kBelow) {
     end_bout();
@@ -41,6 +46,7 @@ void StepDetector::update(double t_s, double a, double heading_rad, std::vector<
 
 void StepDetector::on_candidate(const Candidate& c_in, std::vector<DetectedStep>& out) {
   Candidate c = c_in;
+  last_candidate_t_s_ = c.t_s;
   const double w = options_.peak_average_weight;
   peak_mean_mps2_ = peak_mean_mps2_ == 0.0 ? c.height_mps2 : (1.0 - w) * peak_mean_mps2_ + w * c.height_mps2;
 

@@ -4,7 +4,10 @@
 //   kBelow --(a > upper)--> kAbove (track the maximum)
 //   kAbove --(a < lower)--> kBelow, the maximum becomes a candidate peak.
 // upper = max(min_peak_mps2, peak_ratio * running mean of accepted peaks),
-// lower = -valley_ratio * upper. Two candidates closer than
+// lower = -valley_ratio * upper. When no candidate has come for
+// silence_ratio times the last step interval, the peak mean decays with time
+// constant peak_decay_s, so a sudden drop in amplitude (slower, shorter
+// steps) is followed within a step or two. Two candidates closer than
 // min_step_interval_s keep the higher one.
 //
 // Walking bouts: candidates are held until steps_to_confirm of them follow
@@ -29,6 +32,8 @@ struct DetectorOptions {
   double peak_ratio = 0.4;                 ///< upper threshold relative to the typical peak
   double valley_ratio = 0.2;               ///< lower threshold below zero, relative to upper
   double peak_average_weight = 0.2;        ///< weight of a new peak in the running peak mean
+  double silence_ratio = 1.5;              ///< silence, in last step intervals, before the peak mean decays
+  double peak_decay_s = 0.3;               ///< time constant of that decay
   std::size_t steps_to_confirm = 4;        ///< candidates that start a bout
   double max_interval_ratio = 1.8;         ///< regularity: consecutive intervals within this ratio
 };
@@ -82,6 +87,8 @@ class StepDetector {
   DetectorCounters counters_;
   PeakState state_ = PeakState::kBelow;
   double peak_mean_mps2_ = 0.0;
+  double last_candidate_t_s_ = 0.0;
+  double last_update_t_s_ = 0.0;
   Candidate current_{};          ///< maximum being tracked in kAbove
   FeatureAccumulator window_;    ///< samples since the last candidate
   bool has_last_ = false;        ///< a candidate exists in the current bout
