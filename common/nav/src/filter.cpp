@@ -1,7 +1,7 @@
 #include "wns/nav/filter.hpp"
 
 #include "wns/nav/chi2.hpp"
-#include "wns/nav/range_model.hpp"
+#include "wns/nav/measurement_model.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -135,17 +135,10 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
     report.warnings.push_back("epoch older than the last step interval: ignored");
     return report;
   }
-  // Position carried to the epoch with the velocity states: D(t) = D_k + V_k (t - t_k).
-  const Vec2 d_epoch = nominal_.d_ne_m + nominal_.v_ne_mps * dt_move;
-  const Vec3 r_user = frame_.ecef_from_moved(d_epoch);
-  const Eigen::Matrix<double, 3, 2> dr_dd = frame_.d_ecef_d_moved(d_epoch);
-  const Vec3 v_user = dr_dd * nominal_.v_ne_mps;
-  const double cb = nominal_.clock_bias_m + nominal_.clock_drift_mps * dt_clock;
+  const EpochPoint point = epoch_point(frame_, nominal_, dt_move, dt_clock);
   const Eigen::Matrix2d q_clock = clock_process_noise(options_.noise, std::abs(dt_clock));
-  const Vec3 down = [&] {
-    const Geodetic g = frame_.geodetic_from_moved(d_epoch);
-    return down_unit_ecef(g.lat_rad, g.lon_rad);
-  }();
+  const Geodetic g_user = frame_.geodetic_from_moved(point.d_ne_m);
+  const Vec3 down = down_unit_ecef(g_user.lat_rad, g_user.lon_rad);
 
   const int n_rows_max = static_cast<int>(epoch.satellites.size()) * (options_.use_doppler ? 2 : 1);
   if (n_rows_max > kMaxSatellites) {
@@ -156,52 +149,38 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
   VecZ z(h.rows());
   VecZ r(h.rows());
   int n = 0;
+  // Per-measurement gate: z^2 / (H P H^T + R) <= chi2_1(1 - alpha), against the prior.
+  const auto gate_and_add = [&](const LinearizedMeasurement& m, double measured, double variance) {
+    const double zi = m.predicted - measured;  // (29) z = rho_WNS - rho_GPS
+    const double s_ii = m.h * p_ * m.h.transpose() + variance;
+    if (zi * zi / s_ii > pseudorange_gate_) return false;
+    h.row(n) = m.h;
+    z(n) = zi;
+    r(n) = variance;
+    ++n;
+    return true;
+  };
   for (const SatelliteMeasurement& sat : epoch.satellites) {
     if (n >= h.rows()) break;
     if (!std::isfinite(sat.pseudorange_m) || !sat.r_sat_ecef_m.allFinite()) {
       report.warnings.push_back("satellite " + std::to_string(sat.prn) + ": non-finite measurement ignored");
       continue;
     }
-    const RangeGeometry g = range_geometry(sat.r_sat_ecef_m, r_user);
-    // (28) H_i = [e.dr/dD_N, e.dr/dD_E, (t-t_k) e.dr/dD_N, (t-t_k) e.dr/dD_E, 0, 0, 0, 1, (t-t_k)]
-    Eigen::Matrix<double, 1, kStateSize> row = Eigen::Matrix<double, 1, kStateSize>::Zero();
-    const Eigen::RowVector2d e_d = g.los_sat_to_user.transpose() * dr_dd;
-    row.segment<2>(kDn) = e_d;
-    row.segment<2>(kVn) = e_d * dt_move;
-    row(kCb) = 1.0;
-    row(kCd) = dt_clock;
-    // (29) z = rho_WNS - rho_GPS
-    const double zi = predicted_pseudorange_m(g, cb, sat.sat_clock_m, sat.extra_delay_m) - sat.pseudorange_m;
+    const LinearizedMeasurement pr = pseudorange_measurement(point, sat);
     double sigma = options_.pseudorange_sigma_m;
     if (options_.elevation_weighting) {
-      const double el = sat.elevation_rad >= 0.0 ? sat.elevation_rad : std::asin(g.los_sat_to_user.dot(down));
+      const double el = sat.elevation_rad >= 0.0 ? sat.elevation_rad : std::asin(pr.geometry.los_sat_to_user.dot(down));
       sigma /= std::max(std::sin(el), 0.1);
     }
-    const double ri = sigma * sigma + q_clock(0, 0);
-    // Per-satellite gate: z^2 / S <= chi2_1(1 - alpha).
-    const double s_ii = row * p_ * row.transpose() + ri;
-    if (zi * zi / s_ii > pseudorange_gate_) {
+    if (!gate_and_add(pr, sat.pseudorange_m, sigma * sigma + q_clock(0, 0))) {
       ++report.rejected;
       report.rejected_prns.push_back(sat.prn);
       continue;
     }
-    h.row(n) = row;
-    z(n) = zi;
-    r(n) = ri;
-    ++n;
     if (options_.use_doppler && sat.has_doppler && n < h.rows()) {
-      Eigen::Matrix<double, 1, kStateSize> rate_row = Eigen::Matrix<double, 1, kStateSize>::Zero();
-      rate_row.segment<2>(kVn) = e_d;
-      rate_row(kCd) = 1.0;
-      const double zr = predicted_pseudorange_rate_mps(g, sat.v_sat_ecef_mps, v_user, nominal_.clock_drift_mps) -
-                        sat.pseudorange_rate_mps;
-      const double rr = options_.pseudorange_rate_sigma_mps * options_.pseudorange_rate_sigma_mps;
-      const double s_rr = rate_row * p_ * rate_row.transpose() + rr;
-      if (zr * zr / s_rr <= pseudorange_gate_) {
-        h.row(n) = rate_row;
-        z(n) = zr;
-        r(n) = rr;
-        ++n;
+      const double var = options_.pseudorange_rate_sigma_mps * options_.pseudorange_rate_sigma_mps + q_clock(1, 1);
+      if (!gate_and_add(pseudorange_rate_measurement(point, nominal_, sat), sat.pseudorange_rate_mps, var)) {
+        ++report.rejected;
       }
     }
   }

@@ -1,0 +1,107 @@
+// Navigation core benchmarks: one step propagation, one GNSS update with 2,
+// 6 and 12 satellites, and a whole 100-run Monte Carlo of paper A.
+#include "wns/nav/filter.hpp"
+#include "wns/nav/range_model.hpp"
+#include "wns/sim/runner.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+using namespace wns;
+
+namespace {
+
+const nav::LocalFrame kFrame({37.6195 * nav::kDegToRad, 127.0586 * nav::kDegToRad, 50.0});
+
+nav::GnssEpoch epoch(int n_sats, double t) {
+  nav::GnssEpoch e;
+  e.t_s = t;
+  const nav::Vec3 r0 = kFrame.origin_ecef_m();
+  for (int i = 0; i < n_sats; ++i) {
+    const double az = 2.0 * nav::kPi * i / n_sats;
+    const double el = (20.0 + 50.0 * ((i * 7) % n_sats) / n_sats) * nav::kDegToRad;
+    const nav::Geodetic& p0 = kFrame.origin();
+    const nav::Vec3 u = nav::north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
+                        nav::east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
+                        nav::down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
+    nav::SatelliteMeasurement s;
+    s.prn = i + 1;
+    s.r_sat_ecef_m = r0 + 2.2e7 * u;
+    s.pseudorange_m = nav::range_geometry(s.r_sat_ecef_m, r0).range_m + 0.3 * std::sin(i);
+    e.satellites.push_back(s);
+  }
+  return e;
+}
+
+nav::FilterOptions options(nav::Discretization d) {
+  nav::FilterOptions o;
+  o.discretization = d;
+  o.noise.heading_psd_rad2_per_s = 1e-6;
+  o.noise.step_length_white_sigma_m = 0.03;
+  o.noise.step_time_sigma_s = 0.01;
+  o.noise.clock_bias_psd_m2_per_s = 0.009;
+  o.noise.clock_drift_psd_m2_per_s3 = 0.0355;
+  o.gate_alpha = 1e-12;  // nothing excluded: every satellite goes through the update
+  return o;
+}
+
+void BM_StepPropagation(benchmark::State& state) {
+  const auto d = static_cast<nav::Discretization>(state.range(0));
+  nav::WnsGpsFilter f(options(d), kFrame, nav::FilterStart{1000.0, nav::Vec2::Zero(), 0.0, 0.0, 0.0});
+  nav::StepEvent s;
+  s.frequency_hz = 2.0;
+  s.duration_s = 0.5;
+  s.length_m = 0.7;
+  s.heading_increment_rad = 0.001;
+  double t = 1000.0;
+  for (auto _ : state) {
+    t += 0.5;
+    s.t_s = t;
+    benchmark::DoNotOptimize(f.on_step(s));
+  }
+  state.SetLabel(d == nav::Discretization::kPaperContinuous ? "paper" : "exact_step");
+}
+BENCHMARK(BM_StepPropagation)->Arg(0)->Arg(1);
+
+void BM_GnssUpdate(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const nav::GnssEpoch e = epoch(n, 1000.0);
+  const nav::WnsGpsFilter start(options(nav::Discretization::kPaperContinuous), kFrame,
+                                nav::FilterStart{1000.0, nav::Vec2::Zero(), 0.0, 0.0, 0.0});
+  nav::WnsGpsFilter f = start;
+  f.on_epoch(e);  // clock converged: the timed updates are steady-state ones
+  const nav::WnsGpsFilter converged = f;
+  // Each iteration restores the converged filter (a copy of ~1 KB, timed too;
+  // BM_FilterCopy measures it alone) and applies the epoch.
+  for (auto _ : state) {
+    f = converged;
+    benchmark::DoNotOptimize(f.on_epoch(e));
+  }
+}
+
+void BM_FilterCopy(benchmark::State& state) {
+  const nav::WnsGpsFilter converged(options(nav::Discretization::kPaperContinuous), kFrame,
+                                    nav::FilterStart{1000.0, nav::Vec2::Zero(), 0.0, 0.0, 0.0});
+  nav::WnsGpsFilter f = converged;
+  for (auto _ : state) {
+    f = converged;
+    benchmark::DoNotOptimize(f);
+  }
+}
+BENCHMARK(BM_FilterCopy);
+BENCHMARK(BM_GnssUpdate)->Arg(2)->Arg(6)->Arg(12);
+
+void BM_MonteCarloPaperA(benchmark::State& state) {
+  const sim::Scenario s = sim::load_scenario(std::string(WNS_SHARED_DIR) + "/scenarios/paper_a.json");
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sim::run_monte_carlo(s, sim::default_filters(s), 100, s.seed, threads));
+  }
+}
+BENCHMARK(BM_MonteCarloPaperA)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,162 @@
+#include "wns/nav/filter.hpp"
+#include "wns/nav/range_model.hpp"
+
+#include "eigen_test.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace wns::nav;
+
+namespace {
+
+const LocalFrame kFrame({37.6195 * kDegToRad, 127.0586 * kDegToRad, 50.0});
+
+Vec3 sky(double az_deg, double el_deg) {
+  const Geodetic& p0 = kFrame.origin();
+  const double az = az_deg * kDegToRad;
+  const double el = el_deg * kDegToRad;
+  const Vec3 u = north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
+                 east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
+                 down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
+  return kFrame.origin_ecef_m() + 2.2e7 * u;
+}
+
+// An epoch of exact pseudoranges from the user at D with clock bias cb.
+GnssEpoch exact_epoch(double t, const Vec2& d, double cb, int n_sats) {
+  const double az[] = {30, 110, 200, 290, 160, 340};
+  const double el[] = {70, 40, 55, 35, 20, 15};
+  GnssEpoch e;
+  e.t_s = t;
+  for (int i = 0; i < n_sats; ++i) {
+    SatelliteMeasurement s;
+    s.prn = i + 1;
+    s.r_sat_ecef_m = sky(az[i], el[i]);
+    s.pseudorange_m = range_geometry(s.r_sat_ecef_m, kFrame.ecef_from_moved(d)).range_m + cb;
+    e.satellites.push_back(s);
+  }
+  return e;
+}
+
+StepEvent step(std::uint64_t index, double t, double heading_increment = 0.0) {
+  StepEvent s;
+  s.index = index;
+  s.t_s = t;
+  s.frequency_hz = 2.0;
+  s.duration_s = 0.5;
+  s.length_m = 0.7;
+  s.heading_increment_rad = heading_increment;
+  return s;
+}
+
+FilterOptions options() {
+  FilterOptions o;
+  o.noise.heading_psd_rad2_per_s = 1e-6;
+  o.noise.step_length_white_sigma_m = 0.03;
+  o.noise.clock_bias_psd_m2_per_s = 0.009;
+  o.noise.clock_drift_psd_m2_per_s3 = 0.0355;
+  return o;
+}
+
+bool symmetric_positive_definite(const Mat9& p) {
+  return (p - p.transpose()).cwiseAbs().maxCoeff() < 1e-9 * p.cwiseAbs().maxCoeff() &&
+         Eigen::SelfAdjointEigenSolver<Mat9>(p).eigenvalues().minCoeff() > 0.0;
+}
+
+}  // namespace
+
+TEST(FilterOptions, DefaultsValidateAndEachBadValueIsNamed) {
+  EXPECT_TRUE(validate(options()).empty());
+  FilterOptions o = options();
+  o.pseudorange_sigma_m = -1.0;
+  o.gate_alpha = 1.5;
+  const auto errors = validate(o);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].find("pseudorange_sigma_m"), std::string::npos);
+  EXPECT_NE(errors[1].find("gate_alpha"), std::string::npos);
+}
+
+TEST(Filter, OneSatelliteUpdatesTheClockAndLeavesTheFilterConsistent) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(options(), kFrame, start);
+  const UpdateReport r = f.on_epoch(exact_epoch(1000.0, Vec2::Zero(), 25000.0, 1));
+  EXPECT_EQ(r.used, 1);
+  EXPECT_NEAR(f.nominal().clock_bias_m, 25000.0, 1.0);
+  EXPECT_TRUE(symmetric_positive_definite(f.covariance()));
+}
+
+TEST(Filter, GateRejectsAFaultySatelliteAndCountsIt) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(options(), kFrame, start);
+  f.on_epoch(exact_epoch(1000.0, Vec2::Zero(), 100.0, 6));
+  f.on_step(step(1, 1000.5));
+  GnssEpoch e = exact_epoch(1001.0, Vec2(0.7, 0.0), 100.0, 6);
+  e.satellites[2].pseudorange_m += 80.0;
+  const UpdateReport r = f.on_epoch(e);
+  EXPECT_EQ(r.used, 5);
+  EXPECT_EQ(r.rejected, 1);
+  ASSERT_EQ(r.rejected_prns.size(), 1u);
+  EXPECT_EQ(r.rejected_prns[0], 3);
+}
+
+TEST(Filter, PseudorangesCorrectAHeadingErrorOnAWalkWithTurns) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  start.heading_rad = 10.0 * kDegToRad;  // the truth walks north, then east, then north
+  WnsGpsFilter f(options(), kFrame, start);
+  Vec2 truth = Vec2::Zero();
+  double truth_heading = 0.0;
+  double t = 1000.0;
+  f.on_epoch(exact_epoch(t, truth, 0.0, 6));
+  for (int k = 1; k <= 120; ++k) {
+    t += 0.5;
+    const double turn = k == 41 ? kPi / 2 : (k == 81 ? -kPi / 2 : 0.0);
+    truth_heading += turn;
+    truth += 0.7 * Vec2(std::cos(truth_heading), std::sin(truth_heading));
+    f.on_step(step(static_cast<std::uint64_t>(k), t, turn));
+    if (k % 2 == 0) f.on_epoch(exact_epoch(t, truth, 0.0, 6));
+  }
+  EXPECT_LT(std::abs(f.nominal().heading_rad - truth_heading) * kRadToDeg, 1.0);  // from 10 deg
+  EXPECT_LT((f.nominal().d_ne_m - truth).norm(), 0.2);
+  EXPECT_TRUE(symmetric_positive_definite(f.covariance()));
+}
+
+TEST(Filter, InterpolatingTimingHoldsAnEpochUntilTheStepThatContainsIt) {
+  FilterOptions o = options();
+  o.epoch_timing = EpochTiming::kInterpolateNextStep;
+  o.discretization = Discretization::kExactStep;
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(o, kFrame, start);
+  f.on_step(step(1, 1000.5));
+  const UpdateReport held = f.on_epoch(exact_epoch(1000.8, Vec2(1.12, 0.0), 0.0, 6));
+  EXPECT_TRUE(held.held);
+  const StepReport s = f.on_step(step(2, 1001.0));
+  ASSERT_EQ(s.updates.size(), 1u);
+  EXPECT_EQ(s.updates[0].used, 6);
+  EXPECT_NEAR(s.updates[0].t_s, 1000.8, 1e-12);
+}
+
+TEST(Filter, AStepThatGoesBackInTimeIsRejectedWithAWarning) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(options(), kFrame, start);
+  f.on_step(step(1, 1000.5));
+  const StepReport r = f.on_step(step(2, 1000.2));
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("step 2"), std::string::npos);
+  EXPECT_DOUBLE_EQ(f.nominal().t_s, 1000.5);
+}
+
+TEST(Filter, PositionFixUpdatePullsTowardTheFix) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(options(), kFrame, start);
+  const UpdateReport r = f.on_position_fix(1000.0, Vec2(0.3, -0.2), Mat2::Identity() * 0.01, 1e-3);
+  EXPECT_EQ(r.used, 2);
+  EXPECT_NEAR(f.nominal().d_ne_m.x(), 0.3 * 0.25 / 0.26, 1e-6);
+  EXPECT_TRUE(symmetric_positive_definite(f.covariance()));
+}

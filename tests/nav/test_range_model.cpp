@@ -1,0 +1,98 @@
+#include "wns/nav/measurement_model.hpp"
+#include "wns/nav/range_model.hpp"
+
+#include "eigen_test.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace wns::nav;
+
+namespace {
+const LocalFrame kFrame({37.6195 * kDegToRad, 127.0586 * kDegToRad, 50.0});
+
+SatelliteMeasurement satellite(const Vec3& r) {
+  SatelliteMeasurement s;
+  s.prn = 7;
+  s.r_sat_ecef_m = r;
+  s.v_sat_ecef_mps = Vec3(1200.0, -2500.0, 900.0);
+  return s;
+}
+
+// A GPS-like satellite 20,200 km above the start point, towards azimuth 110, elevation 40 deg.
+Vec3 sky_point() {
+  const Geodetic& p0 = kFrame.origin();
+  const double az = 110.0 * kDegToRad;
+  const double el = 40.0 * kDegToRad;
+  const Vec3 u = north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
+                 east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
+                 down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
+  return kFrame.origin_ecef_m() + 2.3e7 * u;
+}
+
+WnsNominal nominal() {
+  WnsNominal x;
+  x.d_ne_m = Vec2(120.0, -35.0);
+  x.v_ne_mps = Vec2(0.9, 1.1);
+  x.heading_rad = 0.8;
+  x.clock_bias_m = 1234.5;
+  x.clock_drift_mps = 0.7;
+  x.step_duration_s = 0.5;
+  return x;
+}
+
+// The nominal a given error state x describes (nominal = truth + x).
+WnsNominal perturbed(const WnsNominal& base, const Eigen::VectorXd& x) {
+  WnsNominal n = base;
+  n.d_ne_m += x.segment<2>(kDn);
+  n.v_ne_mps += x.segment<2>(kVn);
+  n.clock_bias_m += x(kCb);
+  n.clock_drift_mps += x(kCd);
+  return n;
+}
+}  // namespace
+
+TEST(RangeModel, SagnacCorrectionMatchesTheFirstOrderFormula) {
+  // IS-GPS-200 20.3.3.4.3.4 / RTKLIB geodist(): rho = |rs - rr| + we (xs yr - ys xr) / c.
+  const Vec3 r_user = kFrame.origin_ecef_m();
+  const Vec3 r_sat = sky_point();
+  const RangeGeometry g = range_geometry(r_sat, r_user);
+  const double first_order = (r_sat - r_user).norm() +
+                             kEarthRotation_radps * (r_sat.x() * r_user.y() - r_sat.y() * r_user.x()) / kSpeedOfLight_mps;
+  EXPECT_NEAR(g.range_m, first_order, 1e-3);
+  EXPECT_GT(std::abs(g.range_m - (r_sat - r_user).norm()), 1.0);  // the effect is tens of metres here
+  EXPECT_NEAR(g.los_sat_to_user.norm(), 1.0, 1e-12);
+}
+
+TEST(RangeModel, ElevationOfASatelliteBuiltAtFortyDegreesIsForty) {
+  EXPECT_NEAR(elevation_rad(sky_point(), kFrame.origin_ecef_m()) * kRadToDeg, 40.0, 1e-9);
+}
+
+TEST(MeasurementModel, PseudorangeRowMatchesNumericalDifferentiation) {
+  const WnsNominal base = nominal();
+  const SatelliteMeasurement sat = satellite(sky_point());
+  for (double dt : {0.0, 0.37, -0.21}) {
+    const auto rho = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      const EpochPoint p = epoch_point(kFrame, perturbed(base, x), dt, dt);
+      return Eigen::VectorXd::Constant(1, pseudorange_measurement(p, sat).predicted);
+    };
+    const Eigen::MatrixXd numeric = wns::test::numerical_jacobian(rho, Eigen::VectorXd::Zero(kStateSize), 0.01);
+    const LinearizedMeasurement m = pseudorange_measurement(epoch_point(kFrame, base, dt, dt), sat);
+    EXPECT_MATRIX_NEAR(Eigen::MatrixXd(m.h), numeric, 1e-6);
+  }
+}
+
+TEST(MeasurementModel, PseudorangeRateRowMatchesNumericalDifferentiation) {
+  const WnsNominal base = nominal();
+  const SatelliteMeasurement sat = satellite(sky_point());
+  const auto rate = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    const WnsNominal n = perturbed(base, x);
+    // Only the velocity and drift enter the rate row; the position is held.
+    WnsNominal at_base_position = n;
+    at_base_position.d_ne_m = base.d_ne_m;
+    const EpochPoint p = epoch_point(kFrame, at_base_position, 0.0, 0.0);
+    return Eigen::VectorXd::Constant(1, pseudorange_rate_measurement(p, at_base_position, sat).predicted);
+  };
+  const Eigen::MatrixXd numeric = wns::test::numerical_jacobian(rate, Eigen::VectorXd::Zero(kStateSize), 0.01);
+  const LinearizedMeasurement m = pseudorange_rate_measurement(epoch_point(kFrame, base, 0.0, 0.0), base, sat);
+  EXPECT_MATRIX_NEAR(Eigen::MatrixXd(m.h), numeric, 1e-7);
+}
