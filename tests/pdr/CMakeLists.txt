@@ -26,6 +26,10 @@ if(TARGET wns-pdr)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_lines.cmake)
 endif()
 
+# The top level looks for Google Benchmark after adding the tests.
+if(NOT TARGET benchmark::benchmark AND (WNS_BUILD_BENCHMARKS OR NOT DEFINED WNS_BUILD_BENCHMARKS))
+  find_package(benchmark QUIET)
+endif()
 if(TARGET benchmark::benchmark)
   add_executable(bench_pdr bench_pdr.cpp)
   target_link_libraries(bench_pdr PRIVATE wns_pdr benchmark::benchmark wns_warnings)
