@@ -21,7 +21,7 @@ constexpr const char* kUsage =
     "\n"
     "Runs N Monte Carlo runs (default: the scenario's monte_carlo.runs) of the walk in FILE\n"
     "(format wns-scenario/1) through the filters tightly_coupled (the paper's), loosely_coupled,\n"
-    "wns_only and tightly_coupled_exact, prints a summary table, writes the wns-sim-report/1\n"
+    "wns_only and the variants tightly_coupled_exact and tightly_coupled_multipath, prints a summary table, writes the wns-sim-report/1\n"
     "JSON to OUT.json and, with --plot, a PNG of the errors against step (gnuplot).\n"
     "\n"
     "exit status: 0 success, 2 bad command line, 3 bad scenario, 4 cannot write an output\n";
@@ -121,12 +121,14 @@ int main(int argc, char** argv) {
   const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   const auto t_start = std::chrono::steady_clock::now();
-  bool showed_progress = false;
+  double last_shown = -1.0;
   const auto progress = [&](int done, int total) {
+    // Shown once the runs take more than a second, then every quarter second and at the end.
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    if (elapsed < 1.0 && done < total) return;
-    if (elapsed < 1.0 && !showed_progress) return;
-    showed_progress = true;
+    if (elapsed < 1.0 && last_shown < 0.0) return;
+    if (done < total && elapsed - last_shown < 0.25) return;
+    if (done == total && last_shown < 0.0) return;
+    last_shown = elapsed;
     std::fprintf(stderr, "\rwns-sim: run %d/%d (%.1f s)%s", done, total, elapsed, done == total ? "\n" : "");
   };
   const wns::sim::MonteCarloResult result =

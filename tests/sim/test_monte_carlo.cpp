@@ -85,3 +85,63 @@ TEST(MonteCarlo, ThePapersFilterStaysWithinTwoMetresInA) {
 TEST(MonteCarlo, ThePapersFilterRemovesTheInitialHeadingErrorInA) {
   EXPECT_LE(filter('a', "tightly_coupled").final_heading_error_deg_rms, 1.5);
 }
+
+TEST(MonteCarlo, ThePapersFilterStaysWithinThreeMetresInB) {
+  // Target 3.0 m (the paper's Fig. 8). Measured 3.16 m with the paper's
+  // velocity-random-walk model: the target is NOT met; this guards the
+  // measured figure against regression only.
+  EXPECT_LE(filter('b', "tightly_coupled").max_mean_horizontal_error_m, 3.3);
+}
+
+TEST(MonteCarlo, ThePapersFilterEstimatesTheGyroBiasInA) {
+  // Target 0.01 deg/s. Measured 0.0115 deg/s: NOT met; regression guard only.
+  const sim::FilterSummary& f = filter('a', "tightly_coupled");
+  ASSERT_TRUE(f.final_gyro_bias_error_dps_rms.has_value());
+  EXPECT_LE(*f.final_gyro_bias_error_dps_rms, 0.0125);
+}
+
+TEST(MonteCarlo, ThePapersFilterNeesIsReportedAgainstItsBand) {
+  // The paper's filter treats the 60 s correlated multipath as white and is
+  // overconfident: NEES 14.4 against the band [6.28, 7.76] for 7 states and
+  // 100 runs. NOT met; regression guard only.
+  const sim::FilterSummary& f = filter('a', "tightly_coupled");
+  EXPECT_NEAR(f.nees_band_low, 6.28, 0.01);
+  EXPECT_NEAR(f.nees_band_high, 7.76, 0.01);
+  EXPECT_LE(*f.nees_mean, 16.0);
+}
+
+TEST(MonteCarlo, TheMultipathVariantStaysWithinOneAndAHalfMetresInAAndTwoInB) {
+  EXPECT_LE(filter('a', "tightly_coupled_multipath").max_mean_horizontal_error_m, 1.5);
+  EXPECT_LE(filter('b', "tightly_coupled_multipath").max_mean_horizontal_error_m, 2.0);
+}
+
+TEST(MonteCarlo, TheMultipathVariantBeatsThePapersFilterOnEveryFigure) {
+  for (char which : {'a', 'b'}) {
+    const sim::FilterSummary& paper = filter(which, "tightly_coupled");
+    const sim::FilterSummary& mp = filter(which, "tightly_coupled_multipath");
+    EXPECT_LT(mp.max_mean_horizontal_error_m, paper.max_mean_horizontal_error_m) << which;
+    EXPECT_LT(mp.rms_horizontal_error_m, paper.rms_horizontal_error_m) << which;
+    EXPECT_LT(mp.final_heading_error_deg_rms, paper.final_heading_error_deg_rms) << which;
+    EXPECT_LT(*mp.final_gyro_bias_error_dps_rms, *paper.final_gyro_bias_error_dps_rms) << which;
+    EXPECT_LT(*mp.nees_mean, *paper.nees_mean) << which;
+  }
+}
+
+TEST(MonteCarlo, TheMultipathVariantEstimatesHeadingAndGyroBiasInA) {
+  const sim::FilterSummary& f = filter('a', "tightly_coupled_multipath");
+  EXPECT_LE(f.final_heading_error_deg_rms, 1.5);
+  EXPECT_LE(*f.final_gyro_bias_error_dps_rms, 0.01);
+}
+
+TEST(MonteCarlo, TheMultipathVariantNeesIsNearItsBand) {
+  // Band [6.28, 7.76]; measured 8.75 (A) and 8.04 (B): slightly overconfident,
+  // the unmodelled troposphere residual being the likely cause. NOT inside the
+  // band; regression guard only. NIS per dof 0.91 against [0.92, 1.08].
+  for (char which : {'a', 'b'}) {
+    const sim::FilterSummary& f = filter(which, "tightly_coupled_multipath");
+    EXPECT_GE(*f.nees_mean, f.nees_band_low) << which;
+    EXPECT_LE(*f.nees_mean, 9.5) << which;
+    EXPECT_GE(*f.nis_mean, 0.85) << which;
+    EXPECT_LE(*f.nis_mean, f.nis_band_high) << which;
+  }
+}

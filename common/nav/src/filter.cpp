@@ -34,6 +34,8 @@ std::vector<std::string> validate(const FilterOptions& o) {
   positive(o.pseudorange_sigma_m, "pseudorange_sigma_m");
   positive(o.pseudorange_rate_sigma_mps, "pseudorange_rate_sigma_mps");
   positive(o.standing_after_s, "standing_after_s");
+  positive(o.multipath_sigma_m, "multipath_sigma_m");
+  positive(o.multipath_correlation_s, "multipath_correlation_s");
   if (!(o.gate_alpha > 0.0 && o.gate_alpha < 1.0)) errors.push_back("gate_alpha must lie in (0, 1)");
   return errors;
 }
@@ -73,6 +75,15 @@ StepReport WnsGpsFilter::on_step(const StepEvent& step) {
   // (16) discretized: P_k = Phi P Phi^T + Qd.
   p_ = phi * p_ * phi.transpose() + qd;
   p_ = 0.5 * (p_ + p_.transpose());
+  if (mp_m_.size() > 0) {
+    // m_k = a m_{k-1} + w, a = exp(-dt / tau), var(w) = sigma^2 (1 - a^2).
+    const double a = std::exp(-motion.dt_s / options_.multipath_correlation_s);
+    const double sigma2 = options_.multipath_sigma_m * options_.multipath_sigma_m;
+    mp_m_ *= a;
+    p_bm_ = phi * p_bm_ * a;
+    p_mm_ *= a * a;
+    p_mm_.diagonal().array() += sigma2 * (1.0 - a * a);
+  }
 
   // Epochs held for this step: those at or before its time.
   std::vector<GnssEpoch> still_held;
@@ -149,14 +160,20 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
   VecZ z(h.rows());
   VecZ r(h.rows());
   int n = 0;
+  std::vector<int> mp_col;
   // Per-measurement gate: z^2 / (H P H^T + R) <= chi2_1(1 - alpha), against the prior.
-  const auto gate_and_add = [&](const LinearizedMeasurement& m, double measured, double variance) {
-    const double zi = m.predicted - measured;  // (29) z = rho_WNS - rho_GPS
-    const double s_ii = m.h * p_ * m.h.transpose() + variance;
+  const auto gate_and_add = [&](const LinearizedMeasurement& m, double measured, double variance, int mp) {
+    double zi = m.predicted - measured;  // (29) z = rho_WNS - rho_GPS
+    double s_ii = m.h * p_ * m.h.transpose() + variance;
+    if (mp >= 0) {
+      zi += mp_m_(mp);
+      s_ii += 2.0 * m.h.dot(p_bm_.col(mp)) + p_mm_(mp, mp);
+    }
     if (zi * zi / s_ii > pseudorange_gate_) return false;
     h.row(n) = m.h;
     z(n) = zi;
     r(n) = variance;
+    mp_col.push_back(mp);
     ++n;
     return true;
   };
@@ -172,14 +189,15 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
       const double el = sat.elevation_rad >= 0.0 ? sat.elevation_rad : std::asin(pr.geometry.los_sat_to_user.dot(down));
       sigma /= std::max(std::sin(el), 0.1);
     }
-    if (!gate_and_add(pr, sat.pseudorange_m, sigma * sigma + q_clock(0, 0))) {
+    const int mp = options_.multipath_states ? multipath_index(sat.system, sat.prn) : -1;
+    if (!gate_and_add(pr, sat.pseudorange_m, sigma * sigma + q_clock(0, 0), mp)) {
       ++report.rejected;
       report.rejected_prns.push_back(sat.prn);
       continue;
     }
     if (options_.use_doppler && sat.has_doppler && n < h.rows()) {
       const double var = options_.pseudorange_rate_sigma_mps * options_.pseudorange_rate_sigma_mps + q_clock(1, 1);
-      if (!gate_and_add(pseudorange_rate_measurement(point, nominal_, sat), sat.pseudorange_rate_mps, var)) {
+      if (!gate_and_add(pseudorange_rate_measurement(point, nominal_, sat), sat.pseudorange_rate_mps, var, -1)) {
         ++report.rejected;
       }
     }
@@ -188,8 +206,64 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
   h.conservativeResize(n, kStateSize);
   z.conservativeResize(n);
   r.conservativeResize(n);
-  joseph_update(h, z, r, report);
+  if (mp_m_.size() > 0) {
+    joseph_update_augmented(h, mp_col, z, r, report);
+  } else {
+    joseph_update(h, z, r, report);
+  }
   return report;
+}
+
+int WnsGpsFilter::multipath_index(char system, int prn) {
+  const int key = system * 1000 + prn;
+  for (std::size_t i = 0; i < mp_key_.size(); ++i) {
+    if (mp_key_[i] == key) return static_cast<int>(i);
+  }
+  const auto k = static_cast<Eigen::Index>(mp_key_.size());
+  mp_key_.push_back(key);
+  mp_m_.conservativeResize(k + 1);
+  mp_m_(k) = 0.0;
+  p_bm_.conservativeResize(kStateSize, k + 1);
+  p_bm_.col(k).setZero();
+  p_mm_.conservativeResize(k + 1, k + 1);
+  p_mm_.row(k).setZero();
+  p_mm_.col(k).setZero();
+  p_mm_(k, k) = options_.multipath_sigma_m * options_.multipath_sigma_m;
+  return static_cast<int>(k);
+}
+
+void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<int>& mp_col, const VecZ& z,
+                                           const VecZ& r_diag, UpdateReport& report) {
+  const Eigen::Index nb = kStateSize;
+  const Eigen::Index nm = mp_m_.size();
+  const Eigen::Index m = h.rows();
+  Eigen::MatrixXd p(nb + nm, nb + nm);
+  p << p_, p_bm_, p_bm_.transpose(), p_mm_;
+  Eigen::MatrixXd hf = Eigen::MatrixXd::Zero(m, nb + nm);
+  hf.leftCols(nb) = h;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    if (mp_col[static_cast<std::size_t>(i)] >= 0) hf(i, nb + mp_col[static_cast<std::size_t>(i)]) = 1.0;
+  }
+  Eigen::MatrixXd s = hf * p * hf.transpose();
+  s.diagonal() += r_diag;
+  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  if (llt.info() != Eigen::Success) {
+    report.warnings.push_back("innovation covariance not positive definite: update skipped");
+    return;
+  }
+  const Eigen::MatrixXd k = llt.solve(hf * p).transpose();
+  const Eigen::VectorXd dx = k * z;
+  const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(nb + nm, nb + nm) - k * hf;
+  p = ikh * p * ikh.transpose() + k * r_diag.asDiagonal() * k.transpose();
+  p = 0.5 * (p + p.transpose());
+  p_ = p.topLeftCorner(nb, nb);
+  p_bm_ = p.topRightCorner(nb, nm);
+  p_mm_ = p.bottomRightCorner(nm, nm);
+  report.used += static_cast<int>(m);
+  report.nis = z.dot(llt.solve(Eigen::VectorXd(z)));
+  report.nis_dof = static_cast<int>(m);
+  correct(dx.head<kStateSize>());
+  mp_m_ -= dx.tail(nm);
 }
 
 UpdateReport WnsGpsFilter::on_position_fix(double t_s, const Vec2& d_ne_m, const Mat2& covariance_m2,

@@ -67,6 +67,16 @@ std::vector<FilterSetup> default_filters(const Scenario& s) {
   exact.discretization = nav::Discretization::kExactStep;
   exact.epoch_timing = nav::EpochTiming::kInterpolateNextStep;
   out.push_back({"tightly_coupled_exact", Aiding::kPseudoranges, exact});
+  // Multipath as per-satellite Gauss-Markov states: R keeps only the white noise.
+  nav::FilterOptions mp = exact;
+  const ErrorModel& e = s.errors;
+  mp.multipath_states = e.multipath_sigma_m > 0.0;
+  mp.multipath_sigma_m = std::max(e.multipath_sigma_m, 1e-3);
+  mp.multipath_correlation_s = e.multipath_correlation_s;
+  mp.pseudorange_sigma_m = std::max(std::sqrt(e.pseudorange_white_sigma_m * e.pseudorange_white_sigma_m +
+                                              e.troposphere_residual_zenith_m * e.troposphere_residual_zenith_m),
+                                    0.05);
+  out.push_back({"tightly_coupled_multipath", Aiding::kPseudoranges, mp});
   return out;
 }
 

@@ -46,6 +46,10 @@ struct FilterOptions {
   double pseudorange_rate_sigma_mps = 0.1;   ///< Doppler noise when Doppler rows are used
   bool use_doppler = false;
 
+  bool multipath_states = false;             ///< add a first-order Gauss-Markov multipath state per satellite
+  double multipath_sigma_m = 1.0;            ///< its steady-state sigma
+  double multipath_correlation_s = 60.0;     ///< its correlation time
+
   double gate_alpha = 1.0e-3;                ///< false-alarm probability of the per-satellite chi-square gate (1 dof)
   double standing_after_s = 2.0;             ///< after this long without a step the walker is taken to stand still
 };
@@ -118,6 +122,12 @@ class WnsGpsFilter {
   double lever_s(double t_s) const;
   void correct(const Vec9& dx);
   void joseph_update(const MatH& h, const VecZ& z, const VecZ& r_diag, UpdateReport& report);
+  /// The same update over the state augmented with the multipath states; mp_col[i] is row i's
+  /// multipath state or -1.
+  void joseph_update_augmented(const MatH& h, const std::vector<int>& mp_col, const VecZ& z, const VecZ& r_diag,
+                               UpdateReport& report);
+  /// The multipath state of a satellite, created at its prior when first seen.
+  int multipath_index(char system, int prn);
 
   FilterOptions options_;
   LocalFrame frame_;
@@ -125,6 +135,12 @@ class WnsGpsFilter {
   Mat9 p_;
   std::vector<GnssEpoch> held_;
   double pseudorange_gate_;
+  // Multipath states (multipath_states): estimate per satellite and the
+  // covariance blocks with the 9 WNS states (9 x K) and among themselves (K x K).
+  std::vector<int> mp_key_;
+  Eigen::VectorXd mp_m_;
+  Eigen::MatrixXd p_bm_;
+  Eigen::MatrixXd p_mm_;
 };
 
 }  // namespace wns::nav
