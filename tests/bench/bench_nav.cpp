@@ -22,10 +22,7 @@ nav::GnssEpoch epoch(int n_sats, double t) {
   for (int i = 0; i < n_sats; ++i) {
     const double az = 2.0 * nav::kPi * i / n_sats;
     const double el = (20.0 + 50.0 * ((i * 7) % n_sats) / n_sats) * nav::kDegToRad;
-    const nav::Geodetic& p0 = kFrame.origin();
-    const nav::Vec3 u = nav::north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
-                        nav::east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
-                        nav::down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
+    const nav::Vec3 u = nav::direction_ecef(kFrame.origin(), az, el);
     nav::SatelliteMeasurement s;
     s.prn = i + 1;
     s.r_sat_ecef_m = r0 + 2.2e7 * u;

@@ -14,13 +14,7 @@ namespace {
 const LocalFrame kFrame({37.6195 * kDegToRad, 127.0586 * kDegToRad, 50.0});
 
 Vec3 sky(double az_deg, double el_deg) {
-  const Geodetic& p0 = kFrame.origin();
-  const double az = az_deg * kDegToRad;
-  const double el = el_deg * kDegToRad;
-  const Vec3 u = north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
-                 east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
-                 down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
-  return kFrame.origin_ecef_m() + 2.2e7 * u;
+  return kFrame.origin_ecef_m() + 2.2e7 * direction_ecef(kFrame.origin(), az_deg * kDegToRad, el_deg * kDegToRad);
 }
 
 // An epoch of exact pseudoranges from the user at D with clock bias cb.

@@ -20,13 +20,7 @@ SatelliteMeasurement satellite(const Vec3& r) {
 
 // A GPS-like satellite 20,200 km above the start point, towards azimuth 110, elevation 40 deg.
 Vec3 sky_point() {
-  const Geodetic& p0 = kFrame.origin();
-  const double az = 110.0 * kDegToRad;
-  const double el = 40.0 * kDegToRad;
-  const Vec3 u = north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
-                 east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
-                 down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
-  return kFrame.origin_ecef_m() + 2.3e7 * u;
+  return kFrame.origin_ecef_m() + 2.3e7 * direction_ecef(kFrame.origin(), 110.0 * kDegToRad, 40.0 * kDegToRad);
 }
 
 WnsNominal nominal() {

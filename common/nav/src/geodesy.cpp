@@ -40,6 +40,12 @@ Vec3 down_unit_ecef(double lat_rad, double lon_rad) {
   return Vec3(-std::cos(lat_rad) * std::cos(lon_rad), -std::cos(lat_rad) * std::sin(lon_rad), -std::sin(lat_rad));
 }
 
+Vec3 direction_ecef(const Geodetic& g, double azimuth_rad, double elevation_rad) {
+  return north_unit_ecef(g.lat_rad, g.lon_rad) * (std::cos(elevation_rad) * std::cos(azimuth_rad)) +
+         east_unit_ecef(g.lat_rad, g.lon_rad) * (std::cos(elevation_rad) * std::sin(azimuth_rad)) -
+         down_unit_ecef(g.lat_rad, g.lon_rad) * std::sin(elevation_rad);
+}
+
 LocalFrame::LocalFrame(const Geodetic& p0)
     : p0_(p0),
       r0_ecef_m_(ecef_from_geodetic(p0)),

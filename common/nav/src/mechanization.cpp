@@ -103,8 +103,6 @@ void paper_discrete_transition(const StepMotion& m, const ProcessNoise& q, Mat9&
   const double turn_rad = m.heading_rate_radps * t;
   const int n_sub = std::min(32, 1 + static_cast<int>(std::abs(turn_rad) / (5.0 * kPi / 180.0)));
   const double h = t / n_sub;
-  phi.setIdentity();
-  qd.setZero();
   for (int i = 0; i < n_sub; ++i) {
     StepMotion mi = m;
     mi.heading_rad = m.heading_rad - turn_rad * (1.0 - (i + 0.5) / n_sub);
@@ -117,8 +115,13 @@ void paper_discrete_transition(const StepMotion& m, const ProcessNoise& q, Mat9&
     const Mat9 fq = f * qc;
     const Mat9 qd_i = qc * h + (fq + fq.transpose()) * (h * h / 2.0) +
                       (f * fq + 2.0 * fq * f.transpose() + (f * fq).transpose()) * (h * h * h / 6.0);
-    phi = phi_i * phi;
-    qd = phi_i * qd * phi_i.transpose() + qd_i;
+    if (i == 0) {
+      phi = phi_i;
+      qd = qd_i;
+    } else {
+      phi = phi_i * phi;
+      qd = phi_i * qd * phi_i.transpose() + qd_i;
+    }
   }
   // The clock block runs over the time between steps, integrated exactly.
   phi(kCb, kCd) = m.dt_s;

@@ -76,10 +76,7 @@ Vec3 SatelliteSky::position_ecef_m(const SatelliteSpec& sat, double t_s) const {
   const double dt = t_s - t0_s_;
   const double az = (sat.azimuth_deg + sat.azimuth_rate_dps * dt) * kDegToRad;
   const double el = (sat.elevation_deg + sat.elevation_rate_dps * dt) * kDegToRad;
-  const nav::Geodetic& p0 = frame_.origin();
-  const Vec3 u = nav::north_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::cos(az) +
-                 nav::east_unit_ecef(p0.lat_rad, p0.lon_rad) * std::cos(el) * std::sin(az) -
-                 nav::down_unit_ecef(p0.lat_rad, p0.lon_rad) * std::sin(el);
+  const Vec3 u = nav::direction_ecef(frame_.origin(), az, el);
   // |r0 + rho u| = R_orbit, rho > 0.
   const Vec3& r0 = frame_.origin_ecef_m();
   const double b = r0.dot(u);

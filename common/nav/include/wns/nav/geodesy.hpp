@@ -31,6 +31,8 @@ double prime_vertical_radius_m(double lat_rad);
 Vec3 north_unit_ecef(double lat_rad, double lon_rad);
 Vec3 east_unit_ecef(double lat_rad, double lon_rad);
 Vec3 down_unit_ecef(double lat_rad, double lon_rad);
+/// Unit vector in ECEF toward azimuth az (from north toward east) and elevation el seen from g.
+Vec3 direction_ecef(const Geodetic& g, double azimuth_rad, double elevation_rad);
 
 /// The local frame at the start point P0: converts the moved distance D to
 /// geodetic and ECEF positions at the height of P0 (the paper's level ground).
