@@ -8,6 +8,8 @@ target_compile_definitions(wns_test_support INTERFACE
 
 add_subdirectory(nav)
 add_subdirectory(sim)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pdr/CMakeLists.txt)
-  add_subdirectory(pdr)
-endif()
+foreach(suite pdr io gnss dds system)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()
