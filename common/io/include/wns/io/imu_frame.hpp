@@ -1,0 +1,28 @@
+// What every input source delivers: one batch of IMU samples from one
+// wearable device, already checked (finite values, strictly increasing
+// times). Units are those of wns::pdr::ImuSample: t_s seconds, accel m/s^2
+// and gyro rad/s in the sensor frame.
+#pragma once
+
+#include "wns/pdr/imu_sample.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wns::io {
+
+/// Clock of ImuFrame::samples[i].t_s (see idl/wearable_imu.proto).
+enum class TimeBase {
+  kGpsTimeOfWeek,    ///< GPS time of week, s
+  kDeviceMonotonic,  ///< device clock plus the device's offset, s
+};
+
+struct ImuFrame {
+  std::string device_id;
+  std::uint64_t sequence = 0;  ///< per device, +1 per batch
+  std::vector<wns::pdr::ImuSample> samples;
+  TimeBase time_base = TimeBase::kGpsTimeOfWeek;
+};
+
+}  // namespace wns::io

@@ -1,0 +1,154 @@
+#include "wns/io/options.hpp"
+
+#include <boost/asio/ip/address.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace wns::io {
+namespace {
+
+constexpr std::size_t kMaxBatchSize = 10000;
+constexpr std::size_t kMaxFrameBytesLimit = 64 * 1024 * 1024;
+
+bool is_standard_baud(unsigned baud) {
+  static constexpr std::array<unsigned, 30> kRates = {
+      50,     75,     110,    134,    150,    200,    300,    600,     1200,    1800,
+      2400,   4800,   9600,   19200,  38400,  57600,  115200, 230400,  460800,  500000,
+      576000, 921600, 1000000, 1152000, 1500000, 2000000, 2500000, 3000000, 3500000, 4000000};
+  return std::find(kRates.begin(), kRates.end(), baud) != kRates.end();
+}
+
+bool is_ip_literal(const std::string& text) {
+  boost::system::error_code ec;
+  boost::asio::ip::make_address(text, ec);
+  return !ec;
+}
+
+void check_frame_bytes(std::size_t n, const std::string& key, std::vector<std::string>& out) {
+  if (n == 0 || n > kMaxFrameBytesLimit)
+    out.push_back(key + ": " + std::to_string(n) + " bytes is outside 1.." + std::to_string(kMaxFrameBytesLimit));
+}
+
+void check_batch_size(std::size_t n, const std::string& key, std::vector<std::string>& out) {
+  if (n == 0 || n > kMaxBatchSize)
+    out.push_back(key + ": " + std::to_string(n) + " is outside 1.." + std::to_string(kMaxBatchSize));
+}
+
+void check_port(int port, int lowest, const std::string& key, std::vector<std::string>& out) {
+  if (port < lowest || port > 65535)
+    out.push_back(key + ": " + std::to_string(port) + " is outside " + std::to_string(lowest) + "..65535");
+}
+
+}  // namespace
+
+std::vector<std::string> CsvLineOptions::validate(const std::string& prefix) const {
+  std::vector<std::string> out;
+  if (format == wns::pdr::io::ImuFormat::kNavigine)
+    out.push_back(prefix + ".format: navigine needs the whole file (batch spreading); use generic, oxford or "
+                           "longmont-imu on a stream");
+  if (device_id.empty()) out.push_back(prefix + ".device_id: must be set (the lines carry none)");
+  check_batch_size(batch_size, prefix + ".batch_size", out);
+  if (max_line_bytes < 16) out.push_back(prefix + ".max_line_bytes: " + std::to_string(max_line_bytes) + " is below 16");
+  return out;
+}
+
+std::vector<std::string> SerialOptions::validate(const std::string& prefix) const {
+  std::vector<std::string> out;
+  if (device_path.empty()) out.push_back(prefix + ".device_path: must be set");
+  if (!is_standard_baud(baud_rate))
+    out.push_back(prefix + ".baud_rate: " + std::to_string(baud_rate) + " is not a standard rate (e.g. 115200)");
+  if (character_size < 5 || character_size > 8)
+    out.push_back(prefix + ".character_size: " + std::to_string(character_size) + " is outside 5..8");
+  check_frame_bytes(max_frame_bytes, prefix + ".max_frame_bytes", out);
+  if (payload == SerialPayload::kCsv) {
+    const std::vector<std::string> csv_out = csv.validate(prefix + ".csv");
+    out.insert(out.end(), csv_out.begin(), csv_out.end());
+  }
+  return out;
+}
+
+std::vector<std::string> UdpOptions::validate(const std::string& prefix) const {
+  std::vector<std::string> out;
+  if (!is_ip_literal(bind_address))
+    out.push_back(prefix + ".bind_address: '" + bind_address + "' is not an IP address");
+  check_port(port, 0, prefix + ".port", out);
+  check_frame_bytes(max_frame_bytes, prefix + ".max_frame_bytes", out);
+  return out;
+}
+
+std::vector<std::string> TcpOptions::validate(const std::string& prefix) const {
+  std::vector<std::string> out;
+  if (!is_ip_literal(address)) out.push_back(prefix + ".address: '" + address + "' is not an IP address");
+  check_port(port, mode == TcpMode::kClient ? 1 : 0, prefix + ".port", out);
+  if (mode == TcpMode::kClient && !(std::isfinite(reconnect_interval_s) && reconnect_interval_s > 0.0))
+    out.push_back(prefix + ".reconnect_interval_s: " + std::to_string(reconnect_interval_s) + " must be > 0");
+  if (mode == TcpMode::kServer && max_connections == 0) out.push_back(prefix + ".max_connections: must be >= 1");
+  check_frame_bytes(max_frame_bytes, prefix + ".max_frame_bytes", out);
+  return out;
+}
+
+std::vector<std::string> CsvReplayOptions::validate(const std::string& prefix) const {
+  std::vector<std::string> out;
+  if (path.empty()) out.push_back(prefix + ".path: must be set");
+  if (device_id.empty()) out.push_back(prefix + ".device_id: must be set");
+  if (!(std::isfinite(rate_multiplier) && rate_multiplier > 0.0))
+    out.push_back(prefix + ".rate_multiplier: " + std::to_string(rate_multiplier) + " must be > 0");
+  check_batch_size(batch_size, prefix + ".batch_size", out);
+  return out;
+}
+
+bool parse_parity(const std::string& name, Parity& out) {
+  if (name == "none") out = Parity::kNone;
+  else if (name == "odd") out = Parity::kOdd;
+  else if (name == "even") out = Parity::kEven;
+  else return false;
+  return true;
+}
+
+bool parse_stop_bits(const std::string& name, StopBits& out) {
+  if (name == "1") out = StopBits::kOne;
+  else if (name == "1.5") out = StopBits::kOnePointFive;
+  else if (name == "2") out = StopBits::kTwo;
+  else return false;
+  return true;
+}
+
+bool parse_flow_control(const std::string& name, FlowControl& out) {
+  if (name == "none") out = FlowControl::kNone;
+  else if (name == "software") out = FlowControl::kSoftware;
+  else if (name == "hardware") out = FlowControl::kHardware;
+  else return false;
+  return true;
+}
+
+bool parse_serial_payload(const std::string& name, SerialPayload& out) {
+  if (name == "protobuf") out = SerialPayload::kProtobuf;
+  else if (name == "csv") out = SerialPayload::kCsv;
+  else return false;
+  return true;
+}
+
+bool parse_tcp_mode(const std::string& name, TcpMode& out) {
+  if (name == "client") out = TcpMode::kClient;
+  else if (name == "server") out = TcpMode::kServer;
+  else return false;
+  return true;
+}
+
+bool parse_replay_pace(const std::string& name, ReplayPace& out) {
+  if (name == "recorded") out = ReplayPace::kRecorded;
+  else if (name == "fast") out = ReplayPace::kFast;
+  else return false;
+  return true;
+}
+
+bool parse_time_base(const std::string& name, TimeBase& out) {
+  if (name == "gps-time-of-week") out = TimeBase::kGpsTimeOfWeek;
+  else if (name == "device-monotonic") out = TimeBase::kDeviceMonotonic;
+  else return false;
+  return true;
+}
+
+}  // namespace wns::io
