@@ -1,0 +1,17 @@
+# GNSS receiver data: RINEX and UBX decoders, broadcast ephemerides,
+# atmosphere corrections and single-point positioning. Eigen and the
+# navigation core only (no DDS, no logging).
+add_library(wns_gnss
+  src/gnss_time.cpp
+  src/fields.cpp
+  src/rinex_obs.cpp
+  src/rinex_nav.cpp
+  src/ephemeris.cpp
+  src/corrections.cpp
+  src/measurements.cpp
+  src/spp_fde.cpp
+  src/pos_writer.cpp
+  src/sp3.cpp
+  src/spp_run.cpp)
+target_include_directories(wns_gnss PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(wns_gnss PUBLIC wns_nav Eigen3::Eigen PRIVATE wns_warnings)

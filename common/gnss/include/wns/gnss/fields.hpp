@@ -1,0 +1,25 @@
+// Fixed-column field parsing for RINEX (FORTRAN formats, 'D' exponents).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace wns::gnss {
+
+/// The columns [start, start + width) of line (0-based), shorter when the line ends before.
+std::string column(const std::string& line, std::size_t start, std::size_t width);
+
+/// True when the field is empty or only blanks.
+bool is_blank(const std::string& field);
+
+/// A FORTRAN real (E or D exponent) filling the whole field apart from blanks;
+/// nullopt when blank or not a number.
+std::optional<double> parse_real(const std::string& field);
+
+/// An integer filling the whole field apart from blanks; nullopt when blank or not an integer.
+std::optional<int> parse_int(const std::string& field);
+
+/// Removes trailing blanks and a carriage return.
+std::string trim_right(const std::string& s);
+
+}  // namespace wns::gnss

@@ -1,0 +1,38 @@
+// GPS time as week number and time of week. Galileo system time is kept in
+// the same week count (RINEX 3 aligns the GAL week with the GPS week);
+// BeiDou time is converted on input: GPST = BDT + 14 s, GPS week = BDT week + 1356.
+#pragma once
+
+namespace wns::gnss {
+
+constexpr double kSecondsPerWeek_s = 604800.0;
+constexpr double kBdtMinusGpst_s = -14.0;  ///< BDT - GPST
+constexpr int kBdtWeekOffset = 1356;       ///< GPS week of BDT week 0
+
+struct GpsTime {
+  int week = 0;        ///< continuous GPS week (no 1024 roll-over)
+  double tow_s = 0.0;  ///< seconds of week, [0, 604800)
+};
+
+struct CalendarTime {
+  int year = 1980;
+  int month = 1;
+  int day = 6;
+  int hour = 0;
+  int minute = 0;
+  double second = 0.0;
+};
+
+/// Calendar date and time in the GPS time scale (no leap seconds) to week and time of week.
+GpsTime gps_time_from_calendar(const CalendarTime& c);
+CalendarTime calendar_from_gps_time(const GpsTime& t);
+
+/// a - b in seconds.
+double seconds_between(const GpsTime& a, const GpsTime& b);
+/// t + dt_s, normalised to [0, 604800).
+GpsTime add_seconds(const GpsTime& t, double dt_s);
+
+/// A two-digit RINEX 2 year: 80-99 -> 19xx, 00-79 -> 20xx (RINEX 2.11, 6.5).
+int full_year(int two_digit_year);
+
+}  // namespace wns::gnss

@@ -1,0 +1,34 @@
+// Single point over a whole observation file.
+#pragma once
+
+#include "wns/gnss/rinex_nav.hpp"
+#include "wns/gnss/rinex_obs.hpp"
+#include "wns/gnss/spp_fde.hpp"
+
+#include <vector>
+
+namespace wns::gnss {
+
+struct SppRunOptions {
+  MeasurementOptions measurements;
+  SppFdeOptions solver;
+  bool keep_failed_chi2 = false;  ///< keep solutions whose chi-square test fails after exclusions
+};
+
+struct EpochSolution {
+  GpsTime time;
+  SppFdeResult result;
+};
+
+struct SppRunSummary {
+  int epochs = 0;
+  int solved = 0;
+  int failed = 0;           ///< no solution (too few satellites, geometry, convergence)
+  int rejected_chi2 = 0;    ///< solved but the chi-square test still failed
+  int exclusions = 0;       ///< satellites excluded by FDE over the run
+  std::vector<EpochSolution> solutions;  ///< accepted solutions only
+};
+
+SppRunSummary run_spp(const ObsFile& obs, const NavFile& nav, const SppRunOptions& options);
+
+}  // namespace wns::gnss

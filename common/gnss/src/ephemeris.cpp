@@ -1,0 +1,149 @@
+#include "wns/gnss/ephemeris.hpp"
+
+#include <cmath>
+
+namespace wns::gnss {
+
+namespace {
+
+constexpr double kC_mps = 299792458.0;
+
+struct SystemConstants {
+  double mu_m3ps2;
+  double omega_e_radps;
+  double f_s_per_sqrtm;  ///< relativistic constant F = -2 sqrt(mu) / c^2
+};
+
+SystemConstants constants_of(char system) {
+  switch (system) {
+    case 'E': return {3.986004418e14, 7.2921151467e-5, -4.442807309e-10};  // Galileo OS SIS ICD 5.1.1
+    case 'C': return {3.986004418e14, 7.2921150e-5, -4.442807309e-10};     // BeiDou ICD (CGCS2000)
+    default: return {3.986005e14, 7.2921151467e-5, -4.442807633e-10};       // IS-GPS-200 20.3.3.4.3
+  }
+}
+
+bool is_beidou_geo(const Ephemeris& eph) {
+  return eph.system == 'C' && (eph.prn <= 5 || (eph.prn >= 59 && eph.prn <= 63));
+}
+
+// Eccentric anomaly from Kepler's equation M = E - e sin E (Newton iterations).
+double eccentric_anomaly(double m, double e) {
+  double ek = m;
+  for (int i = 0; i < 30; ++i) {
+    const double d = (ek - e * std::sin(ek) - m) / (1.0 - e * std::cos(ek));
+    ek -= d;
+    if (std::abs(d) < 1e-14) break;
+  }
+  return ek;
+}
+
+struct OrbitPoint {
+  Eigen::Vector3d r;
+  double ek;
+};
+
+// IS-GPS-200 Table 20-IV.
+OrbitPoint orbit_position(const Ephemeris& eph, const GpsTime& t) {
+  const SystemConstants k = constants_of(eph.system);
+  const double a = eph.sqrt_a_sqrtm * eph.sqrt_a_sqrtm;               // semi-major axis
+  const double n0 = std::sqrt(k.mu_m3ps2 / (a * a * a));              // computed mean motion
+  const double tk = seconds_between(t, eph.toe);                      // time from ephemeris epoch
+  const double n = n0 + eph.delta_n_radps;                            // corrected mean motion
+  const double mk = eph.m0_rad + n * tk;                              // mean anomaly
+  const double ek = eccentric_anomaly(mk, eph.e);
+  const double vk = std::atan2(std::sqrt(1.0 - eph.e * eph.e) * std::sin(ek), std::cos(ek) - eph.e);  // true anomaly
+  const double phik = vk + eph.omega_rad;                             // argument of latitude
+  const double s2 = std::sin(2.0 * phik);
+  const double c2 = std::cos(2.0 * phik);
+  const double uk = phik + eph.cus_rad * s2 + eph.cuc_rad * c2;       // corrected argument of latitude
+  const double rk = a * (1.0 - eph.e * std::cos(ek)) + eph.crs_m * s2 + eph.crc_m * c2;  // corrected radius
+  const double ik = eph.i0_rad + eph.idot_radps * tk + eph.cis_rad * s2 + eph.cic_rad * c2;  // corrected inclination
+  const double xp = rk * std::cos(uk);                                // position in the orbital plane
+  const double yp = rk * std::sin(uk);
+  const double toe_s = eph.toe_sow_s;
+  OrbitPoint out;
+  out.ek = ek;
+  if (is_beidou_geo(eph)) {
+    // BeiDou ICD 5.2.4.12: GEO in an inertial-like frame, then R_Z(we tk) R_X(-5 deg).
+    const double om = eph.omega0_rad + eph.omega_dot_radps * tk - k.omega_e_radps * toe_s;
+    const Eigen::Vector3d g(xp * std::cos(om) - yp * std::cos(ik) * std::sin(om),
+                            xp * std::sin(om) + yp * std::cos(ik) * std::cos(om), yp * std::sin(ik));
+    const double phi = -5.0 * 3.14159265358979323846 / 180.0;
+    const Eigen::Vector3d rx(g.x(), std::cos(phi) * g.y() + std::sin(phi) * g.z(),
+                             -std::sin(phi) * g.y() + std::cos(phi) * g.z());
+    const double z = k.omega_e_radps * tk;
+    out.r = Eigen::Vector3d(std::cos(z) * rx.x() + std::sin(z) * rx.y(), -std::sin(z) * rx.x() + std::cos(z) * rx.y(),
+                            rx.z());
+    return out;
+  }
+  // Corrected longitude of ascending node.
+  const double om = eph.omega0_rad + (eph.omega_dot_radps - k.omega_e_radps) * tk - k.omega_e_radps * toe_s;
+  out.r = Eigen::Vector3d(xp * std::cos(om) - yp * std::cos(ik) * std::sin(om),
+                          xp * std::sin(om) + yp * std::cos(ik) * std::cos(om), yp * std::sin(ik));
+  return out;
+}
+
+}  // namespace
+
+SatelliteState satellite_state(const Ephemeris& eph, const GpsTime& t) {
+  SatelliteState s;
+  const OrbitPoint p = orbit_position(eph, t);
+  s.r_ecef_m = p.r;
+  const double h = 1e-3;
+  s.v_ecef_mps = (orbit_position(eph, add_seconds(t, h)).r - orbit_position(eph, add_seconds(t, -h)).r) / (2.0 * h);
+  // IS-GPS-200 20.3.3.3.3.1: dt_sv = af0 + af1 (t - toc) + af2 (t - toc)^2 + dt_r, dt_r = F e sqrt(A) sin E.
+  const double dt = seconds_between(t, eph.toc);
+  s.relativistic_s = constants_of(eph.system).f_s_per_sqrtm * eph.e * eph.sqrt_a_sqrtm * std::sin(p.ek);
+  s.clock_s = eph.af0_s + eph.af1_sps * dt + eph.af2_sps2 * dt * dt + s.relativistic_s;
+  s.clock_drift_sps = eph.af1_sps + 2.0 * eph.af2_sps2 * dt;
+  return s;
+}
+
+double l1_group_delay_s(const Ephemeris& eph) {
+  if (eph.system == 'E') return (eph.data_sources & 0x2) != 0 && (eph.data_sources & 0x5) == 0 ? eph.tgd_s : eph.tgd2_s;
+  return eph.tgd_s;
+}
+
+SatelliteState state_at_transmission(const Ephemeris& eph, const GpsTime& t_rx, double pseudorange_m,
+                                     GpsTime* t_tx_out) {
+  GpsTime t_tx = add_seconds(t_rx, -pseudorange_m / kC_mps);
+  for (int i = 0; i < 2; ++i) {
+    const SatelliteState s = satellite_state(eph, t_tx);
+    t_tx = add_seconds(t_rx, -pseudorange_m / kC_mps - s.clock_s);
+  }
+  if (t_tx_out) *t_tx_out = t_tx;
+  return satellite_state(eph, t_tx);
+}
+
+bool is_healthy(const Ephemeris& eph) {
+  if (eph.system == 'E') {
+    const bool fnav_only = (eph.data_sources & 0x2) != 0 && (eph.data_sources & 0x5) == 0;
+    return fnav_only ? (eph.health & 0x38) == 0 : (eph.health & 0x7) == 0;
+  }
+  return eph.health == 0;
+}
+
+const Ephemeris* select_ephemeris(const std::vector<Ephemeris>& ephemerides, char system, int prn, const GpsTime& t,
+                                  const EphemerisSelection& options) {
+  const double max_age = system == 'E' ? options.max_age_gal_s : system == 'C' ? options.max_age_bds_s
+                                                                                  : options.max_age_gps_s;
+  const Ephemeris* best = nullptr;
+  double best_age = 0.0;
+  for (const Ephemeris& e : ephemerides) {
+    if (e.system != system || e.prn != prn || !is_healthy(e)) continue;
+    if (system == 'E') {
+      const bool inav = (e.data_sources & 0x5) != 0;
+      const bool fnav = (e.data_sources & 0x2) != 0;
+      if (options.galileo_inav ? !inav : !fnav) continue;
+    }
+    const double age = std::abs(seconds_between(t, e.toe));
+    if (age > max_age) continue;
+    if (!best || age < best_age) {
+      best = &e;
+      best_age = age;
+    }
+  }
+  return best;
+}
+
+}  // namespace wns::gnss

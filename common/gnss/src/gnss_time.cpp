@@ -1,0 +1,69 @@
+#include "wns/gnss/gnss_time.hpp"
+
+#include <cmath>
+
+namespace wns::gnss {
+
+namespace {
+// Days from 1970-01-01 of a proleptic Gregorian date (the civil-from-days
+// inverse pair, shifting the year to start in March so February is last).
+long days_from_civil(int y, int m, int d) {
+  y -= m <= 2 ? 1 : 0;
+  const long era = (y >= 0 ? y : y - 399) / 400;
+  const long yoe = y - era * 400;
+  const long doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  return era * 146097 + doe - 719468;
+}
+
+void civil_from_days(long z, int& y, int& m, int& d) {
+  z += 719468;
+  const long era = (z >= 0 ? z : z - 146096) / 146097;
+  const long doe = z - era * 146097;
+  const long yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+  const long doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+  const long mp = (5 * doy + 2) / 153;
+  d = static_cast<int>(doy - (153 * mp + 2) / 5 + 1);
+  m = static_cast<int>(mp < 10 ? mp + 3 : mp - 9);
+  y = static_cast<int>(yoe + era * 400 + (m <= 2 ? 1 : 0));
+}
+
+const long kGpsEpochDays = days_from_civil(1980, 1, 6);
+}  // namespace
+
+GpsTime gps_time_from_calendar(const CalendarTime& c) {
+  const long days = days_from_civil(c.year, c.month, c.day) - kGpsEpochDays;
+  GpsTime t;
+  t.week = static_cast<int>(days / 7);
+  t.tow_s = static_cast<double>(days % 7) * 86400.0 + c.hour * 3600.0 + c.minute * 60.0 + c.second;
+  return add_seconds(t, 0.0);
+}
+
+CalendarTime calendar_from_gps_time(const GpsTime& t) {
+  const long day_of_week = static_cast<long>(std::floor(t.tow_s / 86400.0));
+  double sod = t.tow_s - static_cast<double>(day_of_week) * 86400.0;
+  CalendarTime c;
+  civil_from_days(kGpsEpochDays + static_cast<long>(t.week) * 7 + day_of_week, c.year, c.month, c.day);
+  c.hour = static_cast<int>(sod / 3600.0);
+  sod -= c.hour * 3600.0;
+  c.minute = static_cast<int>(sod / 60.0);
+  c.second = sod - c.minute * 60.0;
+  return c;
+}
+
+double seconds_between(const GpsTime& a, const GpsTime& b) {
+  return static_cast<double>(a.week - b.week) * kSecondsPerWeek_s + (a.tow_s - b.tow_s);
+}
+
+GpsTime add_seconds(const GpsTime& t, double dt_s) {
+  GpsTime out = t;
+  out.tow_s += dt_s;
+  const double weeks = std::floor(out.tow_s / kSecondsPerWeek_s);
+  out.week += static_cast<int>(weeks);
+  out.tow_s -= weeks * kSecondsPerWeek_s;
+  return out;
+}
+
+int full_year(int two_digit_year) { return two_digit_year < 80 ? 2000 + two_digit_year : 1900 + two_digit_year; }
+
+}  // namespace wns::gnss

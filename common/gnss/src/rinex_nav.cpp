@@ -1,0 +1,311 @@
+#include "wns/gnss/rinex_nav.hpp"
+
+#include "wns/gnss/fields.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+
+namespace wns::gnss {
+
+namespace {
+
+std::string label_of(const std::string& line) { return trim_right(column(line, 60, 20)); }
+
+int record_lines(char system) {
+  switch (system) {
+    case 'G': case 'E': case 'C': case 'J': case 'I': return 8;
+    case 'R': case 'S': return 4;
+    default: return 0;
+  }
+}
+
+// A field of the broadcast orbit lines is optional when RINEX marks it spare
+// or when it is a flag this decoder does not use.
+bool optional_field(int row, int col) {
+  if (row == 5 && (col == 1 || col == 3)) return true;  // L2 codes / data sources, L2 P flag / spare
+  return row == 7 && col >= 1;                          // fit interval / AODC, spares
+}
+
+class Parser {
+ public:
+  Parser(std::istream& in, const std::string& name, NavFile& out) : in_(in), name_(name), out_(out) {}
+
+  void run() {
+    if (!read_header()) return;
+    std::string line;
+    while (next(line)) {
+      if (trim_right(line).empty()) continue;
+      record(line);
+    }
+  }
+
+ private:
+  bool next(std::string& line) {
+    if (has_pushed_) {
+      line = pushed_;
+      has_pushed_ = false;
+      ++line_no_;
+      return true;
+    }
+    if (!std::getline(in_, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    ++line_no_;
+    return true;
+  }
+  void push_back(const std::string& line) {
+    pushed_ = line;
+    has_pushed_ = true;
+    --line_no_;
+  }
+  void error(long line, const std::string& msg) { out_.errors.push_back(ParseError{name_, line, msg}); }
+
+  void read_iono(const std::string& line, std::size_t start, std::array<double, 4>& into, bool& ok_flag, int n = 4) {
+    bool ok = true;
+    for (int k = 0; k < n; ++k) {
+      const auto v = parse_real(column(line, start + 12 * static_cast<std::size_t>(k), 12));
+      if (!v) ok = false;
+      else into[static_cast<std::size_t>(k)] = *v;
+    }
+    if (!ok) error(line_no_, "ionosphere parameters are not numbers; not used");
+    ok_flag = ok;
+  }
+
+  bool read_header() {
+    std::string line;
+    if (!next(line) || label_of(line) != "RINEX VERSION / TYPE") {
+      error(line_no_, "first line is not RINEX VERSION / TYPE; not a RINEX file");
+      return false;
+    }
+    const auto v = parse_real(column(line, 0, 9));
+    if (!v || *v < 2.0 || *v >= 4.0) {
+      error(line_no_, "unsupported RINEX version '" + column(line, 0, 9) + "'");
+      return false;
+    }
+    const std::string type = column(line, 20, 1);
+    if (type != "N") {
+      error(line_no_, "not a GPS or mixed navigation file (type '" + type + "')");
+      return false;
+    }
+    version_ = *v;
+    out_.version = *v;
+    const std::string sys = column(line, 40, 1);
+    default_system_ = (version_ < 3.0 || sys.empty() || sys == " " || sys == "M") ? 'G' : sys[0];
+    bool alpha_ok = false;
+    bool beta_ok = false;
+    bool bds_a = false;
+    bool bds_b = false;
+    while (next(line)) {
+      const std::string label = label_of(line);
+      if (label == "END OF HEADER") {
+        out_.klobuchar_gps.valid = alpha_ok && beta_ok;
+        out_.klobuchar_bds.valid = bds_a && bds_b;
+        return true;
+      }
+      if (label == "ION ALPHA") {
+        read_iono(line, 2, out_.klobuchar_gps.alpha, alpha_ok);
+      } else if (label == "ION BETA") {
+        read_iono(line, 2, out_.klobuchar_gps.beta, beta_ok);
+      } else if (label == "IONOSPHERIC CORR") {
+        const std::string what = column(line, 0, 4);
+        if (what == "GPSA") read_iono(line, 5, out_.klobuchar_gps.alpha, alpha_ok);
+        if (what == "GPSB") read_iono(line, 5, out_.klobuchar_gps.beta, beta_ok);
+        if (what == "BDSA") read_iono(line, 5, out_.klobuchar_bds.alpha, bds_a);
+        if (what == "BDSB") read_iono(line, 5, out_.klobuchar_bds.beta, bds_b);
+        if (what == "GAL ") {
+          std::array<double, 4> a{};
+          bool ok = false;
+          read_iono(line, 5, a, ok, 3);
+          if (ok) out_.nequick_gal = {a[0], a[1], a[2]};
+        }
+      } else if (label == "LEAP SECONDS") {
+        if (const auto l = parse_int(column(line, 0, 6))) out_.leap_seconds = *l;
+      }
+    }
+    error(line_no_, "file ends inside the header (no END OF HEADER)");
+    return false;
+  }
+
+  void record(const std::string& first) {
+    const long start = line_no_;
+    char system = default_system_;
+    int prn = 0;
+    CalendarTime toc;
+    std::size_t value0 = 0;
+    std::size_t cont0 = 0;
+    bool ok = true;
+    if (version_ >= 3.0) {
+      system = first[0];
+      const auto p = parse_int(column(first, 1, 2));
+      const auto y = parse_int(column(first, 4, 4));
+      const auto mo = parse_int(column(first, 9, 2));
+      const auto d = parse_int(column(first, 12, 2));
+      const auto h = parse_int(column(first, 15, 2));
+      const auto mi = parse_int(column(first, 18, 2));
+      const auto s = parse_int(column(first, 21, 2));
+      ok = p && y && mo && d && h && mi && s;
+      if (ok) {
+        prn = *p;
+        toc = CalendarTime{*y, *mo, *d, *h, *mi, static_cast<double>(*s)};
+      }
+      value0 = 23;
+      cont0 = 4;
+    } else {
+      const auto p = parse_int(column(first, 0, 2));
+      const auto y = parse_int(column(first, 3, 2));
+      const auto mo = parse_int(column(first, 6, 2));
+      const auto d = parse_int(column(first, 9, 2));
+      const auto h = parse_int(column(first, 12, 2));
+      const auto mi = parse_int(column(first, 15, 2));
+      const auto s = parse_real(column(first, 17, 5));
+      ok = p && y && mo && d && h && mi && s;
+      if (ok) {
+        prn = *p;
+        toc = CalendarTime{full_year(*y), *mo, *d, *h, *mi, *s};
+      }
+      value0 = 22;
+      cont0 = 3;
+    }
+    const int n_lines = record_lines(system);
+    if (n_lines == 0) {
+      error(start, std::string("unknown record '") + column(first, 0, 3) + "'; skipping to the next record");
+      skip_continuation(cont0);
+      return;
+    }
+    if (!ok) error(start, "bad satellite or epoch in the record's first line; record dropped");
+    double v[8][4] = {};
+    const std::string sat = std::string(1, system) + std::to_string(prn);
+    for (int k = 0; k < 3 && ok; ++k) {
+      const auto x = parse_real(column(first, value0 + 19 * static_cast<std::size_t>(k), 19));
+      if (!x) {
+        error(start, "clock field " + std::to_string(k + 1) + " of " + sat + " is not a number; record dropped");
+        ok = false;
+      } else {
+        v[0][k + 1] = *x;
+      }
+    }
+    for (int row = 1; row < n_lines; ++row) {
+      std::string l;
+      if (!next(l)) {
+        error(start, sat + ": file ends inside the record (" + std::to_string(row) + " of " +
+                         std::to_string(n_lines) + " lines); record dropped");
+        return;
+      }
+      if (!is_blank(column(l, 0, cont0))) {
+        error(line_no_, sat + ": record of line " + std::to_string(start) +
+                            " ends early (a new record starts here); record dropped");
+        push_back(l);
+        return;
+      }
+      if (system == 'R' || system == 'S') continue;
+      for (int col = 0; col < 4; ++col) {
+        const std::string f = column(l, cont0 + 19 * static_cast<std::size_t>(col), 19);
+        if (is_blank(f) && optional_field(row, col)) continue;
+        const auto x = parse_real(f);
+        if (!x) {
+          if (ok) {
+            error(line_no_, sat + ": orbit field " + std::to_string(row) + "." + std::to_string(col + 1) +
+                                " is " + (is_blank(f) ? "blank" : "not a number ('" + f + "')") + "; record dropped");
+          }
+          ok = false;
+        } else {
+          v[row][col] = *x;
+        }
+      }
+    }
+    if (system == 'R' || system == 'S') {
+      ++out_.skipped_records;
+      return;
+    }
+    if (!ok) return;
+    out_.ephemerides.push_back(make_ephemeris(system, prn, toc, v, start));
+  }
+
+  void skip_continuation(std::size_t cont0) {
+    std::string l;
+    while (next(l)) {
+      if (!is_blank(column(l, 0, cont0))) {
+        push_back(l);
+        return;
+      }
+    }
+  }
+
+  static Ephemeris make_ephemeris(char system, int prn, const CalendarTime& toc, const double v[8][4], long line) {
+    Ephemeris e;
+    e.system = system;
+    e.prn = prn;
+    e.line = line;
+    e.af0_s = v[0][1];
+    e.af1_sps = v[0][2];
+    e.af2_sps2 = v[0][3];
+    e.iode = v[1][0];
+    e.crs_m = v[1][1];
+    e.delta_n_radps = v[1][2];
+    e.m0_rad = v[1][3];
+    e.cuc_rad = v[2][0];
+    e.e = v[2][1];
+    e.cus_rad = v[2][2];
+    e.sqrt_a_sqrtm = v[2][3];
+    e.toe_sow_s = v[3][0];
+    e.cic_rad = v[3][1];
+    e.omega0_rad = v[3][2];
+    e.cis_rad = v[3][3];
+    e.i0_rad = v[4][0];
+    e.crc_m = v[4][1];
+    e.omega_rad = v[4][2];
+    e.omega_dot_radps = v[4][3];
+    e.idot_radps = v[5][0];
+    e.data_sources = system == 'E' ? static_cast<int>(v[5][1]) : 0;
+    e.week = static_cast<int>(v[5][2]);
+    e.accuracy_m = v[6][0];
+    e.health = static_cast<int>(v[6][1]);
+    e.tgd_s = v[6][2];
+    e.tgd2_s = system == 'E' || system == 'C' ? v[6][3] : 0.0;
+    e.iodc = system == 'G' || system == 'J' ? v[6][3] : 0.0;
+    e.transmission_sow_s = v[7][0];
+    e.fit_interval_h = system == 'G' || system == 'J' ? v[7][1] : 0.0;
+    // Clock time: the record's epoch in the system's time scale.
+    const double to_gps_s = system == 'C' ? -kBdtMinusGpst_s : 0.0;
+    e.toc = add_seconds(gps_time_from_calendar(toc), to_gps_s);
+    GpsTime toe{system == 'C' ? e.week + kBdtWeekOffset : e.week, e.toe_sow_s};
+    toe = add_seconds(toe, to_gps_s);
+    // The broadcast week goes with toe; when toe and toc straddle a week
+    // boundary some writers give toc's week. toe is taken in the week that
+    // puts it within half a week of toc.
+    const double d = seconds_between(toe, e.toc);
+    if (d > 302400.0) toe.week -= 1;
+    if (d < -302400.0) toe.week += 1;
+    e.toe = toe;
+    return e;
+  }
+
+  std::istream& in_;
+  std::string name_;
+  NavFile& out_;
+  long line_no_ = 0;
+  std::string pushed_;
+  bool has_pushed_ = false;
+  double version_ = 0.0;
+  char default_system_ = 'G';
+};
+
+}  // namespace
+
+NavFile parse_rinex_nav(std::istream& in, const std::string& file_name) {
+  NavFile out;
+  Parser(in, file_name, out).run();
+  return out;
+}
+
+NavFile read_rinex_nav(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    NavFile out;
+    out.errors.push_back(ParseError{path, 0, "cannot open file"});
+    return out;
+  }
+  return parse_rinex_nav(in, path);
+}
+
+}  // namespace wns::gnss

@@ -1,0 +1,478 @@
+#include "wns/gnss/rinex_obs.hpp"
+
+#include "wns/gnss/fields.hpp"
+
+#include <fstream>
+#include <optional>
+
+namespace wns::gnss {
+
+const ObsValue* ObsSatellite::find(const std::string& code) const {
+  for (const ObsValue& v : values) {
+    if (v.code == code) return &v;
+  }
+  return nullptr;
+}
+
+const ObsValue* select_observation(const ObsSatellite& sat, std::initializer_list<const char*> codes) {
+  for (const char* c : codes) {
+    if (const ObsValue* v = sat.find(c)) return v;
+  }
+  return nullptr;
+}
+
+namespace {
+
+std::string label_of(const std::string& line) { return trim_right(column(line, 60, 20)); }
+
+struct EpochLine {
+  bool has_time = false;
+  CalendarTime time;
+  int flag = 0;
+  int count = 0;
+  double clock_s = 0.0;
+};
+
+bool valid_calendar(const CalendarTime& c) {
+  return c.month >= 1 && c.month <= 12 && c.day >= 1 && c.day <= 31 && c.hour >= 0 && c.hour <= 23 &&
+         c.minute >= 0 && c.minute <= 59 && c.second >= 0.0 && c.second < 61.0;
+}
+
+// RINEX 2 epoch record: (1X,I2.2,4(1X,I2),F11.7,2X,I1,I3,12(A1,I2),F12.9).
+std::optional<EpochLine> parse_epoch_v2(const std::string& l) {
+  if (l.size() < 32 || l[0] != ' ') return std::nullopt;
+  EpochLine e;
+  const auto flag = parse_int(column(l, 28, 1));
+  const auto count = parse_int(column(l, 29, 3));
+  if (!flag || *flag < 0 || *flag > 6 || !count || *count < 0) return std::nullopt;
+  e.flag = *flag;
+  e.count = *count;
+  if (!is_blank(column(l, 0, 26))) {
+    const auto yy = parse_int(column(l, 1, 2));
+    const auto mo = parse_int(column(l, 4, 2));
+    const auto dd = parse_int(column(l, 7, 2));
+    const auto hh = parse_int(column(l, 10, 2));
+    const auto mi = parse_int(column(l, 13, 2));
+    const auto ss = parse_real(column(l, 15, 11));
+    if (!yy || !mo || !dd || !hh || !mi || !ss) return std::nullopt;
+    e.time = CalendarTime{full_year(*yy), *mo, *dd, *hh, *mi, *ss};
+    if (!valid_calendar(e.time)) return std::nullopt;
+    e.has_time = true;
+  } else if (e.flag < 2) {
+    return std::nullopt;
+  }
+  if (!is_blank(column(l, 68, 12))) {
+    const auto clk = parse_real(column(l, 68, 12));
+    if (!clk) return std::nullopt;
+    e.clock_s = *clk;
+  }
+  return e;
+}
+
+// RINEX 3 epoch record: (A1,1X,I4,4(1X,I2.2),F11.7,2X,I1,I3,6X,F15.12).
+std::optional<EpochLine> parse_epoch_v3(const std::string& l) {
+  if (l.empty() || l[0] != '>') return std::nullopt;
+  EpochLine e;
+  const auto flag = parse_int(column(l, 31, 1));
+  const auto count = parse_int(column(l, 32, 3));
+  if (!flag || *flag < 0 || *flag > 6 || !count || *count < 0) return std::nullopt;
+  e.flag = *flag;
+  e.count = *count;
+  if (!is_blank(column(l, 2, 27))) {
+    const auto yy = parse_int(column(l, 2, 4));
+    const auto mo = parse_int(column(l, 7, 2));
+    const auto dd = parse_int(column(l, 10, 2));
+    const auto hh = parse_int(column(l, 13, 2));
+    const auto mi = parse_int(column(l, 16, 2));
+    const auto ss = parse_real(column(l, 18, 11));
+    if (!yy || !mo || !dd || !hh || !mi || !ss) return std::nullopt;
+    e.time = CalendarTime{*yy, *mo, *dd, *hh, *mi, *ss};
+    if (!valid_calendar(e.time)) return std::nullopt;
+    e.has_time = true;
+  } else if (e.flag < 2) {
+    return std::nullopt;
+  }
+  if (!is_blank(column(l, 41, 15))) {
+    const auto clk = parse_real(column(l, 41, 15));
+    if (!clk) return std::nullopt;
+    e.clock_s = *clk;
+  }
+  return e;
+}
+
+bool known_system(char c) { return c == 'G' || c == 'R' || c == 'E' || c == 'C' || c == 'J' || c == 'S' || c == 'I'; }
+
+class Parser {
+ public:
+  Parser(std::istream& in, const std::string& name, ObsFile& out) : in_(in), name_(name), out_(out) {}
+
+  void run() {
+    read_header();
+    if (out_.header.version == 0.0) return;
+    if (out_.header.version >= 3.0) {
+      body_v3();
+    } else {
+      body_v2();
+    }
+  }
+
+ private:
+  bool next(std::string& line) {
+    if (has_pushed_) {
+      line = pushed_;
+      has_pushed_ = false;
+      ++line_no_;
+      return true;
+    }
+    if (!std::getline(in_, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    ++line_no_;
+    return true;
+  }
+  void push_back(const std::string& line) {
+    pushed_ = line;
+    has_pushed_ = true;
+    --line_no_;
+  }
+  void error(long line, const std::string& msg) { out_.errors.push_back(ParseError{name_, line, msg}); }
+
+  void header_line(const std::string& line) {
+    ObsHeader& h = out_.header;
+    const std::string label = label_of(line);
+    if (label == "COMMENT") {
+      h.comments.push_back(trim_right(column(line, 0, 60)));
+    } else if (label == "MARKER NAME") {
+      h.marker_name = trim_right(column(line, 0, 60));
+    } else if (label == "REC # / TYPE / VERS") {
+      h.receiver_type = trim_right(column(line, 20, 20));
+    } else if (label == "APPROX POSITION XYZ") {
+      const auto x = parse_real(column(line, 0, 14));
+      const auto y = parse_real(column(line, 14, 14));
+      const auto z = parse_real(column(line, 28, 14));
+      if (x && y && z) {
+        h.approx_position_ecef_m = Eigen::Vector3d(*x, *y, *z);
+        h.has_approx_position = true;
+      } else {
+        error(line_no_, "APPROX POSITION XYZ is not three numbers; no approximate position");
+      }
+    } else if (label == "INTERVAL") {
+      if (const auto v = parse_real(column(line, 0, 10))) h.interval_s = *v;
+    } else if (label == "TIME OF FIRST OBS") {
+      const std::string ts = trim_right(column(line, 48, 3));
+      if (!is_blank(ts)) h.time_system = ts.substr(ts.find_first_not_of(' '));
+    } else if (label == "LEAP SECONDS") {
+      if (const auto v = parse_int(column(line, 0, 6))) leap_s_ = *v;
+    } else if (label == "SIGNAL STRENGTH UNIT") {
+      h.signal_strength_unit = trim_right(column(line, 0, 20));
+    } else if (label == "# / TYPES OF OBSERV") {
+      // (I6, 9(4X,A2)), continuation lines with a blank count.
+      if (const auto n = parse_int(column(line, 0, 6))) {
+        v2_types_.clear();
+        v2_expected_ = *n;
+      }
+      for (int k = 0; k < 9 && static_cast<int>(v2_types_.size()) < v2_expected_; ++k) {
+        const std::string t = column(line, 10 + 6 * k, 2);
+        if (is_blank(t)) break;
+        v2_types_.push_back(t);
+      }
+      for (char s : std::string("GRESJCI")) h.obs_types[s] = v2_types_;
+    } else if (label == "SYS / # / OBS TYPES") {
+      // (A1, 2X, I3, 13(1X,A3)), continuation lines with a blank system.
+      const char s = line.empty() ? ' ' : line[0];
+      if (s != ' ') {
+        v3_system_ = s;
+        h.obs_types[s].clear();
+        v3_expected_ = parse_int(column(line, 3, 3)).value_or(0);
+      }
+      std::vector<std::string>& types = h.obs_types[v3_system_];
+      for (int k = 0; k < 13 && static_cast<int>(types.size()) < v3_expected_; ++k) {
+        const std::string t = column(line, 7 + 4 * k, 3);
+        if (is_blank(t)) break;
+        types.push_back(t);
+      }
+    }
+  }
+
+  void read_header() {
+    std::string line;
+    bool first = true;
+    while (next(line)) {
+      const std::string label = label_of(line);
+      if (first) {
+        first = false;
+        if (label != "RINEX VERSION / TYPE") {
+          error(line_no_, "first line is not RINEX VERSION / TYPE; not a RINEX file");
+          return;
+        }
+        const auto v = parse_real(column(line, 0, 9));
+        if (!v || *v < 2.0 || *v >= 4.0) {
+          error(line_no_, "unsupported RINEX version '" + column(line, 0, 9) + "'");
+          return;
+        }
+        if (column(line, 20, 1) != "O") {
+          error(line_no_, "not an observation file (type '" + column(line, 20, 1) + "')");
+          return;
+        }
+        version_ = *v;
+        const std::string sys = column(line, 40, 1);
+        out_.header.file_system = (sys.empty() || sys == " ") ? 'G' : sys[0];
+        continue;
+      }
+      if (label == "END OF HEADER") {
+        out_.header.version = version_;
+        if (out_.header.time_system == "BDT") time_offset_s_ = -kBdtMinusGpst_s;
+        if (out_.header.time_system == "GLO") {
+          if (leap_s_ < 0) error(line_no_, "GLONASS time system without LEAP SECONDS; epochs taken as UTC+0");
+          time_offset_s_ = leap_s_ > 0 ? leap_s_ : 0;
+        }
+        return;
+      }
+      header_line(line);
+    }
+    error(line_no_, "file ends inside the header (no END OF HEADER)");
+  }
+
+  GpsTime epoch_time(const CalendarTime& c) const { return add_seconds(gps_time_from_calendar(c), time_offset_s_); }
+
+  bool parse_sat_id(const std::string& id, char& sys, int& prn) const {
+    if (id.size() < 3) return false;
+    sys = id[0] == ' ' ? (out_.header.file_system == 'M' ? 'G' : out_.header.file_system) : id[0];
+    const auto p = parse_int(id.substr(1, 2));
+    if (!known_system(sys) || !p || *p <= 0) return false;
+    prn = *p;
+    return true;
+  }
+
+  // One 16-character observation field (F14.3, I1, I1).
+  void add_field(ObsSatellite& sat, const std::string& code, const std::string& field, long line) {
+    const std::string v = column(field, 0, 14);
+    if (is_blank(v)) return;
+    const auto value = parse_real(v);
+    if (!value) {
+      error(line, "observation " + code + " of " + sat.system + std::to_string(sat.prn) + " is not a number ('" + v +
+                      "'); value dropped");
+      return;
+    }
+    ObsValue o;
+    o.code = code;
+    o.value = *value;
+    const std::string lli = column(field, 14, 1);
+    const std::string ssi = column(field, 15, 1);
+    if (!is_blank(lli)) o.lli = parse_int(lli).value_or(0);
+    if (!is_blank(ssi)) o.ssi = parse_int(ssi).value_or(0);
+    sat.values.push_back(o);
+  }
+
+  void event_records(const EpochLine& e, long line, int n) {
+    ObsEvent ev;
+    ev.flag = e.flag;
+    ev.has_time = e.has_time;
+    if (e.has_time) ev.time = epoch_time(e.time);
+    ev.line = line;
+    std::string l;
+    for (int i = 0; i < n; ++i) {
+      if (!next(l)) {
+        error(line, "file ends inside the event record (" + std::to_string(i) + " of " + std::to_string(n) +
+                        " special records)");
+        break;
+      }
+      ev.records.push_back(l);
+      if (e.flag == 4) header_line(l);
+    }
+    out_.events.push_back(ev);
+  }
+
+  void body_v2() {
+    std::string line;
+    bool resyncing = false;
+    while (next(line)) {
+      if (trim_right(line).empty()) continue;
+      const long line_no = line_no_;
+      const auto e = parse_epoch_v2(line);
+      if (!e) {
+        if (label_of(line) == "COMMENT") {
+          out_.comments_in_body.push_back(trim_right(column(line, 0, 60)));
+          continue;
+        }
+        if (!resyncing) error(line_no, "not an epoch record; skipping to the next epoch record");
+        resyncing = true;
+        continue;
+      }
+      resyncing = false;
+      if (e->flag >= 2 && e->flag <= 5) {
+        event_records(*e, line_no, e->count);
+        continue;
+      }
+      // Satellite list: 12 per line, continuation lines carry the rest at column 33.
+      std::vector<std::string> ids;
+      std::string list_line = line;
+      bool ok = true;
+      while (true) {
+        for (int k = 0; k < 12 && static_cast<int>(ids.size()) < e->count; ++k) ids.push_back(column(list_line, 32 + 3 * k, 3));
+        if (static_cast<int>(ids.size()) >= e->count) break;
+        if (!next(list_line)) {
+          ok = false;
+          break;
+        }
+      }
+      if (!ok) {
+        error(line_no, "file ends inside the satellite list of the epoch; epoch dropped");
+        return;
+      }
+      const std::vector<std::string>& types = out_.header.obs_types['G'];
+      const int nt = static_cast<int>(types.size());
+      const int lines_per_sat = nt == 0 ? 0 : (nt + 4) / 5;
+      ObsEpoch ep;
+      ep.flag = e->flag;
+      ep.receiver_clock_s = e->clock_s;
+      ep.line = line_no;
+      if (e->has_time) ep.time = epoch_time(e->time);
+      bool complete = true;
+      ObsEvent slips;
+      for (const std::string& id : ids) {
+        ObsSatellite sat;
+        const bool id_ok = parse_sat_id(id, sat.system, sat.prn);
+        if (!id_ok) error(line_no, "bad satellite identifier '" + id + "'; its observations dropped");
+        for (int li = 0; li < lines_per_sat && complete; ++li) {
+          std::string ol;
+          if (!next(ol)) {
+            complete = false;
+            break;
+          }
+          if (parse_epoch_v2(ol)) {
+            push_back(ol);
+            complete = false;
+            break;
+          }
+          if (e->flag == 6) slips.records.push_back(ol);
+          for (int k = 0; k < 5 && li * 5 + k < nt; ++k) {
+            if (id_ok) add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column(ol, 16 * k, 16), line_no_);
+          }
+        }
+        if (!complete) break;
+        if (id_ok) ep.satellites.push_back(sat);
+      }
+      if (!complete) {
+        error(line_no, "epoch record declares " + std::to_string(e->count) +
+                           " satellites but its observations end early; epoch dropped");
+        continue;
+      }
+      if (e->flag == 6) {
+        slips.flag = 6;
+        slips.has_time = e->has_time;
+        slips.time = ep.time;
+        slips.line = line_no;
+        out_.events.push_back(slips);
+        continue;
+      }
+      out_.epochs.push_back(std::move(ep));
+    }
+  }
+
+  void body_v3() {
+    std::string line;
+    bool resyncing = false;
+    while (next(line)) {
+      if (trim_right(line).empty()) continue;
+      const long line_no = line_no_;
+      const auto e = parse_epoch_v3(line);
+      if (!e) {
+        if (!resyncing) {
+          error(line_no, line.empty() || line[0] != '>' ? "not an epoch record; skipping to the next '>'"
+                                                          : "bad epoch record; skipping to the next '>'");
+        }
+        resyncing = true;
+        continue;
+      }
+      resyncing = false;
+      if (e->flag >= 2 && e->flag <= 5) {
+        event_records(*e, line_no, e->count);
+        continue;
+      }
+      ObsEpoch ep;
+      ep.flag = e->flag;
+      ep.receiver_clock_s = e->clock_s;
+      ep.line = line_no;
+      if (e->has_time) ep.time = epoch_time(e->time);
+      ObsEvent slips;
+      bool complete = true;
+      for (int i = 0; i < e->count; ++i) {
+        std::string ol;
+        if (!next(ol)) {
+          complete = false;
+          break;
+        }
+        if (!ol.empty() && ol[0] == '>') {
+          push_back(ol);
+          complete = false;
+          break;
+        }
+        if (e->flag == 6) {
+          slips.records.push_back(ol);
+          continue;
+        }
+        ObsSatellite sat;
+        if (!parse_sat_id(column(ol, 0, 3), sat.system, sat.prn)) {
+          error(line_no_, "bad satellite identifier '" + column(ol, 0, 3) + "'; line dropped");
+          continue;
+        }
+        const auto it = out_.header.obs_types.find(sat.system);
+        if (it == out_.header.obs_types.end()) {
+          error(line_no_, std::string("system ") + sat.system + " has no SYS / # / OBS TYPES; line dropped");
+          continue;
+        }
+        const std::vector<std::string>& types = it->second;
+        for (std::size_t k = 0; k < types.size(); ++k) add_field(sat, types[k], column(ol, 3 + 16 * k, 16), line_no_);
+        ep.satellites.push_back(std::move(sat));
+      }
+      if (!complete) {
+        error(line_no, "epoch record declares " + std::to_string(e->count) +
+                           " satellites but the file has fewer before the next record; epoch dropped");
+        continue;
+      }
+      if (e->flag == 6) {
+        slips.flag = 6;
+        slips.has_time = e->has_time;
+        slips.time = ep.time;
+        slips.line = line_no;
+        out_.events.push_back(slips);
+        continue;
+      }
+      out_.epochs.push_back(std::move(ep));
+    }
+  }
+
+  std::istream& in_;
+  std::string name_;
+  ObsFile& out_;
+  long line_no_ = 0;
+  std::string pushed_;
+  bool has_pushed_ = false;
+  double version_ = 0.0;
+  std::vector<std::string> v2_types_;
+  int v2_expected_ = 0;
+  char v3_system_ = 'G';
+  int v3_expected_ = 0;
+  int leap_s_ = -1;
+  double time_offset_s_ = 0.0;
+};
+
+}  // namespace
+
+ObsFile parse_rinex_obs(std::istream& in, const std::string& file_name) {
+  ObsFile out;
+  Parser(in, file_name, out).run();
+  return out;
+}
+
+ObsFile read_rinex_obs(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    ObsFile out;
+    out.errors.push_back(ParseError{path, 0, "cannot open file"});
+    return out;
+  }
+  return parse_rinex_obs(in, path);
+}
+
+}  // namespace wns::gnss

@@ -1,0 +1,109 @@
+#include "cli_options.hpp"
+
+#include <cstdlib>
+
+namespace wns::gnss::cli {
+
+namespace {
+bool to_double(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end == s.c_str() + s.size();
+}
+}  // namespace
+
+std::string usage() {
+  return "usage: wns-gnss --rinex OBS NAV [--mode spp] [--systems G,E] [--elevation-mask DEG]\n"
+         "                --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header] [--keep-failed-chi2]\n";
+}
+
+std::optional<Options> parse_options(int argc, char** argv, std::string& error) {
+  Options o;
+  auto need = [&](int i, int n, const std::string& name) {
+    if (i + n >= argc) {
+      error = name + " needs " + std::to_string(n) + " value(s)";
+      return false;
+    }
+    return true;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rinex") {
+      if (!need(i, 2, a)) return std::nullopt;
+      o.obs_path = argv[++i];
+      o.nav_path = argv[++i];
+    } else if (a == "--ubx") {
+      if (!need(i, 1, a)) return std::nullopt;
+      o.ubx_path = argv[++i];
+    } else if (a == "--mode") {
+      if (!need(i, 1, a)) return std::nullopt;
+      o.mode = argv[++i];
+      if (o.mode != "spp") {
+        error = "--mode: only 'spp' is implemented (got '" + o.mode + "')";
+        return std::nullopt;
+      }
+    } else if (a == "--systems") {
+      if (!need(i, 1, a)) return std::nullopt;
+      o.systems.clear();
+      for (char c : std::string(argv[++i])) {
+        if (c == ',') continue;
+        if (c != 'G' && c != 'E' && c != 'C' && c != 'J') {
+          error = std::string("--systems: unsupported system '") + c + "' (G, E, C, J)";
+          return std::nullopt;
+        }
+        o.systems.push_back(c);
+      }
+      if (o.systems.empty()) {
+        error = "--systems: empty";
+        return std::nullopt;
+      }
+    } else if (a == "--out") {
+      if (!need(i, 1, a)) return std::nullopt;
+      o.out_path = argv[++i];
+    } else if (a == "--elevation-mask") {
+      if (!need(i, 1, a)) return std::nullopt;
+      if (!to_double(argv[++i], o.elevation_mask_deg) || o.elevation_mask_deg < 0.0 || o.elevation_mask_deg >= 90.0) {
+        error = "--elevation-mask: not an angle in [0, 90) deg";
+        return std::nullopt;
+      }
+    } else if (a == "--keep-failed-chi2") {
+      o.keep_failed_chi2 = true;
+    } else if (a == "--truth") {
+      if (!need(i, 1, a)) return std::nullopt;
+      if (std::string(argv[i + 1]) == "header") {
+        o.truth_from_header = true;
+        ++i;
+        continue;
+      }
+      if (!need(i, 3, a)) return std::nullopt;
+      if (!to_double(argv[i + 1], o.truth_lat_deg) || !to_double(argv[i + 2], o.truth_lon_deg) ||
+          !to_double(argv[i + 3], o.truth_height_m) || o.truth_lat_deg < -90.0 || o.truth_lat_deg > 90.0) {
+        error = "--truth: expects LAT_DEG LON_DEG H_M or 'header'";
+        return std::nullopt;
+      }
+      o.has_truth = true;
+      i += 3;
+    } else if (a == "--help" || a == "-h") {
+      error = "";
+      return std::nullopt;
+    } else {
+      error = "unknown option '" + a + "'";
+      return std::nullopt;
+    }
+  }
+  if (o.obs_path.empty() && o.ubx_path.empty()) {
+    error = "--rinex OBS NAV is required";
+    return std::nullopt;
+  }
+  if (!o.ubx_path.empty()) {
+    error = "--ubx: UBX input is not implemented yet";
+    return std::nullopt;
+  }
+  if (o.out_path.empty()) {
+    error = "--out is required";
+    return std::nullopt;
+  }
+  return o;
+}
+
+}  // namespace wns::gnss::cli

@@ -1,0 +1,32 @@
+// Command line of wns-gnss, parsed in one function and validated there.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+
+namespace wns::gnss::cli {
+
+struct Options {
+  std::string obs_path;
+  std::string nav_path;
+  std::string ubx_path;
+  std::string mode = "spp";
+  std::string systems = "G";
+  std::string out_path;
+  bool truth_from_header = false;
+  bool has_truth = false;
+  double truth_lat_deg = 0.0;
+  double truth_lon_deg = 0.0;
+  double truth_height_m = 0.0;
+  double elevation_mask_deg = 10.0;
+  bool keep_failed_chi2 = false;
+};
+
+/// Parses argv; on error returns nullopt and sets error to a message naming the option.
+std::optional<Options> parse_options(int argc, char** argv, std::string& error);
+
+std::string usage();
+
+}  // namespace wns::gnss::cli
