@@ -36,18 +36,22 @@ set_target_properties(GeographicLib::GeographicLib PROPERTIES
 
 add_subdirectory(common/nav)
 add_subdirectory(common/sim)
+# Modules left out of this build (a semicolon list such as "gnss;io"), for work in progress.
+set(WNS_EXCLUDE "" CACHE STRING "modules and services left out of the build")
+
+add_subdirectory(common/service)
+add_subdirectory(common/fusion)
+add_subdirectory(idl)
 foreach(module pdr io gnss dds)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/common/${module}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/common/${module}/CMakeLists.txt AND NOT module IN_LIST WNS_EXCLUDE)
     add_subdirectory(common/${module})
   endif()
 endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idl/CMakeLists.txt)
-  add_subdirectory(idl)
-endif()
 
 add_subdirectory(services/wns-sim)
+add_subdirectory(services/gateway-common)
 foreach(service wns-pdr wns-gnss wns-sensor-gateway wns-gnss-gateway wns-fusion wns-echo)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/services/${service}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/services/${service}/CMakeLists.txt AND NOT service IN_LIST WNS_EXCLUDE)
     add_subdirectory(services/${service})
   endif()
 endforeach()

@@ -5,7 +5,8 @@ add_library(wns_sim
   src/generator.cpp
   src/report.cpp
   src/runner.cpp
-  src/scenario.cpp)
+  src/scenario.cpp
+  src/wearers.cpp)
 target_include_directories(wns_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_sim
   PUBLIC wns_nav

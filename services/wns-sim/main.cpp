@@ -1,5 +1,6 @@
 // wns-sim: Monte Carlo simulation of a wns-scenario/1 walk with the
 // tightly coupled filter, its baselines and variants.
+#include "compare.hpp"
 #include "plot.hpp"
 #include "wns/sim/report.hpp"
 #include "wns/sim/runner.hpp"
@@ -18,11 +19,15 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: wns-sim --scenario FILE [--runs N] [--seed S] [--threads T] --report OUT.json [--plot OUT.png]\n"
+    "       wns-sim --scenario FILE --compare POSES.jsonl [--filter NAME] [--first-run K] [--seed S] [--plot OUT.png]\n"
     "\n"
     "Runs N Monte Carlo runs (default: the scenario's monte_carlo.runs) of the walk in FILE\n"
     "(format wns-scenario/1) through the filters tightly_coupled (the paper's), loosely_coupled,\n"
     "wns_only and the variants tightly_coupled_exact and tightly_coupled_multipath, prints a summary table, writes the wns-sim-report/1\n"
     "JSON to OUT.json and, with --plot, a PNG of the errors against step (gnuplot).\n"
+    "With --compare, scores the poses of a live run (wns-echo --format json) of wearers\n"
+    "wearer-000.. (walking runs K, K+1, ..) against their truth, beside the same filter offline\n"
+    "and dead reckoning alone, and plots the first wearer's track.\n"
     "\n"
     "exit status: 0 success, 2 bad command line, 3 bad scenario, 4 cannot write an output\n";
 
@@ -32,6 +37,9 @@ struct Args {
   std::string scenario;
   std::string report;
   std::string plot;
+  std::string compare;
+  std::string filter = "tightly_coupled_multipath";
+  std::optional<int> first_run;
   std::optional<int> runs;
   std::optional<unsigned long long> seed;
   int threads = 0;
@@ -71,6 +79,16 @@ std::optional<Args> parse_args(int argc, char** argv, std::string& error) {
       a.report = value;
     } else if (flag == "--plot") {
       a.plot = value;
+    } else if (flag == "--compare") {
+      a.compare = value;
+    } else if (flag == "--filter") {
+      a.filter = value;
+    } else if (flag == "--first-run") {
+      if (!parse_int(value, n) || n < 0) {
+        error = "--first-run must be a non-negative integer, got '" + value + "'";
+        return std::nullopt;
+      }
+      a.first_run = static_cast<int>(n);
     } else if (flag == "--runs") {
       if (!parse_int(value, n) || n < 1 || n > 1000000) {
         error = "--runs must be a positive integer, got '" + value + "'";
@@ -95,7 +113,7 @@ std::optional<Args> parse_args(int argc, char** argv, std::string& error) {
     }
   }
   if (a.scenario.empty()) error = "--scenario is required";
-  else if (a.report.empty()) error = "--report is required";
+  else if (a.report.empty() && a.compare.empty()) error = "--report is required";
   if (!error.empty()) return std::nullopt;
   return a;
 }
@@ -115,6 +133,15 @@ int main(int argc, char** argv) {
   } catch (const wns::sim::ScenarioError& e) {
     std::cerr << "wns-sim: " << e.what() << '\n';
     return kScenarioError;
+  }
+  if (!args->compare.empty()) {
+    wns::sim::CompareRequest request;
+    request.poses_path = args->compare;
+    request.filter = args->filter;
+    request.first_run = args->first_run.value_or(0);
+    request.seed = args->seed.value_or(scenario.seed);
+    request.plot_path = args->plot;
+    return wns::sim::compare_live_run(scenario, request);
   }
   const int runs = args->runs.value_or(scenario.runs);
   const std::uint64_t seed = args->seed.value_or(scenario.seed);

@@ -148,6 +148,7 @@ RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::Loca
     err << x.d_ne_m - truth.d_ne_m, wrap_pi(x.heading_rad - truth.heading_rad),
         data.step_length_bias_m - x.step_length_correction_m, data.gyro_bias_radps - x.gyro_bias_radps,
         x.clock_bias_m - data.clock_bias_at_step_m[k], x.clock_drift_mps - data.clock_drift_at_step_mps[k];
+    score.position_ne_m.push_back(x.d_ne_m);
     score.horizontal_error_m.push_back(err.head<2>().norm());
     score.heading_error_rad.push_back(err(2));
     score.gyro_bias_error_radps.push_back(-err(4));

@@ -31,6 +31,7 @@ std::vector<FilterSetup> default_filters(const Scenario& s);
 
 /// One filter on one run.
 struct RunScore {
+  std::vector<nav::Vec2> position_ne_m;      ///< per step, the filter's moved distance
   std::vector<double> horizontal_error_m;    ///< per step
   std::vector<double> heading_error_rad;     ///< per step, wrapped to (-pi, pi]
   std::vector<double> gyro_bias_error_radps; ///< per step: estimated minus true

@@ -1,0 +1,5 @@
+# DDS adapters: participants from XML profiles, topics, conversions between
+# the IDL samples and the navigation core's structs.
+add_library(wns_dds src/participant.cpp src/convert.cpp)
+target_include_directories(wns_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(wns_dds PUBLIC wns_idl wns_fusion wns_nav wns_service PRIVATE wns_warnings)

@@ -1,0 +1,83 @@
+// A DDS participant made only from a named XML profile (never the built-in
+// defaults, whose discovery multicasts out of every interface), with the
+// project's types registered, their type objects included, before any endpoint.
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace wns::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct DdsOptions {
+  int domain_id = 0;
+  /// XML files to load (QoS profiles and the participant profile); when
+  /// empty, Fast DDS's own lookup (FASTRTPS_DEFAULT_PROFILES_FILE) applies.
+  std::vector<std::string> profile_files;
+  std::string participant_profile = "loopback";
+};
+
+/// Topic names; every topic is keyed by the wearer's device id.
+namespace topic {
+constexpr const char* kImu = "wns_imu_batch";
+constexpr const char* kSteps = "wns_step_event";
+constexpr const char* kGnss = "wns_gnss_epoch";
+constexpr const char* kPose = "wns_nav_pose";
+constexpr const char* kStatus = "wns_fusion_status";
+}  // namespace topic
+
+class Participant {
+ public:
+  /// Throws DdsError naming what failed (profile file, profile name, entity).
+  explicit Participant(const DdsOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+
+  /// The topic of a registered type, created on first use.
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, const std::string& type_name);
+  eprosima::fastdds::dds::DataWriter* writer(const std::string& topic_name, const std::string& type_name,
+                                             const std::string& qos_profile);
+  eprosima::fastdds::dds::DataReader* reader(const std::string& topic_name, const std::string& type_name,
+                                             const std::string& qos_profile,
+                                             eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+
+ private:
+  void register_type(eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+};
+
+/// Type names as registered.
+std::string imu_type();
+std::string step_type();
+std::string gnss_type();
+std::string pose_type();
+std::string status_type();
+
+}  // namespace wns::dds
+
+namespace wns::service {
+class Config;
+}
+
+namespace wns::dds {
+/// DdsOptions from the dds.* keys of a service configuration.
+DdsOptions dds_options(const service::Config& config);
+}  // namespace wns::dds

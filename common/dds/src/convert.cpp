@@ -1,0 +1,145 @@
+#include "wns/dds/convert.hpp"
+
+#include "wns/nav/geodesy.hpp"
+
+#include <cmath>
+
+namespace wns::dds {
+
+msg::StepEvent to_msg(const std::string& device_id, int gps_week, const nav::StepEvent& s) {
+  msg::StepEvent m;
+  m.device_id(device_id);
+  m.gps_week(static_cast<std::uint16_t>(gps_week));
+  m.t_s(s.t_s);
+  m.index(s.index);
+  m.frequency_hz(s.frequency_hz);
+  m.length_m(s.length_m);
+  m.heading_increment_rad(s.heading_increment_rad);
+  m.duration_s(s.duration_s);
+  m.quality(s.quality);
+  return m;
+}
+
+msg::GnssEpoch to_msg(const std::string& device_id, int gps_week, std::uint64_t number, const nav::GnssEpoch& e) {
+  msg::GnssEpoch m;
+  m.device_id(device_id);
+  m.gps_week(static_cast<std::uint16_t>(gps_week));
+  m.t_s(e.t_s);
+  m.epoch_number(number);
+  for (const nav::SatelliteMeasurement& s : e.satellites) {
+    msg::SatelliteObservation o;
+    o.system(s.system);
+    o.prn(static_cast<std::uint16_t>(s.prn));
+    o.pseudorange_m(s.pseudorange_m);
+    o.has_doppler(s.has_doppler);
+    o.pseudorange_rate_mps(s.pseudorange_rate_mps);
+    o.cn0_dbhz(s.cn0_dbhz);
+    o.sat_position_ecef_m({s.r_sat_ecef_m.x(), s.r_sat_ecef_m.y(), s.r_sat_ecef_m.z()});
+    o.sat_velocity_ecef_mps({s.v_sat_ecef_mps.x(), s.v_sat_ecef_mps.y(), s.v_sat_ecef_mps.z()});
+    o.sat_clock_m(s.sat_clock_m);
+    o.elevation_rad(s.elevation_rad);
+    o.atmosphere_delay_m(s.extra_delay_m);
+    m.satellites().push_back(o);
+  }
+  return m;
+}
+
+msg::NavMode to_msg(fusion::Mode mode) {
+  switch (mode) {
+    case fusion::Mode::kInitializing: return msg::NAV_INITIALIZING;
+    case fusion::Mode::kTightlyCoupled: return msg::NAV_TIGHTLY_COUPLED;
+    default: return msg::NAV_DEAD_RECKONING;
+  }
+}
+
+msg::NavPose to_msg(int gps_week, const fusion::Pose& p) {
+  const nav::NavSolution& s = p.solution;
+  msg::NavPose m;
+  m.device_id(p.device_id);
+  m.gps_week(static_cast<std::uint16_t>(gps_week));
+  m.t_s(s.t_s);
+  m.step_index(p.step_index);
+  m.latitude_deg(s.position.lat_rad * nav::kRadToDeg);
+  m.longitude_deg(s.position.lon_rad * nav::kRadToDeg);
+  m.height_m(s.position.height_m);
+  m.moved_north_m(s.d_ne_m.x());
+  m.moved_east_m(s.d_ne_m.y());
+  m.velocity_north_mps(s.v_ne_mps.x());
+  m.velocity_east_mps(s.v_ne_mps.y());
+  m.heading_rad(s.heading_rad);
+  m.step_length_m(s.step_length_m);
+  m.gyro_bias_radps(s.gyro_bias_radps);
+  m.clock_bias_m(s.clock_bias_m);
+  m.clock_drift_mps(s.clock_drift_mps);
+  m.position_covariance_m2({s.covariance(nav::kDn, nav::kDn), s.covariance(nav::kDn, nav::kDe),
+                            s.covariance(nav::kDe, nav::kDn), s.covariance(nav::kDe, nav::kDe)});
+  m.heading_sigma_rad(std::sqrt(s.covariance(nav::kPsi, nav::kPsi)));
+  m.satellites_used(static_cast<std::uint16_t>(p.satellites_used));
+  m.satellites_rejected(static_cast<std::uint16_t>(p.satellites_rejected));
+  m.mode(to_msg(p.mode));
+  return m;
+}
+
+msg::FusionStatus to_msg(const fusion::Status& s) {
+  msg::FusionStatus m;
+  m.device_id(s.device_id);
+  m.t_s(s.t_s);
+  m.mode(to_msg(s.mode));
+  m.steps(s.steps);
+  m.epochs(s.epochs);
+  m.measurements_used(s.measurements_used);
+  m.measurements_rejected(s.measurements_rejected);
+  m.nis_mean_per_dof(s.nis_mean_per_dof);
+  m.last_gnss_t_s(s.last_gnss_t_s);
+  m.gnss_gap_s(s.gnss_gap_s);
+  m.steps_rejected(s.steps_rejected);
+  m.epochs_rejected(s.epochs_rejected);
+  m.last_warning(s.last_warning.substr(0, 255));
+  return m;
+}
+
+std::string from_msg(const msg::StepEvent& m, nav::StepEvent& out) {
+  if (!std::isfinite(m.t_s())) return "t_s is not finite";
+  if (!(m.frequency_hz() > 0.0) || !std::isfinite(m.frequency_hz())) return "frequency_hz must be finite and > 0";
+  if (!(m.length_m() > 0.0) || !std::isfinite(m.length_m())) return "length_m must be finite and > 0";
+  if (!std::isfinite(m.heading_increment_rad())) return "heading_increment_rad is not finite";
+  if (!(m.duration_s() > 0.0) || !std::isfinite(m.duration_s())) return "duration_s must be finite and > 0";
+  out.t_s = m.t_s();
+  out.index = m.index();
+  out.frequency_hz = m.frequency_hz();
+  out.length_m = m.length_m();
+  out.heading_increment_rad = m.heading_increment_rad();
+  out.duration_s = m.duration_s();
+  out.quality = m.quality();
+  return "";
+}
+
+std::string from_msg(const msg::GnssEpoch& m, nav::GnssEpoch& out) {
+  if (!std::isfinite(m.t_s())) return "t_s is not finite";
+  out.t_s = m.t_s();
+  out.satellites.clear();
+  for (std::size_t i = 0; i < m.satellites().size(); ++i) {
+    const msg::SatelliteObservation& o = m.satellites()[i];
+    const std::string where = "satellites[" + std::to_string(i) + "] ";
+    nav::SatelliteMeasurement s;
+    s.system = o.system();
+    s.prn = o.prn();
+    s.pseudorange_m = o.pseudorange_m();
+    if (!std::isfinite(s.pseudorange_m) || s.pseudorange_m <= 0.0) return where + "pseudorange_m must be finite and > 0";
+    s.has_doppler = o.has_doppler();
+    s.pseudorange_rate_mps = o.pseudorange_rate_mps();
+    if (s.has_doppler && !std::isfinite(s.pseudorange_rate_mps)) return where + "pseudorange_rate_mps is not finite";
+    s.cn0_dbhz = o.cn0_dbhz();
+    s.r_sat_ecef_m = nav::Vec3(o.sat_position_ecef_m()[0], o.sat_position_ecef_m()[1], o.sat_position_ecef_m()[2]);
+    if (!s.r_sat_ecef_m.allFinite() || s.r_sat_ecef_m.norm() < 1.0e7) return where + "sat_position_ecef_m is not a satellite position";
+    s.v_sat_ecef_mps = nav::Vec3(o.sat_velocity_ecef_mps()[0], o.sat_velocity_ecef_mps()[1], o.sat_velocity_ecef_mps()[2]);
+    s.sat_clock_m = o.sat_clock_m();
+    s.elevation_rad = o.elevation_rad();
+    s.extra_delay_m = o.atmosphere_delay_m();
+    if (!std::isfinite(s.sat_clock_m) || !std::isfinite(s.extra_delay_m)) return where + "clock or delay is not finite";
+    out.satellites.push_back(s);
+  }
+  return "";
+}
+
+}  // namespace wns::dds

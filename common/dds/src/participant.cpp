@@ -1,0 +1,111 @@
+#include "wns/dds/participant.hpp"
+
+#include "wnsPubSubTypes.h"
+#include "wnsTypeObject.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+namespace wns::dds {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastrtps::types::ReturnCode_t;
+namespace fdds = eprosima::fastdds::dds;
+
+std::string imu_type() { return wns::msg::ImuBatchPubSubType().getName(); }
+std::string step_type() { return wns::msg::StepEventPubSubType().getName(); }
+std::string gnss_type() { return wns::msg::GnssEpochPubSubType().getName(); }
+std::string pose_type() { return wns::msg::NavPosePubSubType().getName(); }
+std::string status_type() { return wns::msg::FusionStatusPubSubType().getName(); }
+
+Participant::Participant(const DdsOptions& options) {
+  DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
+  if (options.profile_files.empty()) {
+    // Reads FASTRTPS_DEFAULT_PROFILES_FILE (Fast DDS 2.9 does not read FASTDDS_...).
+    factory->load_profiles();
+  }
+  for (const std::string& file : options.profile_files) {
+    if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+      throw DdsError("cannot load the DDS profiles file " + file);
+    }
+  }
+  participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile);
+  if (participant_ == nullptr) {
+    throw DdsError("cannot create a DDS participant from the profile '" + options.participant_profile +
+                   "' (is it in the loaded profile files?)");
+  }
+  // Type objects first, so that tools discover the types.
+  registerwnsTypes();
+  register_type(fdds::TypeSupport(new wns::msg::ImuBatchPubSubType()));
+  register_type(fdds::TypeSupport(new wns::msg::StepEventPubSubType()));
+  register_type(fdds::TypeSupport(new wns::msg::GnssEpochPubSubType()));
+  register_type(fdds::TypeSupport(new wns::msg::NavPosePubSubType()));
+  register_type(fdds::TypeSupport(new wns::msg::FusionStatusPubSubType()));
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("cannot create the DDS publisher or subscriber");
+  }
+}
+
+Participant::~Participant() {
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void Participant::register_type(fdds::TypeSupport type) {
+  type.get()->auto_fill_type_object(true);
+  type.get()->auto_fill_type_information(true);
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot register the DDS type " + type.get_type_name());
+  }
+}
+
+fdds::Topic* Participant::topic(const std::string& name, const std::string& type_name) {
+  if (fdds::TopicDescription* existing = participant_->lookup_topicdescription(name)) {
+    return static_cast<fdds::Topic*>(existing);
+  }
+  fdds::Topic* t = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw DdsError("cannot create the DDS topic " + name);
+  return t;
+}
+
+fdds::DataWriter* Participant::writer(const std::string& topic_name, const std::string& type_name,
+                                      const std::string& qos_profile) {
+  fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topic(topic_name, type_name), qos_profile);
+  if (w == nullptr) throw DdsError("cannot create a writer on " + topic_name + " with the QoS profile " + qos_profile);
+  return w;
+}
+
+fdds::DataReader* Participant::reader(const std::string& topic_name, const std::string& type_name,
+                                      const std::string& qos_profile, fdds::DataReaderListener* listener) {
+  fdds::DataReader* r = subscriber_->create_datareader_with_profile(topic(topic_name, type_name), qos_profile,
+                                                                     listener);
+  if (r == nullptr) throw DdsError("cannot create a reader on " + topic_name + " with the QoS profile " + qos_profile);
+  return r;
+}
+
+}  // namespace wns::dds
+
+#include "wns/service/config.hpp"
+
+namespace wns::dds {
+
+DdsOptions dds_options(const service::Config& config) {
+  DdsOptions o;
+  o.domain_id = static_cast<int>(config.get_int("dds.domain_id"));
+  o.participant_profile = config.get_string("dds.participant_profile");
+  const std::string& list = config.get_string("dds.profiles");
+  std::size_t begin = 0;
+  while (begin <= list.size() && !list.empty()) {
+    const std::size_t end = list.find(',', begin);
+    const std::string file = list.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    if (!file.empty()) o.profile_files.push_back(file);
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  return o;
+}
+
+}  // namespace wns::dds

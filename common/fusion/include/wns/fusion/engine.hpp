@@ -1,0 +1,132 @@
+// The fusion service's core, free of DDS: one tightly coupled filter per
+// wearer, inputs ordered in a bounded reorder window, a pose per step, a
+// status per wearer on request, dead reckoning through GNSS gaps.
+#pragma once
+
+#include "wns/nav/filter.hpp"
+#include "wns/nav/types.hpp"
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wns::fusion {
+
+enum class Mode { kInitializing, kTightlyCoupled, kDeadReckoning };
+const char* mode_name(Mode m);
+
+struct StartPoint {
+  nav::Geodetic position;
+  double heading_rad = 0.0;
+};
+
+struct EngineOptions {
+  nav::FilterOptions filter;
+  /// The start point and heading every wearer starts from; without one a
+  /// wearer initialises from its first single-point fix (4 or more satellites)
+  /// with the heading below.
+  std::optional<StartPoint> start;
+  double unknown_start_heading_rad = 0.0;
+  double reorder_window_s = 0.0;   ///< inputs are held until this much newer data has arrived
+  std::size_t reorder_capacity = 512;  ///< per wearer; beyond it the oldest input is released
+  double dead_reckoning_after_s = 3.0;  ///< without an applied epoch for this long: dead reckoning mode
+  std::size_t max_wearers = 100000;
+};
+std::vector<std::string> validate(const EngineOptions& o);
+
+/// What the fusion publishes after a step.
+struct Pose {
+  std::string device_id;
+  std::uint64_t step_index = 0;
+  nav::NavSolution solution;
+  int satellites_used = 0;
+  int satellites_rejected = 0;
+  Mode mode = Mode::kInitializing;
+};
+
+struct Status {
+  std::string device_id;
+  double t_s = 0.0;
+  Mode mode = Mode::kInitializing;
+  std::uint64_t steps = 0;
+  std::uint64_t epochs = 0;
+  std::uint64_t measurements_used = 0;
+  std::uint64_t measurements_rejected = 0;
+  double nis_mean_per_dof = 0.0;  ///< since the last status
+  double last_gnss_t_s = -1.0;
+  double gnss_gap_s = 0.0;
+  std::uint64_t steps_rejected = 0;
+  std::uint64_t epochs_rejected = 0;
+  std::string last_warning;
+};
+
+/// One wearer.
+class Wearer {
+ public:
+  Wearer(std::string device_id, const EngineOptions& options);
+
+  /// Queues an input; returns the poses of the steps it released.
+  std::vector<Pose> add_step(const nav::StepEvent& step);
+  std::vector<Pose> add_epoch(const nav::GnssEpoch& epoch);
+  /// Releases every queued input (end of stream).
+  std::vector<Pose> flush();
+  Status status();
+
+  bool initialized() const { return filter_ != nullptr; }
+  const nav::WnsGpsFilter* filter() const { return filter_.get(); }
+
+ private:
+  struct Input {
+    double t_s = 0.0;
+    bool is_step = false;
+    nav::StepEvent step;
+    nav::GnssEpoch epoch;
+  };
+  void queue(Input input);
+  std::vector<Pose> release(bool all);
+  void process(const Input& input, std::vector<Pose>& out);
+  void try_initialize(const nav::GnssEpoch& epoch);
+  void account(const nav::UpdateReport& r);
+  Mode mode() const;
+
+  std::string device_id_;
+  const EngineOptions& options_;
+  std::unique_ptr<nav::WnsGpsFilter> filter_;
+  std::deque<Input> queue_;  ///< sorted by time
+  double newest_t_s_ = -1e300;
+  double released_step_t_s_ = -1e300;  ///< newest step released to the filter
+  double last_step_t_s_ = -1e300;
+  double last_applied_epoch_t_s_ = -1.0;
+  double latest_t_s_ = 0.0;
+  int last_used_ = 0;
+  int last_rejected_ = 0;
+  Status counters_;
+  double nis_sum_ = 0.0;
+  double nis_dof_ = 0.0;
+};
+
+/// Every wearer, created on first contact.
+class Engine {
+ public:
+  explicit Engine(EngineOptions options);
+  std::vector<Pose> add_step(const std::string& device_id, const nav::StepEvent& step);
+  std::vector<Pose> add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch);
+  std::vector<Pose> flush();
+  std::vector<Status> status();
+  std::size_t wearers() const { return wearers_.size(); }
+  const Wearer* find(const std::string& device_id) const;
+  /// Inputs refused because max_wearers was reached.
+  std::uint64_t refused() const { return refused_; }
+
+ private:
+  Wearer* wearer(const std::string& device_id);
+  EngineOptions options_;
+  std::map<std::string, std::unique_ptr<Wearer>> wearers_;
+  std::uint64_t refused_ = 0;
+};
+
+}  // namespace wns::fusion

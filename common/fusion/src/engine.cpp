@@ -1,0 +1,226 @@
+#include "wns/fusion/engine.hpp"
+
+#include "wns/nav/spp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wns::fusion {
+
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::kInitializing: return "initializing";
+    case Mode::kTightlyCoupled: return "tightly_coupled";
+    default: return "dead_reckoning";
+  }
+}
+
+std::vector<std::string> validate(const EngineOptions& o) {
+  std::vector<std::string> errors = nav::validate(o.filter);
+  if (!(o.reorder_window_s >= 0.0 && o.reorder_window_s <= 60.0)) errors.push_back("reorder_window_s must lie in [0, 60]");
+  if (o.reorder_capacity < 2) errors.push_back("reorder_capacity must be at least 2");
+  if (!(o.dead_reckoning_after_s > 0.0)) errors.push_back("dead_reckoning_after_s must be > 0");
+  if (o.max_wearers < 1) errors.push_back("max_wearers must be at least 1");
+  return errors;
+}
+
+Wearer::Wearer(std::string device_id, const EngineOptions& options)
+    : device_id_(std::move(device_id)), options_(options) {
+  counters_.device_id = device_id_;
+}
+
+std::vector<Pose> Wearer::add_step(const nav::StepEvent& step) {
+  Input in;
+  in.t_s = step.t_s;
+  in.is_step = true;
+  in.step = step;
+  if (!std::isfinite(step.t_s)) {
+    ++counters_.steps_rejected;
+    counters_.last_warning = "step " + std::to_string(step.index) + " with a non-finite time rejected";
+    return {};
+  }
+  if (step.t_s <= released_step_t_s_ || step.t_s <= last_step_t_s_) {
+    ++counters_.steps_rejected;
+    counters_.last_warning = "step " + std::to_string(step.index) + " older than the reorder window: rejected";
+    return {};
+  }
+  queue(std::move(in));
+  return release(false);
+}
+
+std::vector<Pose> Wearer::add_epoch(const nav::GnssEpoch& epoch) {
+  if (!std::isfinite(epoch.t_s)) {
+    ++counters_.epochs_rejected;
+    counters_.last_warning = "epoch with a non-finite time rejected";
+    return {};
+  }
+  Input in;
+  in.t_s = epoch.t_s;
+  in.is_step = false;
+  in.epoch = epoch;
+  std::vector<Pose> out;
+  if (epoch.t_s < released_step_t_s_) {
+    // Behind the window: the filter still takes it if it falls inside the last step.
+    process(in, out);
+    return out;
+  }
+  queue(std::move(in));
+  return release(false);
+}
+
+std::vector<Pose> Wearer::flush() { return release(true); }
+
+void Wearer::queue(Input input) {
+  newest_t_s_ = std::max(newest_t_s_, input.t_s);
+  // Epochs sort before steps of the same time (an epoch at a step's time belongs before the step).
+  const auto later = [](const Input& a, const Input& b) {
+    return a.t_s < b.t_s || (a.t_s == b.t_s && !a.is_step && b.is_step);
+  };
+  auto it = std::upper_bound(queue_.begin(), queue_.end(), input, later);
+  queue_.insert(it, std::move(input));
+}
+
+std::vector<Pose> Wearer::release(bool all) {
+  std::vector<Pose> out;
+  while (!queue_.empty() &&
+         (all || queue_.front().t_s <= newest_t_s_ - options_.reorder_window_s ||
+          queue_.size() > options_.reorder_capacity)) {
+    const Input in = std::move(queue_.front());
+    queue_.pop_front();
+    if (in.is_step) released_step_t_s_ = std::max(released_step_t_s_, in.t_s);
+    process(in, out);
+  }
+  return out;
+}
+
+void Wearer::try_initialize(const nav::GnssEpoch& epoch) {
+  nav::FilterStart start;
+  start.t_s = epoch.t_s;
+  nav::Geodetic origin;
+  if (options_.start) {
+    origin = options_.start->position;
+    start.heading_rad = options_.start->heading_rad;
+  } else {
+    if (epoch.satellites.size() < 4) return;
+    nav::SppOptions spp;
+    spp.pseudorange_sigma_m = options_.filter.pseudorange_sigma_m;
+    // From the Earth's centre: the iteration converges from anywhere on the surface side.
+    const nav::SppResult fix = nav::solve_spp(epoch, nav::Vec3(6378137.0, 0, 0), 0.0, spp);
+    if (!fix.ok) return;
+    origin = nav::geodetic_from_ecef(fix.r_ecef_m);
+    start.heading_rad = options_.unknown_start_heading_rad;
+    start.clock_bias_m = fix.clock_bias_m;
+  }
+  filter_ = std::make_unique<nav::WnsGpsFilter>(options_.filter, nav::LocalFrame(origin), start);
+}
+
+void Wearer::account(const nav::UpdateReport& r) {
+  if (r.held) return;
+  ++counters_.epochs;
+  counters_.measurements_used += static_cast<std::uint64_t>(r.used);
+  counters_.measurements_rejected += static_cast<std::uint64_t>(r.rejected);
+  last_used_ = r.used;
+  last_rejected_ = r.rejected;
+  if (r.used > 0) {
+    last_applied_epoch_t_s_ = r.t_s;
+    nis_sum_ += r.nis;
+    nis_dof_ += r.nis_dof;
+  }
+  if (!r.warnings.empty()) counters_.last_warning = r.warnings.back();
+}
+
+void Wearer::process(const Input& in, std::vector<Pose>& out) {
+  latest_t_s_ = std::max(latest_t_s_, in.t_s);
+  if (!in.is_step) {
+    if (!filter_) try_initialize(in.epoch);
+    if (filter_) account(filter_->on_epoch(in.epoch));
+    return;
+  }
+  if (!filter_) {
+    if (!options_.start) return;  // waiting for a first fix
+    nav::GnssEpoch none;
+    none.t_s = in.step.t_s - 1.0 / std::max(in.step.frequency_hz, 0.1);
+    try_initialize(none);
+  }
+  const nav::StepReport report = filter_->on_step(in.step);
+  if (!report.warnings.empty()) {
+    ++counters_.steps_rejected;
+    counters_.last_warning = report.warnings.back();
+    return;
+  }
+  last_step_t_s_ = in.step.t_s;
+  ++counters_.steps;
+  for (const nav::UpdateReport& r : report.updates) account(r);
+  Pose p;
+  p.device_id = device_id_;
+  p.step_index = in.step.index;
+  p.solution = filter_->solution();
+  p.satellites_used = last_used_;
+  p.satellites_rejected = last_rejected_;
+  p.mode = mode();
+  out.push_back(std::move(p));
+}
+
+Mode Wearer::mode() const {
+  if (!filter_) return Mode::kInitializing;
+  if (last_applied_epoch_t_s_ < 0.0 || latest_t_s_ - last_applied_epoch_t_s_ > options_.dead_reckoning_after_s) {
+    return Mode::kDeadReckoning;
+  }
+  return Mode::kTightlyCoupled;
+}
+
+Status Wearer::status() {
+  Status s = counters_;
+  s.t_s = latest_t_s_;
+  s.mode = mode();
+  s.last_gnss_t_s = last_applied_epoch_t_s_;
+  s.gnss_gap_s = last_applied_epoch_t_s_ < 0.0 ? 0.0 : latest_t_s_ - last_applied_epoch_t_s_;
+  s.nis_mean_per_dof = nis_dof_ > 0.0 ? nis_sum_ / nis_dof_ : 0.0;
+  nis_sum_ = 0.0;
+  nis_dof_ = 0.0;
+  return s;
+}
+
+Engine::Engine(EngineOptions options) : options_(std::move(options)) {}
+
+Wearer* Engine::wearer(const std::string& device_id) {
+  auto it = wearers_.find(device_id);
+  if (it != wearers_.end()) return it->second.get();
+  if (wearers_.size() >= options_.max_wearers) {
+    ++refused_;
+    return nullptr;
+  }
+  return wearers_.emplace(device_id, std::make_unique<Wearer>(device_id, options_)).first->second.get();
+}
+
+std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::StepEvent& step) {
+  Wearer* w = wearer(device_id);
+  return w ? w->add_step(step) : std::vector<Pose>{};
+}
+
+std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch) {
+  Wearer* w = wearer(device_id);
+  return w ? w->add_epoch(epoch) : std::vector<Pose>{};
+}
+
+std::vector<Pose> Engine::flush() {
+  std::vector<Pose> out;
+  for (auto& [id, w] : wearers_) {
+    std::vector<Pose> p = w->flush();
+    out.insert(out.end(), p.begin(), p.end());
+  }
+  return out;
+}
+
+std::vector<Status> Engine::status() {
+  std::vector<Status> out;
+  for (auto& [id, w] : wearers_) out.push_back(w->status());
+  return out;
+}
+
+const Wearer* Engine::find(const std::string& device_id) const {
+  auto it = wearers_.find(device_id);
+  return it == wearers_.end() ? nullptr : it->second.get();
+}
+
+}  // namespace wns::fusion

@@ -1,0 +1,78 @@
+#include "sim_source.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wns::gateway {
+
+using service::ConfigError;
+
+void add_sim_keys(service::Config& c) {
+  c.add_string("sim.scenario", "", "wns-scenario/1 file the simulated wearers walk");
+  c.add_int("sim.wearers", 1, 1, 100000, "", "simulated wearers; wearer k walks run first_run + k");
+  c.add_int("sim.first_run", 0, 0, 100000000, "", "Monte Carlo run of the first wearer");
+  c.add_int("sim.seed", -1, -1, 4294967295LL, "", "base seed (-1: the scenario's monte_carlo.seed)");
+  c.add_string("sim.device_prefix", "wearer", "device ids are PREFIX-000, PREFIX-001, ...");
+  c.add_double("sim.start_unix_s", 0.0, 0.0, 1e11, "s",
+               "wall-clock Unix time of the scenario's start (0: 2 s after start-up); give paired gateways the same");
+  c.add_double("sim.rate", 1.0, 0.0, 10000.0, "", "replay speed (1 real time; 0 as fast as possible)");
+  c.add_bool("sim.skip_past", true, "on a late start, skip what is already past instead of sending it at once");
+}
+
+SimSetup load_sim(const service::Config& c) {
+  SimSetup out;
+  if (c.get_string("sim.scenario").empty()) throw ConfigError("sim.scenario: a scenario file is needed for input sim");
+  try {
+    out.scenario = sim::load_scenario(c.get_string("sim.scenario"));
+  } catch (const sim::ScenarioError& e) {
+    throw ConfigError(std::string("sim.scenario: ") + e.what());
+  }
+  const long long seed = c.get_int("sim.seed");
+  out.wearers = sim::simulated_wearers(out.scenario, static_cast<int>(c.get_int("sim.wearers")),
+                                       static_cast<int>(c.get_int("sim.first_run")),
+                                       seed < 0 ? out.scenario.seed : static_cast<std::uint64_t>(seed),
+                                       c.get_string("sim.device_prefix"));
+  out.start_unix_s = c.get_double("sim.start_unix_s");
+  if (out.start_unix_s == 0.0) out.start_unix_s = std::floor(service::Pacer::now_unix_s()) + 2.0;
+  out.rate = c.get_double("sim.rate");
+  out.skip_past = c.get_bool("sim.skip_past");
+  return out;
+}
+
+namespace {
+template <class Get>
+std::vector<Scheduled> merge(const std::vector<sim::SimulatedWearer>& wearers, Get get) {
+  std::vector<Scheduled> out;
+  for (std::size_t w = 0; w < wearers.size(); ++w) {
+    const auto& items = get(wearers[w]);
+    for (std::size_t i = 0; i < items.size(); ++i) out.push_back({items[i].t_s, w, i});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Scheduled& a, const Scheduled& b) { return a.t_s < b.t_s; });
+  return out;
+}
+}  // namespace
+
+std::vector<Scheduled> schedule_steps(const std::vector<sim::SimulatedWearer>& wearers) {
+  return merge(wearers, [](const sim::SimulatedWearer& w) -> const auto& { return w.data.steps; });
+}
+
+std::vector<Scheduled> schedule_epochs(const std::vector<sim::SimulatedWearer>& wearers) {
+  return merge(wearers, [](const sim::SimulatedWearer& w) -> const auto& { return w.data.epochs; });
+}
+
+PublishCounts publish_paced(const std::vector<Scheduled>& schedule, const SimSetup& setup, service::Pacer& pacer,
+                            const std::function<bool(const Scheduled&)>& write) {
+  PublishCounts counts;
+  for (const Scheduled& item : schedule) {
+    const double wall = setup.start_unix_s + (item.t_s - setup.scenario.gps_tow_s) / std::max(setup.rate, 1e-9);
+    if (setup.skip_past && setup.rate > 0.0 && wall < service::Pacer::now_unix_s() - 0.5) {
+      ++counts.skipped;
+      continue;
+    }
+    if (!pacer.wait_until(item.t_s)) break;
+    if (write(item)) ++counts.sent;
+  }
+  return counts;
+}
+
+}  // namespace wns::gateway
