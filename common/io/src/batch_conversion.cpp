@@ -6,10 +6,20 @@
 
 namespace wns::io {
 
+bool is_valid_device_id(const std::string& id) {
+  if (id.empty() || id.size() > kMaxDeviceIdChars) return false;
+  for (const char c : id) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == ':' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 bool to_frame(const wearable::ImuBatch& batch, ImuFrame& frame, ErrorKind& kind, std::string& message) {
   kind = ErrorKind::kMissingField;
-  if (batch.device_id().empty()) {
-    message = "empty device_id";
+  if (!is_valid_device_id(batch.device_id())) {
+    message = batch.device_id().empty() ? "empty device_id" : "device_id is not 1-64 of A-Z a-z 0-9 . _ : -";
     return false;
   }
   if (batch.time_base() == wearable::TIME_BASE_GPS_TIME_OF_WEEK) {

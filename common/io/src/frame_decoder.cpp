@@ -40,11 +40,10 @@ void FrameDecoder::finish() {
 }
 
 void FrameDecoder::reset(std::string place) {
+  base_ += buffer_.size();
   buffer_.clear();
   start_ = 0;
-  base_ = 0;
   pending_.clear();
-  scanned_until_ = 0;
   searching_ = false;
   frame_index_ = 0;
   place_ = std::move(place);
@@ -60,12 +59,13 @@ void FrameDecoder::discard_to(std::size_t index) {
   start_ = index;
 }
 
-FrameDecoder::Candidate FrameDecoder::try_at(std::size_t i, bool deliver) {
+FrameDecoder::Candidate FrameDecoder::try_at(std::size_t i, bool speculative) {
   const std::size_t size = buffer_.size();
   std::uint64_t length = 0;
   std::size_t prefix = 0;
   for (;; ++prefix) {
-    if (i + prefix >= size) return {Step::kNeedMore, 0, ErrorKind::kTruncated, "stream ended inside a length prefix"};
+    if (i + prefix >= size)
+      return {Step::kNeedMore, prefix + 1, ErrorKind::kTruncated, "stream ended inside a length prefix"};
     const auto b = static_cast<unsigned char>(buffer_[i + prefix]);
     if (prefix == 4 && (b & 0xF0) != 0)
       return {Step::kBadFraming, 0, ErrorKind::kMalformedLength, "length prefix does not fit in 32 bits"};
@@ -81,7 +81,7 @@ FrameDecoder::Candidate FrameDecoder::try_at(std::size_t i, bool deliver) {
     return {Step::kNeedMore, frame_bytes, ErrorKind::kTruncated,
             "stream ended " + std::to_string(size - i) + " bytes into a frame of " + std::to_string(frame_bytes)};
   const char* payload = buffer_.data() + i + prefix;
-  if (searching_ && length > 0 && !is_plausible_first_tag(static_cast<unsigned char>(payload[0])))
+  if (speculative && length > 0 && !is_plausible_first_tag(static_cast<unsigned char>(payload[0])))
     return {Step::kBadFraming, frame_bytes, ErrorKind::kParseFailure, "payload is not an ImuBatch"};
   wearable::ImuBatch batch;
   if (!batch.ParseFromArray(payload, static_cast<int>(length)))
@@ -91,72 +91,90 @@ FrameDecoder::Candidate FrameDecoder::try_at(std::size_t i, bool deliver) {
   ErrorKind kind = ErrorKind::kParseFailure;
   std::string message;
   if (!to_frame(batch, frame, kind, message)) return {Step::kSkippedFrame, frame_bytes, kind, message};
-  if (deliver) outlet_.frame(frame);
+  if (!speculative) outlet_.frame(frame);
   return {Step::kDelivered, frame_bytes, kind, message};
 }
 
 void FrameDecoder::decode(bool at_end) {
   while (start_ < buffer_.size()) {
     if (searching_) {
-      if (!search(at_end)) break;
+      const std::size_t found = find_decodable(at_end);
+      if (found == kNone) {
+        // Keep bytes from the first candidate that may still decode.
+        discard_to(pending_.empty() ? buffer_.size() : static_cast<std::size_t>(pending_.front().offset - base_));
+        break;
+      }
+      discard_to(found);
+      searching_ = false;
+      deliver_at(found);
       continue;
     }
-    const Candidate c = try_at(start_, true);
-    if (c.step == Step::kNeedMore && !at_end) break;
+    const Candidate c = try_at(start_, false);
     if (c.step == Step::kDelivered || c.step == Step::kSkippedFrame) {
       if (c.step == Step::kSkippedFrame) reject(c.kind, c.message);
       start_ += c.frame_bytes;
       ++frame_index_;
       continue;
     }
-    // Framing lost (or truncated at the end): one rejection, then search.
+    if (c.step == Step::kNeedMore && !at_end) {
+      // Look past the claimed length for a frame that already decodes.
+      if (scan_origin_ != base_ + start_ + 1) start_scan(start_ + 1);
+      const std::size_t found = find_decodable(false);
+      if (found == kNone) break;
+      reject(ErrorKind::kMalformedLength, "claimed length overruns the valid frame " +
+                                              std::to_string(found - start_) + " bytes later");
+      ++frame_index_;
+      discard_to(found);
+      deliver_at(found);
+      continue;
+    }
+    // Framing lost (or the stream ended inside a frame): one rejection, then search.
     reject(c.kind, c.message);
     ++frame_index_;
     discard_to(start_ + 1);
     searching_ = true;
-    pending_.clear();
-    scanned_until_ = base_ + start_;
+    start_scan(start_);
   }
   compact();
 }
 
-bool FrameDecoder::search(bool at_end) {
-  // Candidates that needed more bytes are retried first (in stream order),
-  // then offsets not yet looked at.
-  std::vector<std::uint64_t> still_pending;
-  auto accept = [&](std::size_t index) {
-    discard_to(index);
-    searching_ = false;
-    pending_.clear();
-    const Candidate c = try_at(start_, true);
-    start_ += c.frame_bytes;
-    ++frame_index_;
+void FrameDecoder::start_scan(std::size_t index) {
+  scan_origin_ = base_ + index;
+  scanned_until_ = scan_origin_;
+  pending_.clear();
+}
+
+std::size_t FrameDecoder::find_decodable(bool at_end) {
+  const std::uint64_t end = base_ + buffer_.size();
+  std::vector<Pending> still;
+  auto examine = [&](std::uint64_t offset) {
+    const Candidate c = try_at(static_cast<std::size_t>(offset - base_), true);
+    if (c.step == Step::kDelivered) return true;
+    if (c.step == Step::kNeedMore && !at_end) still.push_back({offset, offset + c.frame_bytes});
+    return false;
   };
-  for (const std::uint64_t pos : pending_) {
-    if (pos < base_ + start_) continue;
-    const std::size_t index = static_cast<std::size_t>(pos - base_);
-    const Candidate c = try_at(index, false);
-    if (c.step == Step::kDelivered) {
-      accept(index);
-      return true;
+  for (const Pending& p : pending_) {
+    if (p.offset < base_ + start_) continue;
+    if (p.needed_end > end && !at_end) {
+      still.push_back(p);
+      continue;
     }
-    if (c.step == Step::kNeedMore && !at_end) still_pending.push_back(pos);
+    if (examine(p.offset)) return static_cast<std::size_t>(p.offset - base_);
   }
-  std::uint64_t pos = std::max(scanned_until_, base_ + start_);
-  for (; pos < base_ + buffer_.size(); ++pos) {
-    const std::size_t index = static_cast<std::size_t>(pos - base_);
-    const Candidate c = try_at(index, false);
-    if (c.step == Step::kDelivered) {
-      accept(index);
-      return true;
-    }
-    if (c.step == Step::kNeedMore && !at_end) still_pending.push_back(pos);
+  for (std::uint64_t offset = std::max(scanned_until_, base_ + start_); offset < end; ++offset) {
+    scanned_until_ = offset + 1;
+    if (examine(offset)) return static_cast<std::size_t>(offset - base_);
   }
-  scanned_until_ = pos;
-  pending_ = std::move(still_pending);
-  // Keep bytes from the first candidate that may still decode; drop the rest.
-  discard_to(pending_.empty() ? buffer_.size() : static_cast<std::size_t>(pending_.front() - base_));
-  return false;
+  pending_ = std::move(still);
+  return kNone;
+}
+
+void FrameDecoder::deliver_at(std::size_t index) {
+  const Candidate c = try_at(index, false);
+  start_ = index + c.frame_bytes;
+  ++frame_index_;
+  pending_.clear();
+  scan_origin_ = 0;
 }
 
 void FrameDecoder::compact() {

@@ -48,7 +48,8 @@ std::vector<std::string> CsvLineOptions::validate(const std::string& prefix) con
   if (format == wns::pdr::io::ImuFormat::kNavigine)
     out.push_back(prefix + ".format: navigine needs the whole file (batch spreading); use generic, oxford or "
                            "longmont-imu on a stream");
-  if (device_id.empty()) out.push_back(prefix + ".device_id: must be set (the lines carry none)");
+  if (!is_valid_device_id(device_id))
+    out.push_back(prefix + ".device_id: '" + device_id + "' is not 1-64 of A-Z a-z 0-9 . _ : - (the lines carry none)");
   check_batch_size(batch_size, prefix + ".batch_size", out);
   if (max_line_bytes < 16) out.push_back(prefix + ".max_line_bytes: " + std::to_string(max_line_bytes) + " is below 16");
   return out;
@@ -92,7 +93,8 @@ std::vector<std::string> TcpOptions::validate(const std::string& prefix) const {
 std::vector<std::string> CsvReplayOptions::validate(const std::string& prefix) const {
   std::vector<std::string> out;
   if (path.empty()) out.push_back(prefix + ".path: must be set");
-  if (device_id.empty()) out.push_back(prefix + ".device_id: must be set");
+  if (!is_valid_device_id(device_id))
+    out.push_back(prefix + ".device_id: '" + device_id + "' is not 1-64 of A-Z a-z 0-9 . _ : -");
   if (!(std::isfinite(rate_multiplier) && rate_multiplier > 0.0))
     out.push_back(prefix + ".rate_multiplier: " + std::to_string(rate_multiplier) + " must be > 0");
   check_batch_size(batch_size, prefix + ".batch_size", out);

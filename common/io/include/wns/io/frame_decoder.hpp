@@ -10,9 +10,14 @@
 //    and searches byte by byte for the next frame that parses and passes the
 //    checks. While searching, further failures are not counted again (one
 //    rejection per damaged region); the skipped bytes are counted as
-//    discarded. A candidate whose claimed length is not yet buffered is
-//    passed over if a later candidate already decodes, so a corrupt length
-//    does not hold back good frames behind it.
+//    discarded. The search assumes encoders write fields in field-number
+//    order (as protobuf's own do): a candidate payload must start with a
+//    tag of ImuBatch;
+//  - while a frame's claimed length is not yet all buffered, the bytes after
+//    its prefix are searched the same way: if a complete valid frame starts
+//    there, the claim was corrupt (rejected as a malformed length) and
+//    decoding goes on from that frame, so a bad length does not hold back
+//    the good frames behind it.
 #pragma once
 
 #include "wns/io/outlet.hpp"
@@ -45,13 +50,24 @@ class FrameDecoder {
   enum class Step { kNeedMore, kDelivered, kSkippedFrame, kBadFraming };
   struct Candidate {
     Step step;
-    std::size_t frame_bytes;  ///< prefix + payload when known
+    std::size_t frame_bytes;  ///< prefix + payload; kNeedMore: bytes needed to go on
     ErrorKind kind;
     std::string message;
   };
-  Candidate try_at(std::size_t pos, bool deliver);
+  struct Pending {
+    std::uint64_t offset;      ///< stream offset of the candidate
+    std::uint64_t needed_end;  ///< stream offset its next check needs
+  };
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+  /// speculative: check only (no delivery), and require a plausible first tag.
+  Candidate try_at(std::size_t index, bool speculative);
   void decode(bool at_end);
-  bool search(bool at_end);
+  void start_scan(std::size_t index);
+  /// Buffer index of the lowest candidate from the scan origin on that
+  /// decodes now, or kNone; keeps candidates that need more bytes.
+  std::size_t find_decodable(bool at_end);
+  void deliver_at(std::size_t index);
   void reject(ErrorKind kind, const std::string& message);
   void discard_to(std::size_t index);
   void compact();
@@ -64,8 +80,9 @@ class FrameDecoder {
   std::uint64_t base_ = 0;         ///< stream offset of buffer_[0]
   std::uint64_t frame_index_ = 0;  ///< frames finished (delivered or rejected)
   bool searching_ = false;
-  std::vector<std::uint64_t> pending_;  ///< search: offsets awaiting bytes
-  std::uint64_t scanned_until_ = 0;     ///< search: offsets below are tried
+  std::uint64_t scan_origin_ = 0;    ///< first offset of the current scan
+  std::uint64_t scanned_until_ = 0;  ///< offsets below were tried
+  std::vector<Pending> pending_;     ///< tried, awaiting bytes (by offset)
 };
 
 }  // namespace wns::io

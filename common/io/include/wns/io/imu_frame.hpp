@@ -18,6 +18,10 @@ enum class TimeBase {
   kDeviceMonotonic,  ///< device clock plus the device's offset, s
 };
 
+constexpr std::size_t kMaxDeviceIdChars = 64;
+/// 1 to 64 characters of A-Z a-z 0-9 . _ : - (the wire contract's rule).
+bool is_valid_device_id(const std::string& id);
+
 struct ImuFrame {
   std::string device_id;
   std::uint64_t sequence = 0;  ///< per device, +1 per batch

@@ -12,7 +12,7 @@
 namespace wns::io {
 
 enum class ErrorKind {
-  kMalformedLength,  ///< length prefix is not a varint that fits 32 bits
+  kMalformedLength,  ///< length prefix not a 32-bit varint, or overruns a valid frame
   kOversize,         ///< length prefix exceeds the configured maximum
   kParseFailure,     ///< payload is not a serialized ImuBatch
   kMissingField,     ///< empty device id, no time base, no samples, partial gyro
