@@ -9,7 +9,8 @@
 namespace wns::gnss {
 
 namespace {
-double signed_sqrt(double c) { return c < 0.0 ? -std::sqrt(-c) : std::sqrt(c); }
+// sign(c) sqrt(|c|), with +0 for a zero of either sign.
+double signed_sqrt(double c) { return c < 0.0 ? -std::sqrt(-c) : std::sqrt(c) + 0.0; }
 
 std::string time_text(const GpsTime& t) {
   // Rounded to the millisecond before splitting into calendar fields.

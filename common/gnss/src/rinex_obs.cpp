@@ -129,6 +129,8 @@ class Parser {
     ++line_no_;
     return true;
   }
+  // The line just read had no end of line: the file was cut inside it.
+  bool unterminated() const { return !has_pushed_ && in_.eof(); }
   void push_back(const std::string& line) {
     pushed_ = line;
     has_pushed_ = true;
@@ -344,6 +346,10 @@ class Parser {
             complete = false;
             break;
           }
+          if (unterminated()) {
+            complete = false;
+            break;
+          }
           if (e->flag == 6) slips.records.push_back(ol);
           for (int k = 0; k < 5 && li * 5 + k < nt; ++k) {
             if (id_ok) add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column(ol, 16 * k, 16), line_no_);
@@ -404,6 +410,10 @@ class Parser {
         }
         if (!ol.empty() && ol[0] == '>') {
           push_back(ol);
+          complete = false;
+          break;
+        }
+        if (unterminated()) {
           complete = false;
           break;
         }

@@ -1,0 +1,20 @@
+# Decoders (known answers from the real files, corrupted and truncated
+# input) and acceptance figures on the real data in /work/shared/data.
+add_executable(test_gnss_decoders
+  test_gnss_time.cpp
+  test_rinex_obs.cpp
+  test_rinex_nav.cpp
+  test_pos_writer.cpp)
+target_link_libraries(test_gnss_decoders PRIVATE wns_gnss wns_test_support wns_warnings)
+gtest_discover_tests(test_gnss_decoders PROPERTIES TIMEOUT 30)
+
+add_executable(test_gnss_models
+  test_ephemeris.cpp
+  test_corrections.cpp
+  test_spp_fde.cpp)
+target_link_libraries(test_gnss_models PRIVATE wns_gnss wns_test_support wns_warnings)
+gtest_discover_tests(test_gnss_models PROPERTIES TIMEOUT 60)
+
+add_executable(test_gnss_acceptance test_acceptance.cpp)
+target_link_libraries(test_gnss_acceptance PRIVATE wns_gnss wns_test_support wns_warnings)
+gtest_discover_tests(test_gnss_acceptance PROPERTIES TIMEOUT 120)

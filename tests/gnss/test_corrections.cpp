@@ -1,0 +1,81 @@
+#include <wns/gnss/corrections.hpp>
+#include <wns/gnss/spp_fde.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace wns::gnss {
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kC = 299792458.0;
+}  // namespace
+
+// At night (local time far from 14:00) the model is the constant 5 ns times the obliquity factor.
+TEST(Klobuchar, NightTimeDelayIsFiveNanosecondsTimesTheObliquity) {
+  KlobucharParameters p;
+  p.valid = true;
+  p.alpha = {1.1180e-08, 1.4900e-08, -5.9600e-08, -5.9600e-08};
+  p.beta = {8.8060e+04, 1.6380e+04, -1.9660e+05, -1.3110e+05};
+  const wns::nav::Geodetic user{0.0, 0.0, 0.0};
+  const double zenith = klobuchar_delay_m(p, user, 0.0, 90.0 * kDeg, 0.0);  // local midnight at lon 0
+  EXPECT_NEAR(zenith, kC * 5e-9 * (1.0 + 16.0 * std::pow(0.53 - 0.5, 3)), 1e-9);
+  const double low = klobuchar_delay_m(p, user, 0.0, 10.0 * kDeg, 0.0);
+  EXPECT_GT(low, 2.5 * zenith);
+}
+
+TEST(Klobuchar, AfternoonDelayPeaksNearFourteenHoursLocalTime) {
+  KlobucharParameters p;
+  p.valid = true;
+  p.alpha = {1.8626e-08, 2.2352e-08, -1.1921e-07, -5.9605e-08};
+  p.beta = {1.2902e+05, 1.6384e+05, -1.9661e+05, -2.6214e+05};
+  const wns::nav::Geodetic user{35.0 * kDeg, 0.0, 0.0};
+  const double at14 = klobuchar_delay_m(p, user, 0.0, 90.0 * kDeg, 14.0 * 3600.0);
+  const double at08 = klobuchar_delay_m(p, user, 0.0, 90.0 * kDeg, 8.0 * 3600.0);
+  const double at02 = klobuchar_delay_m(p, user, 0.0, 90.0 * kDeg, 2.0 * 3600.0);
+  EXPECT_GT(at14, at08);
+  EXPECT_GT(at08, at02);
+  EXPECT_GT(at14, 3.0);
+  EXPECT_LT(at14, 30.0);
+}
+
+// Saastamoinen at sea level, 45 deg latitude, standard atmosphere: about 2.3 m hydrostatic.
+TEST(Saastamoinen, SeaLevelZenithDelayMatchesTheStandardAtmosphere) {
+  const Atmosphere a = standard_atmosphere(0.0, 0.7);
+  EXPECT_NEAR(a.pressure_hpa, 1013.25, 1e-9);
+  EXPECT_NEAR(a.temperature_k, 288.15, 1e-9);
+  const ZenithDelay z = saastamoinen_zenith_m(a, 45.0 * kDeg, 0.0);
+  EXPECT_NEAR(z.hydrostatic_m, 0.0022768 * 1013.25, 1e-9);  // cos(90 deg) = 0
+  EXPECT_NEAR(z.hydrostatic_m, 2.307, 0.001);
+  EXPECT_GT(z.wet_m, 0.05);
+  EXPECT_LT(z.wet_m, 0.3);
+  const Atmosphere high = standard_atmosphere(1600.0, 0.7);
+  EXPECT_LT(high.pressure_hpa, 0.85 * a.pressure_hpa);
+}
+
+TEST(Saastamoinen, MappingIsOneAtZenithAndGrowsTowardTheHorizon) {
+  EXPECT_NEAR(tropo_mapping(90.0 * kDeg), 1.001 / std::sqrt(1.002001), 1e-12);
+  EXPECT_NEAR(tropo_mapping(30.0 * kDeg), 2.0, 0.01);
+  EXPECT_GT(tropo_mapping(5.0 * kDeg), 10.0);
+  EXPECT_EQ(troposphere_delay_m(wns::nav::Geodetic{0.6, 0.0, 20000.0}, 0.5), 0.0);
+}
+
+TEST(Weights, LowElevationAndLowCn0AreWeightedDown) {
+  const WeightModel w;
+  const double high = pseudorange_variance_m2(w, 'G', 80.0 * kDeg, 48.0, 2.0, 3.0, 1.0);
+  const double low = pseudorange_variance_m2(w, 'G', 15.0 * kDeg, 48.0, 2.0, 3.0, 1.0);
+  const double weak = pseudorange_variance_m2(w, 'G', 80.0 * kDeg, 35.0, 2.0, 3.0, 1.0);
+  EXPECT_GT(low, high);
+  EXPECT_GT(weak, high);
+}
+
+// Chi-square quantiles at 0.999 (tables): 10.828 (1), 13.816 (2), 20.515 (5), 29.588 (10).
+TEST(ChiSquare, QuantilesMatchTheTables) {
+  EXPECT_NEAR(chi2_quantile(1, 0.999), 10.828, 0.001);
+  EXPECT_NEAR(chi2_quantile(2, 0.999), 13.816, 0.001);
+  EXPECT_NEAR(chi2_quantile(5, 0.999), 20.515, 0.25);
+  EXPECT_NEAR(chi2_quantile(10, 0.999), 29.588, 0.25);
+}
+
+}  // namespace wns::gnss

@@ -1,0 +1,113 @@
+#include "data_files.hpp"
+
+#include <wns/gnss/ephemeris.hpp>
+#include <wns/gnss/rinex_nav.hpp>
+#include <wns/gnss/sp3.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace wns::gnss {
+
+using test::shared_data;
+
+// Broadcast (antenna phase centre) against CODE's final orbit (centre of
+// mass), every GPS satellite at every SP3 epoch (5 min) where a healthy
+// ephemeris with |t - toe| <= 2 h exists. No phase-centre offset is applied
+// to the SP3 positions, so the figure includes the 0.7-1.6 m radial offset
+// between the two reference points; the second figure removes each
+// satellite's mean radial difference (an estimate of that offset) to show
+// the orbit error itself.
+TEST(BroadcastEphemeris, GpsOrbitsAgreeWithThePreciseOrbitWithinTwoMetres) {
+  const NavFile nav = read_rinex_nav(shared_data(test::kBrdc));
+  const Sp3File sp3 = read_sp3(shared_data(test::kSp3));
+  ASSERT_TRUE(nav.errors.empty());
+  ASSERT_TRUE(sp3.errors.empty());
+  ASSERT_EQ(sp3.time_system, "GPS");
+  struct Sum {
+    double d2 = 0.0;
+    double radial = 0.0;
+    double radial2 = 0.0;
+    int n = 0;
+  };
+  std::map<int, Sum> per_sat;
+  double d2 = 0.0;
+  int n = 0;
+  for (const Sp3Record& r : sp3.records) {
+    if (r.system != 'G') continue;
+    const Ephemeris* e = select_ephemeris(nav.ephemerides, 'G', r.prn, r.time);
+    if (!e) continue;
+    const Eigen::Vector3d d = satellite_state(*e, r.time).r_ecef_m - r.r_ecef_m;
+    const double radial = d.dot(r.r_ecef_m.normalized());
+    d2 += d.squaredNorm();
+    ++n;
+    Sum& s = per_sat[r.prn];
+    s.d2 += d.squaredNorm();
+    s.radial += radial;
+    s.radial2 += radial * radial;
+    ++s.n;
+  }
+  ASSERT_GT(n, 2000);
+  ASSERT_EQ(per_sat.size(), 31u);
+  const double rms_m = std::sqrt(d2 / n);
+  double d2_offset_removed = 0.0;
+  for (const auto& [prn, s] : per_sat) d2_offset_removed += s.d2 - s.radial * s.radial / s.n;
+  const double rms_offset_removed_m = std::sqrt(d2_offset_removed / n);
+  std::printf("broadcast vs SP3: 3D RMS %.3f m over %d satellite-epochs (%zu satellites); %.3f m with each "
+              "satellite's mean radial offset removed\n",
+              rms_m, n, per_sat.size(), rms_offset_removed_m);
+  EXPECT_LE(rms_m, 2.0);
+  EXPECT_LT(rms_offset_removed_m, rms_m);
+}
+
+TEST(BroadcastEphemeris, VelocityIsTheDerivativeOfPosition) {
+  const NavFile nav = read_rinex_nav(shared_data(test::kGeonetNav));
+  const Ephemeris& e = nav.ephemerides.front();
+  const SatelliteState s0 = satellite_state(e, e.toe);
+  const SatelliteState s1 = satellite_state(e, add_seconds(e.toe, 1.0));
+  const Eigen::Vector3d mid = 0.5 * (s0.v_ecef_mps + s1.v_ecef_mps);
+  EXPECT_LT((mid - (s1.r_ecef_m - s0.r_ecef_m)).norm(), 1e-3);
+  // GPS orbit: radius about 26,560 km, ECEF speed about 3.9 km/s or less.
+  EXPECT_NEAR(s0.r_ecef_m.norm(), 26.56e6, 0.2e6);
+  EXPECT_LT(s0.v_ecef_mps.norm(), 4.1e3);
+}
+
+TEST(BroadcastEphemeris, ClockHasTheRelativisticTermOfTheOrbit) {
+  const NavFile nav = read_rinex_nav(shared_data(test::kGeonetNav));
+  const Ephemeris& e = nav.ephemerides.front();
+  // |F e sqrt(A)| bounds the periodic term: 4.4428e-10 * 0.00596 * 5153.6 = 13.6 ns.
+  double max_abs = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    max_abs = std::max(max_abs, std::abs(satellite_state(e, add_seconds(e.toe, 1000.0 * k)).relativistic_s));
+  }
+  EXPECT_LE(max_abs, 4.442807633e-10 * e.e * e.sqrt_a_sqrtm + 1e-15);
+  EXPECT_GT(max_abs, 0.5 * 4.442807633e-10 * e.e * e.sqrt_a_sqrtm);
+}
+
+TEST(BroadcastEphemeris, TransmissionTimeSatisfiesThePseudorangeEquation) {
+  const NavFile nav = read_rinex_nav(shared_data(test::kGeonetNav));
+  const Ephemeris& e = nav.ephemerides.front();
+  const GpsTime t_rx = add_seconds(e.toe, 600.0);
+  const double p_m = 2.2e7;
+  GpsTime t_tx;
+  const SatelliteState s = state_at_transmission(e, t_rx, p_m, &t_tx);
+  // t_tx = t_rx - P / c - dt_sv(t_tx), to 0.1 ns (3 cm; a time of week near 5e5 s holds ~1e-10 s in a double).
+  EXPECT_NEAR(seconds_between(t_rx, t_tx), p_m / 299792458.0 + s.clock_s, 1e-10);
+}
+
+TEST(EphemerisSelection, TheNearestHealthyToeWithinTwoHoursIsChosen) {
+  const NavFile nav = read_rinex_nav(shared_data(test::kGeonetNav));
+  const GpsTime t = gps_time_from_calendar({2005, 4, 2, 0, 30, 0.0});
+  const Ephemeris* e = select_ephemeris(nav.ephemerides, 'G', 3, t);
+  ASSERT_NE(e, nullptr);
+  EXPECT_DOUBLE_EQ(e->toe_sow_s, 518400.0);  // 00:00 rather than 02:00
+  std::vector<Ephemeris> unhealthy = {*e};
+  unhealthy[0].health = 1;
+  EXPECT_EQ(select_ephemeris(unhealthy, 'G', 3, t), nullptr);
+  EXPECT_EQ(select_ephemeris(nav.ephemerides, 'G', 3, add_seconds(t, 3.0 * 86400.0)), nullptr);  // no toe within 2 h
+}
+
+}  // namespace wns::gnss
