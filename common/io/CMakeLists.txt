@@ -34,6 +34,7 @@ add_library(wns_io
   src/outlet.cpp
   src/replay_clock.cpp
   src/sample_check.cpp
+  src/tcp_connection.cpp
   src/serial_source.cpp
   src/tcp_source.cpp
   src/udp_source.cpp)
