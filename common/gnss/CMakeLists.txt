@@ -12,6 +12,7 @@ add_library(wns_gnss
   src/spp_fde.cpp
   src/pos_writer.cpp
   src/sp3.cpp
-  src/spp_run.cpp)
+  src/spp_run.cpp
+  src/ubx.cpp)
 target_include_directories(wns_gnss PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_gnss PUBLIC wns_nav Eigen3::Eigen PRIVATE wns_warnings)

@@ -4,7 +4,8 @@ add_executable(test_gnss_decoders
   test_gnss_time.cpp
   test_rinex_obs.cpp
   test_rinex_nav.cpp
-  test_pos_writer.cpp)
+  test_pos_writer.cpp
+  test_ubx.cpp)
 target_link_libraries(test_gnss_decoders PRIVATE wns_gnss wns_test_support wns_warnings)
 gtest_discover_tests(test_gnss_decoders PROPERTIES TIMEOUT 30)
 

@@ -1,0 +1,86 @@
+// u-blox UBX binary protocol: framing with the 8-bit Fletcher checksum,
+// RXM-RAWX raw measurements and NAV-PVT (u-blox 8/9 interface descriptions).
+// Bytes outside frames (interleaved NMEA, noise) are skipped and counted.
+#pragma once
+
+#include "wns/gnss/diagnostics.hpp"
+#include "wns/gnss/gnss_time.hpp"
+#include "wns/gnss/rinex_obs.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wns::gnss {
+
+struct UbxFrame {
+  std::uint8_t msg_class = 0;
+  std::uint8_t msg_id = 0;
+  long offset = 0;  ///< byte offset of the sync characters
+  std::vector<std::uint8_t> payload;
+};
+
+struct UbxStream {
+  std::vector<UbxFrame> frames;
+  long bytes_outside_frames = 0;
+  std::vector<ParseError> errors;  ///< line = byte offset
+};
+
+/// Splits a byte stream into checked frames; a frame with a bad checksum or
+/// cut by the end of the data is reported and dropped, and the search for the
+/// next frame resumes one byte after its sync characters.
+UbxStream split_ubx(const std::vector<std::uint8_t>& bytes, const std::string& name);
+UbxStream read_ubx(const std::string& path);
+
+/// Fletcher checksum over class, id, length and payload (UBX protocol 3.4).
+void ubx_checksum(const std::uint8_t* data, std::size_t n, std::uint8_t& ck_a, std::uint8_t& ck_b);
+
+struct RawxMeasurement {
+  char system = 'G';          ///< from gnssId: 0 G, 1 S, 2 E, 3 C, 5 J, 6 R
+  int prn = 0;                ///< svId
+  int signal_id = 0;          ///< sigId
+  int glonass_frequency = 0;  ///< freqId - 7
+  double pseudorange_m = 0.0;
+  double carrier_phase_cycles = 0.0;
+  double doppler_hz = 0.0;
+  double cn0_dbhz = 0.0;
+  double lock_time_s = 0.0;
+  double pseudorange_sigma_m = 0.0;  ///< 0.01 * 2^n
+  bool pseudorange_valid = false;    ///< trkStat bit 0
+  bool carrier_phase_valid = false;  ///< trkStat bit 1
+  bool half_cycle_valid = false;     ///< trkStat bit 2
+};
+
+struct RawxEpoch {
+  GpsTime time;      ///< receiver time (rcvTow, week)
+  int leap_seconds = 0;
+  bool leap_seconds_valid = false;
+  bool clock_reset = false;
+  std::vector<RawxMeasurement> measurements;
+};
+
+struct NavPvt {
+  std::uint32_t itow_ms = 0;
+  CalendarTime utc;
+  int fix_type = 0;  ///< 0 none, 2 2D, 3 3D, ...
+  bool gnss_fix_ok = false;
+  int satellites = 0;
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double height_m = 0.0;  ///< above the ellipsoid
+  double h_acc_m = 0.0;
+  double v_acc_m = 0.0;
+  double vel_ned_mps[3] = {0.0, 0.0, 0.0};
+};
+
+/// Decoders of one payload; false with the reason in error when the length does not fit.
+bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error);
+bool decode_nav_pvt(const UbxFrame& f, NavPvt& out, std::string& error);
+
+/// RINEX-style observation codes of a RAWX signal ("1C", "2L", "7Q" ...), empty when unknown.
+std::string rawx_signal_code(char system, int signal_id);
+
+/// An observation epoch with code (valid only), Doppler and C/N0 per signal.
+ObsEpoch obs_epoch_from_rawx(const RawxEpoch& rawx);
+
+}  // namespace wns::gnss

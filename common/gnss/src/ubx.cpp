@@ -1,0 +1,209 @@
+#include "wns/gnss/ubx.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace wns::gnss {
+
+namespace {
+
+constexpr std::uint8_t kSync1 = 0xB5;
+constexpr std::uint8_t kSync2 = 0x62;
+constexpr std::size_t kMaxPayload = 8192;  // larger lengths are taken as a corrupted header
+
+template <typename T>
+T read_le(const std::vector<std::uint8_t>& p, std::size_t at) {
+  T v;
+  std::memcpy(&v, p.data() + at, sizeof(T));  // UBX is little-endian, as the supported hosts are
+  return v;
+}
+
+char system_of(int gnss_id) {
+  switch (gnss_id) {
+    case 0: return 'G';
+    case 1: return 'S';
+    case 2: return 'E';
+    case 3: return 'C';
+    case 5: return 'J';
+    case 6: return 'R';
+    default: return '?';
+  }
+}
+
+}  // namespace
+
+void ubx_checksum(const std::uint8_t* data, std::size_t n, std::uint8_t& ck_a, std::uint8_t& ck_b) {
+  unsigned a = 0;
+  unsigned b = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a = (a + data[i]) & 0xFF;
+    b = (b + a) & 0xFF;
+  }
+  ck_a = static_cast<std::uint8_t>(a);
+  ck_b = static_cast<std::uint8_t>(b);
+}
+
+UbxStream split_ubx(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  UbxStream out;
+  std::size_t i = 0;
+  const std::size_t n = bytes.size();
+  while (i < n) {
+    if (bytes[i] != kSync1 || i + 1 >= n || bytes[i + 1] != kSync2) {
+      if (!(bytes[i] == kSync1 && i + 1 >= n)) {
+        ++out.bytes_outside_frames;
+        ++i;
+        continue;
+      }
+    }
+    const long offset = static_cast<long>(i);
+    if (i + 6 > n) {
+      out.errors.push_back(ParseError{name, offset, "data ends inside a UBX header; frame dropped"});
+      break;
+    }
+    const std::size_t len = static_cast<std::size_t>(bytes[i + 4]) | (static_cast<std::size_t>(bytes[i + 5]) << 8);
+    if (len > kMaxPayload) {
+      out.errors.push_back(ParseError{name, offset, "UBX length " + std::to_string(len) + " too large; resyncing"});
+      i += 1;
+      continue;
+    }
+    if (i + 8 + len > n) {
+      out.errors.push_back(ParseError{name, offset, "data ends inside a UBX frame (" + std::to_string(n - i) + " of " +
+                                                        std::to_string(len + 8) + " bytes); frame dropped"});
+      break;
+    }
+    std::uint8_t a = 0;
+    std::uint8_t b = 0;
+    ubx_checksum(bytes.data() + i + 2, 4 + len, a, b);
+    if (a != bytes[i + 6 + len] || b != bytes[i + 7 + len]) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "UBX checksum mismatch in class 0x%02X id 0x%02X; frame dropped", bytes[i + 2],
+                    bytes[i + 3]);
+      out.errors.push_back(ParseError{name, offset, buf});
+      i += 1;
+      continue;
+    }
+    UbxFrame f;
+    f.msg_class = bytes[i + 2];
+    f.msg_id = bytes[i + 3];
+    f.offset = offset;
+    f.payload.assign(bytes.begin() + static_cast<long>(i + 6), bytes.begin() + static_cast<long>(i + 6 + len));
+    out.frames.push_back(std::move(f));
+    i += 8 + len;
+  }
+  return out;
+}
+
+UbxStream read_ubx(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    UbxStream out;
+    out.errors.push_back(ParseError{path, 0, "cannot open file"});
+    return out;
+  }
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return split_ubx(bytes, path);
+}
+
+bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error) {
+  const std::vector<std::uint8_t>& p = f.payload;
+  if (f.msg_class != 0x02 || f.msg_id != 0x15) {
+    error = "not RXM-RAWX";
+    return false;
+  }
+  if (p.size() < 16) {
+    error = "RXM-RAWX shorter than its 16-byte header";
+    return false;
+  }
+  const std::size_t num = p[11];
+  if (p.size() != 16 + 32 * num) {
+    error = "RXM-RAWX length " + std::to_string(p.size()) + " does not match " + std::to_string(num) + " measurements";
+    return false;
+  }
+  out = RawxEpoch();
+  out.time = add_seconds(GpsTime{read_le<std::uint16_t>(p, 8), 0.0}, read_le<double>(p, 0));
+  out.leap_seconds = static_cast<std::int8_t>(p[10]);
+  out.leap_seconds_valid = (p[12] & 0x01) != 0;
+  out.clock_reset = (p[12] & 0x02) != 0;
+  for (std::size_t k = 0; k < num; ++k) {
+    const std::size_t o = 16 + 32 * k;
+    RawxMeasurement m;
+    m.pseudorange_m = read_le<double>(p, o);
+    m.carrier_phase_cycles = read_le<double>(p, o + 8);
+    m.doppler_hz = read_le<float>(p, o + 16);
+    m.system = system_of(p[o + 20]);
+    m.prn = p[o + 21];
+    m.signal_id = p[o + 22];
+    m.glonass_frequency = static_cast<int>(p[o + 23]) - 7;
+    m.lock_time_s = read_le<std::uint16_t>(p, o + 24) * 1e-3;
+    m.cn0_dbhz = p[o + 26];
+    m.pseudorange_sigma_m = 0.01 * std::pow(2.0, p[o + 27] & 0x0F);
+    const std::uint8_t trk = p[o + 30];
+    m.pseudorange_valid = (trk & 0x01) != 0;
+    m.carrier_phase_valid = (trk & 0x02) != 0;
+    m.half_cycle_valid = (trk & 0x04) != 0;
+    out.measurements.push_back(m);
+  }
+  return true;
+}
+
+bool decode_nav_pvt(const UbxFrame& f, NavPvt& out, std::string& error) {
+  const std::vector<std::uint8_t>& p = f.payload;
+  if (f.msg_class != 0x01 || f.msg_id != 0x07) {
+    error = "not NAV-PVT";
+    return false;
+  }
+  if (p.size() != 92) {
+    error = "NAV-PVT length " + std::to_string(p.size()) + " is not 92";
+    return false;
+  }
+  out = NavPvt();
+  out.itow_ms = read_le<std::uint32_t>(p, 0);
+  out.utc = CalendarTime{read_le<std::uint16_t>(p, 4), p[6], p[7], p[8], p[9],
+                         p[10] + read_le<std::int32_t>(p, 16) * 1e-9};
+  out.fix_type = p[20];
+  out.gnss_fix_ok = (p[21] & 0x01) != 0;
+  out.satellites = p[23];
+  out.lon_deg = read_le<std::int32_t>(p, 24) * 1e-7;
+  out.lat_deg = read_le<std::int32_t>(p, 28) * 1e-7;
+  out.height_m = read_le<std::int32_t>(p, 32) * 1e-3;
+  out.h_acc_m = read_le<std::uint32_t>(p, 40) * 1e-3;
+  out.v_acc_m = read_le<std::uint32_t>(p, 44) * 1e-3;
+  for (int k = 0; k < 3; ++k) out.vel_ned_mps[k] = read_le<std::int32_t>(p, 48 + 4 * static_cast<std::size_t>(k)) * 1e-3;
+  return true;
+}
+
+std::string rawx_signal_code(char system, int signal_id) {
+  switch (system) {
+    case 'G': return signal_id == 0 ? "1C" : signal_id == 3 ? "2L" : signal_id == 4 ? "2S" : "";
+    case 'E': return signal_id == 0 ? "1C" : signal_id == 1 ? "1B" : signal_id == 5 ? "7I" : signal_id == 6 ? "7Q" : "";
+    case 'C': return signal_id <= 1 ? "2I" : signal_id <= 3 ? "7I" : "";
+    case 'J': return signal_id == 0 ? "1C" : signal_id == 5 ? "2L" : "";
+    case 'R': return signal_id == 0 ? "1C" : signal_id == 2 ? "2C" : "";
+    default: return "";
+  }
+}
+
+ObsEpoch obs_epoch_from_rawx(const RawxEpoch& rawx) {
+  ObsEpoch e;
+  e.time = rawx.time;
+  for (const RawxMeasurement& m : rawx.measurements) {
+    const std::string code = rawx_signal_code(m.system, m.signal_id);
+    if (code.empty()) continue;
+    ObsSatellite* sat = nullptr;
+    for (ObsSatellite& s : e.satellites) {
+      if (s.system == m.system && s.prn == m.prn) sat = &s;
+    }
+    if (!sat) {
+      e.satellites.push_back(ObsSatellite{m.system, m.prn, {}});
+      sat = &e.satellites.back();
+    }
+    if (m.pseudorange_valid) sat->values.push_back(ObsValue{"C" + code, m.pseudorange_m, 0, 0});
+    sat->values.push_back(ObsValue{"D" + code, m.doppler_hz, 0, 0});
+    sat->values.push_back(ObsValue{"S" + code, m.cn0_dbhz, 0, 0});
+  }
+  return e;
+}
+
+}  // namespace wns::gnss

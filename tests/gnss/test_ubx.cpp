@@ -1,0 +1,121 @@
+#include "data_files.hpp"
+
+#include <wns/gnss/ubx.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+namespace wns::gnss {
+namespace {
+
+const char* kLongmontUbx = "walk-longmont-2025/gnss_1730.ubx";
+
+std::vector<std::uint8_t> file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int count(const UbxStream& s, int cls, int id) {
+  int n = 0;
+  for (const UbxFrame& f : s.frames) n += f.msg_class == cls && f.msg_id == id;
+  return n;
+}
+
+}  // namespace
+
+// CFG-MSG poll for NMEA VTG (class 06 id 01, length 2, payload F0 05), summed by hand:
+// a = 06+01+02+00+F0+05 = FE; b = 06+07+09+09+F9+FE = 416 = 0x16 (mod 256).
+TEST(Ubx, ChecksumIsTheFletcherSumOverClassIdLengthAndPayload) {
+  const std::uint8_t d[] = {0x06, 0x01, 0x02, 0x00, 0xF0, 0x05};
+  std::uint8_t a = 0;
+  std::uint8_t b = 0;
+  ubx_checksum(d, sizeof d, a, b);
+  EXPECT_EQ(a, 0xFE);
+  EXPECT_EQ(b, 0x16);
+}
+
+// The Longmont log: 536 RAWX epochs at 4 Hz from 2025-08-28 17:30:40 GPST
+// (GPS week 2381, Thursday: time of week 4 * 86400 + 63040 s = 408640 s), NMEA in between.
+TEST(Ubx, LongmontLogSplitsIntoCheckedFramesWithKnownEpochs) {
+  const UbxStream s = read_ubx(test::shared_data(kLongmontUbx));
+  EXPECT_TRUE(s.errors.empty()) << (s.errors.empty() ? "" : to_string(s.errors[0]));
+  EXPECT_GT(s.bytes_outside_frames, 0);  // NMEA sentences
+  EXPECT_EQ(count(s, 0x02, 0x15), 536);
+  EXPECT_GT(count(s, 0x02, 0x13), 0);  // RXM-SFRBX
+  EXPECT_GT(count(s, 0x01, 0x07), 0);  // NAV-PVT
+  RawxEpoch first;
+  bool found = false;
+  for (const UbxFrame& f : s.frames) {
+    std::string err;
+    if (f.msg_class == 0x02 && f.msg_id == 0x15) {
+      ASSERT_TRUE(decode_rawx(f, first, err)) << err;
+      found = true;
+      break;
+    }
+  }
+  ASSERT_TRUE(found);
+  EXPECT_EQ(first.time.week, 2381);
+  EXPECT_NEAR(first.time.tow_s, 408640.0, 1.0);
+  EXPECT_EQ(first.leap_seconds, 18);
+  ASSERT_FALSE(first.measurements.empty());
+  for (const RawxMeasurement& m : first.measurements) {
+    if (!m.pseudorange_valid) continue;
+    EXPECT_GT(m.pseudorange_m, 1.8e7);
+    EXPECT_LT(m.pseudorange_m, 4.5e7);
+    EXPECT_GT(m.cn0_dbhz, 10.0);
+  }
+  // NAV-PVT: the receiver's own fix near the walk (40.0967 N, 105.1472 W, 1601 m).
+  for (const UbxFrame& f : s.frames) {
+    if (f.msg_class != 0x01 || f.msg_id != 0x07) continue;
+    NavPvt pvt;
+    std::string err;
+    ASSERT_TRUE(decode_nav_pvt(f, pvt, err)) << err;
+    if (pvt.fix_type != 3) continue;
+    EXPECT_NEAR(pvt.lat_deg, 40.0967, 0.001);
+    EXPECT_NEAR(pvt.lon_deg, -105.1472, 0.001);
+    EXPECT_NEAR(pvt.height_m, 1601.0, 50.0);  // the first 3D fix of a cold start: 1580 m
+    EXPECT_EQ(pvt.utc.year, 2025);
+    break;
+  }
+}
+
+TEST(Ubx, ACorruptedByteLosesOnlyItsFrame) {
+  std::vector<std::uint8_t> bytes = file_bytes(test::shared_data(kLongmontUbx));
+  const UbxStream full = split_ubx(bytes, "walk.ubx");
+  const UbxFrame& victim = full.frames[100];
+  bytes[static_cast<std::size_t>(victim.offset) + 6 + victim.payload.size() / 2] ^= 0x5A;
+  const UbxStream s = split_ubx(bytes, "walk.ubx");
+  ASSERT_EQ(s.errors.size(), 1u);
+  EXPECT_EQ(s.errors[0].line, victim.offset);
+  EXPECT_NE(s.errors[0].message.find("checksum"), std::string::npos);
+  EXPECT_EQ(s.frames.size(), full.frames.size() - 1);
+  EXPECT_EQ(s.frames[100].offset, full.frames[101].offset);
+}
+
+TEST(Ubx, TruncationKeepsEveryFrameBeforeTheCut) {
+  std::vector<std::uint8_t> bytes = file_bytes(test::shared_data(kLongmontUbx));
+  const UbxStream full = split_ubx(bytes, "walk.ubx");
+  const UbxFrame& cut_in = full.frames[500];
+  bytes.resize(static_cast<std::size_t>(cut_in.offset) + 10);
+  const UbxStream s = split_ubx(bytes, "walk.ubx");
+  EXPECT_EQ(s.frames.size(), 500u);
+  ASSERT_EQ(s.errors.size(), 1u);
+  EXPECT_EQ(s.errors[0].line, cut_in.offset);
+  EXPECT_NE(s.errors[0].message.find("frame dropped"), std::string::npos);
+}
+
+TEST(Ubx, RawxOfTheWrongLengthIsRejectedWithTheReason) {
+  UbxFrame f;
+  f.msg_class = 0x02;
+  f.msg_id = 0x15;
+  f.payload.assign(16 + 31, 0);
+  f.payload[11] = 1;
+  RawxEpoch e;
+  std::string err;
+  EXPECT_FALSE(decode_rawx(f, e, err));
+  EXPECT_NE(err.find("does not match 1 measurements"), std::string::npos);
+}
+
+}  // namespace wns::gnss
