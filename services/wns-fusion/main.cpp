@@ -103,6 +103,7 @@ class FusionNode {
       if (!problem.empty()) {
         ++counters_.rejected;
         log_warn("step from " + id + " rejected: " + problem);
+        engine_.reject(id, true, "malformed step: " + problem);
         continue;
       }
       ++counters_.steps;
@@ -122,6 +123,7 @@ class FusionNode {
       if (!problem.empty()) {
         ++counters_.rejected;
         log_warn("GNSS epoch from " + id + " rejected: " + problem);
+        engine_.reject(id, false, "malformed epoch: " + problem);
         continue;
       }
       ++counters_.epochs;

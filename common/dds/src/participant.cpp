@@ -55,7 +55,13 @@ Participant::~Participant() {
 }
 
 void Participant::register_type(fdds::TypeSupport type) {
-  type.get()->auto_fill_type_object(true);
+  // The type information (type identifiers) goes out with every endpoint, so
+  // tools find the types through the type lookup service. The full type
+  // object is not sent: Fast DDS 2.9 builds a dynamic type from a received
+  // type object in its transport threads without locking its type factory,
+  // and two threads doing so at once crashed our processes at discovery
+  // (seen in the system tests, backtrace in TypeObjectFactory::add_type_identifier).
+  type.get()->auto_fill_type_object(false);
   type.get()->auto_fill_type_information(true);
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot register the DDS type " + type.get_type_name());

@@ -169,6 +169,12 @@ Mode Wearer::mode() const {
   return Mode::kTightlyCoupled;
 }
 
+void Wearer::reject(bool is_step, const std::string& why) {
+  if (is_step) ++counters_.steps_rejected;
+  else ++counters_.epochs_rejected;
+  counters_.last_warning = why;
+}
+
 Status Wearer::status() {
   Status s = counters_;
   s.t_s = latest_t_s_;
@@ -216,6 +222,10 @@ std::vector<Status> Engine::status() {
   std::vector<Status> out;
   for (auto& [id, w] : wearers_) out.push_back(w->status());
   return out;
+}
+
+void Engine::reject(const std::string& device_id, bool is_step, const std::string& why) {
+  if (Wearer* w = wearer(device_id)) w->reject(is_step, why);
 }
 
 const Wearer* Engine::find(const std::string& device_id) const {

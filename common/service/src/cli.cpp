@@ -81,6 +81,7 @@ int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& confi
     std::cerr << spec.name << ": " << e.what() << "\n";
     return kExitConfig;
   }
+  install_crash_handler();
   LogLevel level = LogLevel::kInfo;
   parse_log_level(config.get_string("log.level"), level);
   set_log_level(level);

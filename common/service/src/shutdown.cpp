@@ -1,7 +1,9 @@
 #include "wns/service/shutdown.hpp"
 
 #include <csignal>
+#include <execinfo.h>
 #include <pthread.h>
+#include <unistd.h>
 
 namespace wns::service {
 
@@ -15,6 +17,22 @@ sigset_t stop_signals() {
   return set;
 }
 }  // namespace
+
+namespace {
+void on_crash(int sig) {
+  void* frames[64];
+  const int n = backtrace(frames, 64);
+  const char header[] = "fatal signal, backtrace:\n";
+  (void)!write(STDERR_FILENO, header, sizeof header - 1);
+  backtrace_symbols_fd(frames, n, STDERR_FILENO);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+}  // namespace
+
+void install_crash_handler() {
+  for (int sig : {SIGSEGV, SIGBUS, SIGABRT}) signal(sig, on_crash);
+}
 
 ShutdownSignals::ShutdownSignals(std::function<void(int)> on_signal) : on_signal_(std::move(on_signal)) {
   const sigset_t set = stop_signals();

@@ -75,6 +75,8 @@ class Wearer {
   /// Releases every queued input (end of stream).
   std::vector<Pose> flush();
   Status status();
+  /// Counts an input that did not even convert (malformed), with why.
+  void reject(bool is_step, const std::string& why);
 
   bool initialized() const { return filter_ != nullptr; }
   const nav::WnsGpsFilter* filter() const { return filter_.get(); }
@@ -117,6 +119,7 @@ class Engine {
   std::vector<Pose> add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch);
   std::vector<Pose> flush();
   std::vector<Status> status();
+  void reject(const std::string& device_id, bool is_step, const std::string& why);
   std::size_t wearers() const { return wearers_.size(); }
   const Wearer* find(const std::string& device_id) const;
   /// Inputs refused because max_wearers was reached.

@@ -23,6 +23,9 @@ class ShutdownSignals {
   volatile int received_ = 0;
 };
 
+/// On SIGSEGV, SIGBUS or SIGABRT, writes a backtrace to stderr before dying.
+void install_crash_handler();
+
 /// Exit statuses shared by the services.
 enum ExitCode : int {
   kExitOk = 0,

@@ -1,0 +1,15 @@
+# Multi-process tests: the real services over loopback DDS, each in its own
+# network namespace, each bounded in time.
+add_executable(inject_bad inject_bad.cpp)
+target_link_libraries(inject_bad PRIVATE wns_dds wns_sim wns_warnings)
+target_compile_definitions(inject_bad PRIVATE
+  WNS_QOS_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/wns-qos.xml"
+  WNS_LOOPBACK_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/loopback.xml")
+
+set(shared ${CMAKE_SOURCE_DIR}/../shared)
+foreach(name one_wearer_paper_b twenty_wearers late_joiner gnss_restart bad_samples)
+  add_test(NAME system.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh
+            ${CMAKE_BINARY_DIR}/bin ${shared})
+  set_tests_properties(system.${name} PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+endforeach()

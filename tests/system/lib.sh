@@ -1,0 +1,27 @@
+# Shared helpers of the multi-process tests. Each test runs inside its own
+# network namespace (run_in_netns.sh) with the loopback-only DDS profile.
+set -euo pipefail
+BIN=${BIN:?}
+SHARED=${SHARED:?}
+WORK=$(mktemp -d /tmp/wns-system.XXXXXX)
+PIDS=()
+cleanup() {
+  for p in "${PIDS[@]}"; do kill "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  if [ "${KEEP_WORK:-0}" != "1" ]; then rm -rf "$WORK"; fi
+}
+trap cleanup EXIT
+fail() {
+  echo "FAIL: $*" >&2
+  cat "$WORK/pids.txt" >&2
+  for f in "$WORK"/*.log; do echo "--- $f" >&2; tail -n 15 "$f" >&2; done
+  exit 1
+}
+start() {  # start NAME COMMAND...: runs in the background, logs to $WORK/NAME.log
+  local name=$1; shift
+  "$@" > "$WORK/$name.out" 2> "$WORK/$name.log" &
+  PIDS+=($!)
+  eval "PID_${name//-/_}=$!"
+  echo "$! $name" >> "$WORK/pids.txt"
+}
+start_at() { echo $(( $(date +%s) + ${1:-3} )); }
