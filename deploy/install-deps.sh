@@ -6,6 +6,9 @@ packages=(
   libeigen3-dev libgeographiclib-dev nlohmann-json3-dev libboost-dev
   googletest libgtest-dev libbenchmark-dev
   gnuplot-nox
+  libfastrtps-dev fastddsgen fastdds-tools default-jre-headless
+  libprotobuf-dev protobuf-compiler libboost-system-dev
+  iproute2 util-linux
 )
 missing=()
 for p in "${packages[@]}"; do
