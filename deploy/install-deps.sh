@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libgeographiclib-dev nlohmann-json3-dev libboost-dev
   googletest libgtest-dev libbenchmark-dev
   gnuplot-nox
-  libfastrtps-dev fastddsgen fastdds-tools default-jre-headless
+  libfastrtps-dev fastddsgen fastdds-tools
   libprotobuf-dev protobuf-compiler libboost-system-dev
   iproute2 util-linux
 )
