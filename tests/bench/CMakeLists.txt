@@ -1,3 +1,9 @@
 add_executable(bench_nav bench_nav.cpp)
 target_link_libraries(bench_nav PRIVATE wns_sim wns_nav benchmark::benchmark wns_warnings)
 target_compile_definitions(bench_nav PRIVATE WNS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+
+add_executable(bench_pipeline bench_pipeline.cpp)
+target_link_libraries(bench_pipeline PRIVATE wns_dds wns_sim wns_warnings)
+target_compile_definitions(bench_pipeline PRIVATE
+  WNS_QOS_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/wns-qos.xml"
+  WNS_LOOPBACK_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/loopback.xml")
