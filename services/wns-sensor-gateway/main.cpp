@@ -1,7 +1,10 @@
 // wns-sensor-gateway: runs the WNS front end on a wearer's IMU and publishes
 // its IMU batches (wns_imu_batch) and detected steps (wns_step_event), keyed
 // by the device id. Inputs: simulated wearers driven by a wns-scenario/1
-// file (their step events), or a CSV file replayed through the front end.
+// file (their step events), or wearable devices over serial, UDP or TCP
+// (delimited Protobuf ImuBatch frames, idl/wearable_imu.proto) or a CSV file,
+// through one WNS front end per device.
+#include "device_input.hpp"
 #include "sim_source.hpp"
 
 #include "wns/dds/convert.hpp"
@@ -12,7 +15,9 @@
 #include "wns/service/shutdown.hpp"
 
 #include <iostream>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 using namespace wns;
@@ -21,17 +26,59 @@ int main(int argc, char** argv) {
   service::Config config;
   service::add_common_keys(config);
   gateway::add_sim_keys(config);
-  config.add_string("input.kind", "sim", "sim (simulated wearers' step events)",
-                    [](const std::string& v) { return v == "sim" ? "" : "must be sim"; });
+  config.add_string("input.kind", "sim", "sim (simulated wearers' step events), udp, tcp, serial or csv",
+                    [](const std::string& v) {
+                      return v == "sim" || v == "udp" || v == "tcp" || v == "serial" || v == "csv"
+                                 ? ""
+                                 : "must be sim, udp, tcp, serial or csv";
+                    });
+  sensor_gateway::add_device_keys(config);
   config.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last step, wait this long before leaving");
   const service::CliSpec spec{"wns-sensor-gateway",
                               "Publishes each wearer's IMU batches and detected steps.",
-                              {{"--scenario", "sim.scenario"},
+                              {{"--input", "input.kind"},
+                               {"--udp-port", "udp.port"},
+                               {"--csv", "csv.path"},
+                               {"--scenario", "sim.scenario"},
                                {"--wearers", "sim.wearers"},
                                {"--rate", "sim.rate"},
                                {"--start-at", "sim.start_unix_s"}}};
   const int parsed = service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
+
+  if (config.get_string("input.kind") != "sim") {
+    try {
+      sensor_gateway::check_device_keys(config);
+    } catch (const service::ConfigError& e) {
+      std::cerr << "wns-sensor-gateway: " << e.what() << "\n";
+      return service::kExitConfig;
+    }
+    std::function<void()> stop_input;
+    std::mutex stop_mutex;
+    bool stop_requested = false;
+    service::ShutdownSignals device_signals([&](int sig) {
+      service::log_info("signal " + std::to_string(sig) + ": stopping");
+      const std::lock_guard<std::mutex> lock(stop_mutex);
+      stop_requested = true;
+      if (stop_input) stop_input();
+    });
+    try {
+      wns::dds::Participant participant(wns::dds::dds_options(config));
+      auto* imu = participant.writer(wns::dds::topic::kImu, wns::dds::imu_type(), "imu_writer");
+      auto* steps = participant.writer(wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer");
+      return sensor_gateway::run_device_input(config, imu, steps, [&](std::function<void()> stop) {
+        const std::lock_guard<std::mutex> lock(stop_mutex);
+        stop_input = std::move(stop);
+        if (stop_requested) stop_input();
+      });
+    } catch (const wns::dds::DdsError& e) {
+      service::log_error(e.what());
+      return service::kExitDds;
+    } catch (const service::ConfigError& e) {
+      std::cerr << "wns-sensor-gateway: " << e.what() << "\n";
+      return service::kExitConfig;
+    }
+  }
 
   gateway::SimSetup setup;
   try {
