@@ -13,6 +13,9 @@ add_library(wns_gnss
   src/pos_writer.cpp
   src/sp3.cpp
   src/spp_run.cpp
-  src/ubx.cpp)
+  src/ubx.cpp
+  src/lnav.cpp
+  src/ubx_nav.cpp
+  src/pos_reader.cpp)
 target_include_directories(wns_gnss PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_gnss PUBLIC wns_nav Eigen3::Eigen PRIVATE wns_warnings)

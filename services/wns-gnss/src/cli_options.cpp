@@ -13,8 +13,10 @@ bool to_double(const std::string& s, double& v) {
 }  // namespace
 
 std::string usage() {
-  return "usage: wns-gnss --rinex OBS NAV [--mode spp] [--systems G,E] [--elevation-mask DEG]\n"
-         "                --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header] [--keep-failed-chi2]\n";
+  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE) [--mode spp] [--systems G,E] [--elevation-mask DEG]\n"
+         "                --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header] [--reference REF.pos]\n"
+         "                [--keep-failed-chi2]\n"
+         "  --reference: horizontal statistics against the Q = 1 epochs of an RTKLIB .pos file\n";
 }
 
 std::optional<Options> parse_options(int argc, char** argv, std::string& error) {
@@ -35,6 +37,9 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
     } else if (a == "--ubx") {
       if (!need(i, 1, a)) return std::nullopt;
       o.ubx_path = argv[++i];
+    } else if (a == "--reference") {
+      if (!need(i, 1, a)) return std::nullopt;
+      o.reference_path = argv[++i];
     } else if (a == "--mode") {
       if (!need(i, 1, a)) return std::nullopt;
       o.mode = argv[++i];
@@ -91,12 +96,12 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       return std::nullopt;
     }
   }
-  if (o.obs_path.empty() && o.ubx_path.empty()) {
-    error = "--rinex OBS NAV is required";
+  if (o.obs_path.empty() == o.ubx_path.empty()) {
+    error = "exactly one of --rinex OBS NAV and --ubx FILE is required";
     return std::nullopt;
   }
-  if (!o.ubx_path.empty()) {
-    error = "--ubx: UBX input is not implemented yet";
+  if (o.truth_from_header && !o.ubx_path.empty()) {
+    error = "--truth header: a UBX log has no header position";
     return std::nullopt;
   }
   if (o.out_path.empty()) {

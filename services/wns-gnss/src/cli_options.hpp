@@ -15,6 +15,7 @@ struct Options {
   std::string mode = "spp";
   std::string systems = "G";
   std::string out_path;
+  std::string reference_path;  ///< RTKLIB .pos whose Q = 1 epochs are the truth, empty when none
   bool truth_from_header = false;
   bool has_truth = false;
   double truth_lat_deg = 0.0;

@@ -2,8 +2,10 @@
 // accuracy statistics against a truth position.
 #include "cli_options.hpp"
 
+#include <wns/gnss/pos_reader.hpp>
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/gnss/spp_run.hpp>
+#include <wns/gnss/ubx_nav.hpp>
 #include <wns/nav/geodesy.hpp>
 
 #include <cstdio>
@@ -35,16 +37,37 @@ int main(int argc, char** argv) {
     std::cerr << cli::usage();
     return error.empty() ? 0 : 2;
   }
-  const ObsFile obs = read_rinex_obs(opt->obs_path);
-  const NavFile nav = read_rinex_nav(opt->nav_path);
-  report_errors(obs.errors);
-  report_errors(nav.errors);
+  ObsFile obs;
+  NavFile nav;
+  std::string obs_name = opt->obs_path;
+  std::string nav_name = opt->nav_path;
+  if (!opt->ubx_path.empty()) {
+    const UbxLog log = read_ubx_log(opt->ubx_path);
+    report_errors(log.errors);
+    const NavDecodeCounters& c = log.counters;
+    std::printf("UBX: %zu RAWX epochs, %zu NAV-PVT, %zu ephemerides; GPS LNAV subframes %d passed parity, %d rejected, "
+                "%d IODC/IODE mismatches; %d other navigation messages not decoded; %d bad payloads\n",
+                log.rawx.size(), log.pvt.size(), log.ephemerides.size(), c.gps_lnav_subframes, c.gps_parity_failures,
+                c.gps_iode_mismatches, c.other_messages, c.rejected_frames);
+    for (const Ephemeris& e : log.ephemerides)
+      std::printf("  ephemeris %c%02d IODE %.0f toe %.0f\n", e.system, e.prn, e.iode, e.toe_sow_s);
+    if (!log.klobuchar_gps.valid)
+      std::printf("UBX: no GPS ionosphere parameters (subframe 4 page 18) in the log; ionosphere not modelled\n");
+    obs = obs_file_from_ubx(log);
+    nav = nav_file_from_ubx(log);
+    obs_name = nav_name = opt->ubx_path;
+  } else {
+    obs = read_rinex_obs(opt->obs_path);
+    nav = read_rinex_nav(opt->nav_path);
+    report_errors(obs.errors);
+    report_errors(nav.errors);
+  }
   if (obs.epochs.empty()) {
-    std::cerr << "wns-gnss: no observation epochs in " << opt->obs_path << "\n";
+    std::cerr << "wns-gnss: no observation epochs in " << obs_name << "\n";
     return 1;
   }
   if (nav.ephemerides.empty()) {
-    std::cerr << "wns-gnss: no ephemerides in " << opt->nav_path << "\n";
+    std::cerr << "wns-gnss: no ephemerides in " << nav_name << "\n";
     return 1;
   }
   SppRunOptions run;
@@ -59,11 +82,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   PosHeader header;
-  header.inputs = {opt->obs_path, opt->nav_path};
+  header.inputs = opt->ubx_path.empty() ? std::vector<std::string>{opt->obs_path, opt->nav_path}
+                                        : std::vector<std::string>{opt->ubx_path};
   header.elevation_mask_deg = opt->elevation_mask_deg;
   header.systems = opt->systems;
   write_pos_header(out, header);
   std::vector<Eigen::Vector3d> positions;
+  std::vector<GpsTime> times;
+  std::vector<wns::nav::Geodetic> track;
   for (const EpochSolution& s : summary.solutions) {
     PosRecord rec;
     rec.time = s.time;
@@ -72,10 +98,20 @@ int main(int argc, char** argv) {
     rec.satellites = s.result.satellites_used;
     write_pos_record(out, rec);
     positions.push_back(s.result.r_ecef_m);
+    times.push_back(s.time);
+    track.push_back(wns::nav::geodetic_from_ecef(s.result.r_ecef_m));
   }
   std::printf("epochs %d, solutions %d, no solution %d, chi-square rejected %d, FDE exclusions %d\n", summary.epochs,
               summary.solved, summary.failed, summary.rejected_chi2, summary.exclusions);
 
+  if (!opt->reference_path.empty()) {
+    const PosFile ref = read_pos(opt->reference_path);
+    report_errors(ref.errors);
+    const TrackErrorStats st = horizontal_errors(times, track, epochs_with_quality(ref, 1));
+    std::printf("against the Q = 1 epochs of %s: horizontal RMS %.3f m, median %.3f m, max %.3f m over %d epochs\n",
+                opt->reference_path.c_str(), st.horizontal_rms_m, st.horizontal_median_m, st.horizontal_max_m,
+                st.epochs);
+  }
   bool has_truth = opt->has_truth;
   Eigen::Vector3d truth = Eigen::Vector3d::Zero();
   if (opt->truth_from_header) {

@@ -1,0 +1,60 @@
+// u-blox RXM-SFRBX (broadcast navigation data) and a whole UBX log read into
+// what positioning needs: raw measurement epochs, broadcast ephemerides,
+// ionosphere parameters and the receiver's own NAV-PVT solutions.
+#pragma once
+
+#include "wns/gnss/diagnostics.hpp"
+#include "wns/gnss/ephemeris.hpp"
+#include "wns/gnss/rinex_nav.hpp"
+#include "wns/gnss/ubx.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wns::gnss {
+
+struct SfrbxMessage {
+  char system = 'G';  ///< from gnssId as in RXM-RAWX
+  int prn = 0;
+  int signal_id = 0;  ///< sigId (the F9 "reserved1" byte); GPS L1 C/A = 0, Galileo E1-B = 1, E5b-I = 5
+  int frequency_id = 0;
+  int channel = 0;
+  int version = 0;
+  std::vector<std::uint32_t> words;
+};
+
+/// Decodes the payload layout of RXM-SFRBX (version 2, u-blox F9 interface description).
+bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error);
+
+struct NavDecodeCounters {
+  int gps_lnav_subframes = 0;   ///< GPS L1 C/A subframes that passed parity
+  int gps_parity_failures = 0;  ///< subframes rejected by a word's parity (or the preamble / subframe id)
+  int gps_iode_mismatches = 0;  ///< completed subframe sets whose IODC/IODE did not match
+  int gal_inav_words = 0;       ///< Galileo I/NAV words accepted
+  int gal_inav_rejected = 0;    ///< Galileo I/NAV pages rejected (CRC, page type, layout)
+  int other_messages = 0;       ///< navigation data of signals not decoded (CNAV, BeiDou, GLONASS ...)
+  int rejected_frames = 0;      ///< RAWX / NAV-PVT / SFRBX payloads that did not decode
+};
+
+struct UbxLog {
+  std::vector<RawxEpoch> rawx;
+  std::vector<NavPvt> pvt;
+  std::vector<Ephemeris> ephemerides;  ///< in the order they were completed
+  KlobucharParameters klobuchar_gps;   ///< valid when subframe 4 page 18 was in the log
+  NavDecodeCounters counters;
+  long bytes_outside_frames = 0;
+  std::vector<ParseError> errors;      ///< framing and decoding errors, with byte offsets
+};
+
+/// Reads every frame of a UBX stream; bad frames and subframes are reported and counted, never repaired.
+UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name);
+UbxLog read_ubx_log(const std::string& path);
+
+/// The log as the RINEX-side structures the single point run takes: one
+/// observation epoch per RAWX epoch (header without a position), and the
+/// decoded ephemerides with the ionosphere parameters (invalid when absent).
+ObsFile obs_file_from_ubx(const UbxLog& log);
+NavFile nav_file_from_ubx(const UbxLog& log);
+
+}  // namespace wns::gnss

@@ -1,0 +1,144 @@
+#include "wns/gnss/ubx_nav.hpp"
+
+#include "wns/gnss/lnav.hpp"
+
+#include <array>
+#include <cstring>
+
+namespace wns::gnss {
+
+namespace {
+
+constexpr std::uint8_t kClassRxm = 0x02;
+constexpr std::uint8_t kIdRawx = 0x15;
+constexpr std::uint8_t kIdSfrbx = 0x13;
+constexpr std::uint8_t kClassNav = 0x01;
+constexpr std::uint8_t kIdPvt = 0x07;
+
+char system_of_gnss_id(int gnss_id) {
+  switch (gnss_id) {
+    case 0: return 'G';
+    case 1: return 'S';
+    case 2: return 'E';
+    case 3: return 'C';
+    case 5: return 'J';
+    case 6: return 'R';
+    default: return '?';
+  }
+}
+
+}  // namespace
+
+bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error) {
+  const std::vector<std::uint8_t>& p = f.payload;
+  if (f.msg_class != kClassRxm || f.msg_id != kIdSfrbx) {
+    error = "not RXM-SFRBX";
+    return false;
+  }
+  if (p.size() < 8) {
+    error = "RXM-SFRBX shorter than its 8-byte header";
+    return false;
+  }
+  const std::size_t num = p[4];
+  if (p.size() != 8 + 4 * num) {
+    error = "RXM-SFRBX length " + std::to_string(p.size()) + " does not match " + std::to_string(num) + " words";
+    return false;
+  }
+  out = SfrbxMessage();
+  out.system = system_of_gnss_id(p[0]);
+  out.prn = p[1];
+  out.signal_id = p[2];
+  out.frequency_id = p[3];
+  out.channel = p[5];
+  out.version = p[6];
+  out.words.resize(num);
+  for (std::size_t k = 0; k < num; ++k) std::memcpy(&out.words[k], p.data() + 8 + 4 * k, 4);  // little-endian host
+  return true;
+}
+
+UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name) {
+  UbxLog log;
+  log.bytes_outside_frames = stream.bytes_outside_frames;
+  log.errors = stream.errors;
+  int reference_week = 0;
+  for (const UbxFrame& f : stream.frames) {
+    RawxEpoch e;
+    std::string err;
+    if (f.msg_class == kClassRxm && f.msg_id == kIdRawx && decode_rawx(f, e, err)) {
+      reference_week = e.time.week;
+      break;
+    }
+  }
+  LnavAssembler gps(reference_week);
+  for (const UbxFrame& f : stream.frames) {
+    std::string err;
+    if (f.msg_class == kClassRxm && f.msg_id == kIdRawx) {
+      RawxEpoch e;
+      if (!decode_rawx(f, e, err)) {
+        ++log.counters.rejected_frames;
+        log.errors.push_back(ParseError{name, f.offset, err + "; epoch dropped"});
+        continue;
+      }
+      gps.set_reference_week(e.time.week);
+      log.rawx.push_back(std::move(e));
+    } else if (f.msg_class == kClassNav && f.msg_id == kIdPvt) {
+      NavPvt pvt;
+      if (!decode_nav_pvt(f, pvt, err)) {
+        ++log.counters.rejected_frames;
+        log.errors.push_back(ParseError{name, f.offset, err + "; solution dropped"});
+        continue;
+      }
+      log.pvt.push_back(pvt);
+    } else if (f.msg_class == kClassRxm && f.msg_id == kIdSfrbx) {
+      SfrbxMessage m;
+      if (!decode_sfrbx(f, m, err)) {
+        ++log.counters.rejected_frames;
+        log.errors.push_back(ParseError{name, f.offset, err + "; subframe dropped"});
+        continue;
+      }
+      if (m.system == 'G' && m.signal_id == 0 && m.words.size() == 10) {
+        std::array<std::uint32_t, 10> w{};
+        std::copy(m.words.begin(), m.words.end(), w.begin());
+        const auto sf = check_lnav_subframe(m.prn, w, err);
+        if (!sf) {
+          ++log.counters.gps_parity_failures;
+          log.errors.push_back(ParseError{name, f.offset, err + "; subframe dropped"});
+          continue;
+        }
+        ++log.counters.gps_lnav_subframes;
+        const int mismatches_before = gps.iode_mismatches();
+        if (auto eph = gps.add(*sf)) log.ephemerides.push_back(*eph);
+        if (gps.iode_mismatches() != mismatches_before) ++log.counters.gps_iode_mismatches;
+      } else {
+        ++log.counters.other_messages;
+      }
+    }
+  }
+  log.klobuchar_gps = gps.klobuchar();
+  return log;
+}
+
+UbxLog read_ubx_log(const std::string& path) {
+  const UbxStream s = read_ubx(path);
+  return decode_ubx_log(s, path);
+}
+
+ObsFile obs_file_from_ubx(const UbxLog& log) {
+  ObsFile f;
+  f.header.version = 3.04;
+  f.header.file_system = 'M';
+  f.header.receiver_type = "u-blox (UBX RXM-RAWX)";
+  f.header.signal_strength_unit = "DBHZ";
+  for (const RawxEpoch& r : log.rawx) f.epochs.push_back(obs_epoch_from_rawx(r));
+  return f;
+}
+
+NavFile nav_file_from_ubx(const UbxLog& log) {
+  NavFile n;
+  n.version = 3.04;
+  n.klobuchar_gps = log.klobuchar_gps;
+  n.ephemerides = log.ephemerides;
+  return n;
+}
+
+}  // namespace wns::gnss
