@@ -2,6 +2,7 @@
 // tightly coupled filter, its baselines and variants.
 #include "compare.hpp"
 #include "plot.hpp"
+#include "wns/sim/raw_imu.hpp"
 #include "wns/sim/report.hpp"
 #include "wns/sim/runner.hpp"
 #include "wns/sim/scenario.hpp"
@@ -18,7 +19,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: wns-sim --scenario FILE [--runs N] [--seed S] [--threads T] --report OUT.json [--plot OUT.png]\n"
+    "usage: wns-sim --scenario FILE [--runs N] [--seed S] [--threads T] [--raw-imu] --report OUT.json [--plot OUT.png]\n"
     "       wns-sim --scenario FILE --compare POSES.jsonl [--filter NAME] [--first-run K] [--seed S] [--plot OUT.png]\n"
     "\n"
     "Runs N Monte Carlo runs (default: the scenario's monte_carlo.runs) of the walk in FILE\n"
@@ -28,6 +29,9 @@ constexpr const char* kUsage =
     "With --compare, scores the poses of a live run (wns-echo --format json) of wearers\n"
     "wearer-000.. (walking runs K, K+1, ..) against their truth, beside the same filter offline\n"
     "and dead reckoning alone, and plots the first wearer's track.\n"
+    "With --raw-imu, every run goes through synthesized waist IMU samples and the WNS front end\n"
+    "(step detection, step length with a Weinberg constant calibrated on a separate walk,\n"
+    "gyro heading) before the filters.\n"
     "\n"
     "exit status: 0 success, 2 bad command line, 3 bad scenario, 4 cannot write an output\n";
 
@@ -40,6 +44,7 @@ struct Args {
   std::string compare;
   std::string filter = "tightly_coupled_multipath";
   std::optional<int> first_run;
+  bool raw_imu = false;
   std::optional<int> runs;
   std::optional<unsigned long long> seed;
   int threads = 0;
@@ -62,6 +67,10 @@ std::optional<Args> parse_args(int argc, char** argv, std::string& error) {
     if (flag == "--help" || flag == "-h") {
       std::cout << kUsage;
       std::exit(kOk);
+    }
+    if (flag == "--raw-imu") {
+      a.raw_imu = true;
+      continue;
     }
     if (flag == "--version") {
       std::cout << "wns-sim 0.1.0\n";
@@ -158,8 +167,19 @@ int main(int argc, char** argv) {
     last_shown = elapsed;
     std::fprintf(stderr, "\rwns-sim: run %d/%d (%.1f s)%s", done, total, elapsed, done == total ? "\n" : "");
   };
-  const wns::sim::MonteCarloResult result =
-      wns::sim::run_monte_carlo(scenario, wns::sim::default_filters(scenario), runs, seed, threads, progress);
+  wns::sim::RunTransform transform;
+  if (args->raw_imu) {
+    const wns::nav::LocalFrame frame(wns::nav::Geodetic{scenario.lat_deg * wns::nav::kDegToRad,
+                                                        scenario.lon_deg * wns::nav::kDegToRad, scenario.height_m});
+    wns::sim::RawImuOptions raw;
+    raw.weinberg_k = wns::sim::calibrate_weinberg_k(scenario, frame, 1000000, seed);
+    std::cout << "raw IMU through the front end, Weinberg k " << raw.weinberg_k << " (calibration walk: run 1000000)\n";
+    transform = [&scenario, raw](const wns::sim::RunData& run, int r) {
+      return wns::sim::with_front_end_steps(scenario, run, r, raw);
+    };
+  }
+  const wns::sim::MonteCarloResult result = wns::sim::run_monte_carlo(
+      scenario, wns::sim::default_filters(scenario), runs, seed, threads, progress, transform);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
   std::cout << wns::sim::summary_table(result);

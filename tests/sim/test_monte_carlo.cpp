@@ -1,5 +1,6 @@
 // The paper's simulations A and B, 100 Monte Carlo runs each, scored against
 // the acceptance figures of the navigation core.
+#include "wns/sim/raw_imu.hpp"
 #include "wns/sim/report.hpp"
 #include "wns/sim/runner.hpp"
 
@@ -144,4 +145,23 @@ TEST(MonteCarlo, TheMultipathVariantNeesIsNearItsBand) {
     EXPECT_GE(*f.nis_mean, 0.85) << which;
     EXPECT_LE(*f.nis_mean, f.nis_band_high) << which;
   }
+}
+
+TEST(MonteCarlo, PaperAFromRawImuThroughTheFrontEndIsWithinTenPercentOfTheStepLevelSimulation) {
+  const sim::Scenario s = sim::load_scenario(test::paper_scenario_path('a'));
+  const nav::LocalFrame frame(nav::Geodetic{s.lat_deg * nav::kDegToRad, s.lon_deg * nav::kDegToRad, s.height_m});
+  sim::RawImuOptions raw;
+  raw.weinberg_k = sim::calibrate_weinberg_k(s, frame, 1000000, s.seed);
+  const sim::RunTransform transform = [&](const sim::RunData& run, int r) {
+    return sim::with_front_end_steps(s, run, r, raw);
+  };
+  std::vector<sim::FilterSetup> paper;
+  for (const sim::FilterSetup& f : sim::default_filters(s)) {
+    if (f.name == "tightly_coupled") paper.push_back(f);
+  }
+  const sim::MonteCarloResult from_raw = sim::run_monte_carlo(s, paper, s.runs, s.seed, 2, {}, transform);
+  const sim::FilterSummary& step_level = filter('a', "tightly_coupled");
+  const sim::FilterSummary& chain = from_raw.filters.front();
+  EXPECT_LE(chain.rms_horizontal_error_m, 1.10 * step_level.rms_horizontal_error_m);
+  EXPECT_LE(chain.max_mean_horizontal_error_m, 1.10 * step_level.max_mean_horizontal_error_m);
 }

@@ -166,7 +166,8 @@ RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::Loca
 }
 
 MonteCarloResult run_monte_carlo(const Scenario& s, const std::vector<FilterSetup>& filters, int runs,
-                                 std::uint64_t seed, int threads, const Progress& progress) {
+                                 std::uint64_t seed, int threads, const Progress& progress,
+                                 const RunTransform& transform) {
   const nav::LocalFrame frame(nav::Geodetic{s.lat_deg * kDegToRad, s.lon_deg * kDegToRad, s.height_m});
   std::vector<std::vector<RunScore>> scores(static_cast<std::size_t>(runs));
   MonteCarloResult result;
@@ -180,7 +181,7 @@ MonteCarloResult run_monte_carlo(const Scenario& s, const std::vector<FilterSetu
   std::vector<double> example_visible_t;
   auto worker = [&]() {
     for (int r = next++; r < runs; r = next++) {
-      const RunData data = generate_run(s, frame, r, seed);
+      const RunData data = transform ? transform(generate_run(s, frame, r, seed), r) : generate_run(s, frame, r, seed);
       std::vector<RunScore>& row = scores[static_cast<std::size_t>(r)];
       for (const FilterSetup& f : filters) row.push_back(run_filter(f, s, frame, data));
       if (r == 0) {
@@ -207,7 +208,8 @@ MonteCarloResult run_monte_carlo(const Scenario& s, const std::vector<FilterSetu
   worker();
   for (std::thread& t : pool) t.join();
 
-  const std::size_t n_steps = scores.front().front().horizontal_error_m.size();
+  std::size_t n_steps = scores.front().front().horizontal_error_m.size();
+  for (const auto& row : scores) n_steps = std::min(n_steps, row.front().horizontal_error_m.size());
   const double n_runs = static_cast<double>(runs);
   for (std::size_t fi = 0; fi < filters.size(); ++fi) {
     FilterSummary sum;
@@ -240,6 +242,11 @@ MonteCarloResult run_monte_carlo(const Scenario& s, const std::vector<FilterSetu
       const double anees = nees / n_runs;
       nees_total += anees;
       if (anees >= sum.nees_band_low && anees <= sum.nees_band_high) ++steps_in_band;
+    }
+    // Steps beyond the shortest run still count in the rms and p95.
+    for (int r = 0; r < runs; ++r) {
+      const RunScore& sc = scores[static_cast<std::size_t>(r)][fi];
+      for (std::size_t k = n_steps; k < sc.horizontal_error_m.size(); ++k) all_h.push_back(sc.horizontal_error_m[k]);
     }
     sum.max_mean_horizontal_error_m =
         *std::max_element(sum.mean_horizontal_error_m.begin(), sum.mean_horizontal_error_m.end());

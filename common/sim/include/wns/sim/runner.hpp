@@ -84,10 +84,15 @@ struct MonteCarloResult {
 };
 
 using Progress = std::function<void(int done, int total)>;
+/// Applied to each generated run before the filters see it (e.g. with_front_end_steps).
+using RunTransform = std::function<RunData(const RunData& run, int run_index)>;
 
 /// Runs every filter on runs 0..runs-1; runs are spread over `threads`
-/// threads, and the result does not depend on their number.
+/// threads, and the result does not depend on their number. Per-step
+/// figures cover the steps every run has (runs differ in length only when
+/// a transform changes their steps).
 MonteCarloResult run_monte_carlo(const Scenario& s, const std::vector<FilterSetup>& filters, int runs,
-                                 std::uint64_t seed, int threads = 1, const Progress& progress = {});
+                                 std::uint64_t seed, int threads = 1, const Progress& progress = {},
+                                 const RunTransform& transform = {});
 
 }  // namespace wns::sim
