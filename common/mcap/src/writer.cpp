@@ -1,0 +1,281 @@
+#include "wns/mcap/writer.hpp"
+
+#include "bytes.hpp"
+#include "wns/mcap/crc32.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+namespace wns::mcap {
+
+using detail::ByteWriter;
+
+namespace {
+
+std::string io_error(const std::string& what, const std::string& path) {
+  return what + " " + path + ": " + std::strerror(errno);
+}
+
+void put_schema(ByteWriter& w, const Schema& s) {
+  const std::size_t r = w.begin_record(Opcode::kSchema);
+  w.u16(s.id);
+  w.str(s.name);
+  w.str(s.encoding);
+  w.str(s.data);  // uint32 length-prefixed bytes, as a string
+  w.end_record(r);
+}
+
+void put_channel(ByteWriter& w, const Channel& c) {
+  const std::size_t r = w.begin_record(Opcode::kChannel);
+  w.u16(c.id);
+  w.u16(c.schema_id);
+  w.str(c.topic);
+  w.str(c.message_encoding);
+  w.string_map(c.metadata);
+  w.end_record(r);
+}
+
+}  // namespace
+
+Writer::Writer(const std::string& path, WriterOptions options)
+    : path_(path), temp_path_(path + options.temp_suffix), options_(std::move(options)) {
+  if (options_.chunk_size_bytes == 0) options_.chunk_size_bytes = 1;
+  file_ = std::fopen(temp_path_.c_str(), "wb");
+  if (file_ == nullptr) throw McapError(ErrorKind::kIo, io_error("cannot create", temp_path_));
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
+  w.raw(kMagic, kMagicSize);
+  const std::size_t r = w.begin_record(Opcode::kHeader);
+  w.str(options_.profile);
+  w.str(options_.library);
+  w.end_record(r);
+  emit(out, true);
+  std::fflush(file_);
+}
+
+Writer::~Writer() {
+  if (file_ == nullptr) return;
+  try {
+    close();
+  } catch (const McapError&) {
+    if (file_ != nullptr) std::fclose(file_);
+    file_ = nullptr;
+  }
+}
+
+void Writer::check_open(const char* what) const {
+  if (file_ == nullptr) throw McapError(ErrorKind::kIo, std::string(what) + " on the closed file " + path_);
+}
+
+void Writer::emit(const std::vector<std::uint8_t>& bytes, bool in_data_section) {
+  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    throw McapError(ErrorKind::kIo, io_error("cannot write", temp_path_));
+  }
+  if (in_data_section) data_crc_ = crc32_update(data_crc_, bytes.data(), bytes.size());
+  offset_ += bytes.size();
+}
+
+std::uint16_t Writer::add_schema(const std::string& name, const std::string& encoding, const std::string& data) {
+  check_open("add_schema");
+  Schema s{static_cast<std::uint16_t>(schemas_.size() + 1), name, encoding, data};
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
+  put_schema(w, s);
+  emit(out, true);
+  schemas_.push_back(std::move(s));
+  return schemas_.back().id;
+}
+
+std::uint16_t Writer::add_channel(std::uint16_t schema_id, const std::string& topic,
+                                  const std::string& message_encoding,
+                                  const std::map<std::string, std::string>& metadata) {
+  check_open("add_channel");
+  if (schema_id > schemas_.size()) {
+    throw McapError(ErrorKind::kBadRecord, "channel " + topic + ": unknown schema id " + std::to_string(schema_id));
+  }
+  Channel c{static_cast<std::uint16_t>(channels_.size()), schema_id, topic, message_encoding, metadata};
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
+  put_channel(w, c);
+  emit(out, true);
+  channels_.push_back(std::move(c));
+  return channels_.back().id;
+}
+
+void Writer::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+                   std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
+  check_open("write");
+  if (channel_id >= channels_.size()) {
+    throw McapError(ErrorKind::kBadRecord, "message on the unknown channel " + std::to_string(channel_id));
+  }
+  if (chunk_records_.empty()) {
+    chunk_start_ns_ = log_time_ns;
+    chunk_end_ns_ = log_time_ns;
+  }
+  chunk_start_ns_ = std::min(chunk_start_ns_, log_time_ns);
+  chunk_end_ns_ = std::max(chunk_end_ns_, log_time_ns);
+  chunk_message_index_[channel_id].emplace_back(log_time_ns, chunk_records_.size());
+  ByteWriter w(chunk_records_);
+  const std::size_t r = w.begin_record(Opcode::kMessage);
+  w.u16(channel_id);
+  w.u32(sequence);
+  w.u64(log_time_ns);
+  w.u64(publish_time_ns);
+  w.raw(data, size);
+  w.end_record(r);
+  if (stats_.message_count == 0) {
+    stats_.message_start_time_ns = log_time_ns;
+    stats_.message_end_time_ns = log_time_ns;
+  }
+  stats_.message_start_time_ns = std::min(stats_.message_start_time_ns, log_time_ns);
+  stats_.message_end_time_ns = std::max(stats_.message_end_time_ns, log_time_ns);
+  ++stats_.message_count;
+  ++stats_.channel_message_counts[channel_id];
+  if (chunk_records_.size() >= options_.chunk_size_bytes) flush_chunk();
+}
+
+void Writer::flush_chunk() {
+  check_open("flush_chunk");
+  if (!chunk_records_.empty()) {
+    const std::vector<std::uint8_t> compressed =
+        compress(options_.compression, chunk_records_.data(), chunk_records_.size(), options_.zstd_level);
+    ChunkIndex index;
+    index.message_start_time_ns = chunk_start_ns_;
+    index.message_end_time_ns = chunk_end_ns_;
+    index.chunk_start_offset = offset_;
+    index.compression = compression_name(options_.compression);
+    index.compressed_size = compressed.size();
+    index.uncompressed_size = chunk_records_.size();
+    std::vector<std::uint8_t> out;
+    out.reserve(compressed.size() + 64);
+    ByteWriter w(out);
+    const std::size_t r = w.begin_record(Opcode::kChunk);
+    w.u64(chunk_start_ns_);
+    w.u64(chunk_end_ns_);
+    w.u64(chunk_records_.size());
+    w.u32(crc32_update(0, chunk_records_.data(), chunk_records_.size()));
+    w.str(index.compression);
+    w.u64(compressed.size());
+    w.raw(compressed.data(), compressed.size());
+    w.end_record(r);
+    index.chunk_length = out.size();
+    // One message index per channel, after the chunk (offsets into the uncompressed records).
+    for (const auto& [channel_id, entries] : chunk_message_index_) {
+      index.message_index_offsets[channel_id] = offset_ + out.size();
+      const std::size_t m = w.begin_record(Opcode::kMessageIndex);
+      w.u16(channel_id);
+      const std::size_t a = w.begin_length32();
+      for (const auto& [t, at] : entries) {
+        w.u64(t);
+        w.u64(at);
+      }
+      w.end_length32(a);
+      w.end_record(m);
+    }
+    index.message_index_length = out.size() - index.chunk_length;
+    emit(out, true);
+    chunk_indexes_.push_back(std::move(index));
+    ++stats_.chunk_count;
+    chunk_records_.clear();
+    chunk_message_index_.clear();
+  }
+  if (std::fflush(file_) != 0) throw McapError(ErrorKind::kIo, io_error("cannot write", temp_path_));
+}
+
+void Writer::close() {
+  check_open("close");
+  flush_chunk();
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
+  std::size_t r = w.begin_record(Opcode::kDataEnd);
+  w.u32(data_crc_);
+  w.end_record(r);
+  emit(out, false);
+
+  // Summary: one group per record kind, then the offsets of the groups.
+  const std::uint64_t summary_start = offset_;
+  std::vector<std::uint8_t> summary;
+  ByteWriter s(summary);
+  struct Group {
+    Opcode op;
+    std::uint64_t start;
+    std::uint64_t length;
+  };
+  std::vector<Group> groups;
+  auto group = [&](Opcode op, auto&& body) {
+    const std::size_t before = summary.size();
+    body();
+    if (summary.size() > before) groups.push_back({op, summary_start + before, summary.size() - before});
+  };
+  group(Opcode::kSchema, [&] {
+    for (const Schema& x : schemas_) put_schema(s, x);
+  });
+  group(Opcode::kChannel, [&] {
+    for (const Channel& x : channels_) put_channel(s, x);
+  });
+  group(Opcode::kStatistics, [&] {
+    stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
+    stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
+    const std::size_t q = s.begin_record(Opcode::kStatistics);
+    s.u64(stats_.message_count);
+    s.u16(stats_.schema_count);
+    s.u32(stats_.channel_count);
+    s.u32(stats_.attachment_count);
+    s.u32(stats_.metadata_count);
+    s.u32(stats_.chunk_count);
+    s.u64(stats_.message_start_time_ns);
+    s.u64(stats_.message_end_time_ns);
+    const std::size_t a = s.begin_length32();
+    for (const auto& [id, n] : stats_.channel_message_counts) {
+      s.u16(id);
+      s.u64(n);
+    }
+    s.end_length32(a);
+    s.end_record(q);
+  });
+  group(Opcode::kChunkIndex, [&] {
+    for (const ChunkIndex& c : chunk_indexes_) {
+      const std::size_t q = s.begin_record(Opcode::kChunkIndex);
+      s.u64(c.message_start_time_ns);
+      s.u64(c.message_end_time_ns);
+      s.u64(c.chunk_start_offset);
+      s.u64(c.chunk_length);
+      const std::size_t a = s.begin_length32();
+      for (const auto& [id, at] : c.message_index_offsets) {
+        s.u16(id);
+        s.u64(at);
+      }
+      s.end_length32(a);
+      s.u64(c.message_index_length);
+      s.str(c.compression);
+      s.u64(c.compressed_size);
+      s.u64(c.uncompressed_size);
+      s.end_record(q);
+    }
+  });
+  const std::uint64_t summary_offset_start = summary_start + summary.size();
+  for (const Group& g : groups) {
+    const std::size_t q = s.begin_record(Opcode::kSummaryOffset);
+    s.u8(static_cast<std::uint8_t>(g.op));
+    s.u64(g.start);
+    s.u64(g.length);
+    s.end_record(q);
+  }
+  // Footer; its CRC covers the summary up to and including the footer's offset fields.
+  s.u8(static_cast<std::uint8_t>(Opcode::kFooter));
+  s.u64(kFooterRecordSize - kRecordPrefixSize);
+  s.u64(summary_start);
+  s.u64(summary_offset_start);
+  s.u32(crc32_update(0, summary.data(), summary.size()));
+  s.raw(kMagic, kMagicSize);
+  emit(summary, false);
+  std::FILE* file = file_;
+  file_ = nullptr;
+  if (std::fclose(file) != 0) throw McapError(ErrorKind::kIo, io_error("cannot close", temp_path_));
+  if (temp_path_ != path_ && std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    throw McapError(ErrorKind::kIo, io_error("cannot rename " + temp_path_ + " to", path_));
+  }
+}
+
+}  // namespace wns::mcap

@@ -1,0 +1,196 @@
+// wns-record: subscribes to the project's topics (all five by default,
+// chosen by allow and deny lists of names or patterns) with the QoS of their
+// real readers and writes what arrives, byte for byte, to MCAP files.
+#include "raw_topics.hpp"
+#include "recorder.hpp"
+#include "tool_args.hpp"
+
+#include "wns/service/cli.hpp"
+#include "wns/service/log.hpp"
+#include "wns/service/shutdown.hpp"
+
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+using wns::service::log_info;
+using wns::service::log_warn;
+
+namespace {
+
+struct Taken {
+  std::size_t topic = 0;
+  std::uint64_t log_time_ns = 0;
+  std::uint64_t publish_time_ns = 0;
+  std::vector<std::uint8_t> bytes;
+};
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+void add_keys(wns::service::Config& c) {
+  c.add_string("record.output", "recording.mcap", "the MCAP file to write (NAME_000.mcap, ... when rotating)");
+  c.add_string("record.topics", "", "comma-separated topic names or patterns to record (empty: all five)");
+  c.add_string("record.exclude", "", "comma-separated topic names or patterns not to record");
+  c.add_string("record.compression", "zstd", "chunk compression: zstd, lz4 or none", [](const std::string& v) {
+    wns::mcap::Compression c;
+    return wns::mcap::parse_compression(v, c) ? "" : "must be zstd, lz4 or none";
+  });
+  c.add_int("record.chunk_size_kib", 1024, 1, 1 << 20, "KiB", "a chunk is written once its records reach this size");
+  c.add_double("record.flush_period_s", 1.0, 0.01, 3600.0, "s",
+               "the open chunk is written at least this often (what a killed recorder can lose)");
+  c.add_double("record.split_size_mb", 0.0, 0.0, 1e6, "MB", "start a new file after this many MB (0: never)");
+  c.add_double("record.split_duration_s", 0.0, 0.0, 1e7, "s", "start a new file after this long (0: never)");
+  c.add_double("record.duration_s", 0.0, 0.0, 1e7, "s", "stop after this long (0: run until a signal)");
+  c.add_double("record.exit_after_idle_s", 0.0, 0.0, 86400.0, "s",
+               "stop after this long without a sample once one came (0: never)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  wns::service::Config config;
+  wns::service::add_common_keys(config);
+  add_keys(config);
+  const wns::service::CliSpec spec{
+      "wns-record",
+      "Records the wns-gps DDS topics to MCAP: one channel per topic, schema encoding omgidl (the IDL text, "
+      "named by the type), message encoding cdr (the payload as it arrived, encapsulation included), log time "
+      "(reception) and publish time (source timestamp) in ns. The file is written as NAME.part and renamed on "
+      "close; SIGINT or SIGTERM close it cleanly.",
+      {{"--output", "record.output"},
+       {"--topics", "record.topics"},
+       {"--exclude", "record.exclude"},
+       {"--compression", "record.compression"},
+       {"--split-size", "record.split_size_mb"},
+       {"--split-duration", "record.split_duration_s"},
+       {"--duration", "record.duration_s"},
+       {"--exit-after-idle", "record.exit_after_idle_s"}}};
+  std::vector<std::string> args = wns::raw::normalize_args(argc, argv, {}, {"--output"});
+  std::vector<char*> args_v = wns::raw::as_argv(args);
+  const int parsed = wns::service::parse_command_line(static_cast<int>(args.size()), args_v.data(), spec, config);
+  if (parsed >= 0) return parsed;
+
+  const auto topics = wns::raw::select_topics(config.get_string("record.topics"), config.get_string("record.exclude"));
+  if (topics.empty()) {
+    std::cerr << "wns-record: record.topics and record.exclude leave no topic to record\n";
+    return wns::service::kExitConfig;
+  }
+  wns::record::RecordOptions options;
+  options.output = config.get_string("record.output");
+  wns::mcap::parse_compression(config.get_string("record.compression"), options.writer.compression);
+  options.writer.chunk_size_bytes = static_cast<std::size_t>(config.get_int("record.chunk_size_kib")) * 1024U;
+  options.writer.profile = "wns-gps";
+  options.split_size_bytes = static_cast<std::uint64_t>(config.get_double("record.split_size_mb") * 1e6);
+  options.split_duration_s = config.get_double("record.split_duration_s");
+
+  fdds::GuardCondition stop;
+  wns::service::ShutdownSignals signals([&stop](int sig) {
+    log_info("signal " + std::to_string(sig) + ": closing the recording");
+    stop.set_trigger_value(true);
+  });
+  std::unique_ptr<wns::raw::RawParticipant> participant;
+  std::vector<fdds::DataReader*> readers;
+  try {
+    participant = std::make_unique<wns::raw::RawParticipant>(wns::dds::dds_options(config));
+    for (const auto* t : topics) readers.push_back(participant->reader(*t));
+  } catch (const wns::dds::DdsError& e) {
+    wns::service::log_error(e.what());
+    return wns::service::kExitDds;
+  }
+  std::unique_ptr<wns::record::RecordingFiles> files;
+  try {
+    files = std::make_unique<wns::record::RecordingFiles>(options, topics);
+  } catch (const wns::mcap::McapError& e) {
+    wns::service::log_error(e.what());
+    return wns::service::kExitInput;
+  }
+  fdds::WaitSet waitset;
+  waitset.attach_condition(stop);
+  for (fdds::DataReader* r : readers) {
+    r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+    waitset.attach_condition(r->get_statuscondition());
+  }
+  std::string names;
+  for (const auto* t : topics) names += (names.empty() ? "" : ", ") + t->topic;
+  log_info("recording " + names + " to " + options.output);
+
+  using clock = std::chrono::steady_clock;
+  const auto started = clock::now();
+  auto last_flush = started;
+  auto last_sample = started;
+  bool had_sample = false;
+  const double duration_s = config.get_double("record.duration_s");
+  const double idle_s = config.get_double("record.exit_after_idle_s");
+  const double flush_period_s = config.get_double("record.flush_period_s");
+  std::vector<std::uint64_t> per_topic(topics.size(), 0);
+  std::uint64_t rejected = 0;
+  std::vector<Taken> batch;
+  wns::raw::RawSample sample;
+  fdds::SampleInfo info;
+  int status = wns::service::kExitOk;
+  try {
+    while (!stop.get_trigger_value()) {
+      fdds::ConditionSeq active;
+      waitset.wait(active, eprosima::fastrtps::Duration_t(0.1));
+      batch.clear();
+      for (std::size_t i = 0; i < readers.size(); ++i) {
+        while (readers[i]->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+          if (!info.valid_data) continue;
+          if (sample.bytes.size() < 4) {
+            ++rejected;
+            log_warn("a " + topics[i]->topic + " sample of " + std::to_string(sample.bytes.size()) +
+                     " bytes has no encapsulation header: not recorded");
+            continue;
+          }
+          const std::int64_t received = info.reception_timestamp.to_ns();
+          batch.push_back({i, received > 0 ? static_cast<std::uint64_t>(received) : now_ns(),
+                           static_cast<std::uint64_t>(std::max<std::int64_t>(info.source_timestamp.to_ns(), 0)),
+                           sample.bytes});
+        }
+      }
+      // Arrival order across topics.
+      std::stable_sort(batch.begin(), batch.end(),
+                       [](const Taken& a, const Taken& b) { return a.log_time_ns < b.log_time_ns; });
+      for (const Taken& t : batch) {
+        files->write(t.topic, t.log_time_ns, t.publish_time_ns, t.bytes);
+        ++per_topic[t.topic];
+      }
+      const auto now = clock::now();
+      if (!batch.empty()) {
+        last_sample = now;
+        had_sample = true;
+      }
+      if (std::chrono::duration<double>(now - last_flush).count() >= flush_period_s) {
+        files->flush();
+        last_flush = now;
+      }
+      if (duration_s > 0.0 && std::chrono::duration<double>(now - started).count() >= duration_s) break;
+      if (idle_s > 0.0 && had_sample && std::chrono::duration<double>(now - last_sample).count() >= idle_s) {
+        log_info("no sample for " + std::to_string(idle_s) + " s: closing the recording");
+        break;
+      }
+    }
+    files->close();
+  } catch (const wns::mcap::McapError& e) {
+    wns::service::log_error(std::string("recording failed: ") + e.what());
+    status = wns::service::kExitRuntimeError;
+  }
+  std::string counts;
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    counts += (i ? ", " : "") + topics[i]->topic + " " + std::to_string(per_topic[i]);
+  }
+  log_info("recorded " + std::to_string(files->messages()) + " samples (" + counts + "), " +
+           std::to_string(files->bytes()) + " bytes in " + std::to_string(files->files().size()) + " file(s), " +
+           std::to_string(rejected) + " rejected");
+  for (const std::string& f : files->files()) std::cout << f << "\n";
+  return status;
+}

@@ -1,0 +1,114 @@
+#include "offline.hpp"
+
+#include "wns/dds/convert.hpp"
+#include "wns/service/log.hpp"
+
+#include "wnsPubSubTypes.h"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+namespace wns::replay {
+
+namespace {
+
+using eprosima::fastrtps::rtps::SerializedPayload_t;
+
+template <class PubSub, class Msg>
+bool decode(const std::vector<std::uint8_t>& bytes, Msg& out) {
+  SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  if (!bytes.empty()) std::memcpy(payload.data, bytes.data(), bytes.size());
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  PubSub type;
+  try {
+    return type.deserialize(&payload, &out);
+  } catch (...) {  // fastcdr throws on a payload shorter than its fields
+    return false;
+  }
+}
+
+const char* mode_text(msg::NavMode m) {
+  switch (m) {
+    case msg::NAV_INITIALIZING: return "initializing";
+    case msg::NAV_TIGHTLY_COUPLED: return "tightly_coupled";
+    default: return "dead_reckoning";
+  }
+}
+
+// The line wns-echo --format json prints for a pose.
+void print_pose_json(std::FILE* out, const msg::NavPose& p) {
+  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  const double sigma_n = std::sqrt(std::max(p.position_covariance_m2()[0], 0.0));
+  const double sigma_e = std::sqrt(std::max(p.position_covariance_m2()[3], 0.0));
+  std::fprintf(out,
+               "{\"device_id\": \"%s\", \"gps_week\": %u, \"t_s\": %.3f, \"step\": %llu, \"lat_deg\": %.9f, "
+               "\"lon_deg\": %.9f, \"height_m\": %.3f, \"north_m\": %.4f, \"east_m\": %.4f, \"heading_deg\": %.4f, "
+               "\"step_length_m\": %.4f, \"gyro_bias_dps\": %.6f, \"sigma_north_m\": %.4f, \"sigma_east_m\": %.4f, "
+               "\"satellites_used\": %u, \"satellites_rejected\": %u, \"mode\": \"%s\"}\n",
+               p.device_id().c_str(), p.gps_week(), p.t_s(), static_cast<unsigned long long>(p.step_index()),
+               p.latitude_deg(), p.longitude_deg(), p.height_m(), p.moved_north_m(), p.moved_east_m(),
+               p.heading_rad() * kRadToDeg, p.step_length_m(), p.gyro_bias_radps() * kRadToDeg, sigma_n, sigma_e,
+               p.satellites_used(), p.satellites_rejected(), mode_text(p.mode()));
+}
+
+}  // namespace
+
+OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, std::FILE* out) {
+  fusion::Engine engine(std::move(options));
+  std::map<std::string, std::uint16_t> week;
+  OfflineReport report;
+  const auto emit = [&](const std::vector<fusion::Pose>& poses) {
+    for (const fusion::Pose& p : poses) {
+      print_pose_json(out, wns::dds::to_msg(week[p.device_id], p));
+      ++report.poses;
+    }
+  };
+  std::uint64_t index = 0;
+  for (const Entry& e : recording.entries) {
+    ++index;
+    const std::string where = e.topic->topic + " message " + std::to_string(index) + " (log time " +
+                              std::to_string(e.log_time_ns) + " ns)";
+    if (e.topic->topic == wns::dds::topic::kSteps) {
+      msg::StepEvent m;
+      nav::StepEvent s;
+      if (!decode<msg::StepEventPubSubType>(e.bytes, m)) {
+        ++report.rejected;
+        service::log_warn(where + ": does not decode as " + e.topic->type_name);
+        continue;
+      }
+      const std::string id = m.device_id().to_string();
+      if (const std::string problem = wns::dds::from_msg(m, s); !problem.empty()) {
+        ++report.rejected;
+        service::log_warn(where + " from " + id + " rejected: " + problem);
+        engine.reject(id, true, "malformed step: " + problem);
+        continue;
+      }
+      ++report.steps;
+      week[id] = m.gps_week();
+      emit(engine.add_step(id, s));
+    } else if (e.topic->topic == wns::dds::topic::kGnss) {
+      msg::GnssEpoch m;
+      nav::GnssEpoch g;
+      if (!decode<msg::GnssEpochPubSubType>(e.bytes, m)) {
+        ++report.rejected;
+        service::log_warn(where + ": does not decode as " + e.topic->type_name);
+        continue;
+      }
+      const std::string id = m.device_id().to_string();
+      if (const std::string problem = wns::dds::from_msg(m, g); !problem.empty()) {
+        ++report.rejected;
+        service::log_warn(where + " from " + id + " rejected: " + problem);
+        engine.reject(id, false, "malformed epoch: " + problem);
+        continue;
+      }
+      ++report.epochs;
+      week[id] = m.gps_week();
+      emit(engine.add_epoch(id, g));
+    }
+  }
+  emit(engine.flush());
+  return report;
+}
+
+}  // namespace wns::replay

@@ -1,0 +1,47 @@
+# MCAP library tests, the independent reader check (npm's @mcap/core and
+# @foxglove/omgidl-serialization), the reader's fuzz target and the
+# record/replay system tests.
+include(GoogleTest)
+add_executable(test_mcap test_mcap_round_trip.cpp test_mcap_bad_files.cpp test_mcap_recover.cpp)
+target_link_libraries(test_mcap PRIVATE wns_mcap wns_test_support wns_warnings)
+gtest_discover_tests(test_mcap)
+add_executable(mcap_seed_files seed_files.cpp)
+target_link_libraries(mcap_seed_files PRIVATE wns_mcap wns_warnings)
+
+set(wns_root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+set(wns_shared ${wns_root}/../shared)
+
+if(TARGET wns_record_files)
+  # Sample files for the independent reader, which node reads (installed into the build tree by the test).
+  add_executable(sample_navpose_files sample_navpose_files.cpp)
+  target_link_libraries(sample_navpose_files PRIVATE wns_record_files wns_idl wns_warnings)
+  find_program(NODE node)
+  find_program(NPM npm)
+  if(NODE AND NPM)
+    add_test(NAME mcap.independent_reader
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node/run_check.sh ${CMAKE_BINARY_DIR}/mcap-node ${CMAKE_BINARY_DIR}/bin)
+    set_tests_properties(mcap.independent_reader PROPERTIES TIMEOUT 300 LABELS "network")
+  else()
+    message(STATUS "tests/mcap: node or npm missing, no independent reader check")
+  endif()
+
+  # Multi-process tests: record, replay, record again; offline against live (run_in_netns.sh: loopback only).
+  foreach(name record_replay record_replay_recover)
+    add_test(NAME system.${name}
+      COMMAND ${wns_root}/tests/system/run_in_netns.sh ${wns_root}/tests/system/${name}.sh
+              ${CMAKE_BINARY_DIR}/bin ${wns_shared})
+    set_tests_properties(system.${name} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  endforeach()
+endif()
+
+# The reader's fuzz target, with clang only (libFuzzer), and a short bounded run as a test.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_executable(fuzz_mcap_reader fuzz_mcap_reader.cpp)
+  target_compile_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_mcap_reader PRIVATE wns_mcap_fuzz wns_warnings)
+  add_test(NAME mcap.fuzz_reader_60k_runs
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_mcap_reader> $<TARGET_FILE:mcap_seed_files>
+            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  set_tests_properties(mcap.fuzz_reader_60k_runs PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,59 @@
+# Record a simulated walk (paper_b) with wns-record beside the live fusion,
+# replay the recording and record it again: the same samples byte for byte,
+# in the same order, on every topic. Replay timing at --rate 1 against the
+# recording, and offline reprocessing (wns-replay --offline) against the
+# live fusion's poses.
+source "$(dirname "$0")/lib.sh"
+S=$SHARED/scenarios/paper_b.json
+T0=$(start_at 4)
+start rec_live "$BIN/wns-record" --output "$WORK/live.mcap" --exit-after-idle 5
+start fusion "$BIN/wns-fusion" --scenario "$S" --exit-after-idle 3
+start echo "$BIN/wns-echo" --format json --timeout 10
+start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --rate 20 --start-at "$T0"
+start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --rate 20 --start-at "$T0"
+wait "$PID_sensor" "$PID_gnss" "$PID_fusion" || fail "a service failed"
+wait "$PID_echo" || true
+wait "$PID_rec_live" || fail "wns-record failed"
+[ -f "$WORK/live.mcap" ] || fail "no live.mcap (still $(ls "$WORK"))"
+[ ! -e "$WORK/live.mcap.part" ] || fail "the temporary file is left after a clean close"
+"$BIN/wns-info" "$WORK/live.mcap" > "$WORK/info_live.txt" || fail "wns-info refused the live recording"
+cat "$WORK/info_live.txt"
+n_live_poses=$(wc -l < "$WORK/echo.out")
+[ "$n_live_poses" -eq 500 ] || fail "the live run gave $n_live_poses poses, not 500"
+
+# Replay everything into a second recorder (nothing else publishes now).
+start rec_again "$BIN/wns-record" --output "$WORK/again.mcap" --exit-after-idle 5
+"$BIN/wns-replay" "$WORK/live.mcap" --rate 1 > "$WORK/replay.out" 2> "$WORK/replay.log" || fail "wns-replay failed"
+wait "$PID_rec_again" || fail "the second wns-record failed"
+"$BIN/wns-info" "$WORK/again.mcap" > "$WORK/info_again.txt" || fail "wns-info refused the second recording"
+
+"$BIN/wns-info" --list-messages "$WORK/live.mcap" > "$WORK/live.txt"
+"$BIN/wns-info" --list-messages "$WORK/again.mcap" > "$WORK/again.txt"
+for topic in wns_imu_batch wns_step_event wns_gnss_epoch wns_nav_pose wns_fusion_status; do
+  awk -v t=$topic '$3 == t { print $5, $6 }' "$WORK/live.txt" > "$WORK/live_$topic.txt"
+  awk -v t=$topic '$3 == t { print $5, $6 }' "$WORK/again.txt" > "$WORK/again_$topic.txt"
+  a=$(wc -l < "$WORK/live_$topic.txt"); b=$(wc -l < "$WORK/again_$topic.txt")
+  [ "$a" -gt 0 ] || fail "nothing recorded on $topic"
+  cmp -s "$WORK/live_$topic.txt" "$WORK/again_$topic.txt" ||
+    fail "$topic: $a samples recorded live, $b after replay, or different bytes or order (first difference: $(diff "$WORK/live_$topic.txt" "$WORK/again_$topic.txt" | head -c 300))"
+  echo "$topic: $a samples, identical byte for byte and in order"
+done
+
+# Replay timing at --rate 1: each sample's offset from the first, replayed against recorded (steps and epochs).
+paste -d ' ' <(awk '$3 == "wns_step_event" || $3 == "wns_gnss_epoch" { print $1 }' "$WORK/live.txt") \
+             <(awk '$3 == "wns_step_event" || $3 == "wns_gnss_epoch" { print $1 }' "$WORK/again.txt") |
+  awk 'NR == 1 { a0 = $1; b0 = $2 } { e = ($2 - b0) - ($1 - a0); if (e < 0) e = -e; print e / 1e6 }' |
+  sort -n > "$WORK/timing_ms.txt"
+p99=$(awk '{ v[NR] = $1 } END { i = int(NR * 0.99); if (i < 1) i = 1; print v[i] }' "$WORK/timing_ms.txt")
+echo "replay timing error at --rate 1: p99 $p99 ms over $(wc -l < "$WORK/timing_ms.txt") samples"
+awk -v p="$p99" 'BEGIN { exit !(p <= 20.0) }' || fail "replay timing error p99 $p99 ms (limit 20 ms)"
+
+# Offline: the fusion over the recording's steps and epochs gives the live poses.
+"$BIN/wns-replay" "$WORK/live.mcap" --offline --scenario "$S" --out "$WORK/offline.jsonl" 2> "$WORK/offline.log" ||
+  fail "wns-replay --offline failed"
+sort "$WORK/echo.out" > "$WORK/live_poses.jsonl"
+sort "$WORK/offline.jsonl" > "$WORK/offline_poses.jsonl"
+n_offline=$(wc -l < "$WORK/offline_poses.jsonl")
+cmp -s "$WORK/live_poses.jsonl" "$WORK/offline_poses.jsonl" ||
+  fail "offline poses ($n_offline) differ from the live ones ($n_live_poses): $(diff "$WORK/live_poses.jsonl" "$WORK/offline_poses.jsonl" | head -c 600)"
+echo "PASS: round trip identical on 5 topics, replay p99 $p99 ms, $n_offline offline poses equal to the live ones"
