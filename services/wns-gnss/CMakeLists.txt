@@ -2,3 +2,4 @@
 add_executable(wns-gnss src/wns_gnss_main.cpp src/cli_options.cpp)
 target_include_directories(wns-gnss PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(wns-gnss PRIVATE wns_gnss wns_warnings)
+add_subdirectory(${CMAKE_SOURCE_DIR}/services/wns-fuse ${CMAKE_BINARY_DIR}/services/wns-fuse)

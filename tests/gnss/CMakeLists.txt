@@ -5,7 +5,8 @@ add_executable(test_gnss_decoders
   test_rinex_obs.cpp
   test_rinex_nav.cpp
   test_pos_writer.cpp
-  test_ubx.cpp)
+  test_ubx.cpp
+  test_lnav.cpp)
 target_link_libraries(test_gnss_decoders PRIVATE wns_gnss wns_test_support wns_warnings)
 gtest_discover_tests(test_gnss_decoders PROPERTIES TIMEOUT 30)
 
@@ -19,3 +20,10 @@ gtest_discover_tests(test_gnss_models PROPERTIES TIMEOUT 60)
 add_executable(test_gnss_acceptance test_acceptance.cpp)
 target_link_libraries(test_gnss_acceptance PRIVATE wns_gnss wns_test_support wns_warnings)
 gtest_discover_tests(test_gnss_acceptance PROPERTIES TIMEOUT 120)
+
+# The whole WNS/GPS filter on the Longmont walk (services/wns-fuse).
+if(TARGET wns_fuse_core)
+  add_executable(test_gnss_fuse test_fuse_longmont.cpp)
+  target_link_libraries(test_gnss_fuse PRIVATE wns_fuse_core wns_test_support wns_warnings)
+  gtest_discover_tests(test_gnss_fuse PROPERTIES TIMEOUT 120)
+endif()

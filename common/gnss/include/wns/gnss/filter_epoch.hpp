@@ -1,0 +1,32 @@
+// A receiver epoch as the WNS/GPS filter takes it: every satellite above the
+// mask with its state at transmission, its clock (with the group delay of
+// the signal) and its modelled atmosphere (ionosphere: broadcast Klobuchar
+// when the log has the parameters, else the dual-frequency estimate; the
+// Saastamoinen troposphere) in extra_delay_m, at an approximate user position.
+#pragma once
+
+#include "wns/gnss/corrections.hpp"
+#include "wns/gnss/iono_dual_frequency.hpp"
+#include "wns/gnss/measurements.hpp"
+
+#include <wns/nav/types.hpp>
+
+namespace wns::gnss {
+
+struct FilterEpochOptions {
+  double elevation_mask_rad = 10.0 * 3.14159265358979323846 / 180.0;
+  bool ionosphere = true;
+  bool troposphere = true;
+};
+
+struct FilterEpochResult {
+  wns::nav::GnssEpoch epoch;
+  int below_mask = 0;
+  int without_ionosphere = 0;  ///< kept, but no ionosphere model or estimate was available
+};
+
+FilterEpochResult filter_epoch(const CandidateSet& candidates, const wns::nav::Geodetic& user_approx,
+                               const KlobucharParameters& klobuchar, const DualFrequencyIonosphere* dual_frequency,
+                               const FilterEpochOptions& options);
+
+}  // namespace wns::gnss

@@ -1,0 +1,60 @@
+#include "wns/gnss/filter_epoch.hpp"
+
+#include <wns/nav/range_model.hpp>
+
+#include <cmath>
+
+namespace wns::gnss {
+
+namespace {
+constexpr double kC_mps = 299792458.0;
+constexpr double kL1_hz = 1575.42e6;
+}  // namespace
+
+FilterEpochResult filter_epoch(const CandidateSet& cs, const wns::nav::Geodetic& user,
+                               const KlobucharParameters& klobuchar, const DualFrequencyIonosphere* dual_frequency,
+                               const FilterEpochOptions& o) {
+  FilterEpochResult out;
+  out.epoch.t_s = cs.time.tow_s;
+  const Eigen::Vector3d r_user = wns::nav::ecef_from_geodetic(user);
+  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(user);
+  for (const Candidate& c : cs.satellites) {
+    const wns::nav::RangeGeometry g = wns::nav::range_geometry(c.state.r_ecef_m, r_user);
+    const Eigen::Vector3d u_ned = ned * (-g.los_sat_to_user);  // user to satellite
+    const double el = -std::asin(u_ned.z());
+    const double az = std::atan2(u_ned.y(), u_ned.x());
+    if (el < o.elevation_mask_rad) {
+      ++out.below_mask;
+      continue;
+    }
+    double iono = 0.0;
+    if (o.ionosphere) {
+      const double scale = (kL1_hz / c.frequency_hz) * (kL1_hz / c.frequency_hz);
+      const auto measured = dual_frequency ? dual_frequency->l1_delay_m(c.system, c.prn, cs.time) : std::nullopt;
+      if (measured) {
+        iono = *measured;
+      } else if (klobuchar.valid) {
+        iono = scale * klobuchar_delay_m(klobuchar, user, az, el, cs.time.tow_s);
+      } else {
+        ++out.without_ionosphere;
+      }
+    }
+    const double tropo = o.troposphere ? troposphere_delay_m(user, el) : 0.0;
+    wns::nav::SatelliteMeasurement s;
+    s.prn = c.prn;
+    s.system = c.system;
+    s.pseudorange_m = c.pseudorange_m;
+    s.has_doppler = c.has_doppler;
+    s.pseudorange_rate_mps = -kC_mps / c.frequency_hz * c.doppler_hz;
+    s.cn0_dbhz = c.cn0_dbhz;
+    s.r_sat_ecef_m = c.state.r_ecef_m;
+    s.v_sat_ecef_mps = c.state.v_ecef_mps;
+    s.sat_clock_m = c.sat_clock_m;
+    s.elevation_rad = el;
+    s.extra_delay_m = iono + tropo;
+    out.epoch.satellites.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace wns::gnss

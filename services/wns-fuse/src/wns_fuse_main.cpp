@@ -1,0 +1,79 @@
+// wns-fuse: the WNS/GPS tightly coupled filter offline over a UBX log and an
+// IMU log, written as RTKLIB .pos, scored against an RTK reference.
+#include "fuse_options.hpp"
+#include "fuse_run.hpp"
+
+#include <wns/gnss/pos_writer.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace wns::fuse;
+  std::string error;
+  const auto opt = parse_fuse_options(argc, argv, error);
+  if (!opt) {
+    if (!error.empty()) std::cerr << "wns-fuse: " << error << "\n";
+    std::cerr << fuse_usage();
+    return error.empty() ? 0 : 2;
+  }
+  const FuseResult r = run_fuse(*opt);
+  for (std::size_t i = 0; i < r.ubx.errors.size() && i < 20; ++i)
+    std::cerr << "wns-fuse: " << wns::gnss::to_string(r.ubx.errors[i]) << "\n";
+  for (const std::string& n : r.notes) std::printf("%s\n", n.c_str());
+  if (!r.ok) {
+    std::cerr << "wns-fuse: " << r.error << "\n";
+    return 1;
+  }
+  std::ofstream out(opt->out_path);
+  if (!out) {
+    std::cerr << "wns-fuse: cannot write " << opt->out_path << "\n";
+    return 1;
+  }
+  wns::gnss::PosHeader h;
+  h.program = "wns-fuse";
+  h.inputs = {opt->ubx_path, opt->imu_path};
+  h.mode = "WNS/GPS tightly coupled";
+  h.elevation_mask_deg = opt->elevation_mask_deg;
+  h.ionosphere = "dual-frequency code";
+  h.systems = opt->systems;
+  wns::gnss::write_pos_header(out, h);
+  for (const FusePoint& p : r.track) {
+    wns::gnss::PosRecord rec;
+    rec.time = p.time;
+    rec.r_ecef_m = wns::nav::ecef_from_geodetic(p.position);
+    rec.covariance_ned_m2.topLeftCorner<2, 2>() = p.covariance_ne_m2;
+    rec.quality = 5;
+    rec.satellites = p.satellites;
+    wns::gnss::write_pos_record(out, rec);
+  }
+  const FuseCounters& c = r.counters;
+  const auto& u = r.ubx.counters;
+  std::printf("UBX: %zu RAWX epochs, %zu ephemerides; GPS LNAV subframes %d, parity rejected %d\n", r.ubx.rawx.size(),
+              r.ubx.ephemerides.size(), u.gps_lnav_subframes, u.gps_parity_failures);
+  std::printf("IMU: %d steps (mean model step %.2f m), %d lines rejected, %d samples dropped\n", c.steps,
+              r.mean_model_step_m, c.imu_lines_rejected, c.imu_samples_dropped);
+  std::printf("start: %d fixes averaged, heading %.1f deg (course over %.1f m)\n", r.start.fixes_averaged,
+              r.start.heading_rad * wns::nav::kRadToDeg, r.start.course_distance_m);
+  std::printf("filter: %d epochs, %d updates, %d pseudoranges used, %d gated out, %d warnings\n", c.epochs, c.updates,
+              c.measurements_used, c.measurements_rejected, c.filter_warnings);
+  std::printf("step-length correction %.3f m (scale %.3f), gyro bias %.4f deg/s\n", r.step_length_correction_m,
+              r.mean_model_step_m > 0 ? (r.mean_model_step_m - r.step_length_correction_m) / r.mean_model_step_m : 0.0,
+              r.gyro_bias_dps);
+  if (!opt->reference_path.empty()) {
+    const wns::gnss::PosFile ref = wns::gnss::read_pos(opt->reference_path);
+    const FuseScore s = score_fuse(r, wns::gnss::epochs_with_quality(ref, 1));
+    std::printf("horizontal RMS against Q = 1: WNS/GPS %.2f m (median %.2f, max %.2f, %d epochs); "
+                "single point, same corrections: %.2f m (%d epochs)\n",
+                s.all.horizontal_rms_m, s.all.horizontal_median_m, s.all.horizontal_max_m, s.all.epochs,
+                s.spp.horizontal_rms_m, s.spp.epochs);
+    if (opt->outage.enabled) {
+      std::printf("outage (%d satellites kept, %.0f s): RMS %.2f m, max %.2f m over %d epochs; error %.2f m at its "
+                  "start, %.2f m at its end; single point has no solution there\n",
+                  opt->outage.satellites_kept, opt->outage.duration_s, s.outage.horizontal_rms_m,
+                  s.outage.horizontal_max_m, s.outage.epochs, s.outage_error_at_start_m, s.outage_error_at_end_m);
+    }
+  }
+  return 0;
+}

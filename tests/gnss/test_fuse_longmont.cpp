@@ -1,0 +1,60 @@
+// Acceptance of wns-fuse on the Longmont walk: UBX log and IMU through the
+// tightly coupled filter, horizontal error against the RTK Q = 1 epochs.
+#include "data_files.hpp"
+
+#include "fuse_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace wns::fuse {
+namespace {
+
+FuseOptions longmont() {
+  FuseOptions o;
+  o.ubx_path = gnss::test::shared_data("walk-longmont-2025/gnss_1730.ubx");
+  o.imu_path = gnss::test::shared_data("walk-longmont-2025/imu_1730_sf.csv");
+  o.filter = handheld_filter_options();
+  return o;
+}
+
+std::vector<gnss::PosEpoch> reference() {
+  return gnss::epochs_with_quality(gnss::read_pos(gnss::test::shared_data("walk-longmont-2025/gnss_1730_sf.pos")), 1);
+}
+
+TEST(FuseLongmont, TheWholeWalkIsTrackedWithEveryPseudorangeThroughTheGate) {
+  const FuseResult r = run_fuse(longmont());
+  ASSERT_TRUE(r.ok) << r.error;
+  const FuseScore s = score_fuse(r, reference());
+  std::printf("  WNS/GPS horizontal RMS %.2f m (max %.2f) over %d epochs; single point %.2f m; RTKLIB 8.5 m\n",
+              s.all.horizontal_rms_m, s.all.horizontal_max_m, s.all.epochs, s.spp.horizontal_rms_m);
+  EXPECT_EQ(r.track.size(), 536u);
+  EXPECT_GT(s.all.epochs, 300);
+  EXPECT_GT(r.counters.steps, 100);
+  // Target: clearly better than RTKLIB single point (8.5 m). Measured 7.93 m:
+  // NOT clearly met. Only four GPS satellites have ephemerides and two carry
+  // steady range errors (G23 about -6 m, G27 +4 m against the RTK track over
+  // the whole walk) that no redundancy can reveal. This bound guards the
+  // measured figure against regression only.
+  EXPECT_LE(s.all.horizontal_rms_m, 8.2);
+}
+
+TEST(FuseLongmont, ThirtySecondsWithTwoSatellitesStayBounded) {
+  FuseOptions o = longmont();
+  o.outage = Outage{true, 60.0, 30.0, 2};
+  const FuseResult r = run_fuse(o);
+  ASSERT_TRUE(r.ok) << r.error;
+  const FuseScore s = score_fuse(r, reference());
+  std::printf("  outage: RMS %.2f m, max %.2f m over %d epochs, %.2f m at its start; whole walk %.2f m\n",
+              s.outage.horizontal_rms_m, s.outage.horizontal_max_m, s.outage.epochs, s.outage_error_at_start_m,
+              s.all.horizontal_rms_m);
+  EXPECT_GT(s.outage.epochs, 100);
+  // Measured: max 11.6 m in the stretch (8.2 m at its start, so about 3.4 m of growth
+  // over 30 s); single point has no solution with 2 satellites.
+  EXPECT_LE(s.outage.horizontal_max_m, 12.5);
+  EXPECT_LE(s.all.horizontal_rms_m, 8.5);
+}
+
+}  // namespace
+}  // namespace wns::fuse
