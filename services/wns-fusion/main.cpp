@@ -57,7 +57,9 @@ class FusionNode {
   /// Runs until a stop request (or idle_exit_s without input once input came).
   void run(double status_period_s, double idle_exit_s) {
     using clock = std::chrono::steady_clock;
-    auto next_status = clock::now() + std::chrono::duration<double>(status_period_s);
+    // Statuses go out in kSlices slices over the period, each wearer once per period.
+    const double slice_period_s = status_period_s / kSlices;
+    auto next_status = clock::now() + std::chrono::duration<double>(slice_period_s);
     auto last_input = clock::now();
     bool had_input = false;
     while (!stop_.get_trigger_value()) {
@@ -74,9 +76,10 @@ class FusionNode {
         had_input = true;
       }
       if (clock::now() >= next_status) {
-        publish_status();
-        next_status += std::chrono::duration<double>(status_period_s);
-        if (next_status < clock::now()) next_status = clock::now() + std::chrono::duration<double>(status_period_s);
+        publish_status(slice_);
+        slice_ = (slice_ + 1) % kSlices;
+        next_status += std::chrono::duration<double>(slice_period_s);
+        if (next_status < clock::now()) next_status = clock::now() + std::chrono::duration<double>(slice_period_s);
       }
       if (idle_exit_s > 0.0 && had_input &&
           std::chrono::duration<double>(clock::now() - last_input).count() > idle_exit_s) {
@@ -85,7 +88,7 @@ class FusionNode {
       }
     }
     publish(engine_.flush());
-    publish_status();
+    for (std::size_t i = 0; i < kSlices; ++i) publish_status(i);
     log_info("steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
              ", rejected samples " + std::to_string(counters_.rejected) + ", poses " + std::to_string(counters_.poses) +
              ", wearers " + std::to_string(engine_.wearers()));
@@ -150,8 +153,8 @@ class FusionNode {
     }
   }
 
-  void publish_status() {
-    for (const fusion::Status& s : engine_.status()) {
+  void publish_status(std::size_t slice) {
+    for (const fusion::Status& s : engine_.status(slice, kSlices)) {
       msg::FusionStatus m = wns::dds::to_msg(s);
       status_->write(&m);
     }
@@ -167,6 +170,8 @@ class FusionNode {
   fdds::GuardCondition stop_;
   std::map<std::string, std::uint16_t> week_;
   Counters counters_;
+  static constexpr std::size_t kSlices = 10;
+  std::size_t slice_ = 0;
 };
 
 }  // namespace

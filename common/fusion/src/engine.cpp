@@ -218,9 +218,14 @@ std::vector<Pose> Engine::flush() {
   return out;
 }
 
-std::vector<Status> Engine::status() {
+std::vector<Status> Engine::status() { return status(0, 1); }
+
+std::vector<Status> Engine::status(std::size_t slice, std::size_t slices) {
   std::vector<Status> out;
-  for (auto& [id, w] : wearers_) out.push_back(w->status());
+  std::size_t i = 0;
+  for (auto& [id, w] : wearers_) {
+    if (i++ % slices == slice) out.push_back(w->status());
+  }
   return out;
 }
 

@@ -119,6 +119,9 @@ class Engine {
   std::vector<Pose> add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch);
   std::vector<Pose> flush();
   std::vector<Status> status();
+  /// The status of every slices-th wearer from slice on, so a large fleet's
+  /// statuses can go out spread over the period rather than in one burst.
+  std::vector<Status> status(std::size_t slice, std::size_t slices);
   void reject(const std::string& device_id, bool is_step, const std::string& why);
   std::size_t wearers() const { return wearers_.size(); }
   const Wearer* find(const std::string& device_id) const;
