@@ -33,7 +33,8 @@ for topic in wns_imu_batch wns_step_event wns_gnss_epoch wns_nav_pose wns_fusion
   awk -v t=$topic '$3 == t { print $5, $6 }' "$WORK/live.txt" > "$WORK/live_$topic.txt"
   awk -v t=$topic '$3 == t { print $5, $6 }' "$WORK/again.txt" > "$WORK/again_$topic.txt"
   a=$(wc -l < "$WORK/live_$topic.txt"); b=$(wc -l < "$WORK/again_$topic.txt")
-  [ "$a" -gt 0 ] || fail "nothing recorded on $topic"
+  # The simulated wearers send steps, not raw IMU batches: that topic may be empty here.
+  [ "$a" -gt 0 ] || [ "$topic" = wns_imu_batch ] || fail "nothing recorded on $topic"
   cmp -s "$WORK/live_$topic.txt" "$WORK/again_$topic.txt" ||
     fail "$topic: $a samples recorded live, $b after replay, or different bytes or order (first difference: $(diff "$WORK/live_$topic.txt" "$WORK/again_$topic.txt" | head -c 300))"
   echo "$topic: $a samples, identical byte for byte and in order"
