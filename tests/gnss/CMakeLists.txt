@@ -8,22 +8,22 @@ add_executable(test_gnss_decoders
   test_ubx.cpp
   test_lnav.cpp)
 target_link_libraries(test_gnss_decoders PRIVATE wns_gnss wns_test_support wns_warnings)
-gtest_discover_tests(test_gnss_decoders PROPERTIES TIMEOUT 30)
+gtest_discover_tests(test_gnss_decoders TEST_PREFIX gnss. PROPERTIES TIMEOUT 30)
 
 add_executable(test_gnss_models
   test_ephemeris.cpp
   test_corrections.cpp
   test_spp_fde.cpp)
 target_link_libraries(test_gnss_models PRIVATE wns_gnss wns_test_support wns_warnings)
-gtest_discover_tests(test_gnss_models PROPERTIES TIMEOUT 60)
+gtest_discover_tests(test_gnss_models TEST_PREFIX gnss. PROPERTIES TIMEOUT 60)
 
 add_executable(test_gnss_acceptance test_acceptance.cpp)
 target_link_libraries(test_gnss_acceptance PRIVATE wns_gnss wns_test_support wns_warnings)
-gtest_discover_tests(test_gnss_acceptance PROPERTIES TIMEOUT 120)
+gtest_discover_tests(test_gnss_acceptance TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)
 
 # The whole WNS/GPS filter on the Longmont walk (services/wns-fuse).
 if(TARGET wns_fuse_core)
   add_executable(test_gnss_fuse test_fuse_longmont.cpp)
   target_link_libraries(test_gnss_fuse PRIVATE wns_fuse_core wns_test_support wns_warnings)
-  gtest_discover_tests(test_gnss_fuse PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(test_gnss_fuse TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)
 endif()
