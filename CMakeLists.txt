@@ -62,6 +62,9 @@ if(WNS_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+# Recording and replay (MCAP); after tests/, whose support target its tests use.
+add_subdirectory(common/mcap)
+
 if(WNS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests/bench)

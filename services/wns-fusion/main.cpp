@@ -89,6 +89,9 @@ class FusionNode {
     }
     publish(engine_.flush());
     for (std::size_t i = 0; i < kSlices; ++i) publish_status(i);
+    // Reliable writers: give the readers time to acknowledge the last poses before the participant goes.
+    poses_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
+    status_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1.0));
     log_info("steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
              ", rejected samples " + std::to_string(counters_.rejected) + ", poses " + std::to_string(counters_.poses) +
              ", wearers " + std::to_string(engine_.wearers()));

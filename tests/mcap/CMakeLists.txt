@@ -26,12 +26,14 @@ if(TARGET wns_record_files)
   endif()
 
   # Multi-process tests: record, replay, record again; offline against live (run_in_netns.sh: loopback only).
+  if(TARGET wns-fusion AND NOT "system" IN_LIST WNS_EXCLUDE)
   foreach(name record_replay record_replay_recover)
     add_test(NAME system.${name}
       COMMAND ${wns_root}/tests/system/run_in_netns.sh ${wns_root}/tests/system/${name}.sh
               ${CMAKE_BINARY_DIR}/bin ${wns_shared})
     set_tests_properties(system.${name} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
   endforeach()
+  endif()
 endif()
 
 # The reader's fuzz target, with clang only (libFuzzer), and a short bounded run as a test.
