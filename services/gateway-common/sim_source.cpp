@@ -1,7 +1,14 @@
 #include "sim_source.hpp"
 
+#include "wns/dds/participant.hpp"
+#include "wns/service/log.hpp"
+#include "wns/service/shutdown.hpp"
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
+#include <thread>
 
 namespace wns::gateway {
 
@@ -32,11 +39,15 @@ SimSetup load_sim(const service::Config& c) {
                                        static_cast<int>(c.get_int("sim.first_run")),
                                        seed < 0 ? out.scenario.seed : static_cast<std::uint64_t>(seed),
                                        c.get_string("sim.device_prefix"));
+  load_timing(c, out);
+  return out;
+}
+
+void load_timing(const service::Config& c, SimSetup& out) {
   out.start_unix_s = c.get_double("sim.start_unix_s");
   if (out.start_unix_s == 0.0) out.start_unix_s = std::floor(service::Pacer::now_unix_s()) + 2.0;
   out.rate = c.get_double("sim.rate");
   out.skip_past = c.get_bool("sim.skip_past");
-  return out;
 }
 
 namespace {
@@ -73,6 +84,33 @@ PublishCounts publish_paced(const std::vector<Scheduled>& schedule, const SimSet
     if (write(item)) ++counts.sent;
   }
   return counts;
+}
+
+int run_gateway(const service::Config& config, const SimSetup& setup, const std::string& topic,
+                const std::string& type_name, const std::vector<Scheduled>& schedule, const std::string& what,
+                const std::function<bool(eprosima::fastdds::dds::DataWriter*, const Scheduled&)>& write) {
+  service::Pacer pacer(setup.start_unix_s, setup.scenario.gps_tow_s, setup.rate);
+  service::ShutdownSignals signals([&pacer](int sig) {
+    service::log_info("signal " + std::to_string(sig) + ": stopping");
+    pacer.stop();
+  });
+  std::unique_ptr<dds::Participant> participant;
+  eprosima::fastdds::dds::DataWriter* writer = nullptr;
+  try {
+    participant = std::make_unique<dds::Participant>(dds::dds_options(config));
+    writer = participant->writer(topic, type_name, "event_writer");
+  } catch (const dds::DdsError& e) {
+    service::log_error(e.what());
+    return service::kExitDds;
+  }
+  service::log_info("wearers: " + std::to_string(setup.wearers.size()) + ", " + what + " " +
+                    std::to_string(schedule.size()));
+  const PublishCounts counts =
+      publish_paced(schedule, setup, pacer, [&](const Scheduled& item) { return write(writer, item); });
+  if (!pacer.stopped()) std::this_thread::sleep_for(std::chrono::duration<double>(config.get_double("run.linger_s")));
+  service::log_info(what + " sent " + std::to_string(counts.sent) + ", skipped as past " +
+                    std::to_string(counts.skipped));
+  return service::kExitOk;
 }
 
 }  // namespace wns::gateway

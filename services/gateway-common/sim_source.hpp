@@ -4,6 +4,8 @@
 
 #include "wns/service/config.hpp"
 #include "wns/service/pacer.hpp"
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include "wns/sim/wearers.hpp"
 
 #include <functional>
@@ -23,6 +25,8 @@ struct SimSetup {
 };
 /// Throws service::ConfigError naming the key.
 SimSetup load_sim(const service::Config& config);
+/// The start time, rate and skip_past keys (load_sim reads them too).
+void load_timing(const service::Config& config, SimSetup& setup);
 
 /// One event of one wearer in data time.
 struct Scheduled {
@@ -41,5 +45,12 @@ struct PublishCounts {
 /// Sends each item at its wall time through write (false: not sent).
 PublishCounts publish_paced(const std::vector<Scheduled>& schedule, const SimSetup& setup, service::Pacer& pacer,
                             const std::function<bool(const Scheduled&)>& write);
+
+/// A gateway's whole run: stop on SIGINT/SIGTERM, one writer on topic with
+/// the event QoS, the schedule sent at its wall times through write, a
+/// linger of run.linger_s, counts logged with `what`. Returns the exit status.
+int run_gateway(const service::Config& config, const SimSetup& setup, const std::string& topic,
+                const std::string& type_name, const std::vector<Scheduled>& schedule, const std::string& what,
+                const std::function<bool(eprosima::fastdds::dds::DataWriter*, const Scheduled&)>& write);
 
 }  // namespace wns::gateway

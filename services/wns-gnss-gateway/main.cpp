@@ -58,10 +58,7 @@ int main(int argc, char** argv) {
     receiver.device_id = config.get_string("rinex.device_id");
     receiver.data.epochs = std::move(rinex.epochs);
     setup.wearers.push_back(std::move(receiver));
-    setup.rate = config.get_double("sim.rate");
-    setup.start_unix_s = config.get_double("sim.start_unix_s");
-    if (setup.start_unix_s == 0.0) setup.start_unix_s = std::floor(service::Pacer::now_unix_s()) + 2.0;
-    setup.skip_past = config.get_bool("sim.skip_past");
+    gateway::load_timing(config, setup);
   } else {
     try {
       setup = gateway::load_sim(config);
@@ -70,31 +67,13 @@ int main(int argc, char** argv) {
       return service::kExitConfig;
     }
   }
-  service::Pacer pacer(setup.start_unix_s, setup.scenario.gps_tow_s, setup.rate);
-  service::ShutdownSignals signals([&pacer](int sig) {
-    service::log_info("signal " + std::to_string(sig) + ": stopping");
-    pacer.stop();
-  });
-  std::unique_ptr<wns::dds::Participant> participant;
-  eprosima::fastdds::dds::DataWriter* writer = nullptr;
-  try {
-    participant = std::make_unique<wns::dds::Participant>(wns::dds::dds_options(config));
-    writer = participant->writer(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer");
-  } catch (const wns::dds::DdsError& e) {
-    service::log_error(e.what());
-    return service::kExitDds;
-  }
-  const std::vector<gateway::Scheduled> schedule = gateway::schedule_epochs(setup.wearers);
-  service::log_info("receivers: " + std::to_string(setup.wearers.size()) + ", epochs " +
-                    std::to_string(schedule.size()));
   std::vector<std::uint64_t> numbers(setup.wearers.size(), 0);
-  const gateway::PublishCounts counts = gateway::publish_paced(schedule, setup, pacer, [&](const gateway::Scheduled& item) {
-    const sim::SimulatedWearer& w = setup.wearers[item.wearer];
-    msg::GnssEpoch m = wns::dds::to_msg(w.device_id, setup.scenario.gps_week, numbers[item.wearer]++,
-                                   w.data.epochs[item.index]);
-    return static_cast<bool>(writer->write(&m));
-  });
-  if (!pacer.stopped()) std::this_thread::sleep_for(std::chrono::duration<double>(config.get_double("run.linger_s")));
-  service::log_info("epochs sent " + std::to_string(counts.sent) + ", skipped as past " + std::to_string(counts.skipped));
-  return service::kExitOk;
+  return gateway::run_gateway(config, setup, wns::dds::topic::kGnss, wns::dds::gnss_type(),
+                              gateway::schedule_epochs(setup.wearers), "epochs",
+                              [&](eprosima::fastdds::dds::DataWriter* writer, const gateway::Scheduled& item) {
+                                const sim::SimulatedWearer& w = setup.wearers[item.wearer];
+                                msg::GnssEpoch m = wns::dds::to_msg(w.device_id, setup.scenario.gps_week,
+                                                                    numbers[item.wearer]++, w.data.epochs[item.index]);
+                                return static_cast<bool>(writer->write(&m));
+                              });
 }

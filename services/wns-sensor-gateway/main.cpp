@@ -87,29 +87,12 @@ int main(int argc, char** argv) {
     std::cerr << "wns-sensor-gateway: " << e.what() << "\n";
     return service::kExitConfig;
   }
-  service::Pacer pacer(setup.start_unix_s, setup.scenario.gps_tow_s, setup.rate);
-  service::ShutdownSignals signals([&pacer](int sig) {
-    service::log_info("signal " + std::to_string(sig) + ": stopping");
-    pacer.stop();
-  });
-  std::unique_ptr<wns::dds::Participant> participant;
-  eprosima::fastdds::dds::DataWriter* steps = nullptr;
-  try {
-    participant = std::make_unique<wns::dds::Participant>(wns::dds::dds_options(config));
-    steps = participant->writer(wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer");
-  } catch (const wns::dds::DdsError& e) {
-    service::log_error(e.what());
-    return service::kExitDds;
-  }
-  const std::vector<gateway::Scheduled> schedule = gateway::schedule_steps(setup.wearers);
-  service::log_info("simulated wearers: " + std::to_string(setup.wearers.size()) + ", steps " +
-                    std::to_string(schedule.size()));
-  const gateway::PublishCounts counts = gateway::publish_paced(schedule, setup, pacer, [&](const gateway::Scheduled& item) {
-    const sim::SimulatedWearer& w = setup.wearers[item.wearer];
-    msg::StepEvent m = wns::dds::to_msg(w.device_id, setup.scenario.gps_week, w.data.steps[item.index]);
-    return static_cast<bool>(steps->write(&m));
-  });
-  if (!pacer.stopped()) std::this_thread::sleep_for(std::chrono::duration<double>(config.get_double("run.linger_s")));
-  service::log_info("steps sent " + std::to_string(counts.sent) + ", skipped as past " + std::to_string(counts.skipped));
-  return service::kExitOk;
+  return gateway::run_gateway(config, setup, wns::dds::topic::kSteps, wns::dds::step_type(),
+                              gateway::schedule_steps(setup.wearers), "steps",
+                              [&](eprosima::fastdds::dds::DataWriter* writer, const gateway::Scheduled& item) {
+                                const sim::SimulatedWearer& w = setup.wearers[item.wearer];
+                                msg::StepEvent m =
+                                    wns::dds::to_msg(w.device_id, setup.scenario.gps_week, w.data.steps[item.index]);
+                                return static_cast<bool>(writer->write(&m));
+                              });
 }
