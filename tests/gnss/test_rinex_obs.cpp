@@ -232,4 +232,50 @@ TEST(RinexObs, AFileThatIsNotRinexGivesOneClearError) {
   EXPECT_EQ(missing.errors[0].message, "cannot open file");
 }
 
+namespace {
+
+TEST(RinexObs3, StreamedEpochsAreTheEpochsOfTheWholeFileRead) {
+  const std::string path = shared_data("rinex-nagoya-static-2024/rover.obs");
+  const ObsFile whole = read_rinex_obs(path);
+  std::vector<ObsEpoch> streamed;
+  int header_seen_with_types = 0;
+  const ObsFile rest = stream_rinex_obs(path, [&](const ObsHeader& h, ObsEpoch&& e) {
+    if (!h.obs_types.empty()) ++header_seen_with_types;
+    streamed.push_back(std::move(e));
+  });
+  EXPECT_TRUE(rest.epochs.empty());
+  ASSERT_EQ(streamed.size(), whole.epochs.size());
+  EXPECT_EQ(header_seen_with_types, static_cast<int>(streamed.size()));
+  for (std::size_t i = 0; i < streamed.size(); ++i) {
+    ASSERT_EQ(streamed[i].satellites.size(), whole.epochs[i].satellites.size()) << "epoch " << i;
+    EXPECT_EQ(streamed[i].time.tow_s, whole.epochs[i].time.tow_s);
+    const ObsSatellite& a = streamed[i].satellites.back();
+    const ObsSatellite& b = whole.epochs[i].satellites.back();
+    ASSERT_EQ(a.values.size(), b.values.size());
+    for (std::size_t k = 0; k < a.values.size(); ++k) EXPECT_EQ(a.values[k].value, b.values[k].value);
+  }
+  EXPECT_EQ(rest.errors.size(), whole.errors.size());
+}
+
+TEST(RinexObs3, NonFiniteAndDoublySignedValuesAreNotNumbers) {
+  // One satellite line whose first value is "nan", second "+-1.5": both are
+  // reported and dropped; the others are kept (including "+21.5" as 21.5).
+  const std::string header =
+      "     3.04           OBSERVATION DATA    G                   RINEX VERSION / TYPE\n"
+      "G    3 C1C S1C D1C                                          SYS / # / OBS TYPES \n"
+      "                                                            END OF HEADER\n";
+  const std::string body =
+      "> 2024 06 24 08 20  0.0000000  0  1\n"
+      "G05           nan          +-1.5           +21.5  \n";
+  const ObsFile f = parse_text(header + body);
+  ASSERT_EQ(f.epochs.size(), 1u);
+  ASSERT_EQ(f.epochs[0].satellites.size(), 1u);
+  const ObsSatellite& sat = f.epochs[0].satellites[0];
+  ASSERT_EQ(sat.values.size(), 1u);
+  EXPECT_EQ(sat.values[0].code, "D1C");
+  EXPECT_DOUBLE_EQ(sat.values[0].value, 21.5);
+  EXPECT_EQ(f.errors.size(), 2u);
+}
+
+}  // namespace
 }  // namespace wns::gnss

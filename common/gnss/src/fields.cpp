@@ -2,18 +2,42 @@
 
 #include "wns/gnss/diagnostics.hpp"
 
-#include <cerrno>
-#include <cstdlib>
+#include <charconv>
+#include <cmath>
+#include <system_error>
 
 namespace wns::gnss {
 
 namespace {
-std::string trimmed(const std::string& f) {
-  const std::size_t b = f.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return std::string();
-  const std::size_t e = f.find_last_not_of(" \t\r");
-  return f.substr(b, e - b + 1);
+
+// Hand loops: find_first_not_of with a set calls memchr once per character,
+// which was a quarter of the time of reading an observation file.
+bool blank_char(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+std::string_view trimmed(std::string_view f) {
+  std::size_t b = 0;
+  std::size_t e = f.size();
+  while (b < e && blank_char(f[b])) ++b;
+  while (e > b && blank_char(f[e - 1])) --e;
+  return f.substr(b, e - b);
 }
+
+// The text of a number without blanks around it and without one leading '+'
+// (which std::from_chars does not take); empty when there is nothing or a
+// blank inside, or a sign after the '+'.
+std::string_view number_text(std::string_view field) {
+  std::string_view s = trimmed(field);
+  for (char c : s) {
+    if (c == ' ' || c == '\t') return {};
+  }
+  if (s.empty()) return {};
+  if (s.front() == '+') {
+    s.remove_prefix(1);
+    if (s.empty() || s.front() == '+' || s.front() == '-') return {};
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string to_string(const ParseError& e) { return e.file + ":" + std::to_string(e.line) + ": " + e.message; }
@@ -23,29 +47,39 @@ std::string column(const std::string& line, std::size_t start, std::size_t width
   return line.substr(start, width);
 }
 
-bool is_blank(const std::string& field) { return field.find_first_not_of(" \t\r") == std::string::npos; }
+std::string_view column_view(std::string_view line, std::size_t start, std::size_t width) {
+  if (start >= line.size()) return {};
+  return line.substr(start, width);
+}
 
-std::optional<double> parse_real(const std::string& field) {
-  std::string s = trimmed(field);
-  if (s.empty() || s.find_first_of(" \t") != std::string::npos) return std::nullopt;
-  for (char& ch : s) {
-    if (ch == 'D' || ch == 'd') ch = 'E';
+bool is_blank(std::string_view field) {
+  for (char c : field) {
+    if (!blank_char(c)) return false;
   }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
+  return true;
+}
+
+std::optional<double> parse_real(std::string_view field) {
+  const std::string_view s = number_text(field);
+  // RINEX fields are at most 19 characters (D19.12); a longer one is not a field.
+  constexpr std::size_t kMaxChars = 64;
+  if (s.empty() || s.size() > kMaxChars) return std::nullopt;
+  char buf[kMaxChars];
+  for (std::size_t i = 0; i < s.size(); ++i) buf[i] = (s[i] == 'D' || s[i] == 'd') ? 'E' : s[i];
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(buf, buf + s.size(), v);
+  // inf and nan parse but are no field value.
+  if (ec != std::errc() || end != buf + s.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 
-std::optional<int> parse_int(const std::string& field) {
-  const std::string s = trimmed(field);
-  if (s.empty() || s.find_first_of(" \t") != std::string::npos) return std::nullopt;
-  errno = 0;
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (end != s.c_str() + s.size() || errno == ERANGE || v > 2147483647L || v < -2147483647L) return std::nullopt;
-  return static_cast<int>(v);
+std::optional<int> parse_int(std::string_view field) {
+  const std::string_view s = number_text(field);
+  if (s.empty()) return std::nullopt;
+  int v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
 }
 
 std::string trim_right(const std::string& s) {

@@ -2,6 +2,7 @@
 
 #include "wns/gnss/fields.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <optional>
 
@@ -104,7 +105,8 @@ bool known_system(char c) { return c == 'G' || c == 'R' || c == 'E' || c == 'C' 
 
 class Parser {
  public:
-  Parser(std::istream& in, const std::string& name, ObsFile& out) : in_(in), name_(name), out_(out) {}
+  Parser(std::istream& in, const std::string& name, ObsFile& out, const ObsEpochSink& sink)
+      : in_(in), name_(name), out_(out), sink_(sink) {}
 
   void run() {
     read_header();
@@ -246,23 +248,22 @@ class Parser {
   }
 
   // One 16-character observation field (F14.3, I1, I1).
-  void add_field(ObsSatellite& sat, const std::string& code, const std::string& field, long line) {
-    const std::string v = column(field, 0, 14);
+  void add_field(ObsSatellite& sat, const std::string& code, std::string_view field, long line) {
+    const std::string_view v = column_view(field, 0, 14);
     if (is_blank(v)) return;
     const auto value = parse_real(v);
     if (!value) {
-      error(line, "observation " + code + " of " + sat.system + std::to_string(sat.prn) + " is not a number ('" + v +
-                      "'); value dropped");
+      error(line, "observation " + code + " of " + sat.system + std::to_string(sat.prn) + " is not a number ('" +
+                      std::string(v) + "'); value dropped");
       return;
     }
-    ObsValue o;
+    ObsValue& o = sat.values.emplace_back();
     o.code = code;
     o.value = *value;
-    const std::string lli = column(field, 14, 1);
-    const std::string ssi = column(field, 15, 1);
+    const std::string_view lli = column_view(field, 14, 1);
+    const std::string_view ssi = column_view(field, 15, 1);
     if (!is_blank(lli)) o.lli = parse_int(lli).value_or(0);
     if (!is_blank(ssi)) o.ssi = parse_int(ssi).value_or(0);
-    sat.values.push_back(o);
   }
 
   void event_records(const EpochLine& e, long line, int n) {
@@ -325,6 +326,7 @@ class Parser {
       const int nt = static_cast<int>(types.size());
       const int lines_per_sat = nt == 0 ? 0 : (nt + 4) / 5;
       ObsEpoch ep;
+      ep.satellites.reserve(static_cast<std::size_t>(std::max(e->count, 0)));
       ep.flag = e->flag;
       ep.receiver_clock_s = e->clock_s;
       ep.line = line_no;
@@ -336,7 +338,7 @@ class Parser {
         const bool id_ok = parse_sat_id(id, sat.system, sat.prn);
         if (!id_ok) error(line_no, "bad satellite identifier '" + id + "'; its observations dropped");
         for (int li = 0; li < lines_per_sat && complete; ++li) {
-          std::string ol;
+          std::string& ol = sat_line_;
           if (!next(ol)) {
             complete = false;
             break;
@@ -352,7 +354,7 @@ class Parser {
           }
           if (e->flag == 6) slips.records.push_back(ol);
           for (int k = 0; k < 5 && li * 5 + k < nt; ++k) {
-            if (id_ok) add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column(ol, 16 * k, 16), line_no_);
+            if (id_ok) add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column_view(ol, 16 * k, 16), line_no_);
           }
         }
         if (!complete) break;
@@ -371,7 +373,7 @@ class Parser {
         out_.events.push_back(slips);
         continue;
       }
-      out_.epochs.push_back(std::move(ep));
+      sink_(out_.header, std::move(ep));
     }
   }
 
@@ -396,6 +398,7 @@ class Parser {
         continue;
       }
       ObsEpoch ep;
+      ep.satellites.reserve(static_cast<std::size_t>(std::max(e->count, 0)));
       ep.flag = e->flag;
       ep.receiver_clock_s = e->clock_s;
       ep.line = line_no;
@@ -403,7 +406,7 @@ class Parser {
       ObsEvent slips;
       bool complete = true;
       for (int i = 0; i < e->count; ++i) {
-        std::string ol;
+        std::string& ol = sat_line_;
         if (!next(ol)) {
           complete = false;
           break;
@@ -432,7 +435,8 @@ class Parser {
           continue;
         }
         const std::vector<std::string>& types = it->second;
-        for (std::size_t k = 0; k < types.size(); ++k) add_field(sat, types[k], column(ol, 3 + 16 * k, 16), line_no_);
+        sat.values.reserve(types.size());
+        for (std::size_t k = 0; k < types.size(); ++k) add_field(sat, types[k], column_view(ol, 3 + 16 * k, 16), line_no_);
         ep.satellites.push_back(std::move(sat));
       }
       if (!complete) {
@@ -448,15 +452,17 @@ class Parser {
         out_.events.push_back(slips);
         continue;
       }
-      out_.epochs.push_back(std::move(ep));
+      sink_(out_.header, std::move(ep));
     }
   }
 
   std::istream& in_;
   std::string name_;
   ObsFile& out_;
+  const ObsEpochSink& sink_;
   long line_no_ = 0;
   std::string pushed_;
+  std::string sat_line_;  ///< reused for the satellite lines of an epoch
   bool has_pushed_ = false;
   double version_ = 0.0;
   std::vector<std::string> v2_types_;
@@ -469,20 +475,34 @@ class Parser {
 
 }  // namespace
 
-ObsFile parse_rinex_obs(std::istream& in, const std::string& file_name) {
+ObsFile stream_rinex_obs(std::istream& in, const std::string& file_name, const ObsEpochSink& sink) {
   ObsFile out;
-  Parser(in, file_name, out).run();
+  Parser(in, file_name, out, sink).run();
   return out;
 }
 
-ObsFile read_rinex_obs(const std::string& path) {
+ObsFile stream_rinex_obs(const std::string& path, const ObsEpochSink& sink) {
   std::ifstream in(path);
   if (!in) {
     ObsFile out;
     out.errors.push_back(ParseError{path, 0, "cannot open file"});
     return out;
   }
-  return parse_rinex_obs(in, path);
+  return stream_rinex_obs(in, path, sink);
+}
+
+ObsFile parse_rinex_obs(std::istream& in, const std::string& file_name) {
+  std::vector<ObsEpoch> epochs;
+  ObsFile out = stream_rinex_obs(in, file_name, [&epochs](const ObsHeader&, ObsEpoch&& e) { epochs.push_back(std::move(e)); });
+  out.epochs = std::move(epochs);
+  return out;
+}
+
+ObsFile read_rinex_obs(const std::string& path) {
+  std::vector<ObsEpoch> epochs;
+  ObsFile out = stream_rinex_obs(path, [&epochs](const ObsHeader&, ObsEpoch&& e) { epochs.push_back(std::move(e)); });
+  out.epochs = std::move(epochs);
+  return out;
 }
 
 }  // namespace wns::gnss

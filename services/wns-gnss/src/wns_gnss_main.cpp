@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -37,10 +38,14 @@ int main(int argc, char** argv) {
     std::cerr << cli::usage();
     return error.empty() ? 0 : 2;
   }
+  SppRunOptions run;
+  run.measurements.systems = opt->systems;
+  run.solver.elevation_mask_rad = opt->elevation_mask_deg * wns::nav::kDegToRad;
+  run.keep_failed_chi2 = opt->keep_failed_chi2;
+
   ObsFile obs;
   NavFile nav;
-  std::string obs_name = opt->obs_path;
-  std::string nav_name = opt->nav_path;
+  SppRunSummary summary;
   if (!opt->ubx_path.empty()) {
     const UbxLog log = read_ubx_log(opt->ubx_path);
     report_errors(log.errors);
@@ -55,26 +60,35 @@ int main(int argc, char** argv) {
       std::printf("UBX: no GPS ionosphere parameters (subframe 4 page 18) in the log; ionosphere not modelled\n");
     obs = obs_file_from_ubx(log);
     nav = nav_file_from_ubx(log);
-    obs_name = nav_name = opt->ubx_path;
+    if (obs.epochs.empty()) {
+      std::cerr << "wns-gnss: no observation epochs in " << opt->ubx_path << "\n";
+      return 1;
+    }
+    if (nav.ephemerides.empty()) {
+      std::cerr << "wns-gnss: no ephemerides in " << opt->ubx_path << "\n";
+      return 1;
+    }
+    summary = run_spp(obs, nav, run);
   } else {
-    obs = read_rinex_obs(opt->obs_path);
     nav = read_rinex_nav(opt->nav_path);
-    report_errors(obs.errors);
     report_errors(nav.errors);
+    if (nav.ephemerides.empty()) {
+      std::cerr << "wns-gnss: no ephemerides in " << opt->nav_path << "\n";
+      return 1;
+    }
+    // Epochs are solved as they are read: the file is never held whole.
+    std::optional<SppRunner> runner;
+    obs = stream_rinex_obs(opt->obs_path, [&](const ObsHeader& h, ObsEpoch&& epoch) {
+      if (!runner) runner.emplace(nav, run, h.has_approx_position ? h.approx_position_ecef_m : Eigen::Vector3d::Zero());
+      runner->add(epoch);
+    });
+    report_errors(obs.errors);
+    if (!runner) {
+      std::cerr << "wns-gnss: no observation epochs in " << opt->obs_path << "\n";
+      return 1;
+    }
+    summary = runner->take_summary();
   }
-  if (obs.epochs.empty()) {
-    std::cerr << "wns-gnss: no observation epochs in " << obs_name << "\n";
-    return 1;
-  }
-  if (nav.ephemerides.empty()) {
-    std::cerr << "wns-gnss: no ephemerides in " << nav_name << "\n";
-    return 1;
-  }
-  SppRunOptions run;
-  run.measurements.systems = opt->systems;
-  run.solver.elevation_mask_rad = opt->elevation_mask_deg * wns::nav::kDegToRad;
-  run.keep_failed_chi2 = opt->keep_failed_chi2;
-  const SppRunSummary summary = run_spp(obs, nav, run);
 
   std::ofstream out(opt->out_path);
   if (!out) {

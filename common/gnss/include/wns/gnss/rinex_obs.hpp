@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <initializer_list>
 #include <istream>
 #include <map>
@@ -81,5 +82,15 @@ struct ObsFile {
 ObsFile parse_rinex_obs(std::istream& in, const std::string& file_name);
 /// Reads a file; an unreadable file gives one error and no epochs.
 ObsFile read_rinex_obs(const std::string& path);
+
+/// Receives each observation epoch as soon as it is complete, in file order,
+/// with the header read before it.
+using ObsEpochSink = std::function<void(const ObsHeader&, ObsEpoch&&)>;
+
+/// The same reading, epoch by epoch: header, events, comments and errors are
+/// returned, the epochs go to the sink and are not kept (a long file is
+/// processed in the memory of one epoch).
+ObsFile stream_rinex_obs(std::istream& in, const std::string& file_name, const ObsEpochSink& sink);
+ObsFile stream_rinex_obs(const std::string& path, const ObsEpochSink& sink);
 
 }  // namespace wns::gnss

@@ -31,4 +31,22 @@ struct SppRunSummary {
 
 SppRunSummary run_spp(const ObsFile& obs, const NavFile& nav, const SppRunOptions& options);
 
+/// The same run fed one epoch at a time (for streamed files and live data);
+/// each epoch starts from the last accepted solution.
+class SppRunner {
+ public:
+  SppRunner(const NavFile& nav, const SppRunOptions& options, const Eigen::Vector3d& first_guess_ecef_m)
+      : nav_(nav), options_(options), guess_(first_guess_ecef_m) {}
+
+  void add(const ObsEpoch& epoch);
+  const SppRunSummary& summary() const { return summary_; }
+  SppRunSummary take_summary() { return std::move(summary_); }
+
+ private:
+  const NavFile& nav_;
+  SppRunOptions options_;
+  Eigen::Vector3d guess_;
+  SppRunSummary summary_;
+};
+
 }  // namespace wns::gnss
