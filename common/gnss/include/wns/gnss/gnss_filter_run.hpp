@@ -1,0 +1,73 @@
+// The GNSS-only filter (wns::nav::GnssOnlyFilter) over receiver epochs, for
+// receivers without a wearable: started, and restarted after a gap or a
+// receiver clock jump, from a single point solution with fault detection;
+// corrected each epoch with every satellite above the mask (ionosphere,
+// troposphere and satellite clocks as single point uses them). It gives a
+// position on every epoch after the start, with fewer than four satellites
+// too.
+#pragma once
+
+#include "wns/gnss/filter_epoch.hpp"
+#include "wns/gnss/rinex_nav.hpp"
+#include "wns/gnss/rinex_obs.hpp"
+#include "wns/gnss/spp_fde.hpp"
+
+#include <wns/nav/gnss_only_filter.hpp>
+
+#include <string>
+#include <vector>
+
+namespace wns::gnss {
+
+struct GnssFilterRunOptions {
+  MeasurementOptions measurements;
+  SppFdeOptions start;          ///< the single point solutions that start the filter
+  FilterEpochOptions epoch;     ///< mask and atmosphere of the filter's measurements
+  wns::nav::GnssOnlyOptions filter;
+};
+
+struct GnssFilterSolution {
+  GpsTime time;
+  Eigen::Vector3d r_ecef_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_ecef_mps = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance_ned_m2 = Eigen::Matrix3d::Zero();
+  int satellites_used = 0;   ///< pseudoranges applied at this epoch (0: prediction only)
+  bool started_here = false; ///< the filter (re)started from single point at this epoch
+};
+
+struct GnssFilterSummary {
+  int epochs = 0;
+  int solved = 0;            ///< epochs with a position
+  int no_solution = 0;       ///< before the first start, or a restart that found no single point
+  int starts = 0;            ///< first start and restarts
+  int pseudoranges_used = 0;
+  int pseudoranges_rejected = 0;
+  int rates_used = 0;
+  int rates_rejected = 0;
+  std::vector<std::string> warnings;  ///< the reasons of every restart, with the epoch time
+  std::vector<GnssFilterSolution> solutions;
+};
+
+class GnssFilterRunner {
+ public:
+  /// The options must pass wns::nav::validate(options.filter).
+  GnssFilterRunner(const NavFile& nav, const GnssFilterRunOptions& options, const Eigen::Vector3d& first_guess_ecef_m);
+
+  void add(const ObsEpoch& epoch);
+  const GnssFilterSummary& summary() const { return summary_; }
+  GnssFilterSummary take_summary() { return std::move(summary_); }
+
+ private:
+  bool start(const ObsEpoch& epoch, const CandidateSet& cs);
+  void record(const GpsTime& t, int used, bool started_here);
+
+  const NavFile& nav_;
+  GnssFilterRunOptions options_;
+  Eigen::Vector3d guess_;
+  wns::nav::GnssOnlyFilter filter_;
+  GnssFilterSummary summary_;
+};
+
+GnssFilterSummary run_gnss_filter(const ObsFile& obs, const NavFile& nav, const GnssFilterRunOptions& options);
+
+}  // namespace wns::gnss

@@ -1,0 +1,104 @@
+// GNSS-only navigation, for receivers without a wearable: an extended Kalman
+// filter on the receiver's ECEF position and velocity, its clock drift and
+// one clock bias per satellite system, with a constant-velocity motion model
+// driven by white acceleration and a two-state clock model (Groves,
+// "Principles of GNSS, Inertial, and Multisensor Integrated Navigation
+// Systems", 2nd ed., 9.4.2.2-9.4.2.4). Updated by pseudoranges and, when the
+// receiver gives them, pseudorange rates; every measurement passes its own
+// 1-dof chi-square gate first, as in the WNS/GPS filter.
+#pragma once
+
+#include "wns/nav/state_index.hpp"
+#include "wns/nav/types.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace wns::nav {
+
+/// Options of the GNSS-only filter; every sigma is 1-sigma, every PSD two-sided per axis.
+struct GnssOnlyOptions {
+  std::string systems = "G";                 ///< one clock bias state per letter, in this order
+  double accel_psd_horizontal_m2ps3 = 1.0;   ///< walking: accelerations of about 1 m/s^2 over a second
+  double accel_psd_vertical_m2ps3 = 0.01;
+  double clock_bias_psd_m2ps = 1.0;          ///< white frequency noise of a receiver TCXO, with margin
+  double clock_drift_psd_m2ps3 = 0.1;        ///< random-walk frequency noise
+  double pseudorange_sigma_m = 3.0;          ///< at zenith
+  bool elevation_weighting = true;           ///< sigma / sin(el) when the elevation is known
+  double pseudorange_rate_sigma_mps = 0.3;
+  bool use_doppler = true;
+  double gate_alpha = 1.0e-3;                ///< false-alarm probability of each measurement's gate
+  double init_velocity_sigma_mps = 3.0;
+  double init_clock_drift_sigma_mps = 100.0;
+  double max_gap_s = 30.0;                   ///< a longer gap between epochs asks for a new start
+};
+
+/// Empty when the options are usable, else what is wrong, naming the field.
+std::string validate(const GnssOnlyOptions& o);
+
+/// What one epoch did.
+struct GnssOnlyReport {
+  int pseudoranges_used = 0;
+  int pseudoranges_rejected = 0;   ///< by the gate
+  int rates_used = 0;
+  int rates_rejected = 0;
+  int skipped_system = 0;          ///< satellites of a system without a clock state
+  bool restart_needed = false;     ///< gap too long, or most pseudoranges rejected (a clock jump)
+  std::vector<std::string> warnings;
+};
+
+class GnssOnlyFilter {
+ public:
+  /// State indices (named, as the WNS filter's): position, velocity, drift, then one clock bias per system.
+  static constexpr int kRx = 0;
+  static constexpr int kVx = 3;
+  static constexpr int kDrift = 6;
+  static constexpr int kFirstBias = 7;
+
+  explicit GnssOnlyFilter(const GnssOnlyOptions& options);
+
+  /// Starts (or restarts) at a single point solution at receiver time t_s
+  /// (continuous seconds): position and its covariance, and the clock bias
+  /// of each solved system (letters in solved_systems, values in biases_m,
+  /// sigma bias_sigma_m). A system of the options that was not solved starts
+  /// at the first solved bias with unsolved_bias_sigma_m, wide enough for its
+  /// inter-system bias.
+  void start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix3d& position_covariance_m2,
+             const std::string& solved_systems, const Eigen::VectorXd& biases_m, double bias_sigma_m,
+             double unsolved_bias_sigma_m = 300.0);
+
+  /// Predicts to t_s and applies the epoch's measurements.
+  GnssOnlyReport on_epoch(double t_s, const GnssEpoch& epoch);
+
+  bool started() const { return started_; }
+  double time_s() const { return t_s_; }
+  Vec3 position_ecef_m() const { return x_.segment<3>(kRx); }
+  Vec3 velocity_ecef_mps() const { return x_.segment<3>(kVx); }
+  Eigen::Matrix3d position_covariance_ecef_m2() const { return p_.block<3, 3>(kRx, kRx); }
+  double clock_drift_mps() const { return x_(kDrift); }
+  /// Clock bias of a system, m; 0 when the system has no state.
+  double clock_bias_m(char system) const;
+  const Eigen::VectorXd& state() const { return x_; }
+  const Eigen::MatrixXd& covariance() const { return p_; }
+
+  /// The transition and process noise over dt (exposed for the tests).
+  Eigen::MatrixXd transition(double dt_s) const;
+  Eigen::MatrixXd process_noise(double dt_s) const;
+
+ private:
+  void predict(double dt_s);
+  /// Scalar update with the 1-dof gate; false when rejected.
+  bool update(const Eigen::RowVectorXd& h, double innovation, double variance);
+  int bias_index(char system) const;
+
+  GnssOnlyOptions o_;
+  double gate_;
+  bool started_ = false;
+  double t_s_ = 0.0;
+  Eigen::VectorXd x_;
+  Eigen::MatrixXd p_;
+};
+
+}  // namespace wns::nav
