@@ -18,6 +18,7 @@ add_library(wns_gnss
   src/ubx_nav.cpp
   src/pos_reader.cpp
   src/iono_dual_frequency.cpp
-  src/filter_epoch.cpp)
+  src/filter_epoch.cpp
+  src/android_raw.cpp)
 target_include_directories(wns_gnss PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_gnss PUBLIC wns_nav Eigen3::Eigen PRIVATE wns_warnings)

@@ -6,7 +6,8 @@ add_executable(test_gnss_decoders
   test_rinex_nav.cpp
   test_pos_writer.cpp
   test_ubx.cpp
-  test_lnav.cpp)
+  test_lnav.cpp
+  test_android_raw.cpp)
 target_link_libraries(test_gnss_decoders PRIVATE wns_gnss wns_test_support wns_warnings)
 gtest_discover_tests(test_gnss_decoders TEST_PREFIX gnss. PROPERTIES TIMEOUT 30)
 

@@ -4,12 +4,14 @@
 // services/wns-gnss/compare_rtklib.sh). The tests fail when a figure regresses.
 #include "data_files.hpp"
 
+#include <wns/gnss/android_raw.hpp>
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/gnss/spp_run.hpp>
 #include <wns/nav/geodesy.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace wns::gnss {
@@ -37,6 +39,19 @@ Eigen::Vector3d nagoya_truth() {
   // rover_position.txt: 35.13469901 136.97757549 104.8626 (mean of RTK-fixed positions).
   return wns::nav::ecef_from_geodetic(
       wns::nav::Geodetic{35.13469901 * wns::nav::kDegToRad, 136.97757549 * wns::nav::kDegToRad, 104.8626});
+}
+
+/// Satellites of the epoch with a valid measurement and an ephemeris
+/// (build_candidates) whose elevation seen from r_ecef_m is at or above the mask.
+int usable_satellites(const ObsEpoch& epoch, const NavFile& nav, const SppRunOptions& o, const Eigen::Vector3d& r_ecef_m) {
+  const wns::nav::Geodetic g = wns::nav::geodetic_from_ecef(r_ecef_m);
+  const Eigen::Vector3d up = -wns::nav::down_unit_ecef(g.lat_rad, g.lon_rad);
+  int n = 0;
+  for (const Candidate& c : build_candidates(epoch, nav.ephemerides, o.measurements).satellites) {
+    const Eigen::Vector3d los = (c.state.r_ecef_m - r_ecef_m).normalized();
+    n += std::asin(los.dot(up)) >= o.solver.elevation_mask_rad;
+  }
+  return n;
 }
 
 }  // namespace
@@ -76,6 +91,36 @@ TEST(Acceptance, NagoyaWithGalileoIsBetterThanGpsAlone) {
   EXPECT_EQ(ge.epochs, 301);
   EXPECT_LT(ge.horizontal_rms_m, gps.horizontal_rms_m);
   EXPECT_LE(ge.horizontal_rms_m, 2.76);  // measured 2.752 m
+}
+
+// Issue text: "Android static 2016: a solution on every epoch with at least 4
+// satellites; median horizontal error stated". A satellite is usable when its
+// Raw record passed the validity checks (android_raw.hpp), an ephemeris of
+// hour1820.16n covers it and it is at or above the 10 deg mask seen from the
+// truth (37.422578, -122.081678, -28 m, the publisher's stated position).
+// RTKLIB has no reader for GnssLogger logs, so there is no side-by-side figure.
+TEST(Acceptance, AndroidStaticSolvesEveryEpochWithFourUsableSatellites) {
+  const AndroidLog log = read_android_log(shared_data("android-static-2016/pseudoranges_log_2016_06_30_21_26_07.txt"));
+  const NavFile nav = read_rinex_nav(shared_data("android-static-2016/hour1820.16n"));
+  EXPECT_TRUE(log.errors.empty());
+  EXPECT_TRUE(nav.errors.empty());
+  const Eigen::Vector3d truth = wns::nav::ecef_from_geodetic(
+      wns::nav::Geodetic{37.422578 * wns::nav::kDegToRad, -122.081678 * wns::nav::kDegToRad, -28.0});
+  SppRunOptions o;
+  o.measurements.systems = "G";
+  int with_four = 0;
+  for (const ObsEpoch& e : log.obs.epochs) with_four += usable_satellites(e, nav, o, truth) >= 4;
+  const SppRunSummary s = run_spp(log.obs, nav, o);
+  std::vector<Eigen::Vector3d> p;
+  for (const EpochSolution& e : s.solutions) p.push_back(e.result.r_ecef_m);
+  const AccuracyStats st = accuracy_against(p, truth);
+  std::printf("Android static 2016 GPS L1: %d epochs, %d with >= 4 usable satellites, %d solved, %d no solution, "
+              "%d chi-square rejected, %d FDE exclusions; horizontal median %.3f m, RMS %.3f m, vertical RMS %.3f m\n",
+              s.epochs, with_four, s.solved, s.failed, s.rejected_chi2, s.exclusions, st.horizontal_median_m,
+              st.horizontal_rms_m, st.vertical_rms_m);
+  EXPECT_GT(with_four, 0);
+  EXPECT_EQ(s.solved, with_four);  // measured: 223 of 223, none rejected by the chi-square test after FDE
+  EXPECT_LE(st.horizontal_median_m, 9.5);  // measured 9.386 m (RMS 13.589 m); phone-grade duty-cycled L1 code
 }
 
 }  // namespace wns::gnss

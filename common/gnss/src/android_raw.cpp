@@ -1,0 +1,386 @@
+#include "wns/gnss/android_raw.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <utility>
+
+namespace wns::gnss {
+
+namespace {
+
+constexpr double kC_mps = 299792458.0;
+constexpr double kGpsL1_hz = 1575.42e6;
+constexpr double kL1Tolerance_hz = 1.0e6;  // L1 C/A is 1575.42 MHz; L5 (1176.45) and others are far outside
+constexpr std::int64_t kWeek_ns = 604800LL * 1000000000LL;
+
+std::string trim(const std::string& s) {
+  std::size_t b = 0;
+  std::size_t e = s.size();
+  while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;
+  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
+  return s.substr(b, e - b);
+}
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t c = s.find(',', start);
+    out.push_back(trim(s.substr(start, c == std::string::npos ? std::string::npos : c - start)));
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  return out;
+}
+
+/// floor(a / b) for b > 0.
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  if ((a % b) != 0 && a < 0) --q;
+  return q;
+}
+
+// Column indices of the fields used, by name.
+struct Columns {
+  std::size_t count = 0;
+  int time_nanos = -1, time_offset = -1, full_bias = -1, bias = -1, discontinuity = -1, svid = -1, state = -1,
+      sv_time = -1, sv_time_unc = -1, cn0 = -1, prr = -1, carrier_freq = -1, constellation = -1;
+};
+
+/// The column map of a Raw header ("Raw" first); empty missing when every required column is there.
+Columns map_columns(const std::vector<std::string>& names, std::string& missing) {
+  Columns c;
+  c.count = names.size();
+  auto find = [&](const char* name) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  c.time_nanos = find("TimeNanos");
+  c.time_offset = find("TimeOffsetNanos");
+  c.full_bias = find("FullBiasNanos");
+  c.bias = find("BiasNanos");
+  c.discontinuity = find("HardwareClockDiscontinuityCount");
+  c.svid = find("Svid");
+  c.state = find("State");
+  c.sv_time = find("ReceivedSvTimeNanos");
+  c.sv_time_unc = find("ReceivedSvTimeUncertaintyNanos");
+  c.cn0 = find("Cn0DbHz");
+  c.prr = find("PseudorangeRateMetersPerSecond");
+  c.carrier_freq = find("CarrierFrequencyHz");  // optional: absent in v1.4 logs of this era
+  c.constellation = find("ConstellationType");
+  const std::pair<const char*, int> required[] = {
+      {"TimeNanos", c.time_nanos},     {"TimeOffsetNanos", c.time_offset},
+      {"FullBiasNanos", c.full_bias},  {"BiasNanos", c.bias},
+      {"HardwareClockDiscontinuityCount", c.discontinuity},
+      {"Svid", c.svid},                {"State", c.state},
+      {"ReceivedSvTimeNanos", c.sv_time}, {"ReceivedSvTimeUncertaintyNanos", c.sv_time_unc},
+      {"Cn0DbHz", c.cn0},              {"PseudorangeRateMetersPerSecond", c.prr},
+      {"ConstellationType", c.constellation}};
+  missing.clear();
+  for (const auto& r : required) {
+    if (r.second < 0) missing += (missing.empty() ? "" : ", ") + std::string(r.first);
+  }
+  return c;
+}
+
+bool to_int64(const std::string& s, std::int64_t& v) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const long long x = std::strtoll(s.c_str(), &end, 10);
+  if (errno != 0 || end != s.c_str() + s.size()) return false;
+  v = static_cast<std::int64_t>(x);
+  return true;
+}
+
+bool to_double(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+bool to_int(const std::string& s, int& v) {
+  std::int64_t x = 0;
+  if (!to_int64(s, x) || x < -2147483647LL || x > 2147483647LL) return false;
+  v = static_cast<int>(x);
+  return true;
+}
+
+/// Parses the used fields of a Raw record; false with the reason in error.
+bool parse_raw(const std::vector<std::string>& f, const Columns& c, long line, AndroidRaw& r, std::string& error) {
+  if (f.size() != c.count) {
+    error = "Raw record has " + std::to_string(f.size()) + " fields, the Raw header has " + std::to_string(c.count) +
+            "; record dropped";
+    return false;
+  }
+  r = AndroidRaw{};
+  r.line = line;
+  auto bad = [&](const char* name, int col) {
+    error = std::string("Raw field ") + name + " '" + f[static_cast<std::size_t>(col)] +
+            "' is not a number (or empty where required); record dropped";
+    return false;
+  };
+  auto field = [&](int col) -> const std::string& { return f[static_cast<std::size_t>(col)]; };
+  // Required fields.
+  if (!to_int64(field(c.time_nanos), r.time_nanos)) return bad("TimeNanos", c.time_nanos);
+  if (!to_double(field(c.time_offset), r.time_offset_nanos)) return bad("TimeOffsetNanos", c.time_offset);
+  if (!to_int(field(c.discontinuity), r.clock_discontinuity_count))
+    return bad("HardwareClockDiscontinuityCount", c.discontinuity);
+  if (!to_int(field(c.svid), r.svid)) return bad("Svid", c.svid);
+  if (!to_int(field(c.state), r.state)) return bad("State", c.state);
+  if (!to_int64(field(c.sv_time), r.received_sv_time_nanos)) return bad("ReceivedSvTimeNanos", c.sv_time);
+  if (!to_double(field(c.sv_time_unc), r.received_sv_time_uncertainty_nanos))
+    return bad("ReceivedSvTimeUncertaintyNanos", c.sv_time_unc);
+  if (!to_int(field(c.constellation), r.constellation)) return bad("ConstellationType", c.constellation);
+  // Optional fields: empty means "not available", anything else must be a number.
+  auto optional_double = [&](int col, bool& has, double& v) {
+    if (col < 0 || field(col).empty()) return true;
+    has = to_double(field(col), v);
+    return has;
+  };
+  if (!field(c.full_bias).empty()) {
+    if (!to_int64(field(c.full_bias), r.full_bias_nanos)) return bad("FullBiasNanos", c.full_bias);
+    r.has_full_bias = true;
+  }
+  if (!optional_double(c.bias, r.has_bias, r.bias_nanos)) return bad("BiasNanos", c.bias);
+  if (!optional_double(c.cn0, r.has_cn0, r.cn0_dbhz)) return bad("Cn0DbHz", c.cn0);
+  if (!optional_double(c.prr, r.has_pseudorange_rate, r.pseudorange_rate_mps))
+    return bad("PseudorangeRateMetersPerSecond", c.prr);
+  if (!optional_double(c.carrier_freq, r.has_carrier_frequency, r.carrier_frequency_hz))
+    return bad("CarrierFrequencyHz", c.carrier_freq);
+  return true;
+}
+
+bool same_clock(const AndroidRaw& a, const AndroidRaw& b) {
+  return a.full_bias_nanos == b.full_bias_nanos && a.has_bias == b.has_bias && a.bias_nanos == b.bias_nanos;
+}
+
+// The epoch being assembled: all Raw records with one TimeNanos.
+struct OpenEpoch {
+  bool open = false;
+  std::int64_t time_nanos = 0;
+  bool has_clock = false;  // reference clock fields taken from the first record with a usable FullBiasNanos
+  AndroidRaw clock;
+  ObsEpoch epoch;
+};
+
+}  // namespace
+
+const std::vector<std::string>& android_raw_v14_columns() {
+  // GnssLogger 1.4 (the "# Raw," header of the 2016 demo logs of gps-measurement-tools).
+  static const std::vector<std::string> k = {
+      "Raw", "ElapsedRealtimeMillis", "TimeNanos", "LeapSecond", "TimeUncertaintyNanos", "FullBiasNanos", "BiasNanos",
+      "BiasUncertaintyNanos", "DriftNanosPerSecond", "DriftUncertaintyNanosPerSecond",
+      "HardwareClockDiscontinuityCount", "Svid", "TimeOffsetNanos", "State", "ReceivedSvTimeNanos",
+      "ReceivedSvTimeUncertaintyNanos", "Cn0DbHz", "PseudorangeRateMetersPerSecond",
+      "PseudorangeRateUncertaintyMetersPerSecond", "AccumulatedDeltaRangeState", "AccumulatedDeltaRangeMeters",
+      "AccumulatedDeltaRangeUncertaintyMeters", "CarrierFrequencyHz", "CarrierCycles", "CarrierPhase",
+      "CarrierPhaseUncertainty", "MultipathIndicator", "SnrInDb", "ConstellationType"};
+  return k;
+}
+
+AndroidPseudorange android_pseudorange(const AndroidRaw& raw) {
+  AndroidPseudorange p;
+  if (!raw.has_full_bias || raw.full_bias_nanos >= 0) return p;
+  // (1)-(3) in integer ns: GPS time of reception (without the fractional
+  // BiasNanos and TimeOffsetNanos) and its week.
+  const std::int64_t t_rx_total_ns = raw.time_nanos - raw.full_bias_nanos;
+  const std::int64_t week = floor_div(t_rx_total_ns, kWeek_ns);
+  const std::int64_t t_rx_tow_ns = t_rx_total_ns - week * kWeek_ns;
+  // (4) travel time; a reception just after the week's start and a
+  // transmission just before it differ by about one week (gps-measurement-tools
+  // CheckGpsWeekRollover).
+  std::int64_t dt_ns = t_rx_tow_ns - raw.received_sv_time_nanos;
+  if (dt_ns > kWeek_ns / 2) {
+    dt_ns -= kWeek_ns;
+    p.week_rollover = true;
+  } else if (dt_ns < -kWeek_ns / 2) {
+    dt_ns += kWeek_ns;
+    p.week_rollover = true;
+  }
+  const double bias_ns = raw.has_bias ? raw.bias_nanos : 0.0;
+  p.pseudorange_m = (static_cast<double>(dt_ns) + raw.time_offset_nanos - bias_ns) * 1e-9 * kC_mps;
+  p.reception = add_seconds(GpsTime{static_cast<int>(week), static_cast<double>(t_rx_tow_ns) * 1e-9}, -bias_ns * 1e-9);
+  p.ok = true;
+  return p;
+}
+
+AndroidLog parse_android_log(std::istream& in, const std::string& name, const AndroidRawOptions& options) {
+  AndroidLog log;
+  AndroidDecodeCounters& n = log.counters;
+  log.obs.header.version = 3.04;
+  log.obs.header.file_system = 'G';
+  log.obs.header.receiver_type = "Android GnssLogger (Raw records)";
+  log.obs.header.signal_strength_unit = "DBHZ";
+  log.obs.header.obs_types['G'] = {"C1C", "D1C", "S1C"};
+
+  auto error = [&](long line, const std::string& msg) { log.errors.push_back(ParseError{name, line, msg}); };
+
+  bool have_header = false;   // a "# Raw," header has been read
+  bool header_ok = false;     // ... and it has every required column
+  Columns cols;
+  std::string missing;
+  OpenEpoch cur;
+  bool have_last = false;
+  std::int64_t last_time_nanos = 0;
+  bool have_last_discontinuity = false;
+  int last_discontinuity = 0;
+
+  auto flush = [&]() {
+    if (!cur.open) return;
+    if (!cur.epoch.satellites.empty()) {
+      log.obs.epochs.push_back(std::move(cur.epoch));
+      ++n.epochs;
+    }
+    have_last = true;
+    last_time_nanos = cur.time_nanos;
+    cur = OpenEpoch{};
+  };
+
+  std::string text;
+  long line_no = 0;
+  while (std::getline(in, text)) {
+    ++line_no;
+    ++n.lines;
+    const std::string line = trim(text);
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      ++n.comment_lines;
+      const std::string body = trim(line.substr(1));
+      if (body.rfind("Raw,", 0) == 0) {
+        const std::vector<std::string> names = split_commas(body);
+        cols = map_columns(names, missing);
+        have_header = true;
+        header_ok = missing.empty();
+        if (!header_ok) {
+          error(line_no, "Raw header lacks column(s) " + missing + "; Raw records up to the next Raw header dropped");
+        }
+      }
+      continue;
+    }
+    const std::vector<std::string> f = split_commas(line);
+    if (f[0] != "Raw") {
+      ++n.skipped_records[f[0]];
+      continue;
+    }
+    if (!have_header) {
+      // No header in the log (so far): the v1.4 column order.
+      cols = map_columns(android_raw_v14_columns(), missing);
+      have_header = true;
+      header_ok = true;
+    }
+    if (!header_ok) {
+      ++n.raw_without_header_columns;
+      continue;
+    }
+    AndroidRaw r;
+    std::string why;
+    if (!parse_raw(f, cols, line_no, r, why)) {
+      ++n.malformed_lines;
+      error(line_no, why);
+      continue;
+    }
+    ++n.raw_records;
+
+    // Epoch grouping: consecutive records with one TimeNanos.
+    if (!cur.open || r.time_nanos != cur.time_nanos) {
+      flush();
+      if (have_last && r.time_nanos <= last_time_nanos) {
+        ++n.dropped_epoch_out_of_order;
+        error(line_no, "TimeNanos " + std::to_string(r.time_nanos) + " not after the previous epoch's " +
+                           std::to_string(last_time_nanos) + "; measurement dropped");
+        continue;
+      }
+      cur.open = true;
+      cur.time_nanos = r.time_nanos;
+      cur.epoch.line = line_no;
+      if (have_last_discontinuity && r.clock_discontinuity_count != last_discontinuity) ++n.clock_discontinuities;
+      have_last_discontinuity = true;
+      last_discontinuity = r.clock_discontinuity_count;
+    }
+
+    // Validity, first failing reason counted.
+    if (r.constellation != kAndroidConstellationGps) {
+      ++n.skipped_constellation;
+      continue;
+    }
+    if (r.has_carrier_frequency && std::abs(r.carrier_frequency_hz - kGpsL1_hz) > kL1Tolerance_hz) {
+      ++n.skipped_not_l1;
+      continue;
+    }
+    if (!r.has_full_bias || r.full_bias_nanos >= 0) {
+      ++n.dropped_no_full_bias;
+      continue;
+    }
+    if (!(r.state & kAndroidStateCodeLock)) {
+      ++n.dropped_no_code_lock;
+      continue;
+    }
+    if (!(r.state & kAndroidStateTowDecoded)) {
+      ++n.dropped_tow_not_decoded;
+      continue;
+    }
+    if (!(r.received_sv_time_uncertainty_nanos <= options.max_sv_time_uncertainty_ns)) {
+      ++n.dropped_sv_time_uncertainty;
+      continue;
+    }
+    if (!r.has_cn0) {
+      ++n.dropped_no_cn0;
+      continue;
+    }
+    if (!cur.has_clock) {
+      cur.has_clock = true;
+      cur.clock = r;
+    } else if (!same_clock(r, cur.clock)) {
+      ++n.dropped_clock_mismatch;
+      continue;
+    }
+    const AndroidPseudorange p = android_pseudorange(r);
+    const double travel_s = p.pseudorange_m / kC_mps;
+    if (!(travel_s > 0.0 && travel_s < options.max_travel_time_s)) {
+      ++n.dropped_implausible_range;
+      continue;
+    }
+    bool duplicate = false;
+    for (const ObsSatellite& s : cur.epoch.satellites) duplicate = duplicate || s.prn == r.svid;
+    if (duplicate) {
+      ++n.dropped_duplicate;
+      continue;
+    }
+    if (!r.has_bias) ++n.bias_nanos_missing;
+    if (p.week_rollover) ++n.week_rollovers;
+    if (cur.epoch.satellites.empty()) cur.epoch.time = p.reception;
+    ObsSatellite sat;
+    sat.system = 'G';
+    sat.prn = r.svid;
+    sat.values.push_back(ObsValue{"C1C", p.pseudorange_m, 0, 0});
+    if (r.has_pseudorange_rate) {
+      // Doppler D = -prr / lambda (white paper 2.4; RINEX sign: positive when approaching).
+      const double f_hz = r.has_carrier_frequency ? r.carrier_frequency_hz : kGpsL1_hz;
+      sat.values.push_back(ObsValue{"D1C", -r.pseudorange_rate_mps * f_hz / kC_mps, 0, 0});
+    }
+    sat.values.push_back(ObsValue{"S1C", r.cn0_dbhz, 0, 0});
+    cur.epoch.satellites.push_back(std::move(sat));
+    ++n.measurements_used;
+  }
+  flush();
+  return log;
+}
+
+AndroidLog read_android_log(const std::string& path, const AndroidRawOptions& options) {
+  std::ifstream in(path);
+  if (!in) {
+    AndroidLog log;
+    log.errors.push_back(ParseError{path, 0, "cannot open the file"});
+    return log;
+  }
+  return parse_android_log(in, path, options);
+}
+
+}  // namespace wns::gnss
