@@ -13,9 +13,10 @@ bool to_double(const std::string& s, double& v) {
 }  // namespace
 
 std::string usage() {
-  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE) [--mode spp] [--systems G,E] [--elevation-mask DEG]\n"
-         "                --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header] [--reference REF.pos]\n"
-         "                [--keep-failed-chi2]\n"
+  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE | --android LOG NAV) [--mode spp] [--systems G,E]\n"
+         "                [--elevation-mask DEG] --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header]\n"
+         "                [--reference REF.pos] [--keep-failed-chi2]\n"
+         "  --android: Android GnssLogger text log (Raw records, GPS L1) with a RINEX navigation file\n"
          "  --reference: horizontal statistics against the Q = 1 epochs of an RTKLIB .pos file\n";
 }
 
@@ -33,6 +34,10 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
     if (a == "--rinex") {
       if (!need(i, 2, a)) return std::nullopt;
       o.obs_path = argv[++i];
+      o.nav_path = argv[++i];
+    } else if (a == "--android") {
+      if (!need(i, 2, a)) return std::nullopt;
+      o.android_path = argv[++i];
       o.nav_path = argv[++i];
     } else if (a == "--ubx") {
       if (!need(i, 1, a)) return std::nullopt;
@@ -96,12 +101,13 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       return std::nullopt;
     }
   }
-  if (o.obs_path.empty() == o.ubx_path.empty()) {
-    error = "exactly one of --rinex OBS NAV and --ubx FILE is required";
+  const int inputs = !o.obs_path.empty() + !o.ubx_path.empty() + !o.android_path.empty();
+  if (inputs != 1) {
+    error = "exactly one of --rinex OBS NAV, --ubx FILE and --android LOG NAV is required";
     return std::nullopt;
   }
-  if (o.truth_from_header && !o.ubx_path.empty()) {
-    error = "--truth header: a UBX log has no header position";
+  if (o.truth_from_header && o.obs_path.empty()) {
+    error = "--truth header: only a RINEX observation file has a header position";
     return std::nullopt;
   }
   if (o.out_path.empty()) {

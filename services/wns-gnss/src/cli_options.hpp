@@ -12,6 +12,7 @@ struct Options {
   std::string obs_path;
   std::string nav_path;
   std::string ubx_path;
+  std::string android_path;  ///< GnssLogger text log (Raw records), with nav_path the RINEX navigation file
   std::string mode = "spp";
   std::string systems = "G";
   std::string out_path;

@@ -1,7 +1,9 @@
-// wns-gnss: single point positioning from RINEX files to RTKLIB .pos, with
+// wns-gnss: single point positioning from RINEX files, UBX logs or Android
+// GnssLogger logs to RTKLIB .pos, with
 // accuracy statistics against a truth position.
 #include "cli_options.hpp"
 
+#include <wns/gnss/android_raw.hpp>
 #include <wns/gnss/pos_reader.hpp>
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/gnss/spp_run.hpp>
@@ -56,6 +58,28 @@ int main(int argc, char** argv) {
     obs = obs_file_from_ubx(log);
     nav = nav_file_from_ubx(log);
     obs_name = nav_name = opt->ubx_path;
+  } else if (!opt->android_path.empty()) {
+    AndroidLog log = read_android_log(opt->android_path);
+    report_errors(log.errors);
+    const AndroidDecodeCounters& c = log.counters;
+    std::printf("Android: %ld lines, %ld Raw records, %ld malformed, %ld Raw without a usable header; %ld epochs, "
+                "%ld pseudoranges; %ld clock discontinuities\n",
+                c.lines, c.raw_records, c.malformed_lines, c.raw_without_header_columns, c.epochs, c.measurements_used,
+                c.clock_discontinuities);
+    for (const auto& [type, count] : c.skipped_records) std::printf("  skipped %ld %s records\n", count, type.c_str());
+    std::printf("  measurements dropped: not GPS %ld, not L1 %ld, no FullBiasNanos %ld, no code lock %ld, "
+                "TOW not decoded %ld, ReceivedSvTime uncertainty %ld, no C/N0 %ld, clock fields differ %ld, "
+                "implausible range %ld, duplicate %ld, TimeNanos out of order %ld\n",
+                c.skipped_constellation, c.skipped_not_l1, c.dropped_no_full_bias, c.dropped_no_code_lock,
+                c.dropped_tow_not_decoded, c.dropped_sv_time_uncertainty, c.dropped_no_cn0, c.dropped_clock_mismatch,
+                c.dropped_implausible_range, c.dropped_duplicate, c.dropped_epoch_out_of_order);
+    if (c.bias_nanos_missing > 0 || c.week_rollovers > 0)
+      std::printf("  BiasNanos empty (taken as 0) %ld, week roll-overs corrected %ld\n", c.bias_nanos_missing,
+                  c.week_rollovers);
+    obs = std::move(log.obs);
+    nav = read_rinex_nav(opt->nav_path);
+    report_errors(nav.errors);
+    obs_name = opt->android_path;
   } else {
     obs = read_rinex_obs(opt->obs_path);
     nav = read_rinex_nav(opt->nav_path);
@@ -82,8 +106,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   PosHeader header;
-  header.inputs = opt->ubx_path.empty() ? std::vector<std::string>{opt->obs_path, opt->nav_path}
-                                        : std::vector<std::string>{opt->ubx_path};
+  header.inputs = !opt->ubx_path.empty()       ? std::vector<std::string>{opt->ubx_path}
+                   : !opt->android_path.empty() ? std::vector<std::string>{opt->android_path, opt->nav_path}
+                                                : std::vector<std::string>{opt->obs_path, opt->nav_path};
   header.elevation_mask_deg = opt->elevation_mask_deg;
   header.systems = opt->systems;
   write_pos_header(out, header);
