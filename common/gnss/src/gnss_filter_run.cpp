@@ -27,7 +27,8 @@ GnssFilterRunner::GnssFilterRunner(const NavFile& nav, const GnssFilterRunOption
 
 bool GnssFilterRunner::start(const ObsEpoch& epoch, const CandidateSet& cs) {
   const SppFdeResult r = solve_spp_fde(cs, nav_.klobuchar_gps, guess_, options_.start);
-  if (!r.ok || !r.chi2_passed) return false;
+  // As single point accepts: the chi-square test passed, or no redundancy to test it.
+  if (!r.ok || (!r.chi2_passed && r.chi2_threshold > 0.0)) return false;
   // The single point covariance of the clocks is the sigma of the first one.
   const double bias_sigma = std::sqrt(std::max(r.covariance(3, 3), 1.0));
   filter_.start(continuous_s(epoch.time), r.r_ecef_m, r.covariance.block<3, 3>(0, 0), r.clock_systems,
@@ -64,6 +65,7 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
   const wns::nav::GnssOnlyReport rep = filter_.on_epoch(continuous_s(epoch.time), fe.epoch);
   summary_.pseudoranges_rejected += rep.pseudoranges_rejected;
   summary_.rates_used += rep.rates_used;
+  if (rep.clock_jump) ++summary_.clock_jumps;
   summary_.rates_rejected += rep.rates_rejected;
   if (rep.restart_needed) {
     for (const std::string& w : rep.warnings) summary_.warnings.push_back(at(epoch.time) + w + "; restarted");

@@ -4,6 +4,7 @@
 #include "wns/nav/geodesy.hpp"
 #include "wns/nav/range_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wns::nav {
@@ -127,6 +128,63 @@ bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, doub
   return true;
 }
 
+GnssOnlyFilter::Row GnssOnlyFilter::pseudorange_row(const Eigen::VectorXd& x, int bias_index,
+                                                    const SatelliteMeasurement& m) {
+  const RangeGeometry g = range_geometry(m.r_sat_ecef_m, x.segment<3>(kRx));
+  Row r;
+  r.h = Eigen::RowVectorXd::Zero(x.size());
+  r.h.segment<3>(kRx) = g.los_sat_to_user.transpose();
+  r.h(bias_index) = 1.0;
+  r.predicted = predicted_pseudorange_m(g, x(bias_index), m.sat_clock_m, m.extra_delay_m);
+  return r;
+}
+
+GnssOnlyFilter::Row GnssOnlyFilter::rate_row(const Eigen::VectorXd& x, const SatelliteMeasurement& m) {
+  const RangeGeometry g = range_geometry(m.r_sat_ecef_m, x.segment<3>(kRx));
+  Row r;
+  r.h = Eigen::RowVectorXd::Zero(x.size());
+  r.h.segment<3>(kVx) = g.los_sat_to_user.transpose();
+  r.h(kDrift) = 1.0;
+  r.predicted = predicted_pseudorange_rate_mps(g, m.v_sat_ecef_mps, x.segment<3>(kVx), x(kDrift));
+  return r;
+}
+
+// sigma / sin(el) when weighting by elevation and the elevation is known.
+double GnssOnlyFilter::pseudorange_sigma_m(const SatelliteMeasurement& m) const {
+  const bool weigh = o_.elevation_weighting && m.elevation_rad > 0.0;
+  return o_.pseudorange_sigma_m / (weigh ? std::sin(m.elevation_rad) : 1.0);
+}
+
+double GnssOnlyFilter::rate_sigma_mps(const SatelliteMeasurement& m) const {
+  const bool weigh = o_.elevation_weighting && m.elevation_rad > 0.0;
+  return o_.pseudorange_rate_sigma_mps / (weigh ? std::sin(m.elevation_rad) : 1.0);
+}
+
+void GnssOnlyFilter::absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& rep) {
+  std::vector<double> residuals;
+  int outside = 0;
+  for (const SatelliteMeasurement& m : epoch.satellites) {
+    const int b = bias_index(m.system);
+    if (b < 0) continue;
+    const Row row = pseudorange_row(x_, b, m);
+    const double v = m.pseudorange_m - row.predicted;
+    const double sigma = pseudorange_sigma_m(m);
+    const double s = row.h * p_ * row.h.transpose() + sigma * sigma;
+    if (v * v / s > gate_) ++outside;
+    residuals.push_back(v);
+  }
+  const int n = static_cast<int>(residuals.size());
+  if (n < 2 || outside * 2 <= n) return;
+  std::nth_element(residuals.begin(), residuals.begin() + n / 2, residuals.end());
+  const double jump = residuals[static_cast<std::size_t>(n / 2)];
+  for (Eigen::Index k = kFirstBias; k < x_.size(); ++k) {
+    x_(k) += jump;
+    p_(k, k) += jump * jump;
+  }
+  rep.clock_jump = true;
+  rep.clock_jump_m = jump;
+}
+
 GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
   GnssOnlyReport rep;
   if (!started_) {
@@ -142,23 +200,16 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
   }
   predict(dt);
   t_s_ = t_s;
-  const Eigen::Index n = x_.size();
+  absorb_clock_jump(epoch, rep);
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
     if (b < 0) {
       ++rep.skipped_system;
       continue;
     }
-    const double sin_el = m.elevation_rad > 0.0 ? std::sin(m.elevation_rad) : 1.0;
-    const double weight = o_.elevation_weighting ? 1.0 / sin_el : 1.0;
-    // (19) rho = |r_sat - r_u| + cb_s - c dt_sv + delays; H = [e', 0, 0, 1 at cb_s].
-    const RangeGeometry g = range_geometry(m.r_sat_ecef_m, x_.segment<3>(kRx));
-    Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(n);
-    h.segment<3>(kRx) = g.los_sat_to_user.transpose();
-    h(b) = 1.0;
-    const double predicted = predicted_pseudorange_m(g, x_(b), m.sat_clock_m, m.extra_delay_m);
-    const double sigma = o_.pseudorange_sigma_m * weight;
-    if (update(h, m.pseudorange_m - predicted, sigma * sigma)) {
+    const Row row = pseudorange_row(x_, b, m);
+    const double sigma = pseudorange_sigma_m(m);
+    if (update(row.h, m.pseudorange_m - row.predicted, sigma * sigma)) {
       ++rep.pseudoranges_used;
     } else {
       ++rep.pseudoranges_rejected;
@@ -167,24 +218,17 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
   if (o_.use_doppler) {
     for (const SatelliteMeasurement& m : epoch.satellites) {
       if (!m.has_doppler || bias_index(m.system) < 0) continue;
-      // rho' = -e.(v_sat - v_u) + cd; H = [0, e', 1 at cd] (the position enters through e only, neglected).
-      const RangeGeometry g = range_geometry(m.r_sat_ecef_m, x_.segment<3>(kRx));
-      Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(n);
-      h.segment<3>(kVx) = g.los_sat_to_user.transpose();
-      h(kDrift) = 1.0;
-      const double predicted =
-          predicted_pseudorange_rate_mps(g, m.v_sat_ecef_mps, x_.segment<3>(kVx), x_(kDrift));
-      const double sin_el = m.elevation_rad > 0.0 ? std::sin(m.elevation_rad) : 1.0;
-      const double sigma = o_.pseudorange_rate_sigma_mps * (o_.elevation_weighting ? 1.0 / sin_el : 1.0);
-      if (update(h, m.pseudorange_rate_mps - predicted, sigma * sigma)) {
+      const Row row = rate_row(x_, m);
+      const double sigma = rate_sigma_mps(m);
+      if (update(row.h, m.pseudorange_rate_mps - row.predicted, sigma * sigma)) {
         ++rep.rates_used;
       } else {
         ++rep.rates_rejected;
       }
     }
   }
-  // Most pseudoranges out of their gates at once is a receiver clock jump (or
-  // a wrong start), not a set of faulty satellites: the caller restarts.
+  // Most pseudoranges out of their gates after any clock jump was taken in is
+  // a wrong state, not a set of faulty satellites: the caller restarts.
   const int tested = rep.pseudoranges_used + rep.pseudoranges_rejected;
   if (tested >= 4 && rep.pseudoranges_rejected * 2 > tested) {
     rep.restart_needed = true;

@@ -13,9 +13,12 @@ bool to_double(const std::string& s, double& v) {
 }  // namespace
 
 std::string usage() {
-  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE) [--mode spp] [--systems G,E] [--elevation-mask DEG]\n"
-         "                --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header] [--reference REF.pos]\n"
-         "                [--keep-failed-chi2]\n"
+  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE | --android LOG NAV) [--mode spp|filter] [--systems G,E]\n"
+         "                [--elevation-mask DEG] --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header]\n"
+         "                [--reference REF.pos] [--keep-failed-chi2]\n"
+         "  --mode: spp, single point per epoch with fault exclusion (default); filter, the GNSS-only\n"
+         "          filter (constant velocity and receiver clock), a position on every epoch after its start\n"
+         "  --android: Android GnssLogger text log (Raw records, GPS L1) with a RINEX navigation file\n"
          "  --reference: horizontal statistics against the Q = 1 epochs of an RTKLIB .pos file\n";
 }
 
@@ -34,6 +37,10 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       if (!need(i, 2, a)) return std::nullopt;
       o.obs_path = argv[++i];
       o.nav_path = argv[++i];
+    } else if (a == "--android") {
+      if (!need(i, 2, a)) return std::nullopt;
+      o.android_path = argv[++i];
+      o.nav_path = argv[++i];
     } else if (a == "--ubx") {
       if (!need(i, 1, a)) return std::nullopt;
       o.ubx_path = argv[++i];
@@ -43,8 +50,8 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
     } else if (a == "--mode") {
       if (!need(i, 1, a)) return std::nullopt;
       o.mode = argv[++i];
-      if (o.mode != "spp") {
-        error = "--mode: only 'spp' is implemented (got '" + o.mode + "')";
+      if (o.mode != "spp" && o.mode != "filter") {
+        error = "--mode: 'spp' or 'filter' (got '" + o.mode + "')";
         return std::nullopt;
       }
     } else if (a == "--systems") {
@@ -96,12 +103,13 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       return std::nullopt;
     }
   }
-  if (o.obs_path.empty() == o.ubx_path.empty()) {
-    error = "exactly one of --rinex OBS NAV and --ubx FILE is required";
+  const int inputs = !o.obs_path.empty() + !o.ubx_path.empty() + !o.android_path.empty();
+  if (inputs != 1) {
+    error = "exactly one of --rinex OBS NAV, --ubx FILE and --android LOG NAV is required";
     return std::nullopt;
   }
-  if (o.truth_from_header && !o.ubx_path.empty()) {
-    error = "--truth header: a UBX log has no header position";
+  if (o.truth_from_header && o.obs_path.empty()) {
+    error = "--truth header: only a RINEX observation file has a header position";
     return std::nullopt;
   }
   if (o.out_path.empty()) {

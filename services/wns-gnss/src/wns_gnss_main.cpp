@@ -1,11 +1,14 @@
-// wns-gnss: single point positioning from RINEX files to RTKLIB .pos, with
-// accuracy statistics against a truth position.
+// wns-gnss: positions from RINEX files, UBX logs or Android GnssLogger logs,
+// by single point (--mode spp) or the GNSS-only filter (--mode filter), to
+// RTKLIB .pos, with accuracy statistics against a truth position or an RTK
+// reference track.
 #include "cli_options.hpp"
+#include "inputs.hpp"
 
+#include <wns/gnss/gnss_filter_run.hpp>
 #include <wns/gnss/pos_reader.hpp>
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/gnss/spp_run.hpp>
-#include <wns/gnss/ubx_nav.hpp>
 #include <wns/nav/geodesy.hpp>
 
 #include <cstdio>
@@ -15,22 +18,94 @@
 
 namespace {
 
-constexpr std::size_t kMaxErrorsShown = 20;
+using namespace wns::gnss;
 
-template <typename Errors>
-void report_errors(const Errors& errors) {
-  for (std::size_t i = 0; i < errors.size() && i < kMaxErrorsShown; ++i) {
-    std::cerr << "wns-gnss: " << wns::gnss::to_string(errors[i]) << "\n";
+// Either solver, fed one epoch at a time.
+class Solver {
+ public:
+  Solver(const cli::Options& opt, const NavFile& nav) : opt_(opt), nav_(nav) {}
+
+  /// An empty string when the options are usable, else the reason.
+  std::string check() const {
+    const std::string e = wns::nav::validate(filter_options().filter);
+    return e.empty() ? e : "filter options: " + e;
   }
-  if (errors.size() > kMaxErrorsShown) {
-    std::cerr << "wns-gnss: ... " << errors.size() - kMaxErrorsShown << " more decoding errors\n";
+
+  void add(const ObsHeader& header, const ObsEpoch& epoch) {
+    const Eigen::Vector3d guess = header.has_approx_position ? header.approx_position_ecef_m : Eigen::Vector3d::Zero();
+    if (opt_.mode == "filter") {
+      if (!filter_) filter_.emplace(nav_, filter_options(), guess);
+      filter_->add(epoch);
+    } else {
+      if (!spp_) spp_.emplace(nav_, spp_options(), guess);
+      spp_->add(epoch);
+    }
   }
-}
+
+  bool any_epoch() const { return spp_ || filter_; }
+
+  /// The solutions as .pos records, and prints the run's counters.
+  std::vector<PosRecord> records() const {
+    std::vector<PosRecord> out;
+    if (spp_) {
+      const SppRunSummary& s = spp_->summary();
+      for (const EpochSolution& e : s.solutions) {
+        PosRecord rec;
+        rec.time = e.time;
+        rec.r_ecef_m = e.result.r_ecef_m;
+        rec.covariance_ned_m2 = e.result.covariance_ned_m2;
+        rec.satellites = e.result.satellites_used;
+        out.push_back(rec);
+      }
+      std::printf("epochs %d, solutions %d, no solution %d, chi-square rejected %d, FDE exclusions %d\n", s.epochs,
+                  s.solved, s.failed, s.rejected_chi2, s.exclusions);
+    }
+    if (filter_) {
+      const GnssFilterSummary& s = filter_->summary();
+      for (const GnssFilterSolution& e : s.solutions) {
+        PosRecord rec;
+        rec.time = e.time;
+        rec.r_ecef_m = e.r_ecef_m;
+        rec.covariance_ned_m2 = e.covariance_ned_m2;
+        rec.satellites = e.satellites_used;
+        out.push_back(rec);
+      }
+      std::printf("epochs %d, solutions %d, no solution %d, starts %d, receiver clock jumps %d; pseudoranges used %d, "
+                  "gated out %d; pseudorange rates used %d, gated out %d\n",
+                  s.epochs, s.solved, s.no_solution, s.starts, s.clock_jumps, s.pseudoranges_used, s.pseudoranges_rejected,
+                  s.rates_used, s.rates_rejected);
+      for (std::size_t i = 0; i < s.warnings.size() && i < 20; ++i) std::printf("  %s\n", s.warnings[i].c_str());
+      if (s.warnings.size() > 20) std::printf("  ... %zu more restarts\n", s.warnings.size() - 20);
+    }
+    return out;
+  }
+
+ private:
+  SppRunOptions spp_options() const {
+    SppRunOptions run;
+    run.measurements.systems = opt_.systems;
+    run.solver.elevation_mask_rad = opt_.elevation_mask_deg * wns::nav::kDegToRad;
+    run.keep_failed_chi2 = opt_.keep_failed_chi2;
+    return run;
+  }
+  GnssFilterRunOptions filter_options() const {
+    GnssFilterRunOptions run;
+    run.measurements.systems = opt_.systems;
+    run.start.elevation_mask_rad = opt_.elevation_mask_deg * wns::nav::kDegToRad;
+    run.epoch.elevation_mask_rad = run.start.elevation_mask_rad;
+    run.filter.systems = opt_.systems;
+    return run;
+  }
+
+  const cli::Options& opt_;
+  const NavFile& nav_;
+  std::optional<SppRunner> spp_;
+  std::optional<GnssFilterRunner> filter_;
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace wns::gnss;
   std::string error;
   const auto opt = cli::parse_options(argc, argv, error);
   if (!opt) {
@@ -38,56 +113,31 @@ int main(int argc, char** argv) {
     std::cerr << cli::usage();
     return error.empty() ? 0 : 2;
   }
-  SppRunOptions run;
-  run.measurements.systems = opt->systems;
-  run.solver.elevation_mask_rad = opt->elevation_mask_deg * wns::nav::kDegToRad;
-  run.keep_failed_chi2 = opt->keep_failed_chi2;
-
   ObsFile obs;
   NavFile nav;
-  SppRunSummary summary;
-  if (!opt->ubx_path.empty()) {
-    const UbxLog log = read_ubx_log(opt->ubx_path);
-    report_errors(log.errors);
-    const NavDecodeCounters& c = log.counters;
-    std::printf("UBX: %zu RAWX epochs, %zu NAV-PVT, %zu ephemerides; GPS LNAV subframes %d passed parity, %d rejected, "
-                "%d IODC/IODE mismatches; %d other navigation messages not decoded; %d bad payloads\n",
-                log.rawx.size(), log.pvt.size(), log.ephemerides.size(), c.gps_lnav_subframes, c.gps_parity_failures,
-                c.gps_iode_mismatches, c.other_messages, c.rejected_frames);
-    for (const Ephemeris& e : log.ephemerides)
-      std::printf("  ephemeris %c%02d IODE %.0f toe %.0f\n", e.system, e.prn, e.iode, e.toe_sow_s);
-    if (!log.klobuchar_gps.valid)
-      std::printf("UBX: no GPS ionosphere parameters (subframe 4 page 18) in the log; ionosphere not modelled\n");
-    obs = obs_file_from_ubx(log);
-    nav = nav_file_from_ubx(log);
-    if (obs.epochs.empty()) {
-      std::cerr << "wns-gnss: no observation epochs in " << opt->ubx_path << "\n";
-      return 1;
-    }
-    if (nav.ephemerides.empty()) {
-      std::cerr << "wns-gnss: no ephemerides in " << opt->ubx_path << "\n";
-      return 1;
-    }
-    summary = run_spp(obs, nav, run);
+  Solver solver(*opt, nav);
+  if (const std::string e = solver.check(); !e.empty()) {
+    std::cerr << "wns-gnss: " << e << "\n";
+    return 2;
+  }
+  std::vector<std::string> inputs;
+  if (!opt->ubx_path.empty() || !opt->android_path.empty()) {
+    const bool ok = !opt->ubx_path.empty() ? cli::load_ubx(opt->ubx_path, obs, nav)
+                                           : cli::load_android(opt->android_path, opt->nav_path, obs, nav);
+    if (!ok) return 1;
+    for (const ObsEpoch& epoch : obs.epochs) solver.add(obs.header, epoch);
+    inputs = !opt->ubx_path.empty() ? std::vector<std::string>{opt->ubx_path}
+                                    : std::vector<std::string>{opt->android_path, opt->nav_path};
   } else {
-    nav = read_rinex_nav(opt->nav_path);
-    report_errors(nav.errors);
-    if (nav.ephemerides.empty()) {
-      std::cerr << "wns-gnss: no ephemerides in " << opt->nav_path << "\n";
-      return 1;
-    }
+    if (!cli::load_rinex_nav(opt->nav_path, nav)) return 1;
     // Epochs are solved as they are read: the file is never held whole.
-    std::optional<SppRunner> runner;
-    obs = stream_rinex_obs(opt->obs_path, [&](const ObsHeader& h, ObsEpoch&& epoch) {
-      if (!runner) runner.emplace(nav, run, h.has_approx_position ? h.approx_position_ecef_m : Eigen::Vector3d::Zero());
-      runner->add(epoch);
-    });
-    report_errors(obs.errors);
-    if (!runner) {
+    obs = stream_rinex_obs(opt->obs_path, [&](const ObsHeader& h, ObsEpoch&& epoch) { solver.add(h, epoch); });
+    cli::report_errors(obs.errors);
+    if (!solver.any_epoch()) {
       std::cerr << "wns-gnss: no observation epochs in " << opt->obs_path << "\n";
       return 1;
     }
-    summary = runner->take_summary();
+    inputs = {opt->obs_path, opt->nav_path};
   }
 
   std::ofstream out(opt->out_path);
@@ -96,31 +146,24 @@ int main(int argc, char** argv) {
     return 1;
   }
   PosHeader header;
-  header.inputs = opt->ubx_path.empty() ? std::vector<std::string>{opt->obs_path, opt->nav_path}
-                                        : std::vector<std::string>{opt->ubx_path};
+  header.inputs = inputs;
+  header.mode = opt->mode == "filter" ? "gnss-only filter" : "single";
   header.elevation_mask_deg = opt->elevation_mask_deg;
   header.systems = opt->systems;
   write_pos_header(out, header);
   std::vector<Eigen::Vector3d> positions;
   std::vector<GpsTime> times;
   std::vector<wns::nav::Geodetic> track;
-  for (const EpochSolution& s : summary.solutions) {
-    PosRecord rec;
-    rec.time = s.time;
-    rec.r_ecef_m = s.result.r_ecef_m;
-    rec.covariance_ned_m2 = s.result.covariance_ned_m2;
-    rec.satellites = s.result.satellites_used;
+  for (const PosRecord& rec : solver.records()) {
     write_pos_record(out, rec);
-    positions.push_back(s.result.r_ecef_m);
-    times.push_back(s.time);
-    track.push_back(wns::nav::geodetic_from_ecef(s.result.r_ecef_m));
+    positions.push_back(rec.r_ecef_m);
+    times.push_back(rec.time);
+    track.push_back(wns::nav::geodetic_from_ecef(rec.r_ecef_m));
   }
-  std::printf("epochs %d, solutions %d, no solution %d, chi-square rejected %d, FDE exclusions %d\n", summary.epochs,
-              summary.solved, summary.failed, summary.rejected_chi2, summary.exclusions);
 
   if (!opt->reference_path.empty()) {
     const PosFile ref = read_pos(opt->reference_path);
-    report_errors(ref.errors);
+    cli::report_errors(ref.errors);
     const TrackErrorStats st = horizontal_errors(times, track, epochs_with_quality(ref, 1));
     std::printf("against the Q = 1 epochs of %s: horizontal RMS %.3f m, median %.3f m, max %.3f m over %d epochs\n",
                 opt->reference_path.c_str(), st.horizontal_rms_m, st.horizontal_median_m, st.horizontal_max_m,

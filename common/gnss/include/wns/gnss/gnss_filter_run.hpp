@@ -40,6 +40,7 @@ struct GnssFilterSummary {
   int solved = 0;            ///< epochs with a position
   int no_solution = 0;       ///< before the first start, or a restart that found no single point
   int starts = 0;            ///< first start and restarts
+  int clock_jumps = 0;       ///< receiver clock steps taken into the clock biases
   int pseudoranges_used = 0;
   int pseudoranges_rejected = 0;
   int rates_used = 0;

@@ -45,7 +45,9 @@ struct GnssOnlyReport {
   int rates_used = 0;
   int rates_rejected = 0;
   int skipped_system = 0;          ///< satellites of a system without a clock state
-  bool restart_needed = false;     ///< gap too long, or most pseudoranges rejected (a clock jump)
+  bool clock_jump = false;         ///< most pre-fit residuals out of their gates with one common offset
+  double clock_jump_m = 0.0;       ///< the offset taken into the clock biases
+  bool restart_needed = false;     ///< gap too long, or most pseudoranges rejected even after a clock jump
   std::vector<std::string> warnings;
 };
 
@@ -83,15 +85,35 @@ class GnssOnlyFilter {
   const Eigen::VectorXd& state() const { return x_; }
   const Eigen::MatrixXd& covariance() const { return p_; }
 
+  /// A linearized measurement at state x: predicted value and its row of H.
+  struct Row {
+    double predicted = 0.0;
+    Eigen::RowVectorXd h;
+  };
+  /// (19) rho = |R(we tau) r_sat - r_u| + cb_s - c dt_sv + delays;
+  /// H = [e', 0, 0, 1 at cb_s] (e: unit line of sight, satellite to user).
+  static Row pseudorange_row(const Eigen::VectorXd& x, int bias_index, const SatelliteMeasurement& m);
+  /// rho' = -e.(v_sat - v_u) + cd; H = [0, e', 1 at cd]: the position enters
+  /// only through e, a part per million of the velocity term, and is left out.
+  static Row rate_row(const Eigen::VectorXd& x, const SatelliteMeasurement& m);
+  /// Index of a system's clock bias in the state, -1 when it has none.
+  int bias_index(char system) const;
+
   /// The transition and process noise over dt (exposed for the tests).
   Eigen::MatrixXd transition(double dt_s) const;
   Eigen::MatrixXd process_noise(double dt_s) const;
 
  private:
   void predict(double dt_s);
+  /// Receivers step their clock (u-blox millisecond resets, Android's
+  /// per-epoch FullBiasNanos): when most pre-fit pseudorange residuals fail
+  /// their gates, their median is taken into every clock bias, with its own
+  /// size as the added uncertainty.
+  void absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& rep);
   /// Scalar update with the 1-dof gate; false when rejected.
   bool update(const Eigen::RowVectorXd& h, double innovation, double variance);
-  int bias_index(char system) const;
+  double pseudorange_sigma_m(const SatelliteMeasurement& m) const;
+  double rate_sigma_mps(const SatelliteMeasurement& m) const;
 
   GnssOnlyOptions o_;
   double gate_;
