@@ -1,6 +1,7 @@
 add_executable(test_nav
   test_chi2.cpp
   test_filter.cpp
+  test_gnss_only_filter.cpp
   test_geodesy.cpp
   test_mechanization.cpp
   test_range_model.cpp)

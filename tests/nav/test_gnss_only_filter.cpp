@@ -1,0 +1,262 @@
+// GNSS-only filter: its measurement rows and process model against
+// numerical derivatives and integrals, its consistency (NEES) over a fixed-seed
+// Monte Carlo, and its behaviour with fewer than four satellites, a receiver
+// clock jump and bad options.
+#include "eigen_test.hpp"
+
+#include <wns/nav/geodesy.hpp>
+#include <wns/nav/gnss_only_filter.hpp>
+#include <wns/nav/range_model.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace wns::nav {
+namespace {
+
+using F = GnssOnlyFilter;
+
+const Geodetic kSite{35.0 * kDegToRad, 137.0 * kDegToRad, 100.0};
+
+// A satellite 20 200 km away in the direction (azimuth, elevation) from the site.
+SatelliteMeasurement satellite_at(double az_deg, double el_deg, int prn, char system = 'G') {
+  const Eigen::Matrix3d ned = LocalFrame::ned_from_ecef_rotation(kSite);
+  const double az = az_deg * kDegToRad;
+  const double el = el_deg * kDegToRad;
+  const Vec3 u_ned(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), -std::sin(el));
+  SatelliteMeasurement m;
+  m.prn = prn;
+  m.system = system;
+  m.r_sat_ecef_m = ecef_from_geodetic(kSite) + 2.02e7 * (ned.transpose() * u_ned);
+  m.v_sat_ecef_mps = Vec3(1200.0 * std::sin(prn), 2500.0 * std::cos(prn), 800.0);
+  m.elevation_rad = el;
+  m.has_doppler = true;
+  return m;
+}
+
+std::vector<SatelliteMeasurement> six_satellites() {
+  return {satellite_at(0, 75, 1), satellite_at(60, 40, 2), satellite_at(130, 25, 3),
+          satellite_at(200, 55, 4), satellite_at(260, 15, 5), satellite_at(320, 35, 6)};
+}
+
+Eigen::VectorXd some_state(int n) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  x.segment<3>(F::kRx) = ecef_from_geodetic(kSite) + Vec3(3.0, -2.0, 1.0);
+  x.segment<3>(F::kVx) = Vec3(0.7, -1.1, 0.2);
+  x(F::kDrift) = 12.0;
+  for (int k = F::kFirstBias; k < n; ++k) x(k) = 1.0e4 + 10.0 * k;
+  return x;
+}
+
+TEST(GnssOnlyFilter, PseudorangeRowIsTheDerivativeOfThePredictedRange) {
+  const int n = F::kFirstBias + 2;
+  const Eigen::VectorXd x = some_state(n);
+  for (const SatelliteMeasurement& m : six_satellites()) {
+    const int b = F::kFirstBias + 1;
+    const auto f = [&](const Eigen::VectorXd& xx) {
+      return Eigen::VectorXd::Constant(1, F::pseudorange_row(xx, b, m).predicted);
+    };
+    // The row leaves out the Sagnac rotation's dependence on the user position
+    // (we tau, about 6e-6 of the line of sight).
+    EXPECT_TRUE(test::matrix_near(F::pseudorange_row(x, b, m).h, test::numerical_jacobian(f, x, 1e-3), 2e-5));
+  }
+}
+
+TEST(GnssOnlyFilter, RateRowIsTheDerivativeOfThePredictedRateInVelocityAndDrift) {
+  const int n = F::kFirstBias + 1;
+  const Eigen::VectorXd x = some_state(n);
+  for (const SatelliteMeasurement& m : six_satellites()) {
+    const auto f = [&](const Eigen::VectorXd& xx) {
+      return Eigen::VectorXd::Constant(1, F::rate_row(xx, m).predicted);
+    };
+    const Eigen::MatrixXd num = test::numerical_jacobian(f, x, 1e-3);
+    const Eigen::RowVectorXd h = F::rate_row(x, m).h;
+    // Velocity and drift exactly; the position part, left out of H, is below 1e-3 of the velocity part.
+    EXPECT_TRUE(test::matrix_near(h.segment(F::kVx, 4), num.block(0, F::kVx, 1, 4), 1e-6));
+    EXPECT_LT(num.block(0, F::kRx, 1, 3).norm(), 1e-3 * h.segment<3>(F::kVx).norm());
+  }
+}
+
+// Phi = exp(F dt) and Q = integral of Phi(s) G S G' Phi(s)' ds (Van Loan's
+// matrix exponential), from the continuous model: r' = v, v' = w_a,
+// cb_s' = cd + w_b,s, cd' = w_d.
+TEST(GnssOnlyFilter, TransitionAndProcessNoiseAreTheDiscretizedContinuousModel) {
+  GnssOnlyOptions o;
+  o.systems = "GE";
+  F f(o);
+  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity(), "G", Eigen::VectorXd::Constant(1, 0.0), 1.0);
+  const int n = F::kFirstBias + 2;
+  Eigen::MatrixXd fc = Eigen::MatrixXd::Zero(n, n);
+  fc.block<3, 3>(F::kRx, F::kVx).setIdentity();
+  fc(F::kFirstBias, F::kDrift) = fc(F::kFirstBias + 1, F::kDrift) = 1.0;
+  const Eigen::Matrix3d ned = LocalFrame::ned_from_ecef_rotation(kSite);
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(n, n);  // G S G' of the white noises
+  s.block<3, 3>(F::kVx, F::kVx) =
+      ned.transpose() *
+      Vec3(o.accel_psd_horizontal_m2ps3, o.accel_psd_horizontal_m2ps3, o.accel_psd_vertical_m2ps3).asDiagonal() * ned;
+  s(F::kDrift, F::kDrift) = o.clock_drift_psd_m2ps3;
+  s(F::kFirstBias, F::kFirstBias) = s(F::kFirstBias + 1, F::kFirstBias + 1) = o.clock_bias_psd_m2ps;
+  for (double dt : {0.2, 1.0, 5.0}) {
+    Eigen::MatrixXd vl = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    vl.topLeftCorner(n, n) = -fc * dt;
+    vl.topRightCorner(n, n) = s * dt;
+    vl.bottomRightCorner(n, n) = fc.transpose() * dt;
+    const Eigen::MatrixXd e = vl.exp();
+    const Eigen::MatrixXd phi = e.bottomRightCorner(n, n).transpose();
+    const Eigen::MatrixXd q = phi * e.topRightCorner(n, n);
+    EXPECT_TRUE(test::matrix_near(f.transition(dt), phi, 1e-9)) << "dt " << dt;
+    EXPECT_TRUE(test::matrix_near(f.process_noise(dt), q, 1e-9 * std::max(1.0, q.norm()))) << "dt " << dt;
+  }
+}
+
+// A draw from N(0, c) by the symmetric square root (c may be near singular).
+Eigen::VectorXd gaussian(const Eigen::MatrixXd& c, std::mt19937_64& rng) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(c);
+  std::normal_distribution<double> n01;
+  Eigen::VectorXd z(c.rows());
+  for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = n01(rng);
+  return es.eigenvectors() * (es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * z);
+}
+
+// Truth drawn from the filter's own model; measurements with the filter's sigmas.
+struct Simulation {
+  GnssOnlyOptions options;
+  Eigen::VectorXd truth;
+  std::mt19937_64 rng;
+
+  GnssEpoch epoch(double t_s, const std::vector<SatelliteMeasurement>& sats) {
+    std::normal_distribution<double> n01;
+    GnssEpoch e;
+    e.t_s = t_s;
+    for (SatelliteMeasurement m : sats) {
+      const double w = 1.0 / std::sin(m.elevation_rad);
+      const int b = F::kFirstBias + static_cast<int>(options.systems.find(m.system));
+      m.pseudorange_m = F::pseudorange_row(truth, b, m).predicted + options.pseudorange_sigma_m * w * n01(rng);
+      m.pseudorange_rate_mps = F::rate_row(truth, m).predicted + options.pseudorange_rate_sigma_mps * w * n01(rng);
+      e.satellites.push_back(m);
+    }
+    return e;
+  }
+};
+
+double nees(const F& f, const Eigen::VectorXd& truth, int first, int size) {
+  const Eigen::VectorXd d = f.state().segment(first, size) - truth.segment(first, size);
+  const Eigen::MatrixXd p = f.covariance().block(first, first, size, size);
+  return d.dot(p.ldlt().solve(d));
+}
+
+TEST(GnssOnlyFilter, MonteCarloPositionVelocityNeesIsInItsChiSquareBand) {
+  constexpr int kRuns = 50;
+  constexpr int kEpochs = 100;
+  GnssOnlyOptions o;
+  double sum = 0.0;
+  int count = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    Simulation sim{o, Eigen::VectorXd(), std::mt19937_64(1000 + run)};
+    F f(o);
+    const Eigen::Matrix3d p0 = Eigen::Matrix3d::Identity() * 9.0;
+    const Vec3 r0 = ecef_from_geodetic(kSite);
+    f.start(0.0, r0, p0, "G", Eigen::VectorXd::Constant(1, 5000.0), 3.0);
+    // Truth: the filter's start plus a draw from its initial covariance.
+    sim.truth = f.state() + gaussian(f.covariance(), sim.rng);
+    const F model = f;
+    for (int k = 1; k <= kEpochs; ++k) {
+      sim.truth = model.transition(1.0) * sim.truth + gaussian(model.process_noise(1.0), sim.rng);
+      const GnssOnlyReport rep = f.on_epoch(k, sim.epoch(k, six_satellites()));
+      ASSERT_FALSE(rep.restart_needed) << "run " << run << " epoch " << k;
+      if (k > 10) {
+        sum += nees(f, sim.truth, F::kRx, 6);
+        ++count;
+      }
+    }
+  }
+  // Mean of 6-dof NEES; the 95 % band of chi2(6 x 50) / 50 is [5.08, 7.00]
+  // (the epochs of one run are correlated, so the runs set the band).
+  const double mean = sum / count;
+  std::printf("GNSS-only filter mean position-velocity NEES %.3f over %d runs\n", mean, kRuns);
+  EXPECT_GT(mean, 5.08);
+  EXPECT_LT(mean, 7.00);
+}
+
+// With two satellites the position drifts; the filter must know by how much:
+// the horizontal error stays inside its own covariance (2-dof NEES below the
+// 0.999 quantile, 13.82) on every epoch of the outage.
+TEST(GnssOnlyFilter, TwoSatellitesForThirtySecondsKeepAPositionOnEveryEpochWithinItsCovariance) {
+  GnssOnlyOptions o;
+  Simulation sim{o, Eigen::VectorXd(), std::mt19937_64(7)};
+  F f(o);
+  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity() * 9.0, "G",
+          Eigen::VectorXd::Constant(1, 0.0), 3.0);
+  sim.truth = f.state();
+  sim.truth.segment<3>(F::kVx) = LocalFrame::ned_from_ecef_rotation(kSite).transpose() * Vec3(1.2, 0.5, 0.0);
+  const std::vector<SatelliteMeasurement> all = six_satellites();
+  const std::vector<SatelliteMeasurement> two = {all[0], all[3]};
+  double worst_before = 0.0;
+  double worst_during = 0.0;
+  for (int k = 1; k <= 150; ++k) {
+    sim.truth = f.transition(1.0) * sim.truth;  // steady walk, clock steady
+    const bool outage = k > 100 && k <= 130;
+    const GnssOnlyReport rep = f.on_epoch(k, sim.epoch(k, outage ? two : all));
+    ASSERT_FALSE(rep.restart_needed) << "epoch " << k;
+    const Eigen::Matrix3d ned = LocalFrame::ned_from_ecef_rotation(kSite);
+    const Vec3 e = ned * (f.position_ecef_m() - sim.truth.segment<3>(F::kRx));
+    const double horizontal = e.head<2>().norm();
+    if (k > 60 && k <= 100) worst_before = std::max(worst_before, horizontal);
+    if (outage) {
+      worst_during = std::max(worst_during, horizontal);
+      const Eigen::Matrix2d p = (ned * f.position_covariance_ecef_m2() * ned.transpose()).topLeftCorner<2, 2>();
+      EXPECT_LT(e.head<2>().dot(p.ldlt().solve(e.head<2>())), 13.82) << "epoch " << k;
+      EXPECT_EQ(rep.pseudoranges_used, 2) << "epoch " << k;
+    }
+  }
+  std::printf("horizontal error: worst %.2f m with six satellites, %.2f m in 30 s with two\n", worst_before,
+              worst_during);
+  EXPECT_GT(worst_during, worst_before);  // the outage is felt
+}
+
+TEST(GnssOnlyFilter, AReceiverClockJumpIsTakenIntoTheClockNotRejected) {
+  GnssOnlyOptions o;
+  Simulation sim{o, Eigen::VectorXd(), std::mt19937_64(11)};
+  F f(o);
+  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity() * 9.0, "G",
+          Eigen::VectorXd::Constant(1, 0.0), 3.0);
+  sim.truth = f.state();
+  for (int k = 1; k <= 40; ++k) {
+    sim.truth = f.transition(1.0) * sim.truth;
+    if (k == 20) sim.truth(F::kFirstBias) += 299792.458;  // a 1 ms receiver clock step
+    const GnssOnlyReport rep = f.on_epoch(k, sim.epoch(k, six_satellites()));
+    EXPECT_EQ(rep.clock_jump, k == 20) << "epoch " << k;
+    EXPECT_FALSE(rep.restart_needed) << "epoch " << k;
+    if (k == 20) EXPECT_NEAR(rep.clock_jump_m, 299792.458, 20.0);
+  }
+  EXPECT_LT((f.position_ecef_m() - sim.truth.segment<3>(F::kRx)).norm(), 10.0);
+}
+
+TEST(GnssOnlyFilter, AGapLongerThanTheLimitAsksForARestart) {
+  GnssOnlyOptions o;
+  F f(o);
+  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity(), "G", Eigen::VectorXd::Zero(1), 1.0);
+  const GnssOnlyReport rep = f.on_epoch(o.max_gap_s + 1.0, GnssEpoch{});
+  EXPECT_TRUE(rep.restart_needed);
+  ASSERT_EQ(rep.warnings.size(), 1u);
+}
+
+TEST(GnssOnlyFilter, BadOptionsAreNamed) {
+  GnssOnlyOptions o;
+  EXPECT_EQ(validate(o), "");
+  o.systems = "GG";
+  EXPECT_EQ(validate(o), "systems: 'G' given twice");
+  o = GnssOnlyOptions{};
+  o.pseudorange_sigma_m = -1.0;
+  EXPECT_EQ(validate(o), "pseudorange_sigma_m: must be > 0");
+  o = GnssOnlyOptions{};
+  o.gate_alpha = 1.0;
+  EXPECT_EQ(validate(o), "gate_alpha: must be in (0, 1)");
+}
+
+}  // namespace
+}  // namespace wns::nav
