@@ -15,6 +15,7 @@ add_library(wns_gnss
   src/spp_run.cpp
   src/ubx.cpp
   src/lnav.cpp
+  src/inav.cpp
   src/ubx_nav.cpp
   src/pos_reader.cpp
   src/iono_dual_frequency.cpp

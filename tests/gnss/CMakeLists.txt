@@ -6,8 +6,11 @@ add_executable(test_gnss_decoders
   test_rinex_nav.cpp
   test_pos_writer.cpp
   test_ubx.cpp
-  test_lnav.cpp)
+  test_lnav.cpp
+  test_inav.cpp)
 target_link_libraries(test_gnss_decoders PRIVATE wns_gnss wns_test_support wns_warnings)
+# Small excerpts of independent tools' output (data, not code) the decoders are compared with.
+target_compile_definitions(test_gnss_decoders PRIVATE WNS_GNSS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(test_gnss_decoders TEST_PREFIX gnss. PROPERTIES TIMEOUT 30)
 
 add_executable(test_gnss_models

@@ -74,8 +74,8 @@ TEST(Lnav, TheLongmontLogGivesTheFourStatedEphemeridesWithMatchingIssues) {
   const UbxLog log = read_ubx_log(test::shared_data(kLongmontUbx));
   std::set<int> prns;
   for (const Ephemeris& e : log.ephemerides) {
+    if (e.system != 'G') continue;  // Galileo I/NAV: test_inav.cpp
     prns.insert(e.prn);
-    EXPECT_EQ(e.system, 'G');
     EXPECT_EQ(e.toe.week, 2381);  // 2025-08-28
     EXPECT_DOUBLE_EQ(e.toe_sow_s, 410400.0);  // Thursday 18:00, within 2 h of the 17:30 log
     EXPECT_EQ(static_cast<int>(e.iodc) & 0xFF, static_cast<int>(e.iode));

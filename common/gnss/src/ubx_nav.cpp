@@ -1,5 +1,6 @@
 #include "wns/gnss/ubx_nav.hpp"
 
+#include "wns/gnss/inav.hpp"
 #include "wns/gnss/lnav.hpp"
 
 #include <array>
@@ -70,6 +71,7 @@ UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name) {
     }
   }
   LnavAssembler gps(reference_week);
+  InavAssembler gal(reference_week);
   for (const UbxFrame& f : stream.frames) {
     std::string err;
     if (f.msg_class == kClassRxm && f.msg_id == kIdRawx) {
@@ -80,6 +82,7 @@ UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name) {
         continue;
       }
       gps.set_reference_week(e.time.week);
+      gal.set_reference_week(e.time.week);
       log.rawx.push_back(std::move(e));
     } else if (f.msg_class == kClassNav && f.msg_id == kIdPvt) {
       NavPvt pvt;
@@ -109,12 +112,29 @@ UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name) {
         const int mismatches_before = gps.iode_mismatches();
         if (auto eph = gps.add(*sf)) log.ephemerides.push_back(*eph);
         if (gps.iode_mismatches() != mismatches_before) ++log.counters.gps_iode_mismatches;
+      } else if (m.system == 'E' && (m.signal_id == kSigIdGalE1B || m.signal_id == kSigIdGalE5bI)) {
+        const auto w = check_inav_page(m.prn, m.signal_id, m.words, err);
+        if (!w) {
+          ++log.counters.gal_inav_rejected;
+          log.errors.push_back(ParseError{name, f.offset, err + "; page dropped"});
+          continue;
+        }
+        ++log.counters.gal_inav_words;
+        const int mismatches_before = gal.iodnav_mismatches();
+        if (auto eph = gal.add(*w)) {
+          eph->line = f.offset;
+          log.ephemerides.push_back(*eph);
+          ++log.counters.gal_inav_ephemerides;
+        }
+        log.counters.gal_iodnav_mismatches += gal.iodnav_mismatches() - mismatches_before;
       } else {
         ++log.counters.other_messages;
       }
     }
   }
   log.klobuchar_gps = gps.klobuchar();
+  log.nequick_gal_valid = gal.nequick().valid;
+  log.nequick_gal = gal.nequick().ai;
   return log;
 }
 
@@ -137,6 +157,7 @@ NavFile nav_file_from_ubx(const UbxLog& log) {
   NavFile n;
   n.version = 3.04;
   n.klobuchar_gps = log.klobuchar_gps;
+  n.nequick_gal = log.nequick_gal;
   n.ephemerides = log.ephemerides;
   return n;
 }

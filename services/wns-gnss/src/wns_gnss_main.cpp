@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
                 "%d IODC/IODE mismatches; %d other navigation messages not decoded; %d bad payloads\n",
                 log.rawx.size(), log.pvt.size(), log.ephemerides.size(), c.gps_lnav_subframes, c.gps_parity_failures,
                 c.gps_iode_mismatches, c.other_messages, c.rejected_frames);
+    std::printf("UBX: Galileo I/NAV words %d accepted, %d pages rejected, %d IODnav mismatches, %d ephemerides\n",
+                c.gal_inav_words, c.gal_inav_rejected, c.gal_iodnav_mismatches, c.gal_inav_ephemerides);
     for (const Ephemeris& e : log.ephemerides)
       std::printf("  ephemeris %c%02d IODE %.0f toe %.0f\n", e.system, e.prn, e.iode, e.toe_sow_s);
     if (!log.klobuchar_gps.valid)

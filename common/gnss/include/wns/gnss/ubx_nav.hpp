@@ -8,6 +8,7 @@
 #include "wns/gnss/rinex_nav.hpp"
 #include "wns/gnss/ubx.hpp"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct NavDecodeCounters {
   int gps_iode_mismatches = 0;  ///< completed subframe sets whose IODC/IODE did not match
   int gal_inav_words = 0;       ///< Galileo I/NAV words accepted
   int gal_inav_rejected = 0;    ///< Galileo I/NAV pages rejected (CRC, page type, layout)
+  int gal_iodnav_mismatches = 0;  ///< complete Galileo word 1-4 sets whose IODnav did not match
+  int gal_inav_ephemerides = 0;   ///< Galileo ephemerides completed from I/NAV
   int other_messages = 0;       ///< navigation data of signals not decoded (CNAV, BeiDou, GLONASS ...)
   int rejected_frames = 0;      ///< RAWX / NAV-PVT / SFRBX payloads that did not decode
 };
@@ -40,8 +43,10 @@ struct NavDecodeCounters {
 struct UbxLog {
   std::vector<RawxEpoch> rawx;
   std::vector<NavPvt> pvt;
-  std::vector<Ephemeris> ephemerides;  ///< in the order they were completed
+  std::vector<Ephemeris> ephemerides;  ///< in the order they were completed (Galileo: line = byte offset of the completing page)
   KlobucharParameters klobuchar_gps;   ///< valid when subframe 4 page 18 was in the log
+  bool nequick_gal_valid = false;      ///< a Galileo I/NAV word type 5 was in the log
+  std::array<double, 3> nequick_gal{}; ///< ai0, ai1, ai2 of the last word type 5 (not used)
   NavDecodeCounters counters;
   long bytes_outside_frames = 0;
   std::vector<ParseError> errors;      ///< framing and decoding errors, with byte offsets
