@@ -40,6 +40,28 @@ TEST(FuseLongmont, TheWholeWalkIsTrackedWithEveryPseudorangeThroughTheGate) {
   EXPECT_LE(s.all.horizontal_rms_m, 8.2);
 }
 
+TEST(FuseLongmont, GalileoFromTheLogsOwnInavPagesTakesTheWalkClearlyUnderRtklibsSinglePoint) {
+  FuseOptions o = longmont();
+  o.systems = "GE";
+  const FuseResult r = run_fuse(o);
+  ASSERT_TRUE(r.ok) << r.error;
+  int galileo = 0;
+  for (const auto& e : r.ubx.ephemerides) galileo += e.system == 'E' ? 1 : 0;
+  EXPECT_EQ(galileo, 7);  // E07 E08 E13 E14 E26 E29 E33; E14 is flagged out of service and not used
+  const FuseScore s = score_fuse(r, reference());
+  const FuseScore g = score_fuse(run_fuse(longmont()), reference());
+  std::printf("  WNS/GPS horizontal RMS G,E %.2f m (max %.2f) over %d epochs, GPS only %.2f m; RTKLIB 8.5 m\n",
+              s.all.horizontal_rms_m, s.all.horizontal_max_m, s.all.epochs, g.all.horizontal_rms_m);
+  EXPECT_EQ(r.track.size(), 536u);
+  EXPECT_GT(s.all.epochs, 300);
+  // Measured 6.65 m with G,E (GPS only 7.93 m; RTKLIB single point GPS L1 8.5 m). Galileo
+  // pseudoranges carry no ionosphere correction here (the dual-frequency estimate is GPS
+  // L1 C/A - L2C only and the log has no Klobuchar parameters) and share the GPS receiver
+  // clock. This bound guards the measured figure.
+  EXPECT_LE(s.all.horizontal_rms_m, 6.9);
+  EXPECT_LT(s.all.horizontal_rms_m, g.all.horizontal_rms_m - 1.0);
+}
+
 TEST(FuseLongmont, ThirtySecondsWithTwoSatellitesStayBounded) {
   FuseOptions o = longmont();
   o.outage = Outage{true, 60.0, 30.0, 2};

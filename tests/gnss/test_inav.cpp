@@ -244,6 +244,25 @@ TEST(Inav, TheLongmontEphemeridesMatchConvbinsRecordsFieldByField) {
   }
 }
 
+TEST(Inav, PagesFromE5bIGiveTheSameRecordsWithTheE5bDataSourceBit) {
+  // The log has no E5b-I pages; the E1-B pages relabelled as sigId 5 stand in (same layout, ICD 4.3.2).
+  UbxStream s = read_ubx(test::shared_data(kLongmontUbx));
+  const UbxLog e1 = decode_ubx_log(s, "longmont");
+  for (UbxFrame& f : s.frames)
+    if (f.msg_class == 0x02 && f.msg_id == 0x13 && f.payload[0] == 2 && f.payload[2] == kSigIdGalE1B)
+      f.payload[2] = kSigIdGalE5bI;
+  const UbxLog e5b = decode_ubx_log(s, "longmont");
+  EXPECT_EQ(e5b.counters.gal_inav_words, e1.counters.gal_inav_words);
+  ASSERT_EQ(e5b.ephemerides.size(), e1.ephemerides.size());
+  for (std::size_t k = 0; k < e1.ephemerides.size(); ++k) {
+    if (e1.ephemerides[k].system != 'E') continue;
+    EXPECT_EQ(e5b.ephemerides[k].data_sources, (1 << 2) | (1 << 9));
+    EXPECT_EQ(e5b.ephemerides[k].m0_rad, e1.ephemerides[k].m0_rad);
+    EXPECT_TRUE(select_ephemeris(e5b.ephemerides, 'E', e1.ephemerides[k].prn, e1.ephemerides[k].toe) != nullptr ||
+                !is_healthy(e1.ephemerides[k]));
+  }
+}
+
 TEST(Inav, E1PseudorangesSelectTheInavRecordAndItsE1E5bGroupDelay) {
   const UbxLog log = read_ubx_log(test::shared_data(kLongmontUbx));
   const GpsTime t{2381, 408700.0};
@@ -256,7 +275,7 @@ TEST(Inav, E1PseudorangesSelectTheInavRecordAndItsE1E5bGroupDelay) {
   }
 }
 
-TEST(Inav, SinglePointWithGpsAndGalileoFromTheLogAloneBeatsGpsAlone) {
+TEST(Inav, SinglePointWithGpsAndGalileoFromTheLogAloneIsNoWorseThanGpsAlone) {
   const UbxLog log = read_ubx_log(test::shared_data(kLongmontUbx));
   const std::vector<PosEpoch> truth =
       epochs_with_quality(read_pos(test::shared_data("walk-longmont-2025/gnss_1730_sf.pos")), 1);
@@ -281,6 +300,10 @@ TEST(Inav, SinglePointWithGpsAndGalileoFromTheLogAloneBeatsGpsAlone) {
               g.horizontal_rms_m, g.epochs, ge.horizontal_rms_m, ge.epochs);
   EXPECT_GE(solved_ge, solved_g);
   EXPECT_GT(ge.epochs, 300);
+  // Measured: G 8.32 m, G,E 8.22 m over the 347 Q = 1 epochs (and 536 solved epochs against 528);
+  // RTKLIB GPS L1 single point 8.5 m. No ionosphere model (no Klobuchar in the log): the
+  // Galileo ranges add geometry, not accuracy. Bound = measured + 0.2 m.
+  EXPECT_LE(ge.horizontal_rms_m, 8.42);
   EXPECT_LT(ge.horizontal_rms_m, g.horizontal_rms_m);
 }
 
