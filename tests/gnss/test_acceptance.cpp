@@ -5,6 +5,7 @@
 #include "data_files.hpp"
 
 #include <wns/gnss/android_raw.hpp>
+#include <wns/gnss/gnss_filter_run.hpp>
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/gnss/spp_run.hpp>
 #include <wns/nav/geodesy.hpp>
@@ -121,6 +122,53 @@ TEST(Acceptance, AndroidStaticSolvesEveryEpochWithFourUsableSatellites) {
   EXPECT_GT(with_four, 0);
   EXPECT_EQ(s.solved, with_four);  // measured: 223 of 223, none rejected by the chi-square test after FDE
   EXPECT_LE(st.horizontal_median_m, 9.5);  // measured 9.386 m (RMS 13.589 m); phone-grade duty-cycled L1 code
+}
+
+// The GNSS-only filter (wns-gnss --mode filter) on the same log: a position on
+// every epoch after its start, and the constant-velocity model with the
+// receiver clock carried across epochs (its per-epoch FullBiasNanos steps taken
+// in as clock jumps) smooths the phone's code noise.
+TEST(Acceptance, AndroidStaticGnssOnlyFilterSolvesEveryEpochAndBeatsSinglePoint) {
+  const AndroidLog log = read_android_log(shared_data("android-static-2016/pseudoranges_log_2016_06_30_21_26_07.txt"));
+  const NavFile nav = read_rinex_nav(shared_data("android-static-2016/hour1820.16n"));
+  const Eigen::Vector3d truth = wns::nav::ecef_from_geodetic(
+      wns::nav::Geodetic{37.422578 * wns::nav::kDegToRad, -122.081678 * wns::nav::kDegToRad, -28.0});
+  GnssFilterRunOptions fo;
+  ASSERT_EQ(wns::nav::validate(fo.filter), "");
+  const GnssFilterSummary f = run_gnss_filter(log.obs, nav, fo);
+  std::vector<Eigen::Vector3d> pf;
+  for (const GnssFilterSolution& e : f.solutions) pf.push_back(e.r_ecef_m);
+  const AccuracyStats fst = accuracy_against(pf, truth);
+  SppRunOptions so;
+  const SppRunSummary s = run_spp(log.obs, nav, so);
+  std::vector<Eigen::Vector3d> ps;
+  for (const EpochSolution& e : s.solutions) ps.push_back(e.result.r_ecef_m);
+  const AccuracyStats sst = accuracy_against(ps, truth);
+  std::printf("Android static 2016, GNSS-only filter: %d epochs, %d solved, %d starts, %d clock jumps; horizontal "
+              "median %.3f m, RMS %.3f m (single point %.3f / %.3f m)\n",
+              f.epochs, f.solved, f.starts, f.clock_jumps, fst.horizontal_median_m, fst.horizontal_rms_m,
+              sst.horizontal_median_m, sst.horizontal_rms_m);
+  EXPECT_EQ(f.solved, f.epochs);
+  EXPECT_EQ(f.starts, 1);
+  EXPECT_LT(fst.horizontal_median_m, sst.horizontal_median_m);
+  EXPECT_LT(fst.horizontal_rms_m, sst.horizontal_rms_m);
+  EXPECT_LE(fst.horizontal_median_m, 3.5);  // measured 3.336 m (RMS 4.198 m) against 9.386 m single point
+}
+
+// Nagoya static with the GNSS-only filter: every epoch solved, no worse than single point.
+TEST(Acceptance, NagoyaGnssOnlyFilterIsNoWorseThanSinglePoint) {
+  const ObsFile obs = read_rinex_obs(shared_data("rinex-nagoya-static-2024/rover.obs"));
+  const NavFile nav = read_rinex_nav(shared_data("rinex-nagoya-static-2024/base.nav"));
+  const Eigen::Vector3d truth = wns::nav::ecef_from_geodetic(
+      wns::nav::Geodetic{35.13469901 * wns::nav::kDegToRad, 136.97757549 * wns::nav::kDegToRad, 104.8626});
+  const GnssFilterSummary f = run_gnss_filter(obs, nav, GnssFilterRunOptions{});
+  std::vector<Eigen::Vector3d> pf;
+  for (const GnssFilterSolution& e : f.solutions) pf.push_back(e.r_ecef_m);
+  const AccuracyStats fst = accuracy_against(pf, truth);
+  std::printf("Nagoya GPS L1, GNSS-only filter: %d of %d epochs, horizontal RMS %.3f m\n", f.solved, f.epochs,
+              fst.horizontal_rms_m);
+  EXPECT_EQ(f.solved, 301);
+  EXPECT_LE(fst.horizontal_rms_m, 3.240);  // single point 3.240 m; measured 3.220 m
 }
 
 }  // namespace wns::gnss
