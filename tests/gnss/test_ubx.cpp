@@ -119,3 +119,54 @@ TEST(Ubx, RawxOfTheWrongLengthIsRejectedWithTheReason) {
 }
 
 }  // namespace wns::gnss
+
+#include <wns/gnss/ubx_nav.hpp>
+
+#include <random>
+
+namespace wns::gnss {
+namespace {
+
+// A receiver's stream read in pieces of any size (serial reads, TCP segments)
+// gives the frames, epochs and ephemerides of the whole log read at once,
+// with a corrupted byte costing only its frame in both.
+TEST(UbxFramer, PiecesOfAnySizeGiveTheFramesEpochsAndEphemeridesOfTheWholeLog) {
+  std::vector<std::uint8_t> bytes = file_bytes(test::shared_data(kLongmontUbx));
+  bytes[bytes.size() / 3] ^= 0x5A;
+  const UbxStream whole = split_ubx(bytes, "log");
+  const UbxLog whole_log = decode_ubx_log(whole, "log");
+  ASSERT_FALSE(whole_log.rawx.empty());
+
+  UbxFramer framer("log");
+  UbxNavDecoder decoder("log", whole_log.rawx.front().time.week);
+  UbxLog live;
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::size_t> piece(1, 700);
+  std::size_t frames = 0;
+  for (std::size_t i = 0; i < bytes.size();) {
+    const std::size_t n = std::min(piece(rng), bytes.size() - i);
+    for (const UbxFrame& f : framer.feed(bytes.data() + i, n)) {
+      ASSERT_LT(frames, whole.frames.size());
+      EXPECT_EQ(f.offset, whole.frames[frames].offset);
+      EXPECT_EQ(f.payload, whole.frames[frames].payload);
+      ++frames;
+      decoder.add(f, live);
+    }
+    i += n;
+  }
+  EXPECT_EQ(frames, whole.frames.size());
+  EXPECT_EQ(framer.bad_frames(), 1);
+  EXPECT_EQ(framer.take_errors().size(), whole.errors.size());
+  EXPECT_EQ(framer.bytes_outside_frames(), whole.bytes_outside_frames);
+  EXPECT_EQ(live.rawx.size(), whole_log.rawx.size());
+  ASSERT_EQ(live.ephemerides.size(), whole_log.ephemerides.size());
+  for (std::size_t k = 0; k < live.ephemerides.size(); ++k) {
+    EXPECT_EQ(live.ephemerides[k].prn, whole_log.ephemerides[k].prn);
+    EXPECT_EQ(live.ephemerides[k].toe_sow_s, whole_log.ephemerides[k].toe_sow_s);
+  }
+  EXPECT_EQ(live.counters.gal_inav_words, whole_log.counters.gal_inav_words);
+  EXPECT_EQ(live.counters.gps_lnav_subframes, whole_log.counters.gps_lnav_subframes);
+}
+
+}  // namespace
+}  // namespace wns::gnss

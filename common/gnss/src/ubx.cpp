@@ -95,6 +95,52 @@ UbxStream split_ubx(const std::vector<std::uint8_t>& bytes, const std::string& n
   return out;
 }
 
+std::vector<UbxFrame> UbxFramer::feed(const std::uint8_t* data, std::size_t n) {
+  pending_.insert(pending_.end(), data, data + n);
+  std::vector<UbxFrame> out;
+  const std::vector<std::uint8_t>& b = pending_;
+  std::size_t i = 0;
+  while (i < b.size()) {
+    if (b[i] != kSync1 || (i + 1 < b.size() && b[i + 1] != kSync2)) {
+      ++outside_;
+      ++i;
+      continue;
+    }
+    if (i + 6 > b.size()) break;  // the header is not all here yet
+    const std::size_t len = static_cast<std::size_t>(b[i + 4]) | (static_cast<std::size_t>(b[i + 5]) << 8);
+    const long offset = pending_offset_ + static_cast<long>(i);
+    if (len > kMaxPayload) {
+      errors_.push_back(ParseError{name_, offset, "UBX length " + std::to_string(len) + " too large; resyncing"});
+      ++bad_frames_;
+      ++i;
+      continue;
+    }
+    if (i + 8 + len > b.size()) break;  // wait for the rest of the frame
+    std::uint8_t ck_a = 0;
+    std::uint8_t ck_b = 0;
+    ubx_checksum(b.data() + i + 2, 4 + len, ck_a, ck_b);
+    if (ck_a != b[i + 6 + len] || ck_b != b[i + 7 + len]) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "UBX checksum mismatch in class 0x%02X id 0x%02X; frame dropped", b[i + 2],
+                    b[i + 3]);
+      errors_.push_back(ParseError{name_, offset, buf});
+      ++bad_frames_;
+      ++i;
+      continue;
+    }
+    UbxFrame f;
+    f.msg_class = b[i + 2];
+    f.msg_id = b[i + 3];
+    f.offset = offset;
+    f.payload.assign(b.begin() + static_cast<long>(i + 6), b.begin() + static_cast<long>(i + 6 + len));
+    out.push_back(std::move(f));
+    i += 8 + len;
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(i));
+  pending_offset_ += static_cast<long>(i);
+  return out;
+}
+
 UbxStream read_ubx(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {

@@ -57,10 +57,80 @@ bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error) {
   return true;
 }
 
+UbxNavDecoder::UbxNavDecoder(std::string name, int reference_week)
+    : name_(std::move(name)), gps_(reference_week), gal_(reference_week) {}
+
+UbxNavDecoder::~UbxNavDecoder() = default;
+
+void UbxNavDecoder::add(const UbxFrame& f, UbxLog& log) {
+  std::string err;
+  if (f.msg_class == kClassRxm && f.msg_id == kIdRawx) {
+    RawxEpoch e;
+    if (!decode_rawx(f, e, err)) {
+      ++log.counters.rejected_frames;
+      log.errors.push_back(ParseError{name_, f.offset, err + "; epoch dropped"});
+      return;
+    }
+    gps_.set_reference_week(e.time.week);
+    gal_.set_reference_week(e.time.week);
+    log.rawx.push_back(std::move(e));
+  } else if (f.msg_class == kClassNav && f.msg_id == kIdPvt) {
+    NavPvt pvt;
+    if (!decode_nav_pvt(f, pvt, err)) {
+      ++log.counters.rejected_frames;
+      log.errors.push_back(ParseError{name_, f.offset, err + "; solution dropped"});
+      return;
+    }
+    log.pvt.push_back(pvt);
+  } else if (f.msg_class == kClassRxm && f.msg_id == kIdSfrbx) {
+    SfrbxMessage m;
+    if (!decode_sfrbx(f, m, err)) {
+      ++log.counters.rejected_frames;
+      log.errors.push_back(ParseError{name_, f.offset, err + "; subframe dropped"});
+      return;
+    }
+    if (m.system == 'G' && m.signal_id == 0 && m.words.size() == 10) {
+      std::array<std::uint32_t, 10> w{};
+      std::copy(m.words.begin(), m.words.end(), w.begin());
+      const auto sf = check_lnav_subframe(m.prn, w, err);
+      if (!sf) {
+        ++log.counters.gps_parity_failures;
+        log.errors.push_back(ParseError{name_, f.offset, err + "; subframe dropped"});
+        return;
+      }
+      ++log.counters.gps_lnav_subframes;
+      const int mismatches_before = gps_.iode_mismatches();
+      if (auto eph = gps_.add(*sf)) log.ephemerides.push_back(*eph);
+      if (gps_.iode_mismatches() != mismatches_before) ++log.counters.gps_iode_mismatches;
+      log.klobuchar_gps = gps_.klobuchar();
+    } else if (m.system == 'E' && (m.signal_id == kSigIdGalE1B || m.signal_id == kSigIdGalE5bI)) {
+      const auto w = check_inav_page(m.prn, m.signal_id, m.words, err);
+      if (!w) {
+        ++log.counters.gal_inav_rejected;
+        log.errors.push_back(ParseError{name_, f.offset, err + "; page dropped"});
+        return;
+      }
+      ++log.counters.gal_inav_words;
+      const int mismatches_before = gal_.iodnav_mismatches();
+      if (auto eph = gal_.add(*w)) {
+        eph->line = f.offset;
+        log.ephemerides.push_back(*eph);
+        ++log.counters.gal_inav_ephemerides;
+      }
+      log.counters.gal_iodnav_mismatches += gal_.iodnav_mismatches() - mismatches_before;
+      log.nequick_gal_valid = gal_.nequick().valid;
+      log.nequick_gal = gal_.nequick().ai;
+    } else {
+      ++log.counters.other_messages;
+    }
+  }
+}
+
 UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name) {
   UbxLog log;
   log.bytes_outside_frames = stream.bytes_outside_frames;
   log.errors = stream.errors;
+  // The first RAWX week resolves the week numbers of subframes read before it.
   int reference_week = 0;
   for (const UbxFrame& f : stream.frames) {
     RawxEpoch e;
@@ -70,71 +140,8 @@ UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name) {
       break;
     }
   }
-  LnavAssembler gps(reference_week);
-  InavAssembler gal(reference_week);
-  for (const UbxFrame& f : stream.frames) {
-    std::string err;
-    if (f.msg_class == kClassRxm && f.msg_id == kIdRawx) {
-      RawxEpoch e;
-      if (!decode_rawx(f, e, err)) {
-        ++log.counters.rejected_frames;
-        log.errors.push_back(ParseError{name, f.offset, err + "; epoch dropped"});
-        continue;
-      }
-      gps.set_reference_week(e.time.week);
-      gal.set_reference_week(e.time.week);
-      log.rawx.push_back(std::move(e));
-    } else if (f.msg_class == kClassNav && f.msg_id == kIdPvt) {
-      NavPvt pvt;
-      if (!decode_nav_pvt(f, pvt, err)) {
-        ++log.counters.rejected_frames;
-        log.errors.push_back(ParseError{name, f.offset, err + "; solution dropped"});
-        continue;
-      }
-      log.pvt.push_back(pvt);
-    } else if (f.msg_class == kClassRxm && f.msg_id == kIdSfrbx) {
-      SfrbxMessage m;
-      if (!decode_sfrbx(f, m, err)) {
-        ++log.counters.rejected_frames;
-        log.errors.push_back(ParseError{name, f.offset, err + "; subframe dropped"});
-        continue;
-      }
-      if (m.system == 'G' && m.signal_id == 0 && m.words.size() == 10) {
-        std::array<std::uint32_t, 10> w{};
-        std::copy(m.words.begin(), m.words.end(), w.begin());
-        const auto sf = check_lnav_subframe(m.prn, w, err);
-        if (!sf) {
-          ++log.counters.gps_parity_failures;
-          log.errors.push_back(ParseError{name, f.offset, err + "; subframe dropped"});
-          continue;
-        }
-        ++log.counters.gps_lnav_subframes;
-        const int mismatches_before = gps.iode_mismatches();
-        if (auto eph = gps.add(*sf)) log.ephemerides.push_back(*eph);
-        if (gps.iode_mismatches() != mismatches_before) ++log.counters.gps_iode_mismatches;
-      } else if (m.system == 'E' && (m.signal_id == kSigIdGalE1B || m.signal_id == kSigIdGalE5bI)) {
-        const auto w = check_inav_page(m.prn, m.signal_id, m.words, err);
-        if (!w) {
-          ++log.counters.gal_inav_rejected;
-          log.errors.push_back(ParseError{name, f.offset, err + "; page dropped"});
-          continue;
-        }
-        ++log.counters.gal_inav_words;
-        const int mismatches_before = gal.iodnav_mismatches();
-        if (auto eph = gal.add(*w)) {
-          eph->line = f.offset;
-          log.ephemerides.push_back(*eph);
-          ++log.counters.gal_inav_ephemerides;
-        }
-        log.counters.gal_iodnav_mismatches += gal.iodnav_mismatches() - mismatches_before;
-      } else {
-        ++log.counters.other_messages;
-      }
-    }
-  }
-  log.klobuchar_gps = gps.klobuchar();
-  log.nequick_gal_valid = gal.nequick().valid;
-  log.nequick_gal = gal.nequick().ai;
+  UbxNavDecoder decoder(name, reference_week);
+  for (const UbxFrame& f : stream.frames) decoder.add(f, log);
   return log;
 }
 

@@ -32,6 +32,31 @@ struct UbxStream {
 UbxStream split_ubx(const std::vector<std::uint8_t>& bytes, const std::string& name);
 UbxStream read_ubx(const std::string& path);
 
+/// Frames of a UBX byte stream that arrives in pieces (a serial port, a TCP
+/// stream): the same checks as split_ubx, with an incomplete frame at the end
+/// of a piece kept for the next. Offsets count from the stream's first byte.
+class UbxFramer {
+ public:
+  explicit UbxFramer(std::string name) : name_(std::move(name)) {}
+
+  /// Appends n bytes and returns the frames they complete, in order; bad
+  /// frames go to errors() and the search resumes one byte after their sync.
+  std::vector<UbxFrame> feed(const std::uint8_t* data, std::size_t n);
+
+  long bytes_outside_frames() const { return outside_; }
+  /// Errors since the last take_errors().
+  std::vector<ParseError> take_errors() { return std::move(errors_); }
+  int bad_frames() const { return bad_frames_; }
+
+ private:
+  std::string name_;
+  std::vector<std::uint8_t> pending_;
+  long pending_offset_ = 0;  ///< stream offset of pending_[0]
+  long outside_ = 0;
+  int bad_frames_ = 0;
+  std::vector<ParseError> errors_;
+};
+
 /// Fletcher checksum over class, id, length and payload (UBX protocol 3.4).
 void ubx_checksum(const std::uint8_t* data, std::size_t n, std::uint8_t& ck_a, std::uint8_t& ck_b);
 

@@ -6,6 +6,8 @@
 #include "wns/gnss/diagnostics.hpp"
 #include "wns/gnss/ephemeris.hpp"
 #include "wns/gnss/rinex_nav.hpp"
+#include "wns/gnss/inav.hpp"
+#include "wns/gnss/lnav.hpp"
 #include "wns/gnss/ubx.hpp"
 
 #include <array>
@@ -50,6 +52,27 @@ struct UbxLog {
   NavDecodeCounters counters;
   long bytes_outside_frames = 0;
   std::vector<ParseError> errors;      ///< framing and decoding errors, with byte offsets
+};
+
+/// Decodes frames one at a time into a log, as decode_ubx_log does for a
+/// whole one: for byte streams that arrive in pieces (serial port, TCP).
+/// reference_week resolves the broadcast week numbers until the first RAWX
+/// epoch gives the receiver's own.
+class UbxNavDecoder {
+ public:
+  UbxNavDecoder(std::string name, int reference_week);
+  ~UbxNavDecoder();
+  UbxNavDecoder(const UbxNavDecoder&) = delete;
+  UbxNavDecoder& operator=(const UbxNavDecoder&) = delete;
+
+  /// Appends what the frame holds to log (an epoch, a solution, an
+  /// ephemeris when a set completes), with its counters and errors.
+  void add(const UbxFrame& frame, UbxLog& log);
+
+ private:
+  std::string name_;
+  LnavAssembler gps_;
+  InavAssembler gal_;
 };
 
 /// Reads every frame of a UBX stream; bad frames and subframes are reported and counted, never repaired.
