@@ -1,8 +1,11 @@
 // wns-gnss-gateway: publishes each receiver's GNSS epochs (pseudoranges with
 // the satellite states at transmission) on wns_gnss_epoch, keyed by the
 // wearer's device id. Input: a simulated receiver per simulated wearer (the
-// same walks as wns-sensor-gateway's, given the same scenario, seed and count).
+// same walks as wns-sensor-gateway's, given the same scenario, seed and count),
+// RINEX files or a UBX log replayed at recorded pace, or a u-blox receiver
+// live over TCP or a serial port.
 #include "rinex_input.hpp"
+#include "ubx_input.hpp"
 #include "sim_source.hpp"
 
 #include "wns/dds/convert.hpp"
@@ -15,17 +18,74 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 using namespace wns;
+
+namespace {
+
+// A live receiver: each epoch is published as soon as the stream completes it.
+int run_live(const service::Config& config) {
+  // Signals first: the threads DDS starts then inherit the blocked set.
+  std::mutex stop_mutex;
+  std::function<void()> stop;
+  bool stopping = false;
+  service::ShutdownSignals signals([&](int sig) {
+    service::log_info("signal " + std::to_string(sig) + ": stopping");
+    std::lock_guard<std::mutex> lock(stop_mutex);
+    stopping = true;
+    if (stop) stop();
+  });
+  std::unique_ptr<wns::dds::Participant> participant;
+  eprosima::fastdds::dds::DataWriter* writer = nullptr;
+  try {
+    participant = std::make_unique<wns::dds::Participant>(wns::dds::dds_options(config));
+    writer = participant->writer(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer");
+  } catch (const wns::dds::DdsError& e) {
+    service::log_error(e.what());
+    return service::kExitDds;
+  }
+  const std::string device = config.get_string("ubx.device_id");
+  std::uint64_t number = 0;
+  std::uint64_t sent = 0;
+  int status = service::kExitOk;
+  try {
+    status = gnss_gateway::run_ubx_stream(
+        config,
+        [&](const gnss_gateway::UbxEpochs::Epoch& e) {
+          msg::GnssEpoch m = wns::dds::to_msg(device, e.gps_week, number++, e.epoch);
+          if (writer->write(&m)) ++sent;
+        },
+        [&](std::function<void()> f) {
+          std::lock_guard<std::mutex> lock(stop_mutex);
+          stop = std::move(f);
+          if (stopping) stop();
+        });
+  } catch (const service::ConfigError& e) {
+    std::cerr << "wns-gnss-gateway: " << e.what() << "\n";
+    return service::kExitConfig;
+  }
+  service::log_info("epochs sent " + std::to_string(sent) + " of " + std::to_string(number));
+  return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   service::Config config;
   service::add_common_keys(config);
   gateway::add_sim_keys(config);
-  config.add_string("input.kind", "sim", "sim (a simulated receiver per simulated wearer) or rinex (files)",
-                    [](const std::string& v) { return v == "sim" || v == "rinex" ? "" : "must be sim or rinex"; });
+  config.add_string(
+      "input.kind", "sim",
+      "sim (a simulated receiver per simulated wearer), rinex or ubx (files), ubx-tcp or ubx-serial (live receiver)",
+      [](const std::string& v) {
+        return v == "sim" || v == "rinex" || v == "ubx" || v == "ubx-tcp" || v == "ubx-serial"
+                   ? ""
+                   : "must be sim, rinex, ubx, ubx-tcp or ubx-serial";
+      });
   gnss_gateway::add_rinex_keys(config);
+  gnss_gateway::add_ubx_keys(config);
   config.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last epoch, wait this long before leaving");
   const service::CliSpec spec{"wns-gnss-gateway",
                               "Publishes GNSS epochs (raw pseudoranges, Doppler, C/N0 and satellite states) per wearer.",
@@ -33,6 +93,9 @@ int main(int argc, char** argv) {
                                {"--obs", "rinex.obs"},
                                {"--nav", "rinex.nav"},
                                {"--device-id", "rinex.device_id"},
+                               {"--ubx", "ubx.file"},
+                               {"--ubx-tcp", "ubx.tcp"},
+                               {"--ubx-serial", "ubx.serial"},
                                {"--scenario", "sim.scenario"},
                                {"--wearers", "sim.wearers"},
                                {"--rate", "sim.rate"},
@@ -40,8 +103,25 @@ int main(int argc, char** argv) {
   const int parsed = service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
 
+  const std::string kind = config.get_string("input.kind");
+  if (kind == "ubx-tcp" || kind == "ubx-serial") return run_live(config);
   gateway::SimSetup setup;
-  if (config.get_string("input.kind") == "rinex") {
+  if (kind == "ubx") {
+    std::vector<gnss_gateway::UbxEpochs::Epoch> epochs;
+    try {
+      epochs = gnss_gateway::load_ubx_file(config);
+    } catch (const service::ConfigError& e) {
+      std::cerr << "wns-gnss-gateway: " << e.what() << "\n";
+      return service::kExitConfig;
+    }
+    setup.scenario.gps_week = epochs.front().gps_week;
+    setup.scenario.gps_tow_s = epochs.front().epoch.t_s;
+    sim::SimulatedWearer receiver;
+    receiver.device_id = config.get_string("ubx.device_id");
+    for (auto& e : epochs) receiver.data.epochs.push_back(std::move(e.epoch));
+    setup.wearers.push_back(std::move(receiver));
+    gateway::load_timing(config, setup);
+  } else if (kind == "rinex") {
     // A RINEX file is one receiver: it becomes a wearer of its own with no steps.
     gnss_gateway::RinexEpochs rinex;
     try {

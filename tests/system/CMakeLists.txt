@@ -6,11 +6,15 @@ target_compile_definitions(inject_bad PRIVATE
   WNS_QOS_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/wns-qos.xml"
   WNS_LOOPBACK_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/loopback.xml")
 
+add_executable(serve_bytes serve_bytes.cpp)
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
+target_link_libraries(serve_bytes PRIVATE Boost::headers Boost::system wns_warnings)
+
 add_executable(send_imu send_imu.cpp)
 target_link_libraries(send_imu PRIVATE wns_io wns_pdr wns_warnings)
 
 set(shared ${CMAKE_SOURCE_DIR}/../shared)
-foreach(name one_wearer_paper_b twenty_wearers late_joiner gnss_restart bad_samples udp_wearable)
+foreach(name one_wearer_paper_b twenty_wearers late_joiner gnss_restart bad_samples udp_wearable ubx_tcp_receiver)
   add_test(NAME system.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh
             ${CMAKE_BINARY_DIR}/bin ${shared})
