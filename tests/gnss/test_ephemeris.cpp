@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <cstdio>
 #include <map>
 
@@ -61,6 +62,29 @@ TEST(BroadcastEphemeris, GpsOrbitsAgreeWithThePreciseOrbitWithinTwoMetres) {
               rms_m, n, per_sat.size(), rms_offset_removed_m);
   EXPECT_LE(rms_m, 2.0);
   EXPECT_LT(rms_offset_removed_m, rms_m);
+}
+
+// Found by fuzz_sp3: an epoch second "nan" (or a month 13) reached the week
+// arithmetic (undefined behaviour); "nan" coordinates were kept as positions.
+TEST(Sp3, AnEpochThatIsNotADateOrACoordinateThatIsNotANumberIsReportedAndDropped) {
+  const std::string header = "#dP2021  4 28  0  0  0.00000000     289 d+D   IGb14 FIT AIUB\n";
+  const std::string record = "PG01  13287.682546 -15491.926575  16545.690647    703.963460\n";
+  for (const char* epoch : {"*  2021  4 28 18  0        nan\n", "*  2021 13 28 18  0  0.00000000\n"}) {
+    std::istringstream in(header + epoch + record + "EOF\n");
+    const Sp3File f = parse_sp3(in, "test.sp3");
+    EXPECT_TRUE(f.records.empty()) << epoch;
+    ASSERT_EQ(f.errors.size(), 1u) << epoch;
+    EXPECT_EQ(f.errors[0].line, 2);
+    EXPECT_NE(f.errors[0].message.find("bad epoch line"), std::string::npos);
+  }
+  std::istringstream in(header + "*  2021  4 28 18  0  0.00000000\n" +
+                        "PG01  13287.682546           nan  16545.690647    703.963460\n" + record + "EOF\n");
+  const Sp3File f = parse_sp3(in, "test.sp3");
+  ASSERT_EQ(f.records.size(), 1u);
+  EXPECT_NEAR(f.records[0].r_ecef_m.x(), 13287682.546, 1e-3);
+  ASSERT_EQ(f.errors.size(), 1u);
+  EXPECT_EQ(f.errors[0].line, 3);
+  EXPECT_NE(f.errors[0].message.find("bad position record"), std::string::npos);
 }
 
 TEST(BroadcastEphemeris, VelocityIsTheDerivativeOfPosition) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace wns::gnss {
 
 // GPS week and time of week of known dates (the GEONET file's first epoch,
@@ -33,6 +35,19 @@ TEST(GpsTime, AddingSecondsCrossesTheWeekBoundary) {
   EXPECT_EQ(t.week, 1317);
   EXPECT_NEAR(t.tow_s, 10.0, 1e-9);
   EXPECT_NEAR(seconds_between(t, GpsTime{1316, 604790.0}), 20.0, 1e-9);
+}
+
+TEST(GpsTime, OnlyDatesTheConversionsHoldAreValid) {
+  EXPECT_TRUE(is_valid_calendar({2005, 4, 2, 0, 0, 0.0}));
+  EXPECT_TRUE(is_valid_calendar({1980, 1, 6, 23, 59, 60.5}));  // a leap second
+  EXPECT_FALSE(is_valid_calendar({1979, 12, 31, 0, 0, 0.0}));
+  EXPECT_FALSE(is_valid_calendar({-2147483647, 1, 1, 0, 0, 0.0}));  // overflowed days_from_civil (fuzz_pos)
+  EXPECT_FALSE(is_valid_calendar({2005, 13, 2, 0, 0, 0.0}));
+  EXPECT_FALSE(is_valid_calendar({2005, 4, 0, 0, 0, 0.0}));
+  EXPECT_FALSE(is_valid_calendar({2005, 4, 2, 24, 0, 0.0}));
+  EXPECT_FALSE(is_valid_calendar({2005, 4, 2, 0, 60, 0.0}));
+  EXPECT_FALSE(is_valid_calendar({2005, 4, 2, 0, 0, 1e300}));  // overflowed the week in add_seconds (fuzz_sp3)
+  EXPECT_FALSE(is_valid_calendar({2005, 4, 2, 0, 0, std::nan("")}));
 }
 
 TEST(GpsTime, TwoDigitYearsFollowRinex2) {

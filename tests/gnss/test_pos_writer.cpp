@@ -1,3 +1,4 @@
+#include <wns/gnss/pos_reader.hpp>
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/nav/geodesy.hpp>
 
@@ -27,6 +28,40 @@ TEST(PosWriter, HeaderEndsWithTheColumnNames) {
   const std::string s = out.str();
   EXPECT_NE(s.find("%  GPST"), std::string::npos);
   EXPECT_NE(s.find("latitude(deg) longitude(deg)  height(m)   Q  ns"), std::string::npos);
+}
+
+// The reader (pos_reader.hpp) on the writer's lines and on damaged ones.
+const char* kPosLine1 = "2025/08/28 17:30:40.000   40.096691600 -105.147166500  1601.4350   1  25\n";
+const char* kPosLine2 = "2025/08/28 17:30:41.000   40.096701600 -105.147166500  1601.4350   1  25\n";
+
+// Found by fuzz_pos: epochs_with_quality promised time order but kept file
+// order, and interpolate_pos's binary search then missed bracketing epochs.
+TEST(PosReader, EpochsOfOneQualityComeInTimeOrderWhateverTheFileOrder) {
+  std::istringstream in(std::string(kPosLine2) + kPosLine1);
+  const PosFile f = parse_pos(in, "test.pos");
+  ASSERT_TRUE(f.errors.empty());
+  const std::vector<PosEpoch> fixed = epochs_with_quality(f, 1);
+  ASSERT_EQ(fixed.size(), 2u);
+  EXPECT_LT(seconds_between(fixed[0].time, fixed[1].time), 0.0);
+  const auto mid = interpolate_pos(fixed, add_seconds(fixed[0].time, 0.5), 2.0);
+  ASSERT_TRUE(mid.has_value());
+  EXPECT_NEAR(mid->lat_rad * wns::nav::kRadToDeg, 40.0966966, 1e-9);
+}
+
+// Found by fuzz_pos: a Q of 1e300 was cast to int, a year of -2147483648
+// overflowed the date arithmetic (both undefined behaviour).
+TEST(PosReader, ARecordWithAnImpossibleDateQOrSatelliteCountIsSkippedAndReported) {
+  for (const char* bad : {"2025/08/28 17:30:40.000 40.0966916 -105.1471665 1601.435 1e300 25\n",
+                          "2025/08/28 17:30:40.000 40.0966916 -105.1471665 1601.435 1 -3\n",
+                          "-2147483648/08/28 17:30:40.000 40.0966916 -105.1471665 1601.435 1 25\n",
+                          "2025/13/28 17:30:40.000 40.0966916 -105.1471665 1601.435 1 25\n"}) {
+    std::istringstream in(std::string(kPosLine1) + bad + kPosLine2);
+    const PosFile f = parse_pos(in, "test.pos");
+    EXPECT_EQ(f.epochs.size(), 2u) << bad;
+    ASSERT_EQ(f.errors.size(), 1u) << bad;
+    EXPECT_EQ(f.errors[0].line, 2);
+    EXPECT_NE(f.errors[0].message.find("line skipped"), std::string::npos);
+  }
 }
 
 TEST(AccuracyStats, HorizontalAndVerticalRmsAgainstATruth) {

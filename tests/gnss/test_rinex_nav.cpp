@@ -101,6 +101,45 @@ TEST(RinexNav2, ANonNumericOrbitFieldDropsOnlyThatRecord) {
   EXPECT_EQ(f.ephemerides.front().prn, 3);
 }
 
+// Found by fuzz_rinex_nav: a toe of 5e15 s overflowed the week number (undefined behaviour).
+TEST(RinexNav2, AToeOutsideTheWeekDropsOnlyThatRecord) {
+  std::string text = file_text(shared_data(test::kGeonetNav));
+  const std::size_t at = text.find("5.256000000000D+05");  // toe of the first record
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 18, "5.256000000000D+15");
+  const NavFile f = parse_text(text);
+  EXPECT_EQ(f.ephemerides.size(), 161u);
+  ASSERT_EQ(f.errors.size(), 1u);
+  EXPECT_EQ(f.errors[0].line, 13);
+  EXPECT_NE(f.errors[0].message.find("G1: toe is not a time of week; record dropped"), std::string::npos);
+  EXPECT_EQ(f.ephemerides.front().prn, 3);
+}
+
+TEST(RinexNav2, AWeekOrHealthThatIsNotAWholeNumberDropsOnlyThatRecord) {
+  for (const char* field : {"1.316000000000D+03", "0.000000000000D+00-3.259629011150D-09"}) {
+    std::string text = file_text(shared_data(test::kGeonetNav));
+    const std::size_t at = text.find(field);  // week, then health, of the first record
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 18, "1.000000000000D+30");
+    const NavFile f = parse_text(text);
+    EXPECT_EQ(f.ephemerides.size(), 161u) << field;
+    ASSERT_EQ(f.errors.size(), 1u) << field;
+    EXPECT_EQ(f.errors[0].line, 13);
+    EXPECT_NE(f.errors[0].message.find("is not a w"), std::string::npos) << f.errors[0].message;
+  }
+}
+
+TEST(RinexNav2, AnEpochThatIsNotADateDropsOnlyThatRecord) {
+  std::string text = file_text(shared_data(test::kGeonetNav));
+  const std::size_t at = text.find(" 1 05  4  2  2  0  0.0");  // first record: month 4 -> 0
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 22, " 1 05  0  2  2  0  0.0");
+  const NavFile f = parse_text(text);
+  EXPECT_EQ(f.ephemerides.size(), 161u);
+  ASSERT_EQ(f.errors.size(), 1u);
+  EXPECT_NE(f.errors[0].message.find("epoch is not a date and time"), std::string::npos);
+}
+
 TEST(RinexNav2, TruncationKeepsEveryCompleteRecord) {
   const std::string text = file_text(shared_data(test::kGeonetNav));
   // Cut after line 23: record 1 (lines 13-20) complete, record 2 (from line 21) cut after 3 lines.

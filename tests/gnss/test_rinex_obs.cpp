@@ -142,6 +142,19 @@ TEST(RinexObs2, ANonNumericValueIsReportedAndOnlyThatValueDropped) {
   EXPECT_EQ(f.epochs[0].satellites[1].values.size(), 4u);
 }
 
+// Found by fuzz_rinex_obs: "nan" parsed as a value and went on to positioning.
+TEST(RinexObs2, ANanValueIsRejectedLikeAnyNonNumber) {
+  std::vector<std::string> lines = split_lines(file_text(shared_data(test::kGeonetObs)));
+  lines[18].replace(lines[18].find("24767686.375"), 12, "         nan");
+  const ObsFile f = parse_text(join_lines(lines, lines.size()));
+  ASSERT_EQ(f.errors.size(), 1u);
+  EXPECT_EQ(f.errors[0].line, 19);
+  EXPECT_NE(f.errors[0].message.find("C1 of G3 is not a number"), std::string::npos);
+  ASSERT_EQ(f.epochs.size(), 120u);
+  EXPECT_EQ(f.epochs[0].satellites[0].find("C1"), nullptr);
+  EXPECT_NE(f.epochs[0].satellites[0].find("L1"), nullptr);
+}
+
 TEST(RinexObs2, ADamagedEpochRecordLosesOnlyThatEpoch) {
   const std::string text = file_text(shared_data(test::kGeonetObs));
   const ObsFile full = parse_text(text);

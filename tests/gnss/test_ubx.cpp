@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 
@@ -116,6 +118,31 @@ TEST(Ubx, RawxOfTheWrongLengthIsRejectedWithTheReason) {
   std::string err;
   EXPECT_FALSE(decode_rawx(f, e, err));
   EXPECT_NE(err.find("does not match 1 measurements"), std::string::npos);
+}
+
+// Found by fuzz_ubx: a NaN (or 1e300) rcvTow overflowed the week number (undefined behaviour).
+TEST(Ubx, RawxWhoseRcvTowIsNotATimeOfWeekIsRejectedWithTheReason) {
+  for (double tow_s : {std::nan(""), 1e300, -1.0, 604800.5}) {
+    UbxFrame f;
+    f.msg_class = 0x02;
+    f.msg_id = 0x15;
+    f.payload.assign(16, 0);
+    std::memcpy(f.payload.data(), &tow_s, sizeof tow_s);
+    RawxEpoch e;
+    std::string err;
+    EXPECT_FALSE(decode_rawx(f, e, err)) << tow_s;
+    EXPECT_NE(err.find("is not a time of week"), std::string::npos) << err;
+  }
+  UbxFrame f;
+  f.msg_class = 0x02;
+  f.msg_id = 0x15;
+  f.payload.assign(16, 0);
+  const double tow_s = 604799.75;
+  std::memcpy(f.payload.data(), &tow_s, sizeof tow_s);
+  RawxEpoch e;
+  std::string err;
+  ASSERT_TRUE(decode_rawx(f, e, err)) << err;
+  EXPECT_EQ(e.time.tow_s, 604799.75);
 }
 
 }  // namespace wns::gnss

@@ -3,6 +3,7 @@
 #include "wns/gnss/diagnostics.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace wns::gnss {
@@ -34,7 +35,7 @@ std::optional<double> parse_real(const std::string& field) {
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
+  if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 

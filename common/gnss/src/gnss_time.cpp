@@ -31,6 +31,11 @@ void civil_from_days(long z, int& y, int& m, int& d) {
 const long kGpsEpochDays = days_from_civil(1980, 1, 6);
 }  // namespace
 
+bool is_valid_calendar(const CalendarTime& c) {
+  return c.year >= 1980 && c.year <= 9999 && c.month >= 1 && c.month <= 12 && c.day >= 1 && c.day <= 31 &&
+         c.hour >= 0 && c.hour <= 23 && c.minute >= 0 && c.minute <= 59 && c.second >= 0.0 && c.second < 61.0;
+}
+
 GpsTime gps_time_from_calendar(const CalendarTime& c) {
   const long days = days_from_civil(c.year, c.month, c.day) - kGpsEpochDays;
   GpsTime t;

@@ -19,12 +19,15 @@ PosFile parse_pos(std::istream& in, const std::string& file_name) {
     char c1 = 0, c2 = 0, c3 = 0, c4 = 0;
     std::istringstream ls(line);
     ls >> y >> c1 >> mo >> c2 >> d >> h >> c3 >> mi >> c4 >> s >> lat >> lon >> hgt >> q >> ns;
-    if (!ls || c1 != '/' || c2 != '/' || c3 != ':' || c4 != ':' || lat < -90.0 || lat > 90.0) {
+    const CalendarTime time{y, mo, d, h, mi, s};
+    // Q and ns are small counts written as reals; anything else is damage.
+    if (!ls || c1 != '/' || c2 != '/' || c3 != ':' || c4 != ':' || lat < -90.0 || lat > 90.0 ||
+        !is_valid_calendar(time) || !(q >= 0.0 && q <= 255.0) || !(ns >= 0.0 && ns <= 65535.0)) {
       out.errors.push_back(ParseError{file_name, n, "not a .pos record (GPST lat lon height Q ns ...); line skipped"});
       continue;
     }
     PosEpoch e;
-    e.time = gps_time_from_calendar(CalendarTime{y, mo, d, h, mi, s});
+    e.time = gps_time_from_calendar(time);
     e.position = wns::nav::Geodetic{lat * wns::nav::kDegToRad, lon * wns::nav::kDegToRad, hgt};
     e.quality = static_cast<int>(q);
     e.satellites = static_cast<int>(ns);
@@ -47,6 +50,9 @@ std::vector<PosEpoch> epochs_with_quality(const PosFile& f, int quality) {
   std::vector<PosEpoch> out;
   for (const PosEpoch& e : f.epochs)
     if (e.quality == quality) out.push_back(e);
+  // A file is written in time order, but interpolate_pos's search needs it whatever the file holds.
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PosEpoch& a, const PosEpoch& b) { return seconds_between(a.time, b.time) < 0.0; });
   return out;
 }
 

@@ -218,6 +218,10 @@ class Parser {
       return;
     }
     if (!ok) return;
+    if (const char* why = out_of_range(system, toc, v)) {
+      error(start, sat + ": " + why + "; record dropped");
+      return;
+    }
     out_.ephemerides.push_back(make_ephemeris(system, prn, toc, v, start));
   }
 
@@ -229,6 +233,19 @@ class Parser {
         return;
       }
     }
+  }
+
+  // What make_ephemeris converts to times and integers must be in range:
+  // the epoch a date, toe a time of week, the week, health and (Galileo)
+  // data sources whole numbers the conversions hold. Returns the reason, or nullptr.
+  static const char* out_of_range(char system, const CalendarTime& toc, const double v[8][4]) {
+    const auto whole = [](double x, double max) { return x >= 0.0 && x <= max && x == std::floor(x); };
+    if (!is_valid_calendar(toc)) return "epoch is not a date and time";
+    if (!(v[3][0] >= 0.0 && v[3][0] <= kSecondsPerWeek_s)) return "toe is not a time of week";
+    if (!whole(v[5][2], 65535.0)) return "week is not a week number";
+    if (!whole(v[6][1], 2147483647.0)) return "health is not a whole number";
+    if (system == 'E' && !whole(v[5][1], 2147483647.0)) return "data sources is not a whole number";
+    return nullptr;
   }
 
   static Ephemeris make_ephemeris(char system, int prn, const CalendarTime& toc, const double v[8][4], long line) {

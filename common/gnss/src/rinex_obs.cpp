@@ -33,11 +33,6 @@ struct EpochLine {
   double clock_s = 0.0;
 };
 
-bool valid_calendar(const CalendarTime& c) {
-  return c.month >= 1 && c.month <= 12 && c.day >= 1 && c.day <= 31 && c.hour >= 0 && c.hour <= 23 &&
-         c.minute >= 0 && c.minute <= 59 && c.second >= 0.0 && c.second < 61.0;
-}
-
 // RINEX 2 epoch record: (1X,I2.2,4(1X,I2),F11.7,2X,I1,I3,12(A1,I2),F12.9).
 std::optional<EpochLine> parse_epoch_v2(const std::string& l) {
   if (l.size() < 32 || l[0] != ' ') return std::nullopt;
@@ -56,7 +51,7 @@ std::optional<EpochLine> parse_epoch_v2(const std::string& l) {
     const auto ss = parse_real(column(l, 15, 11));
     if (!yy || !mo || !dd || !hh || !mi || !ss) return std::nullopt;
     e.time = CalendarTime{full_year(*yy), *mo, *dd, *hh, *mi, *ss};
-    if (!valid_calendar(e.time)) return std::nullopt;
+    if (!is_valid_calendar(e.time)) return std::nullopt;
     e.has_time = true;
   } else if (e.flag < 2) {
     return std::nullopt;
@@ -87,7 +82,7 @@ std::optional<EpochLine> parse_epoch_v3(const std::string& l) {
     const auto ss = parse_real(column(l, 18, 11));
     if (!yy || !mo || !dd || !hh || !mi || !ss) return std::nullopt;
     e.time = CalendarTime{*yy, *mo, *dd, *hh, *mi, *ss};
-    if (!valid_calendar(e.time)) return std::nullopt;
+    if (!is_valid_calendar(e.time)) return std::nullopt;
     e.has_time = true;
   } else if (e.flag < 2) {
     return std::nullopt;

@@ -30,7 +30,7 @@ Sp3File parse_sp3(std::istream& in, const std::string& file_name) {
       const auto h = parse_int(column(line, 14, 2));
       const auto mi = parse_int(column(line, 17, 2));
       const auto s = parse_real(column(line, 20, 11));
-      have_epoch = y && mo && d && h && mi && s;
+      have_epoch = y && mo && d && h && mi && s && is_valid_calendar(CalendarTime{*y, *mo, *d, *h, *mi, *s});
       if (!have_epoch) {
         out.errors.push_back(ParseError{file_name, n, "bad epoch line; its records dropped"});
         continue;

@@ -121,8 +121,13 @@ bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error) {
     error = "RXM-RAWX length " + std::to_string(p.size()) + " does not match " + std::to_string(num) + " measurements";
     return false;
   }
+  const double rcv_tow_s = read_le<double>(p, 0);
+  if (!(rcv_tow_s >= 0.0 && rcv_tow_s <= kSecondsPerWeek_s)) {
+    error = "RXM-RAWX rcvTow " + std::to_string(rcv_tow_s) + " s is not a time of week";
+    return false;
+  }
   out = RawxEpoch();
-  out.time = add_seconds(GpsTime{read_le<std::uint16_t>(p, 8), 0.0}, read_le<double>(p, 0));
+  out.time = add_seconds(GpsTime{read_le<std::uint16_t>(p, 8), 0.0}, rcv_tow_s);
   out.leap_seconds = static_cast<std::int8_t>(p[10]);
   out.leap_seconds_valid = (p[12] & 0x01) != 0;
   out.clock_reset = (p[12] & 0x02) != 0;

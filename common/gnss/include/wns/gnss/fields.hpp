@@ -13,7 +13,7 @@ std::string column(const std::string& line, std::size_t start, std::size_t width
 bool is_blank(const std::string& field);
 
 /// A FORTRAN real (E or D exponent) filling the whole field apart from blanks;
-/// nullopt when blank or not a number.
+/// nullopt when blank, not a number, or not finite ("nan", "inf" are damage, not values).
 std::optional<double> parse_real(const std::string& field);
 
 /// An integer filling the whole field apart from blanks; nullopt when blank or not an integer.

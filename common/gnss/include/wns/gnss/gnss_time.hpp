@@ -23,13 +23,19 @@ struct CalendarTime {
   double second = 0.0;
 };
 
+/// A date and time a decoder may convert: year 1980-9999, month 1-12, day 1-31,
+/// hour 0-23, minute 0-59, second in [0, 61). Outside it the conversions below
+/// overflow; decoders reject such records.
+bool is_valid_calendar(const CalendarTime& c);
+
 /// Calendar date and time in the GPS time scale (no leap seconds) to week and time of week.
 GpsTime gps_time_from_calendar(const CalendarTime& c);
 CalendarTime calendar_from_gps_time(const GpsTime& t);
 
 /// a - b in seconds.
 double seconds_between(const GpsTime& a, const GpsTime& b);
-/// t + dt_s, normalised to [0, 604800).
+/// t + dt_s, normalised to [0, 604800); dt_s and t.tow_s finite and the result's
+/// week within int (decoders check the times they read; see is_valid_calendar).
 GpsTime add_seconds(const GpsTime& t, double dt_s);
 
 /// A two-digit RINEX 2 year: 80-99 -> 19xx, 00-79 -> 20xx (RINEX 2.11, 6.5).
