@@ -16,12 +16,24 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 option(WNS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WNS_BUILD_TESTS "Build the tests" ON)
 option(WNS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(WNS_FUZZ "Build only the decoder libraries and their libFuzzer targets (clang)" OFF)
 
 # Warnings and sanitizers as an interface target every project target links.
 add_library(wns_warnings INTERFACE)
 target_compile_options(wns_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(WNS_SANITIZE)
   target_compile_options(wns_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(wns_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(WNS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WNS_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  # Every library gets fuzzer coverage and the sanitizers; tests/fuzz links the fuzzer's main.
+  # -O1 and line tables only, as libFuzzer builds usually are: quicker to build, same findings.
+  target_compile_options(wns_warnings INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+    -O1 -gline-tables-only)
   target_link_options(wns_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -35,6 +47,17 @@ set_target_properties(GeographicLib::GeographicLib PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}")
 
 add_subdirectory(common/nav)
+
+# The fuzz build: the decoders' libraries and their fuzz targets, nothing
+# that needs DDS code generation.
+if(WNS_FUZZ)
+  foreach(module pdr io gnss mcap)  # io: only its frame codec (common/io/CMakeLists.txt)
+    add_subdirectory(common/${module})
+  endforeach()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(common/sim)
 # Modules left out of this build (a semicolon list such as "gnss;io"), for work in progress.
 set(WNS_EXCLUDE "" CACHE STRING "modules and services left out of the build")

@@ -24,21 +24,32 @@ target_include_directories(wns_io_proto SYSTEM PUBLIC ${proto_out})
 target_link_libraries(wns_io_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(wns_io_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(wns_io
+# The delimited ImuBatch codec: bytes in, checked frames out, no transport;
+# what the transports below and the fuzz target (tests/fuzz) share.
+add_library(wns_io_frames
   src/batch_conversion.cpp
-  src/csv_line_decoder.cpp
-  src/csv_replay_source.cpp
   src/frame_decoder.cpp
   src/frame_encoder.cpp
-  src/options.cpp
   src/outlet.cpp
+  src/sample_check.cpp)
+target_include_directories(wns_io_frames PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(wns_io_frames PUBLIC wns_pdr PRIVATE wns_io_proto wns_warnings)
+
+# The fuzz build (WNS_FUZZ) needs only the codec.
+if(WNS_FUZZ)
+  return()
+endif()
+
+add_library(wns_io
+  src/csv_line_decoder.cpp
+  src/csv_replay_source.cpp
+  src/options.cpp
   src/replay_clock.cpp
-  src/sample_check.cpp
   src/tcp_connection.cpp
   src/serial_source.cpp
   src/tcp_source.cpp
   src/udp_source.cpp)
 target_include_directories(wns_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_io
-  PUBLIC wns_pdr wns_pdr_io Boost::headers Boost::system Threads::Threads
+  PUBLIC wns_io_frames wns_pdr wns_pdr_io Boost::headers Boost::system Threads::Threads
   PRIVATE wns_io_proto wns_warnings)

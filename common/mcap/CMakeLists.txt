@@ -17,22 +17,14 @@ add_library(wns_mcap STATIC ${wns_mcap_sources})
 target_include_directories(wns_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_mcap PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 wns_warnings)
 
-# The same library built for the fuzzer (clang only): sanitizers and fuzzer coverage.
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_library(wns_mcap_fuzz STATIC ${wns_mcap_sources})
-  target_include_directories(wns_mcap_fuzz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_compile_options(wns_mcap_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  target_link_libraries(wns_mcap_fuzz PUBLIC PkgConfig::ZSTD PkgConfig::LZ4 PRIVATE wns_warnings)
-endif()
-
-# The tools need the DDS layer; a build of this folder alone (the fuzzer's) has none.
+# The tools need the DDS layer; the fuzz build (WNS_FUZZ) has none.
 set(wns_root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 if(TARGET wns_dds)
   add_subdirectory(${wns_root}/services/wns-record ${CMAKE_BINARY_DIR}/services/wns-record)
   add_subdirectory(${wns_root}/services/wns-replay ${CMAKE_BINARY_DIR}/services/wns-replay)
   add_subdirectory(${wns_root}/services/wns-info ${CMAKE_BINARY_DIR}/services/wns-info)
 endif()
-if(WNS_BUILD_TESTS)
+if(WNS_BUILD_TESTS AND NOT WNS_FUZZ)
   if(TARGET wns_test_support)
     add_subdirectory(${wns_root}/tests/mcap ${CMAKE_BINARY_DIR}/tests/mcap)
   else()

@@ -1,6 +1,6 @@
 # MCAP library tests, the independent reader check (npm's @mcap/core and
-# @foxglove/omgidl-serialization), the reader's fuzz target and the
-# record/replay system tests.
+# @foxglove/omgidl-serialization) and the record/replay system tests. The
+# reader's fuzz target is in tests/fuzz; mcap_seed_files writes its seeds.
 include(GoogleTest)
 add_executable(test_mcap test_mcap_round_trip.cpp test_mcap_bad_files.cpp test_mcap_recover.cpp)
 target_link_libraries(test_mcap PRIVATE wns_mcap wns_test_support wns_warnings)
@@ -34,16 +34,4 @@ if(TARGET wns_record_files)
     set_tests_properties(system.${name} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
   endforeach()
   endif()
-endif()
-
-# The reader's fuzz target, with clang only (libFuzzer), and a short bounded run as a test.
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(fuzz_mcap_reader fuzz_mcap_reader.cpp)
-  target_compile_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_mcap_reader PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_mcap_reader PRIVATE wns_mcap_fuzz wns_warnings)
-  add_test(NAME mcap.fuzz_reader_60k_runs
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_mcap_reader> $<TARGET_FILE:mcap_seed_files>
-            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
-  set_tests_properties(mcap.fuzz_reader_60k_runs PROPERTIES TIMEOUT 300)
 endif()
