@@ -19,7 +19,7 @@ std::string_view column_view(std::string_view line, std::size_t start, std::size
 bool is_blank(std::string_view field);
 
 /// A FORTRAN real (E or D exponent) filling the whole field apart from blanks;
-/// nullopt when blank or not a number.
+/// nullopt when blank, not a number, or not finite ("nan", "inf" are damage, not values).
 std::optional<double> parse_real(std::string_view field);
 
 /// An integer filling the whole field apart from blanks; nullopt when blank or not an integer.
