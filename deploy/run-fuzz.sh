@@ -10,8 +10,13 @@ cd "$(dirname "$0")/.."
 seconds=${WNS_FUZZ_SECONDS:-30}
 build_dir=build-fuzz
 
+# The project's packages, and clang (libFuzzer comes with it in Debian 12).
+bash deploy/install-deps.sh
 if ! dpkg -s clang >/dev/null 2>&1; then
-  apt-get install -y clang
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends clang
 fi
 CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DWNS_FUZZ=ON -DWNS_BUILD_TESTS=OFF -DWNS_BUILD_BENCHMARKS=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -48,7 +53,8 @@ for target in "${targets[@]}"; do
     grep -E "ERROR|SUMMARY|fuzz invariant|Test unit written" "$artifacts/log.txt" | head -20 || true
     failed+=("$target")
   else
-    grep -E "^stat::(number_of_executed_units|average_exec_per_sec)|cov: " "$artifacts/log.txt" | tail -3 || true
+    grep -E "cov: " "$artifacts/log.txt" | tail -1 || true
+    grep -E "^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)" "$artifacts/log.txt" || true
   fi
 done
 
