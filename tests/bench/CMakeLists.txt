@@ -7,3 +7,9 @@ target_link_libraries(bench_pipeline PRIVATE wns_dds wns_sim wns_warnings)
 target_compile_definitions(bench_pipeline PRIVATE
   WNS_QOS_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/wns-qos.xml"
   WNS_LOOPBACK_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/loopback.xml")
+
+add_executable(bench_record_publisher bench_record_publisher.cpp)
+target_link_libraries(bench_record_publisher PRIVATE wns_dds wns_warnings)
+target_compile_definitions(bench_record_publisher PRIVATE
+  WNS_QOS_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/wns-qos.xml"
+  WNS_LOOPBACK_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/loopback.xml")

@@ -1,6 +1,6 @@
 # Record a simulated walk (paper_b) with wns-record beside the live fusion,
 # replay the recording and record it again: the same samples byte for byte,
-# in the same order, on every topic. Replay timing at --rate 1 against the
+# in the same order, on every topic. Replay timing at --rate 1 and 10 against the
 # recording, and offline reprocessing (wns-replay --offline) against the
 # live fusion's poses.
 source "$(dirname "$0")/lib.sh"
@@ -55,6 +55,22 @@ p99=$(awk '{ v[NR] = $1 } END { i = int(NR * 0.99); if (i < 1) i = 1; print v[i]
 echo "replay timing error at --rate 1: p99 $p99 ms over $(wc -l < "$WORK/timing_ms.txt") samples"
 awk -v p="$p99" 'BEGIN { exit !(p <= 20.0) }' || fail "replay timing error p99 $p99 ms (limit 20 ms)"
 
+# Replay timing at --rate 10: each sample's offset from the first is a tenth of the recorded one.
+start rec_fast "$BIN/wns-record" --output "$WORK/fast.mcap" --topics wns_step_event,wns_gnss_epoch --exit-after-idle 3
+"$BIN/wns-replay" "$WORK/live.mcap" --rate 10 --topics wns_step_event,wns_gnss_epoch > "$WORK/replay_fast.out" \
+  2> "$WORK/replay_fast.log" || fail "wns-replay --rate 10 failed"
+wait "$PID_rec_fast" || fail "the --rate 10 wns-record failed"
+"$BIN/wns-info" --list-messages "$WORK/fast.mcap" > "$WORK/fast.txt"
+n_fast=$(awk '$3 == "wns_step_event" || $3 == "wns_gnss_epoch"' "$WORK/fast.txt" | wc -l)
+[ "$n_fast" -eq "$(wc -l < "$WORK/timing_ms.txt")" ] || fail "--rate 10 replay: $n_fast samples recorded"
+paste -d ' ' <(awk '$3 == "wns_step_event" || $3 == "wns_gnss_epoch" { print $1 }' "$WORK/live.txt") \
+             <(awk '$3 == "wns_step_event" || $3 == "wns_gnss_epoch" { print $1 }' "$WORK/fast.txt") |
+  awk 'NR == 1 { a0 = $1; b0 = $2 } { e = ($2 - b0) - ($1 - a0) / 10; if (e < 0) e = -e; print e / 1e6 }' |
+  sort -n > "$WORK/timing_fast_ms.txt"
+p99_fast=$(awk '{ v[NR] = $1 } END { i = int(NR * 0.99); if (i < 1) i = 1; print v[i] }' "$WORK/timing_fast_ms.txt")
+echo "replay timing error at --rate 10: p99 $p99_fast ms over $n_fast samples"
+awk -v p="$p99_fast" 'BEGIN { exit !(p <= 20.0) }' || fail "replay timing error at --rate 10: p99 $p99_fast ms (limit 20 ms)"
+
 # Offline: the fusion over the recording's steps and epochs gives the live poses.
 "$BIN/wns-replay" "$WORK/live.mcap" --offline --scenario "$S" $WINDOW --out "$WORK/offline.jsonl" 2> "$WORK/offline.log" ||
   fail "wns-replay --offline failed"
@@ -72,4 +88,4 @@ worst=$(paste -d ' ' "$WORK/live_fields.txt" "$WORK/offline_fields.txt" | awk '
 echo "offline against live: $identical of $n_offline poses identical, largest difference $worst (m, deg)"
 awk -v w="$worst" -v i="$identical" -v n="$n_offline" 'BEGIN { split(w, a, " "); exit !(a[1] <= 0.1 && a[2] <= 0.5 && i >= 0.99 * n) }' ||
   fail "offline poses: $identical of $n_offline identical, largest difference $worst (m, deg; limits 99%, 0.1 m, 0.5 deg)"
-echo "PASS: round trip identical on 5 topics, replay p99 $p99 ms, $identical of $n_offline offline poses identical to the live ones"
+echo "PASS: round trip identical on 5 topics, replay p99 $p99 ms (--rate 1) and $p99_fast ms (--rate 10), $identical of $n_offline offline poses identical to the live ones"
