@@ -29,7 +29,9 @@
     </data_reader>
 
     <!-- Steps and GNSS epochs: every one counts for the filter, so reliable, with room for
-         a few seconds per wearer; a deadline and a liveliness lease report a silent gateway. -->
+         32 s of steps per wearer; transient local, so a fusion that restarts (or a recorder
+         that joins late) gets what was published while it was away, up to that depth; a
+         deadline per wearer and a liveliness lease per gateway report a silent input. -->
     <data_writer profile_name="event_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
@@ -37,7 +39,8 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>3</sec></lease_duration><announcement_period><sec>1</sec></announcement_period></liveliness>
       </qos>
     </data_writer>
@@ -48,17 +51,20 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <deadline><period><sec>2</sec></period></deadline>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>3</sec></lease_duration></liveliness>
       </qos>
     </data_reader>
 
-    <!-- Poses and status: reliable and transient local with the last sample of each wearer
-         kept, so a dashboard that joins late gets every wearer's latest pose at once. -->
+    <!-- Poses and status: reliable and transient local with the last 64 samples of each
+         wearer kept, so a burst of poses (a restarted fusion catching up) reaches every
+         reader whole, and a reader that joins late gets the recent ones at once; a reader
+         with pose_latest_reader keeps only each wearer's latest. -->
     <data_writer profile_name="pose_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>64</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
@@ -69,6 +75,17 @@
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>64</max_samples_per_instance></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- A dashboard's view: only the latest pose (or status) of each wearer. -->
+    <data_reader profile_name="pose_latest_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>1</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

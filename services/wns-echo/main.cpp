@@ -53,16 +53,34 @@ void print_pose(const wns::msg::NavPose& p, bool json) {
   }
 }
 
+// A JSON string literal of text: quotes, backslashes and control characters escaped.
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 void print_status(const wns::msg::FusionStatus& s, bool json) {
   if (json) {
     std::printf(
         "{\"status\": true, \"device_id\": \"%s\", \"t_s\": %.3f, \"mode\": \"%s\", \"steps\": %llu, \"epochs\": %llu, "
         "\"measurements_rejected\": %llu, \"nis_mean_per_dof\": %.3f, \"gnss_gap_s\": %.2f, \"steps_rejected\": %llu, "
-        "\"epochs_rejected\": %llu}\n",
+        "\"epochs_rejected\": %llu, \"last_warning\": %s}\n",
         s.device_id().c_str(), s.t_s(), mode_text(s.mode()), static_cast<unsigned long long>(s.steps()),
         static_cast<unsigned long long>(s.epochs()), static_cast<unsigned long long>(s.measurements_rejected()),
         s.nis_mean_per_dof(), s.gnss_gap_s(), static_cast<unsigned long long>(s.steps_rejected()),
-        static_cast<unsigned long long>(s.epochs_rejected()));
+        static_cast<unsigned long long>(s.epochs_rejected()), json_string(s.last_warning().to_string()).c_str());
   } else {
     std::printf("%s status t %.2f  %s  steps %llu epochs %llu  gap %.1f s  NIS/dof %.2f  %s\n", s.device_id().c_str(),
                 s.t_s(), mode_text(s.mode()), static_cast<unsigned long long>(s.steps()),
@@ -79,12 +97,14 @@ int main(int argc, char** argv) {
   config.add_string("echo.format", "text", "text or json (one JSON object per line)",
                     [](const std::string& v) { return v == "text" || v == "json" ? "" : "must be text or json"; });
   config.add_bool("echo.status", false, "print the fusion status too");
+  config.add_bool("echo.latest", false, "keep only each wearer's latest pose (a dashboard's view) instead of every one");
   config.add_int("echo.samples", 0, 0, 1000000000, "", "leave after this many poses (0: no limit)");
   config.add_double("echo.timeout_s", 0.0, 0.0, 86400.0, "s",
                     "leave after this long without a pose once one came, or without any at all (0: never)");
   const wns::service::CliSpec spec{"wns-echo", "Prints the poses (and status) every wearer's fusion publishes.",
                                    {{"--format", "echo.format"},
                                     {"--status", "echo.status"},
+                                    {"--latest", "echo.latest"},
                                     {"--samples", "echo.samples"},
                                     {"--timeout", "echo.timeout_s"}}};
   const int parsed = wns::service::parse_command_line(argc, argv, spec, config);
@@ -101,7 +121,8 @@ int main(int argc, char** argv) {
   fdds::DataReader* status = nullptr;
   try {
     participant = std::make_unique<wns::dds::Participant>(wns::dds::dds_options(config));
-    poses = participant->reader(wns::dds::topic::kPose, wns::dds::pose_type(), "pose_reader");
+    poses = participant->reader(wns::dds::topic::kPose, wns::dds::pose_type(),
+                                config.get_bool("echo.latest") ? "pose_latest_reader" : "pose_reader");
     if (with_status) status = participant->reader(wns::dds::topic::kStatus, wns::dds::status_type(), "pose_reader");
   } catch (const wns::dds::DdsError& e) {
     wns::service::log_error(e.what());

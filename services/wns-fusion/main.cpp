@@ -46,6 +46,7 @@ class FusionNode {
     for (fdds::DataReader* r : {steps_, gnss_}) {
       fdds::StatusMask mask = fdds::StatusMask::data_available();
       mask << fdds::StatusMask::liveliness_changed();
+      mask << fdds::StatusMask::requested_deadline_missed();
       r->get_statuscondition().set_enabled_statuses(mask);
       waitset_.attach_condition(r->get_statuscondition());
     }
@@ -114,6 +115,7 @@ class FusionNode {
       }
       ++counters_.steps;
       week_[id] = m.gps_week();
+      step_instances_[info.instance_handle] = id;
       publish(engine_.add_step(id, s));
     }
   }
@@ -134,6 +136,7 @@ class FusionNode {
       }
       ++counters_.epochs;
       week_[id] = m.gps_week();
+      epoch_instances_[info.instance_handle] = id;
       publish(engine_.add_epoch(id, e));
     }
   }
@@ -146,6 +149,25 @@ class FusionNode {
       if (st.not_alive_count_change > 0) log_warn(std::string(name) + " gateway lost (alive writers: " + std::to_string(st.alive_count) + ")");
       if (st.alive_count_change > 0) log_info(std::string(name) + " gateway alive (alive writers: " + std::to_string(st.alive_count) + ")");
     }
+    check_deadline(steps_, "step");
+    check_deadline(gnss_, "GNSS epoch");
+  }
+
+  // The QoS deadline (deploy/dds/wns-qos.xml) of a wearer's steps or epochs
+  // passed without a sample: said in the log and in that wearer's status.
+  void check_deadline(fdds::DataReader* reader, const std::string& what) {
+    fdds::RequestedDeadlineMissedStatus st;
+    reader->get_requested_deadline_missed_status(st);
+    if (st.total_count_change <= 0) return;
+    fdds::DataReaderQos qos = reader->get_qos();
+    const double period_s = qos.deadline().period.seconds + qos.deadline().period.nanosec * 1e-9;
+    // The wearer of the instance, as its samples named it (get_key_value is not implemented in Fast DDS 2.9).
+    const auto& instances = what == "step" ? step_instances_ : epoch_instances_;
+    const auto it = instances.find(st.last_instance_handle);
+    const std::string id = it == instances.end() ? std::string("an unknown wearer") : it->second;
+    const std::string why = "deadline missed: no " + what + " for " + std::to_string(period_s).substr(0, 4) + " s";
+    engine_.warn(id, why);
+    log_warn(id + ": " + why + " (" + std::to_string(st.total_count) + " misses on this topic)");
   }
 
   void publish(const std::vector<fusion::Pose>& poses) {
@@ -172,6 +194,8 @@ class FusionNode {
   fdds::WaitSet waitset_;
   fdds::GuardCondition stop_;
   std::map<std::string, std::uint16_t> week_;
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> step_instances_;
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> epoch_instances_;
   Counters counters_;
   static constexpr std::size_t kSlices = 10;
   std::size_t slice_ = 0;

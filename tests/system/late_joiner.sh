@@ -7,7 +7,7 @@ start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 5 --rate 40 --start
 start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 5 --rate 40 --start-at "$T0"
 wait "$PID_sensor" "$PID_gnss" || fail "a gateway failed"
 t_start=$(date +%s.%N)
-"$BIN/wns-echo" --format json --samples 5 --timeout 5 > "$WORK/late.out" 2> "$WORK/late.log" || fail "late echo failed"
+"$BIN/wns-echo" --format json --latest true --samples 5 --timeout 5 > "$WORK/late.out" 2> "$WORK/late.log" || fail "late echo failed"
 t_end=$(date +%s.%N)
 cat "$WORK/late.out"
 n=$(wc -l < "$WORK/late.out")

@@ -233,6 +233,13 @@ void Engine::reject(const std::string& device_id, bool is_step, const std::strin
   if (Wearer* w = wearer(device_id)) w->reject(is_step, why);
 }
 
+bool Engine::warn(const std::string& device_id, const std::string& why) {
+  auto it = wearers_.find(device_id);
+  if (it == wearers_.end()) return false;
+  it->second->warn(why);
+  return true;
+}
+
 const Wearer* Engine::find(const std::string& device_id) const {
   auto it = wearers_.find(device_id);
   return it == wearers_.end() ? nullptr : it->second.get();

@@ -77,6 +77,8 @@ class Wearer {
   Status status();
   /// Counts an input that did not even convert (malformed), with why.
   void reject(bool is_step, const std::string& why);
+  /// A warning about the wearer's inputs (a missed deadline), shown in its status.
+  void warn(const std::string& why) { counters_.last_warning = why; }
 
   bool initialized() const { return filter_ != nullptr; }
   const nav::WnsGpsFilter* filter() const { return filter_.get(); }
@@ -123,6 +125,8 @@ class Engine {
   /// statuses can go out spread over the period rather than in one burst.
   std::vector<Status> status(std::size_t slice, std::size_t slices);
   void reject(const std::string& device_id, bool is_step, const std::string& why);
+  /// Sets a known wearer's last warning; false when the wearer is unknown.
+  bool warn(const std::string& device_id, const std::string& why);
   std::size_t wearers() const { return wearers_.size(); }
   const Wearer* find(const std::string& device_id) const;
   /// Inputs refused because max_wearers was reached.
