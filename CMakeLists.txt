@@ -73,7 +73,7 @@ endforeach()
 
 add_subdirectory(services/wns-sim)
 add_subdirectory(services/gateway-common)
-foreach(service wns-pdr wns-gnss wns-sensor-gateway wns-gnss-gateway wns-fusion wns-echo)
+foreach(service wns-pdr wns-gnss wns-sensor-gateway wns-gnss-gateway wns-fusion wns-echo wns-dashboard)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/services/${service}/CMakeLists.txt AND NOT service IN_LIST WNS_EXCLUDE)
     add_subdirectory(services/${service})
   endif()
