@@ -1,0 +1,23 @@
+# wns-dashboard: unit tests of the pure parts and the in-process server, and
+# the multi-process tests (pipeline, dashboard, WebSocket client, Chromium)
+# in a network namespace like tests/system.
+if(NOT TARGET wns_dashboard_server)
+  return()
+endif()
+
+add_executable(test_dashboard test_json_convert.cpp test_foxglove.cpp test_server.cpp)
+target_link_libraries(test_dashboard PRIVATE wns_dashboard_server wns_test_support wns_warnings)
+gtest_discover_tests(test_dashboard)
+
+# The WebSocket client the system test runs against a live dashboard.
+add_executable(dashboard_ws_client dashboard_ws_client.cpp)
+target_link_libraries(dashboard_ws_client PRIVATE Boost::headers Boost::system nlohmann_json::nlohmann_json
+  wns_warnings)
+
+set(shared ${CMAKE_SOURCE_DIR}/../shared)
+foreach(name dashboard_pipeline dashboard_chromium)
+  add_test(NAME system.${name}
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/system/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh
+            ${CMAKE_BINARY_DIR}/bin ${shared})
+  set_tests_properties(system.${name} PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+endforeach()
