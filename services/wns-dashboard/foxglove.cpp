@@ -19,13 +19,24 @@ void reject(ClientSubscriptions::Outcome& out, const std::string& message) {
   ++out.errors;
 }
 
-/// A JSON number that is a whole value in [0, 2^32).
-std::optional<std::uint32_t> as_uint32(const json& v) {
-  if (v.is_number_unsigned() && v.get<std::uint64_t>() <= 0xffffffffu) return v.get<std::uint32_t>();
-  if (v.is_number_integer() && v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= 0xffffffffLL) {
-    return static_cast<std::uint32_t>(v.get<std::int64_t>());
+/// A JSON number that is a whole value in [0, 2^32), into out.
+bool as_uint32(const json& v, std::uint32_t& out) {
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() <= 0xffffffffu) {
+    out = static_cast<std::uint32_t>(v.get<std::uint64_t>());
+    return true;
   }
-  return std::nullopt;
+  if (v.is_number_integer() && v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= 0xffffffffLL) {
+    out = static_cast<std::uint32_t>(v.get<std::int64_t>());
+    return true;
+  }
+  return false;
+}
+
+/// A field of an object that is a whole value in [0, 2^32), into out.
+bool field_uint32(const json& object, const char* key, std::uint32_t& out) {
+  if (!object.is_object()) return false;
+  const auto it = object.find(key);
+  return it != object.end() && as_uint32(*it, out);
 }
 
 }  // namespace
@@ -107,28 +118,27 @@ void ClientSubscriptions::subscribe(const json& op, Outcome& out) {
     return;
   }
   for (const json& s : *list) {
-    const auto id = s.is_object() && s.contains("id") ? as_uint32(s["id"]) : std::nullopt;
-    const auto channel = s.is_object() && s.contains("channelId") ? as_uint32(s["channelId"]) : std::nullopt;
-    if (!id || !channel) {
+    std::uint32_t id = 0, channel = 0;
+    if (!field_uint32(s, "id", id) || !field_uint32(s, "channelId", channel)) {
       reject(out, "subscribe: each subscription needs integer \"id\" and \"channelId\" in [0, 2^32)");
       continue;
     }
-    if (std::find(channel_ids_.begin(), channel_ids_.end(), *channel) == channel_ids_.end()) {
-      reject(out, "subscribe: unknown channel id " + std::to_string(*channel));
+    if (std::find(channel_ids_.begin(), channel_ids_.end(), channel) == channel_ids_.end()) {
+      reject(out, "subscribe: unknown channel id " + std::to_string(channel));
       continue;
     }
-    if (by_subscription_.count(*id) != 0) {
-      reject(out, "subscribe: subscription id " + std::to_string(*id) + " is already in use");
+    if (by_subscription_.count(id) != 0) {
+      reject(out, "subscribe: subscription id " + std::to_string(id) + " is already in use");
       continue;
     }
-    if (by_channel_.count(*channel) != 0) {
-      reject(out, "subscribe: channel " + std::to_string(*channel) + " is already subscribed as id " +
-                      std::to_string(by_channel_[*channel]));
+    if (by_channel_.count(channel) != 0) {
+      reject(out, "subscribe: channel " + std::to_string(channel) + " is already subscribed as id " +
+                      std::to_string(by_channel_[channel]));
       continue;
     }
-    by_subscription_[*id] = *channel;
-    by_channel_[*channel] = *id;
-    out.subscribed.emplace_back(*id, *channel);
+    by_subscription_[id] = channel;
+    by_channel_[channel] = id;
+    out.subscribed.emplace_back(id, channel);
   }
 }
 
@@ -139,19 +149,19 @@ void ClientSubscriptions::unsubscribe(const json& op, Outcome& out) {
     return;
   }
   for (const json& v : *list) {
-    const auto id = as_uint32(v);
-    if (!id) {
+    std::uint32_t id = 0;
+    if (!as_uint32(v, id)) {
       reject(out, "unsubscribe: subscription ids are integers in [0, 2^32)");
       continue;
     }
-    const auto it = by_subscription_.find(*id);
+    const auto it = by_subscription_.find(id);
     if (it == by_subscription_.end()) {
-      reject(out, "unsubscribe: unknown subscription id " + std::to_string(*id));
+      reject(out, "unsubscribe: unknown subscription id " + std::to_string(id));
       continue;
     }
     by_channel_.erase(it->second);
     by_subscription_.erase(it);
-    out.unsubscribed.push_back(*id);
+    out.unsubscribed.push_back(id);
   }
 }
 

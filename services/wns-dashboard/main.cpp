@@ -61,18 +61,18 @@ class Bridge {
       fdds::ConditionSeq active;
       waitset_.wait(active, eprosima::fastrtps::Duration_t(0.2));
       drain<wns::msg::NavPose>(poses_, [this](const wns::msg::NavPose& p, std::uint64_t t) {
-        server_.publish(dashboard::kPoseChannel, p.device_id(), dashboard::pose_to_json(p).dump(), t);
-        server_.publish(dashboard::kLocationFixChannel, p.device_id(),
+        server_.publish(dashboard::kPoseChannel, p.device_id().to_string(), dashboard::pose_to_json(p).dump(), t);
+        server_.publish(dashboard::kLocationFixChannel, p.device_id().to_string(),
                         dashboard::pose_to_location_fix(p, options_.leap_seconds, options_.up_variance_m2).dump(), t);
       });
       drain<wns::msg::FusionStatus>(status_, [this](const wns::msg::FusionStatus& s, std::uint64_t t) {
-        server_.publish(dashboard::kStatusChannel, s.device_id(), dashboard::status_to_json(s).dump(), t);
+        server_.publish(dashboard::kStatusChannel, s.device_id().to_string(), dashboard::status_to_json(s).dump(), t);
       });
       drain<wns::msg::StepEvent>(steps_, [this](const wns::msg::StepEvent& s, std::uint64_t t) {
-        server_.publish(dashboard::kStepChannel, s.device_id(), dashboard::step_to_json(s).dump(), t);
+        server_.publish(dashboard::kStepChannel, s.device_id().to_string(), dashboard::step_to_json(s).dump(), t);
       });
       drain<wns::msg::GnssEpoch>(gnss_, [this](const wns::msg::GnssEpoch& e, std::uint64_t t) {
-        server_.publish(dashboard::kGnssChannel, e.device_id(), dashboard::gnss_epoch_to_json(e).dump(), t);
+        server_.publish(dashboard::kGnssChannel, e.device_id().to_string(), dashboard::gnss_epoch_to_json(e).dump(), t);
       });
       if (options_.exit_after_s > 0.0 &&
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options_.exit_after_s) {

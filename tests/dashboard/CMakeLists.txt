@@ -10,6 +10,7 @@ target_link_libraries(test_dashboard PRIVATE wns_dashboard_server wns_test_suppo
 gtest_discover_tests(test_dashboard)
 
 # The WebSocket client the system test runs against a live dashboard.
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
 add_executable(dashboard_ws_client dashboard_ws_client.cpp)
 target_link_libraries(dashboard_ws_client PRIVATE Boost::headers Boost::system nlohmann_json::nlohmann_json
   wns_warnings)

@@ -67,7 +67,8 @@ class FoxgloveClient {
         buffer_.consume(buffer_.size());
       });
     }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
     while (!ready_ && !error_ && std::chrono::steady_clock::now() < deadline) {
       ioc_.restart();
       ioc_.run_one_until(deadline);

@@ -31,8 +31,9 @@ wns::msg::NavPose sample_pose() {
 }
 
 std::set<std::string> schema_properties(const std::string& schema) {
+  const json parsed = json::parse(schema);  // kept alive through the loop
   std::set<std::string> names;
-  for (const auto& [k, v] : json::parse(schema).at("properties").items()) names.insert(k);
+  for (const auto& [k, v] : parsed.at("properties").items()) names.insert(k);
   return names;
 }
 
@@ -133,7 +134,7 @@ TEST(DashboardJson, ChannelsAdvertiseThePosesTwiceOnceAsLocationFix) {
     ids.insert(c.id);
     EXPECT_EQ(c.encoding, "json");
     EXPECT_EQ(c.schema_encoding, "jsonschema");
-    EXPECT_NO_THROW((void)json::parse(c.schema)) << c.topic;
+    EXPECT_TRUE(json::parse(c.schema).is_object()) << c.topic;
     if (c.schema_name == "foxglove.LocationFix") ++fixes;
   }
   EXPECT_EQ(ids.size(), channels.size());
