@@ -92,3 +92,16 @@ if(WNS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests/bench)
 endif()
+
+# Track export: the GPX, KML, GeoJSON, CSV and NMEA writers, wns-export and
+# its tests; after common/mcap, whose reader and recorder files the tool and
+# the tests use.
+if(NOT "export" IN_LIST WNS_EXCLUDE AND TARGET wns_gnss)
+  add_subdirectory(common/export)
+  if(TARGET wns_record_shared)
+    add_subdirectory(services/wns-export)
+  endif()
+  if(WNS_BUILD_TESTS AND TARGET wns-export)
+    add_subdirectory(tests/export)
+  endif()
+endif()

@@ -1,0 +1,51 @@
+# Record a simulated walk (paper_b) with wns-record while wns-export --live
+# exports the same pose stream, then export the recording to every format:
+# each export has one point per pose in the recording (as wns-info lists
+# them), the live export equals the recording's, and gpsbabel reads the GPX
+# of the real walk back to the same coordinates.
+source "$(dirname "$0")/lib.sh"
+S=$SHARED/scenarios/paper_b.json
+T0=$(start_at 4)
+start rec "$BIN/wns-record" --output "$WORK/walk.mcap" --exit-after-idle 5
+start live "$BIN/wns-export" --live --format csv --out "$WORK/live.csv" --timeout 10
+start fusion "$BIN/wns-fusion" --scenario "$S" --exit-after-idle 3
+start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --rate 20 --start-at "$T0"
+start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --rate 20 --start-at "$T0"
+wait "$PID_sensor" "$PID_gnss" "$PID_fusion" || fail "a service failed"
+wait "$PID_live" || fail "wns-export --live failed"
+wait "$PID_rec" || fail "wns-record failed"
+[ -f "$WORK/walk.mcap" ] || fail "no recording"
+n=$("$BIN/wns-info" --list-messages "$WORK/walk.mcap" | awk '$3 == "wns_nav_pose"' | wc -l)
+[ "$n" -gt 0 ] || fail "no poses in the recording"
+echo "recording: $n poses"
+
+for f in gpx kml geojson csv nmea; do
+  "$BIN/wns-export" "$WORK/walk.mcap" --format $f --out "$WORK/walk.$f" > "$WORK/export_$f.out" 2> "$WORK/export_$f.log" ||
+    fail "wns-export --format $f failed"
+  case $f in
+    gpx) k=$(grep -c '<trkpt ' "$WORK/walk.gpx") ;;
+    kml) k=$(awk '/<\/coordinates>/ { inside = 0 } inside { n++ } /<coordinates>/ { inside = 1 } END { print n + 0 }' "$WORK/walk.kml") ;;
+    geojson) k=$(grep -o '\[-\{0,1\}[0-9.]*, -\{0,1\}[0-9.]*, -\{0,1\}[0-9.]*\]' "$WORK/walk.geojson" | wc -l) ;;
+    csv) k=$(( $(wc -l < "$WORK/walk.csv") - 1 )) ;;
+    nmea) k=$(grep -c '^\$GPGGA,' "$WORK/walk.nmea") ;;
+  esac
+  [ "$k" -eq "$n" ] || fail "$f: $k points for $n poses"
+  echo "$f: $k points"
+done
+
+# The live export took the same samples the recorder did.
+cmp -s "$WORK/live.csv" "$WORK/walk.csv" ||
+  fail "live export differs from the recording's ($(wc -l < "$WORK/live.csv") and $(wc -l < "$WORK/walk.csv") lines)"
+
+# gpsbabel on the GPX of the real walk: the same points as the CSV (6 decimals in unicsv).
+gpsbabel -t -i gpx -f "$WORK/walk.gpx" -o unicsv,utc=0 -F "$WORK/babel.csv" || fail "gpsbabel refused walk.gpx"
+worst=$(awk -F, '
+  FNR == 1 { for (i = 1; i <= NF; i++) col[FILENAME, $i] = i; next }
+  FILENAME == ARGV[1] { lat[FNR] = $col[FILENAME, "Latitude"]; lon[FNR] = $col[FILENAME, "Longitude"]; nb++; next }
+  { d1 = lat[FNR] - $col[FILENAME, "latitude_deg"]; d2 = lon[FNR] - $col[FILENAME, "longitude_deg"]
+    if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2; if (d1 > m) m = d1; if (d2 > m) m = d2 }
+  END { printf "%d %.9f\n", nb, m }' "$WORK/babel.csv" "$WORK/walk.csv")
+echo "gpsbabel read walk.gpx: points and largest coordinate difference (deg): $worst"
+awk -v w="$worst" -v n="$n" 'BEGIN { split(w, a, " "); exit !(a[1] == n && a[2] <= 5.01e-7) }' ||
+  fail "gpsbabel: $worst (want $n points within 5e-7 deg)"
+echo "PASS: $n poses, every format $n points, live export identical, gpsbabel within 5e-7 deg"
