@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace wns::exports {
@@ -236,6 +237,7 @@ TEST_F(FromRecording, TheToolReportsTheDamageAndExitsWithFive) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 5);
   const std::string said = read_text(err);
+  std::cout << said;  // what a user sees, in the test log
   EXPECT_NE(said.find("damaged"), std::string::npos) << said;
   EXPECT_NE(said.find(cut.string() + ": "), std::string::npos) << said;
   EXPECT_NE(said.find("byte"), std::string::npos) << said;
