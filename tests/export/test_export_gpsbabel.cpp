@@ -3,7 +3,8 @@
 // it finds are compared with the poses written: the same number, the same
 // coordinates, and for GPX and NMEA the same UTC times (expected times from
 // the C library's gmtime, not from our conversion). unicsv prints 6
-// decimals of a degree, so coordinates agree to 5e-7 deg (about 5 cm).
+// decimals of a degree, so coordinates agree to 5e-7 deg (about 5 cm; NMEA
+// 5.08e-7 deg, its minutes having 6 decimals).
 #include "sample_tracks.hpp"
 
 #include "wns/export/writers.hpp"
@@ -25,7 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kUnicsvTolerance_deg = 0.5e-6 + 1e-9;  // half of unicsv's last decimal, and our rounding
+// Half of unicsv's last decimal, and our own rounding: 9 decimals of a
+// degree in GPX and KML, 6 decimals of a minute (8.3e-9 deg) in NMEA.
+constexpr double kGpxKmlTolerance_deg = 0.5e-6 + 0.5e-9;
+constexpr double kNmeaTolerance_deg = 0.5e-6 + 0.5e-6 / 60.0;
 
 std::vector<std::map<std::string, std::string>> read_unicsv(const fs::path& path) {
   std::ifstream in(path);
@@ -94,8 +98,8 @@ class Gpsbabel : public ::testing::Test {
   }
 
   // Compares gpsbabel's points with ours in order; returns the largest coordinate difference (deg).
-  double compare(const std::vector<std::map<std::string, std::string>>& rows, const std::vector<TrackPoint>& points, bool with_times,
-                 const std::string& what) {
+  double compare(const std::vector<std::map<std::string, std::string>>& rows, const std::vector<TrackPoint>& points,
+                 double tolerance_deg, bool with_times, const std::string& what) {
     EXPECT_EQ(rows.size(), points.size()) << what;
     double worst = 0.0;
     for (std::size_t i = 0; i < rows.size() && i < points.size(); ++i) {
@@ -104,8 +108,8 @@ class Gpsbabel : public ::testing::Test {
       const double dlat = std::fabs(std::stod(r.at("Latitude")) - p.latitude_deg);
       const double dlon = std::fabs(std::stod(r.at("Longitude")) - p.longitude_deg);
       worst = std::max({worst, dlat, dlon});
-      EXPECT_LE(dlat, kUnicsvTolerance_deg) << what << " point " << i;
-      EXPECT_LE(dlon, kUnicsvTolerance_deg) << what << " point " << i;
+      EXPECT_LE(dlat, tolerance_deg) << what << " point " << i;
+      EXPECT_LE(dlon, tolerance_deg) << what << " point " << i;
       if (r.count("Altitude") != 0) {  // unicsv: 1 decimal
         EXPECT_NEAR(std::stod(r.at("Altitude")), p.height_m, 0.05 + 1e-9) << what;
       }
@@ -135,20 +139,20 @@ class Gpsbabel : public ::testing::Test {
 TEST_F(Gpsbabel, ReadsOurGpxWithTheSamePointsAndTimes) {
   const fs::path f = dir_ / "out.gpx";
   std::ofstream(f) << [&] { std::ostringstream s; write_gpx(s, tracks_); return s.str(); }();
-  compare(babel("gpx", f), all_points(), true, "gpx");
+  compare(babel("gpx", f), all_points(), kGpxKmlTolerance_deg, true, "gpx");
 }
 
 TEST_F(Gpsbabel, ReadsOurKmlLineStringsWithTheSamePoints) {
   const fs::path f = dir_ / "out.kml";
   std::ofstream(f) << [&] { std::ostringstream s; write_kml(s, tracks_); return s.str(); }();
-  compare(babel("kml", f), all_points(), false, "kml");
+  compare(babel("kml", f), all_points(), kGpxKmlTolerance_deg, false, "kml");
 }
 
 TEST_F(Gpsbabel, ReadsOurNmeaWithTheSamePointsAndTimes) {
   for (const Track& t : tracks_) {
     const fs::path f = dir_ / (t.device_id + ".nmea");
     std::ofstream(f, std::ios::binary) << [&] { std::ostringstream s; write_nmea(s, t); return s.str(); }();
-    compare(babel("nmea", f), t.points, true, "nmea " + t.device_id);
+    compare(babel("nmea", f), t.points, kNmeaTolerance_deg, true, "nmea " + t.device_id);
   }
 }
 

@@ -85,6 +85,22 @@ TEST(NmeaWriter, WritesGgaThenRmcPerPoseWithTheKnownText) {
             "$GPRMC,000123.25,A,3327.000000,S,07040.000000,W,0.000,57.30,060322,,,E*50\r\n");
 }
 
+TEST(NmeaWriter, EverySentenceFitsTheEightyTwoCharacterLimit) {
+  // NMEA 0183: at most 82 characters from '$' to the line end, CR LF included.
+  std::ostringstream out;
+  write_nmea(out, testing::walk("w", 50, -89.5, -179.5, 30.0, 2200, 604000.0));
+  std::istringstream lines(out.str());
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    ++n;
+    ASSERT_FALSE(line.empty());
+    EXPECT_EQ(line.back(), '\r');
+    EXPECT_LE(line.size() + 1, 82U) << line;  // + the '\n' getline took
+  }
+  EXPECT_EQ(n, 100);
+}
+
 TEST(NmeaWriter, RoundedMinutesCarryIntoTheDegrees) {
   TrackPoint p = first_point();
   p.latitude_deg = 10.9999999999;  // 10 deg 59.999999994' -> 11 deg 00.000000'

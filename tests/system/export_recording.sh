@@ -37,15 +37,24 @@ done
 cmp -s "$WORK/live.csv" "$WORK/walk.csv" ||
   fail "live export differs from the recording's ($(wc -l < "$WORK/live.csv") and $(wc -l < "$WORK/walk.csv") lines)"
 
-# gpsbabel on the GPX of the real walk: the same points as the CSV (6 decimals in unicsv).
-gpsbabel -t -i gpx -f "$WORK/walk.gpx" -o unicsv,utc=0 -F "$WORK/babel.csv" || fail "gpsbabel refused walk.gpx"
-worst=$(awk -F, '
-  FNR == 1 { for (i = 1; i <= NF; i++) col[FILENAME, $i] = i; next }
-  FILENAME == ARGV[1] { lat[FNR] = $col[FILENAME, "Latitude"]; lon[FNR] = $col[FILENAME, "Longitude"]; nb++; next }
-  { d1 = lat[FNR] - $col[FILENAME, "latitude_deg"]; d2 = lon[FNR] - $col[FILENAME, "longitude_deg"]
-    if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2; if (d1 > m) m = d1; if (d2 > m) m = d2 }
-  END { printf "%d %.9f\n", nb, m }' "$WORK/babel.csv" "$WORK/walk.csv")
-echo "gpsbabel read walk.gpx: points and largest coordinate difference (deg): $worst"
-awk -v w="$worst" -v n="$n" 'BEGIN { split(w, a, " "); exit !(a[1] == n && a[2] <= 5.01e-7) }' ||
-  fail "gpsbabel: $worst (want $n points within 5e-7 deg)"
-echo "PASS: $n poses, every format $n points, live export identical, gpsbabel within 5e-7 deg"
+# gpsbabel reads the GPX, KML and NMEA of the real walk: the same points as
+# the CSV within TOLERANCE deg: unicsv prints 6 decimals (5e-7 deg), and
+# NMEA's 6 decimals of a minute add up to 8.3e-9 deg.
+babel_check() {  # babel_check FORMAT FILE TOLERANCE
+  gpsbabel -t -i "$1" -f "$2" -o unicsv,utc=0 -F "$WORK/babel_$1.csv" 2> "$WORK/babel_$1.log" || fail "gpsbabel refused $2"
+  [ ! -s "$WORK/babel_$1.log" ] || fail "gpsbabel complained about $2: $(head -c 300 "$WORK/babel_$1.log")"
+  local worst
+  worst=$(awk -F, '
+    FNR == 1 { for (i = 1; i <= NF; i++) col[FILENAME, $i] = i; next }
+    FILENAME == ARGV[1] { lat[FNR] = $col[FILENAME, "Latitude"]; lon[FNR] = $col[FILENAME, "Longitude"]; nb++; next }
+    { d1 = lat[FNR] - $col[FILENAME, "latitude_deg"]; d2 = lon[FNR] - $col[FILENAME, "longitude_deg"]
+      if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2; if (d1 > m) m = d1; if (d2 > m) m = d2 }
+    END { printf "%d %.9f\n", nb, m }' "$WORK/babel_$1.csv" "$WORK/walk.csv")
+  echo "gpsbabel read $2: points and largest coordinate difference (deg): $worst"
+  awk -v w="$worst" -v n="$n" -v t="$3" 'BEGIN { split(w, a, " "); exit !(a[1] == n && a[2] <= t) }' ||
+    fail "gpsbabel on $2: $worst (want $n points within $3 deg)"
+}
+babel_check gpx "$WORK/walk.gpx" 5.01e-7
+babel_check kml "$WORK/walk.kml" 5.01e-7
+babel_check nmea "$WORK/walk.nmea" 5.1e-7
+echo "PASS: $n poses, every format $n points, live export identical, gpsbabel reads GPX, KML and NMEA within 5.1e-7 deg"
