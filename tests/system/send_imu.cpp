@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
       socket.send_to(boost::asio::buffer(wns::io::encode_frame(nan)), to);
       bad += 2;
     }
-    if (good % 20 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    // 1000 datagrams/s, 100 times a phone's rate: fast, and within what a
+    // loaded machine's socket buffer holds (UDP drops what overflows it).
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   std::printf("good_frames %d bad_frames %d\n", good, bad);
   return 0;
