@@ -5,7 +5,8 @@
 //       publishes N simulated wearers (steps at 2 Hz, 1 Hz epochs of 8 satellites, spread over
 //       the step period) and measures, for each step, the time from writing it to receiving
 //       its pose, through the relay (the plain DDS round trip of the same samples) or through
-//       wns-fusion; with the fusion's pid, its CPU time and memory too.
+//       wns-fusion; with the fusion's pid, its CPU time and memory too (with --rss-every S,
+//       its resident memory every S seconds and the growth after the first fifth of the run).
 #include "wns/dds/convert.hpp"
 #include "wns/dds/participant.hpp"
 #include "wns/sim/wearers.hpp"
@@ -41,7 +42,9 @@ const char* kScenario = R"({
   "start": {"lat_deg": 37.6195, "lon_deg": 127.0586, "height_m": 50.0, "gps_week": 1170, "gps_tow_s": 345600.0},
   "gait": [{"steps": 20, "frequency_hz": 2.0, "length_m": 0.7}],
   "legs": [{"steps": 40, "heading_deg": 0, "visible": [1, 2, 3, 4, 5, 6, 7, 8]},
-           {"steps": 40, "heading_deg": 90, "visible": [1, 2, 3, 4, 5, 6, 7, 8]}],
+           {"steps": 40, "heading_deg": 90, "visible": [1, 2, 3, 4, 5, 6, 7, 8]},
+           {"steps": 300, "heading_deg": 180, "visible": [1, 2, 3, 4, 5, 6, 7, 8]},
+           {"steps": 300, "heading_deg": 270, "visible": [1, 2, 3, 4, 5, 6, 7, 8]}],
   "satellites": [{"prn": 1, "azimuth_deg": 0, "elevation_deg": 70}, {"prn": 2, "azimuth_deg": 45, "elevation_deg": 30},
                  {"prn": 3, "azimuth_deg": 90, "elevation_deg": 50}, {"prn": 4, "azimuth_deg": 135, "elevation_deg": 20},
                  {"prn": 5, "azimuth_deg": 180, "elevation_deg": 60}, {"prn": 6, "azimuth_deg": 225, "elevation_deg": 35},
@@ -112,7 +115,7 @@ ProcSample proc_sample(int pid) {
   return s;
 }
 
-int measure(const std::string& target, int wearers, double seconds, int fusion_pid) {
+int measure(const std::string& target, int wearers, double seconds, int fusion_pid, double rss_every_s) {
   const wns::sim::Scenario s = wns::sim::parse_scenario(kScenario);
   const auto walkers = wns::sim::simulated_wearers(s, wearers, 0, s.seed, "bench");
   const bool fusion = target == "fusion";
@@ -167,6 +170,16 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.wall_s < b.wall_s; });
   const auto t0 = Clock::now();
   const ProcSample before = proc_sample(fusion_pid);
+  // The fusion's resident memory every rss_every_s, to see whether it grows after warm-up.
+  std::vector<std::pair<double, double>> rss_series;
+  std::thread sampler([&] {
+    if (fusion_pid <= 0 || rss_every_s <= 0.0) return;
+    for (double t = 0.0; !done; t += rss_every_s) {
+      std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
+      if (done) break;
+      rss_series.emplace_back(t, proc_sample(fusion_pid).rss_mb);
+    }
+  });
   std::size_t steps_sent = 0;
   for (const Item& it : items) {
     if (it.wall_s > seconds) break;
@@ -190,6 +203,16 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
   std::this_thread::sleep_for(std::chrono::seconds(1));
   done = true;
   receiver.join();
+  sampler.join();
+  // Least-squares slope of RSS against time after the first fifth of the run (warm-up).
+  double n = 0, st = 0, sr = 0, stt = 0, str = 0;
+  std::string series;
+  for (const auto& [t, r] : rss_series) {
+    series += (series.empty() ? "" : ",") + std::to_string(static_cast<int>(t)) + ":" + std::to_string(r).substr(0, 6);
+    if (t < 0.2 * seconds) continue;
+    n += 1; st += t; sr += r; stt += t * t; str += t * r;
+  }
+  const double slope_mb_per_min = n >= 2 && (n * stt - st * st) > 0 ? 60.0 * (n * str - st * sr) / (n * stt - st * st) : 0.0;
   std::sort(latency_ms.begin(), latency_ms.end());
   const auto q = [&](double f) {
     return latency_ms.empty() ? -1.0 : latency_ms[std::min(latency_ms.size() - 1, static_cast<std::size_t>(f * latency_ms.size()))];
@@ -197,9 +220,10 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
   std::printf(
       "{\"target\": \"%s\", \"wearers\": %d, \"seconds\": %.1f, \"steps_sent\": %zu, \"poses_received\": %zu, "
       "\"lost\": %zu, \"latency_ms_p50\": %.3f, \"latency_ms_p90\": %.3f, \"latency_ms_p99\": %.3f, "
-      "\"fusion_cpu_fraction\": %.3f, \"fusion_rss_mb\": %.1f}\n",
+      "\"fusion_cpu_fraction\": %.3f, \"fusion_rss_mb\": %.1f, \"rss_growth_mb_per_min_after_warmup\": %.3f, "
+      "\"rss_mb_series\": \"%s\"}\n",
       target.c_str(), wearers, elapsed, steps_sent, latency_ms.size(), sent.size(), q(0.5), q(0.9), q(0.99),
-      fusion_pid > 0 ? (after.cpu_s - before.cpu_s) / elapsed : 0.0, after.rss_mb);
+      fusion_pid > 0 ? (after.cpu_s - before.cpu_s) / elapsed : 0.0, after.rss_mb, slope_mb_per_min, series.c_str());
   return 0;
 }
 
@@ -212,8 +236,10 @@ int main(int argc, char** argv) {
     for (int i = 2; i + 1 < argc; i += 2) a[argv[i]] = argv[i + 1];
     return measure(a.count("--target") ? a["--target"] : "fusion", a.count("--wearers") ? std::atoi(a["--wearers"].c_str()) : 1,
                    a.count("--seconds") ? std::atof(a["--seconds"].c_str()) : 10.0,
-                   a.count("--fusion-pid") ? std::atoi(a["--fusion-pid"].c_str()) : 0);
+                   a.count("--fusion-pid") ? std::atoi(a["--fusion-pid"].c_str()) : 0,
+                   a.count("--rss-every") ? std::atof(a["--rss-every"].c_str()) : 0.0);
   }
-  std::fprintf(stderr, "usage: bench_pipeline relay | measure --target relay|fusion --wearers N --seconds S [--fusion-pid P]\n");
+  std::fprintf(stderr, "usage: bench_pipeline relay | measure --target relay|fusion --wearers N --seconds S [--fusion-pid P] "
+                       "[--rss-every S]\n");
   return 2;
 }
