@@ -3,6 +3,9 @@
 #include "wns/service/log.hpp"
 #include "wns/service/shutdown.hpp"
 
+#include <unistd.h>
+
+#include <climits>
 #include <iostream>
 
 #ifndef WNS_VERSION
@@ -14,13 +17,36 @@
 
 namespace wns::service {
 
+namespace {
+
+// The profile files of an installed copy (PREFIX/bin/wns-x beside
+// PREFIX/share/wns-gps/dds/), else those of the source tree it was built from.
+std::string default_dds_profiles() {
+  char exe[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    const std::string path(exe, static_cast<std::size_t>(n));
+    const std::size_t slash = path.rfind('/');
+    const std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash);
+    if (dir.size() > 4 && dir.compare(dir.size() - 4, 4, "/bin") == 0) {
+      const std::string share = dir.substr(0, dir.size() - 4) + "/share/wns-gps/dds/";
+      if (access((share + "wns-qos.xml").c_str(), R_OK) == 0 && access((share + "loopback.xml").c_str(), R_OK) == 0) {
+        return share + "wns-qos.xml," + share + "loopback.xml";
+      }
+    }
+  }
+  return WNS_DEFAULT_DDS_PROFILES;
+}
+
+}  // namespace
+
 void add_common_keys(Config& config) {
   config.add_string("log.level", "info", "error, warn, info or debug", [](const std::string& v) {
     LogLevel l;
     return parse_log_level(v, l) ? std::string() : "must be error, warn, info or debug";
   });
   config.add_int("dds.domain_id", 0, 0, 232, "", "DDS domain");
-  config.add_string("dds.profiles", WNS_DEFAULT_DDS_PROFILES,
+  config.add_string("dds.profiles", default_dds_profiles(),
                     "comma-separated Fast DDS XML files: the QoS profiles and the participant profile "
                     "(empty: FASTRTPS_DEFAULT_PROFILES_FILE)");
   config.add_string("dds.participant_profile", "loopback",
