@@ -2,6 +2,7 @@
 
 #include "wns/dds/participant.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/notify.hpp"
 #include "wns/service/shutdown.hpp"
 
 #include <algorithm>
@@ -90,6 +91,11 @@ int run_gateway(const service::Config& config, const SimSetup& setup, const std:
                 const std::string& type_name, const std::vector<Scheduled>& schedule, const std::string& what,
                 const std::function<bool(eprosima::fastdds::dds::DataWriter*, const Scheduled&)>& write) {
   service::Pacer pacer(setup.start_unix_s, setup.scenario.gps_tow_s, setup.rate);
+  // The watchdog is pinged from the publishing thread only: between items
+  // and while it waits for the next one, so a writer that blocks stops the pings.
+  const service::Notifier& notifier = service::systemd_notifier();
+  service::WatchdogPing watchdog(notifier);
+  pacer.set_tick([&watchdog] { watchdog.kick(); }, watchdog.period());
   service::ShutdownSignals signals([&pacer](int sig) {
     service::log_info("signal " + std::to_string(sig) + ": stopping");
     pacer.stop();
@@ -103,11 +109,21 @@ int run_gateway(const service::Config& config, const SimSetup& setup, const std:
     service::log_error(e.what());
     return service::kExitDds;
   }
-  service::log_info("wearers: " + std::to_string(setup.wearers.size()) + ", " + what + " " +
-                    std::to_string(schedule.size()));
-  const PublishCounts counts =
-      publish_paced(schedule, setup, pacer, [&](const Scheduled& item) { return write(writer, item); });
-  if (!pacer.stopped()) std::this_thread::sleep_for(std::chrono::duration<double>(config.get_double("run.linger_s")));
+  const std::string summary =
+      "wearers: " + std::to_string(setup.wearers.size()) + ", " + what + " " + std::to_string(schedule.size());
+  service::log_info(summary);
+  // Ready: the input (scenario or file) is loaded and the writer exists.
+  notifier.ready("publishing " + summary);
+  watchdog.kick();
+  const PublishCounts counts = publish_paced(schedule, setup, pacer, [&](const Scheduled& item) {
+    watchdog.kick();
+    return write(writer, item);
+  });
+  if (!pacer.stopped()) {
+    notifier.status(what + " sent " + std::to_string(counts.sent) + ", lingering");
+    pacer.sleep_for(config.get_double("run.linger_s"));
+  }
+  notifier.stopping();
   service::log_info(what + " sent " + std::to_string(counts.sent) + ", skipped as past " +
                     std::to_string(counts.skipped));
   return service::kExitOk;

@@ -7,6 +7,7 @@
 #include "wns/dds/participant.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/notify.hpp"
 #include "wns/service/shutdown.hpp"
 
 #include "wnsPubSubTypes.h"
@@ -15,6 +16,7 @@
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -55,8 +57,11 @@ class FusionNode {
   void request_stop() { stop_.set_trigger_value(true); }
 
   /// Runs until a stop request (or idle_exit_s without input once input came).
-  void run(double status_period_s, double idle_exit_s) {
+  /// The systemd watchdog is pinged from this loop (and only from it), which
+  /// comes round at least once per ping period.
+  void run(double status_period_s, double idle_exit_s, service::WatchdogPing& watchdog) {
     using clock = std::chrono::steady_clock;
+    const double ping_period_s = std::chrono::duration<double>(watchdog.period()).count();
     // Statuses go out in kSlices slices over the period, each wearer once per period.
     const double slice_period_s = status_period_s / kSlices;
     auto next_status = clock::now() + std::chrono::duration<double>(slice_period_s);
@@ -65,8 +70,9 @@ class FusionNode {
     while (!stop_.get_trigger_value()) {
       fdds::ConditionSeq active;
       const auto wait = std::chrono::duration<double>(next_status - clock::now()).count();
-      const eprosima::fastrtps::Duration_t timeout(std::max(wait, 0.001));
+      const eprosima::fastrtps::Duration_t timeout(std::clamp(wait, 0.001, ping_period_s));
       waitset_.wait(active, timeout);
+      watchdog.kick();
       const std::uint64_t before = counters_.steps + counters_.epochs;
       drain_epochs();
       drain_steps();
@@ -76,6 +82,7 @@ class FusionNode {
         had_input = true;
       }
       if (clock::now() >= next_status) {
+        if (slice_ == 0) service::systemd_notifier().status(summary());
         publish_status(slice_);
         slice_ = (slice_ + 1) % kSlices;
         next_status += std::chrono::duration<double>(slice_period_s);
@@ -92,12 +99,16 @@ class FusionNode {
     // Reliable writers: give the readers time to acknowledge the last poses before the participant goes.
     poses_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
     status_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1.0));
-    log_info("steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
-             ", rejected samples " + std::to_string(counters_.rejected) + ", poses " + std::to_string(counters_.poses) +
-             ", wearers " + std::to_string(engine_.wearers()));
+    log_info(summary());
   }
 
  private:
+  std::string summary() const {
+    return "steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
+           ", rejected samples " + std::to_string(counters_.rejected) + ", poses " + std::to_string(counters_.poses) +
+           ", wearers " + std::to_string(engine_.wearers());
+  }
+
   void drain_steps() {
     msg::StepEvent m;
     fdds::SampleInfo info;
@@ -210,7 +221,12 @@ int main(int argc, char** argv) {
     return service::kExitDds;
   }
   log_info(std::string("running, filter ") + config.get_string("filter.variant"));
-  node->run(config.get_double("fusion.status_period_s"), config.get_double("run.exit_after_idle_s"));
+  // Ready: the readers and writers exist.
+  const service::Notifier& notifier = service::systemd_notifier();
+  service::WatchdogPing watchdog(notifier);
+  notifier.ready(std::string("running, filter ") + config.get_string("filter.variant"));
+  node->run(config.get_double("fusion.status_period_s"), config.get_double("run.exit_after_idle_s"), watchdog);
+  notifier.stopping();
   node.reset();
   return service::kExitOk;
 }

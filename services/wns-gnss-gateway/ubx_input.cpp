@@ -4,6 +4,7 @@
 #include "wns/gnss/spp_fde.hpp"
 #include "wns/nav/geodesy.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/notify.hpp"
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
@@ -197,7 +198,24 @@ int run_ubx_stream(const service::Config& c, const std::function<void(const UbxE
   StreamReader reader(io, c, on_epoch);
   set_stopper([&io] { io.stop(); });
   reader.open();
+  // Watchdog pings from a timer on the io thread, which also decodes the
+  // stream and publishes: a handler that hangs stops them. Ready once the
+  // first open was tried; a receiver that is not there yet is retried every
+  // second, as the log says.
+  const service::Notifier& notifier = service::systemd_notifier();
+  service::WatchdogPing watchdog(notifier);
+  boost::asio::steady_timer ping_timer(io);
+  std::function<void()> ping = [&] {
+    watchdog.kick();
+    ping_timer.expires_after(watchdog.period());
+    ping_timer.async_wait([&ping](const boost::system::error_code& ec) {
+      if (!ec) ping();
+    });
+  };
+  if (watchdog.enabled()) ping();
+  notifier.ready("reading UBX from " + (c.get_string("ubx.serial").empty() ? "tcp " + tcp : c.get_string("ubx.serial")));
   io.run();
+  notifier.stopping();
   const UbxEpochs::Counters k = reader.decoder().counters();
   service::log_info("UBX stream: frames " + std::to_string(k.frames) + ", bad " + std::to_string(k.bad_frames) +
                     ", epochs " + std::to_string(k.epochs) + ", unusable " + std::to_string(k.unusable_epochs) +

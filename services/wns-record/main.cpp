@@ -7,6 +7,7 @@
 
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/notify.hpp"
 #include "wns/service/shutdown.hpp"
 
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 
 namespace fdds = eprosima::fastdds::dds;
@@ -37,7 +39,9 @@ std::uint64_t now_ns() {
 }
 
 void add_keys(wns::service::Config& c) {
-  c.add_string("record.output", "recording.mcap", "the MCAP file to write (NAME_000.mcap, ... when rotating)");
+  c.add_string("record.output", "recording.mcap",
+               "the MCAP file to write (NAME_000.mcap, ... when rotating); {time} becomes the UTC start time "
+               "(20240131T120000Z), so that a restarted recorder does not overwrite the last recording");
   c.add_string("record.topics", "", "comma-separated topic names or patterns to record (empty: all five)");
   c.add_string("record.exclude", "", "comma-separated topic names or patterns not to record");
   c.add_string("record.compression", "zstd", "chunk compression: zstd, lz4 or none", [](const std::string& v) {
@@ -52,6 +56,19 @@ void add_keys(wns::service::Config& c) {
   c.add_double("record.duration_s", 0.0, 0.0, 1e7, "s", "stop after this long (0: run until a signal)");
   c.add_double("record.exit_after_idle_s", 0.0, 0.0, 86400.0, "s",
                "stop after this long without a sample once one came (0: never)");
+}
+
+// The output path with each "{time}" replaced by the UTC time given.
+std::string with_start_time(std::string path, std::chrono::system_clock::time_point start) {
+  const std::time_t t = std::chrono::system_clock::to_time_t(start);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+  for (std::size_t at = path.find("{time}"); at != std::string::npos; at = path.find("{time}", at)) {
+    path.replace(at, 6, stamp);
+  }
+  return path;
 }
 
 }  // namespace
@@ -85,7 +102,7 @@ int main(int argc, char** argv) {
     return wns::service::kExitConfig;
   }
   wns::record::RecordOptions options;
-  options.output = config.get_string("record.output");
+  options.output = with_start_time(config.get_string("record.output"), std::chrono::system_clock::now());
   wns::mcap::parse_compression(config.get_string("record.compression"), options.writer.compression);
   options.writer.chunk_size_bytes = static_cast<std::size_t>(config.get_int("record.chunk_size_kib")) * 1024U;
   options.writer.profile = "wns-gps";
@@ -122,6 +139,12 @@ int main(int argc, char** argv) {
   std::string names;
   for (const auto* t : topics) names += (names.empty() ? "" : ", ") + t->topic;
   log_info("recording " + names + " to " + options.output);
+  // Ready: the readers exist and the output file is open. The watchdog is
+  // pinged from the recording loop below, which comes round every 0.1 s.
+  const wns::service::Notifier& notifier = wns::service::systemd_notifier();
+  wns::service::WatchdogPing watchdog(notifier);
+  notifier.ready("recording " + names + " to " + options.output);
+  const double wait_s = std::min(0.1, std::chrono::duration<double>(watchdog.period()).count());
 
   using clock = std::chrono::steady_clock;
   const auto started = clock::now();
@@ -140,7 +163,8 @@ int main(int argc, char** argv) {
   try {
     while (!stop.get_trigger_value()) {
       fdds::ConditionSeq active;
-      waitset.wait(active, eprosima::fastrtps::Duration_t(0.1));
+      waitset.wait(active, eprosima::fastrtps::Duration_t(wait_s));
+      watchdog.kick();
       batch.clear();
       for (std::size_t i = 0; i < readers.size(); ++i) {
         while (readers[i]->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
@@ -172,6 +196,7 @@ int main(int argc, char** argv) {
       if (std::chrono::duration<double>(now - last_flush).count() >= flush_period_s) {
         files->flush();
         last_flush = now;
+        notifier.status("recording to " + options.output + ": " + std::to_string(files->messages()) + " samples");
       }
       if (duration_s > 0.0 && std::chrono::duration<double>(now - started).count() >= duration_s) break;
       if (idle_s > 0.0 && had_sample && std::chrono::duration<double>(now - last_sample).count() >= idle_s) {
@@ -179,6 +204,7 @@ int main(int argc, char** argv) {
         break;
       }
     }
+    notifier.stopping();
     files->close();
   } catch (const wns::mcap::McapError& e) {
     wns::service::log_error(std::string("recording failed: ") + e.what());

@@ -9,12 +9,14 @@
 #include "wns/pdr/io/network_json.hpp"
 #include "wns/pdr/neural_step_length.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/notify.hpp"
 #include "wns/service/shutdown.hpp"
 
 #include "wns.h"
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
 
 #include <map>
 #include <memory>
@@ -193,7 +195,22 @@ int run_device_input(const service::Config& c, eprosima::fastdds::dds::DataWrite
     service::log_info("tcp on port " + std::to_string(tcp->endpoint().port()));
   }
   on_stop([&io] { boost::asio::post(io, [&io] { io.stop(); }); });
+  // Watchdog pings from a timer on the io thread, which also runs every
+  // frame handler: a handler that hangs (a blocked DDS write) stops them.
+  const service::Notifier& notifier = service::systemd_notifier();
+  service::WatchdogPing watchdog(notifier);
+  boost::asio::steady_timer ping_timer(io);
+  std::function<void()> ping = [&] {
+    watchdog.kick();
+    ping_timer.expires_after(watchdog.period());
+    ping_timer.async_wait([&ping](const boost::system::error_code& ec) {
+      if (!ec) ping();
+    });
+  };
+  if (watchdog.enabled()) ping();
+  notifier.ready("reading " + kind + " input");
   io.run();
+  notifier.stopping();
   source->stop();
   const io::SourceCounters counters = source->counters();
   service::log_info("frames " + std::to_string(counters.frames) + ", samples " + std::to_string(counters.samples) +
