@@ -61,7 +61,7 @@ class FusionNode {
   /// comes round at least once per ping period.
   void run(double status_period_s, double idle_exit_s, service::WatchdogPing& watchdog) {
     using clock = std::chrono::steady_clock;
-    const double ping_period_s = std::chrono::duration<double>(watchdog.period()).count();
+    const double ping_period_s = std::max(std::chrono::duration<double>(watchdog.period()).count(), 0.001);
     // Statuses go out in kSlices slices over the period, each wearer once per period.
     const double slice_period_s = status_period_s / kSlices;
     auto next_status = clock::now() + std::chrono::duration<double>(slice_period_s);
