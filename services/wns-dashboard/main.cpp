@@ -11,6 +11,7 @@
 #include "wns/dds/participant.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/notify.hpp"
 #include "wns/service/shutdown.hpp"
 
 #include "wnsPubSubTypes.h"
@@ -55,9 +56,11 @@ class Bridge {
 
   void request_stop() { stop_.set_trigger_value(true); }
 
-  void run() {
+  void run(service::WatchdogPing& watchdog) {
     const auto start = std::chrono::steady_clock::now();
     while (!stop_.get_trigger_value()) {
+      // The loop is alive: systemd's watchdog hears from it each time round (0.2 s at most).
+      watchdog.kick();
       fdds::ConditionSeq active;
       waitset_.wait(active, eprosima::fastrtps::Duration_t(0.2));
       drain<wns::msg::NavPose>(poses_, [this](const wns::msg::NavPose& p, std::uint64_t t) {
@@ -142,7 +145,11 @@ int main(int argc, char** argv) {
   std::printf("wns-dashboard: listening on http://%s:%u/\n", config.get_string("dashboard.address").c_str(),
               static_cast<unsigned>(server.port()));
   std::fflush(stdout);
-  bridge->run();
+  const service::Notifier& notifier = service::systemd_notifier();
+  service::WatchdogPing watchdog(notifier);
+  notifier.ready("serving http://" + config.get_string("dashboard.address") + ":" + std::to_string(server.port()) + "/");
+  bridge->run(watchdog);
+  notifier.stopping();
   bridge.reset();
   server.stop();
   const dashboard::ServerStats s = server.stats();
