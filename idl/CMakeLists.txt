@@ -11,7 +11,8 @@ add_custom_command(
   OUTPUT ${gen_sources} ${gen_headers}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
   COMMAND ${FASTDDSGEN} -typeobject -replace -d ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/wns.idl
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wns.idl
+  COMMAND ${CMAKE_COMMAND} -DFILE=${gen_dir}/wnsTypeObject.cxx -P ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wns.idl ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
   COMMENT "fastddsgen wns.idl"
   VERBATIM)
 
