@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 namespace fdds = eprosima::fastdds::dds;
 using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
@@ -136,10 +137,15 @@ int main(int argc, char** argv) {
     waitset.attach_condition(r->get_statuscondition());
   }
   std::uint64_t count = 0;
+  const bool latest = config.get_bool("echo.latest");
   auto last = std::chrono::steady_clock::now();
   while (!stop.get_trigger_value()) {
     fdds::ConditionSeq active;
     waitset.wait(active, eprosima::fastrtps::Duration_t(0.2));
+    // The latest-pose view refreshes at 5 Hz: what arrived meanwhile (a late
+    // joiner's burst of history included) has replaced older poses of the
+    // same wearer in the keep-last-1 reader.
+    if (latest) std::this_thread::sleep_for(std::chrono::milliseconds(200));
     wns::msg::NavPose p;
     fdds::SampleInfo info;
     while (poses->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {

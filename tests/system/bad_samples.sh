@@ -14,6 +14,6 @@ poses=$(grep -c '"step":' "$WORK/echo.out")
 last_status=$(grep '"status": true' "$WORK/echo.out" | tail -n 1)
 echo "$last_status"
 echo "$last_status" | grep -q "\"steps_rejected\": $bad_steps," || fail "steps_rejected is not $bad_steps"
-echo "$last_status" | grep -q "\"epochs_rejected\": $bad_epochs}" || fail "epochs_rejected is not $bad_epochs"
+echo "$last_status" | grep -q "\"epochs_rejected\": $bad_epochs," || fail "epochs_rejected is not $bad_epochs"
 grep -q "rejected: t_s is not finite" "$WORK/fusion.log" || fail "no clear message for the NaN time"
 echo "PASS: $good poses, $bad_steps bad steps and $bad_epochs bad epochs rejected and counted"
