@@ -97,6 +97,15 @@ void UbxEpochs::take_epochs(std::vector<Epoch>& out) {
   log_.rawx.clear();
 }
 
+void UbxEpochs::end_of_stream() {
+  framer_.finish();
+  for (const gnss::ParseError& e : framer_.take_errors()) {
+    service::log_warn(gnss::to_string(e));
+    ++counters_.decode_errors;
+  }
+  counters_.bad_frames = framer_.bad_frames();
+}
+
 UbxEpochs::Counters UbxEpochs::counters() const { return counters_; }
 
 std::vector<UbxEpochs::Epoch> load_ubx_file(const service::Config& c) {
@@ -163,6 +172,7 @@ class StreamReader {
 
   void retry(const std::string& why) {
     service::log_warn(why + "; reopening in 1 s");
+    decoder_.end_of_stream();
     boost::system::error_code ignored;
     socket_.close(ignored);
     port_.close(ignored);

@@ -28,6 +28,8 @@ class UbxEpochs {
   };
   /// The epochs the bytes complete; decoding errors are logged and counted.
   std::vector<Epoch> feed(const std::uint8_t* data, std::size_t n);
+  /// The stream closed: a frame it cut is reported, the next bytes start afresh.
+  void end_of_stream();
 
   struct Counters {
     long frames = 0;

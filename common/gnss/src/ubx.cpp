@@ -46,53 +46,28 @@ void ubx_checksum(const std::uint8_t* data, std::size_t n, std::uint8_t& ck_a, s
 }
 
 UbxStream split_ubx(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  UbxFramer framer(name);
   UbxStream out;
-  std::size_t i = 0;
-  const std::size_t n = bytes.size();
-  while (i < n) {
-    if (bytes[i] != kSync1 || i + 1 >= n || bytes[i + 1] != kSync2) {
-      if (!(bytes[i] == kSync1 && i + 1 >= n)) {
-        ++out.bytes_outside_frames;
-        ++i;
-        continue;
-      }
-    }
-    const long offset = static_cast<long>(i);
-    if (i + 6 > n) {
-      out.errors.push_back(ParseError{name, offset, "data ends inside a UBX header; frame dropped"});
-      break;
-    }
-    const std::size_t len = static_cast<std::size_t>(bytes[i + 4]) | (static_cast<std::size_t>(bytes[i + 5]) << 8);
-    if (len > kMaxPayload) {
-      out.errors.push_back(ParseError{name, offset, "UBX length " + std::to_string(len) + " too large; resyncing"});
-      i += 1;
-      continue;
-    }
-    if (i + 8 + len > n) {
-      out.errors.push_back(ParseError{name, offset, "data ends inside a UBX frame (" + std::to_string(n - i) + " of " +
-                                                        std::to_string(len + 8) + " bytes); frame dropped"});
-      break;
-    }
-    std::uint8_t a = 0;
-    std::uint8_t b = 0;
-    ubx_checksum(bytes.data() + i + 2, 4 + len, a, b);
-    if (a != bytes[i + 6 + len] || b != bytes[i + 7 + len]) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "UBX checksum mismatch in class 0x%02X id 0x%02X; frame dropped", bytes[i + 2],
-                    bytes[i + 3]);
-      out.errors.push_back(ParseError{name, offset, buf});
-      i += 1;
-      continue;
-    }
-    UbxFrame f;
-    f.msg_class = bytes[i + 2];
-    f.msg_id = bytes[i + 3];
-    f.offset = offset;
-    f.payload.assign(bytes.begin() + static_cast<long>(i + 6), bytes.begin() + static_cast<long>(i + 6 + len));
-    out.frames.push_back(std::move(f));
-    i += 8 + len;
-  }
+  out.frames = framer.feed(bytes.data(), bytes.size());
+  framer.finish();
+  out.errors = framer.take_errors();
+  out.bytes_outside_frames = framer.bytes_outside_frames();
   return out;
+}
+
+void UbxFramer::finish() {
+  if (pending_.empty()) return;
+  if (pending_.size() < 6) {
+    errors_.push_back(ParseError{name_, pending_offset_, "data ends inside a UBX header; frame dropped"});
+  } else {
+    const std::size_t len = static_cast<std::size_t>(pending_[4]) | (static_cast<std::size_t>(pending_[5]) << 8);
+    errors_.push_back(ParseError{name_, pending_offset_,
+                                 "data ends inside a UBX frame (" + std::to_string(pending_.size()) + " of " +
+                                     std::to_string(len + 8) + " bytes); frame dropped"});
+  }
+  ++bad_frames_;
+  pending_offset_ += static_cast<long>(pending_.size());
+  pending_.clear();
 }
 
 std::vector<UbxFrame> UbxFramer::feed(const std::uint8_t* data, std::size_t n) {

@@ -26,9 +26,10 @@ struct UbxStream {
   std::vector<ParseError> errors;  ///< line = byte offset
 };
 
-/// Splits a byte stream into checked frames; a frame with a bad checksum or
-/// cut by the end of the data is reported and dropped, and the search for the
-/// next frame resumes one byte after its sync characters.
+/// Splits a byte stream into checked frames (UbxFramer over the whole of it);
+/// a frame with a bad checksum or cut by the end of the data is reported and
+/// dropped, and the search for the next frame resumes one byte after its sync
+/// characters.
 UbxStream split_ubx(const std::vector<std::uint8_t>& bytes, const std::string& name);
 UbxStream read_ubx(const std::string& path);
 
@@ -42,6 +43,8 @@ class UbxFramer {
   /// Appends n bytes and returns the frames they complete, in order; bad
   /// frames go to errors() and the search resumes one byte after their sync.
   std::vector<UbxFrame> feed(const std::uint8_t* data, std::size_t n);
+  /// The end of the stream: an incomplete frame still held is reported (and counted) as cut.
+  void finish();
 
   long bytes_outside_frames() const { return outside_; }
   /// Errors since the last take_errors().
