@@ -9,6 +9,7 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   libprotobuf-dev protobuf-compiler libboost-system-dev
   iproute2 util-linux libzstd-dev liblz4-dev
+  openssl tcpdump
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -10,7 +10,7 @@ if [ "${WNS_SANITIZE:-0}" = "1" ]; then
   # The libraries and their unit tests; the DDS services and the multi-process
   # tests run in the build above.
   WNS_BUILD_DIR=build-asan bash deploy/build.sh -DWNS_SANITIZE=ON -DWNS_BUILD_BENCHMARKS=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DWNS_EXCLUDE=wns-sensor-gateway;wns-gnss-gateway;wns-fusion;wns-echo;system"
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DWNS_EXCLUDE=wns-sensor-gateway;wns-gnss-gateway;wns-fusion;wns-echo;system;security"
   export LSAN_OPTIONS="suppressions=$PWD/deploy/lsan.supp:print_suppressions=0"
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1800
 fi

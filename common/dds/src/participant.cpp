@@ -17,7 +17,7 @@ std::string gnss_type() { return wns::msg::GnssEpochPubSubType().getName(); }
 std::string pose_type() { return wns::msg::NavPosePubSubType().getName(); }
 std::string status_type() { return wns::msg::FusionStatusPubSubType().getName(); }
 
-Participant::Participant(const DdsOptions& options) {
+Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListener* listener) {
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
   if (options.profile_files.empty()) {
     // Reads FASTRTPS_DEFAULT_PROFILES_FILE (Fast DDS 2.9 does not read FASTDDS_...).
@@ -28,7 +28,8 @@ Participant::Participant(const DdsOptions& options) {
       throw DdsError("cannot load the DDS profiles file " + file);
     }
   }
-  participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile);
+  participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile, listener,
+                                                          fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant from the profile '" + options.participant_profile +
                    "' (is it in the loaded profile files?)");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -42,7 +43,10 @@ constexpr const char* kStatus = "wns_fusion_status";
 class Participant {
  public:
   /// Throws DdsError naming what failed (profile file, profile name, entity).
-  explicit Participant(const DdsOptions& options);
+  /// The listener (kept by the caller, outliving the participant) hears
+  /// discovery and, with a secured profile, authentication from the start.
+  explicit Participant(const DdsOptions& options,
+                       eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
