@@ -4,7 +4,8 @@
 # capture would prove nothing), once unsecured as the control and once
 # secured, each captured with tcpdump -i lo. The control capture must carry
 # the plaintext markers (the device id in every sample, the pose type name
-# and the topic name in discovery); the secured one must carry none. Both
+# and the topic name in discovery); the secured one must carry none (the
+# topic name only inside the handshakes' permissions documents, below). Both
 # dashboards must get the poses (lib.sh, check_poses). no_plaintext_in_shm.sh
 # covers SHM.
 source "$(dirname "$0")/lib.sh"
@@ -15,7 +16,8 @@ udp_only "$REPO/deploy/dds/loopback.xml" "$WORK/loopback-udp.xml"
 udp_only "$PKI/secure-profiles.xml" "$WORK/secure-udp.xml"
 grep -q shm_secure "$WORK/secure-udp.xml" && ! sed -n '/<userTransports>/,/<\/userTransports>/p' "$WORK/secure-udp.xml" | grep -q shm \
   || fail "the UDP-only variant still lists shared memory"
-markers=(wearer-000 'wns::msg::NavPose' wns_nav_pose)
+markers=(wearer-000 'wns::msg::NavPose')
+count() { { grep -a -o -F -- "$1" "$2" || true; } | wc -l; }  # count TEXT FILE: occurrences
 capture() {  # capture NAME FILES KIND: one pipeline run under tcpdump, capture in $WORK/NAME.pcap
   tcpdump -i lo -U -s 0 -w "$WORK/$1.pcap" > "$WORK/tcpdump-$1.log" 2>&1 &
   local tpid=$!
@@ -34,11 +36,25 @@ for run in plain secure; do
 done
 summary=""
 for m in "${markers[@]}"; do
-  in_plain=$(grep -a -c -F "$m" "$WORK/plain.pcap" || true)
-  in_secure=$(grep -a -c -F "$m" "$WORK/secure.pcap" || true)
+  in_plain=$(count "$m" "$WORK/plain.pcap")
+  in_secure=$(count "$m" "$WORK/secure.pcap")
   [ "$in_plain" -gt 0 ] || fail "control: '$m' is not in the unsecured capture, so the search finds nothing"
-  [ "$in_secure" -eq 0 ] || fail "'$m' is in plaintext in the secured capture ($in_secure lines)"
+  [ "$in_secure" -eq 0 ] || fail "'$m' is in plaintext in the secured capture ($in_secure times)"
   summary+=" '$m' $in_plain/$in_secure"
 done
-echo "PASS: poses $(poses "$WORK/echo-plain.out")/$(poses "$WORK/echo-secure.out") (unsecured/secured); marker lines in the unsecured/secured capture:$summary;" \
+# The topic names do cross in plaintext, by the DDS Security design: the
+# authentication handshake carries each participant's signed permissions
+# document (c.perm) unencrypted, and that lists its topics. Everywhere else
+# (discovery) they are encrypted: every occurrence must be inside a <topic> element.
+topic_all=$(count wns_nav_pose "$WORK/secure.pcap")
+topic_perm=$(count '<topic>wns_nav_pose</topic>' "$WORK/secure.pcap")
+topic_plain=$(count wns_nav_pose "$WORK/plain.pcap")
+topic_plain_perm=$(count '<topic>wns_nav_pose</topic>' "$WORK/plain.pcap")
+[ "$topic_plain" -gt 0 ] && [ "$topic_plain_perm" -eq 0 ] \
+  || fail "control: the topic name should be in the unsecured discovery, outside any permissions document"
+[ "$topic_all" -eq "$topic_perm" ] \
+  || fail "the topic name is in plaintext outside the permissions documents ($topic_all times, $topic_perm in <topic>)"
+summary+=" 'wns_nav_pose' $topic_plain/$topic_all (all $topic_all in permissions documents)"
+echo "PASS: poses $(poses "$WORK/echo-plain.out")/$(poses "$WORK/echo-secure.out") (unsecured/secured);" \
+  "occurrences in the unsecured/secured capture:$summary;" \
   "capture sizes $(stat -c %s "$WORK/plain.pcap")/$(stat -c %s "$WORK/secure.pcap") bytes"
