@@ -28,6 +28,8 @@ Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListe
       throw DdsError("cannot load the DDS profiles file " + file);
     }
   }
+  // The listener hears discovery and authentication only (no status mask):
+  // entity statuses stay with the entities' own conditions and listeners.
   participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile, listener,
                                                           fdds::StatusMask::none());
   if (participant_ == nullptr) {
