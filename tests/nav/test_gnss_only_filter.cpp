@@ -231,7 +231,9 @@ TEST(GnssOnlyFilter, AReceiverClockJumpIsTakenIntoTheClockNotRejected) {
     const GnssOnlyReport rep = f.on_epoch(k, sim.epoch(k, six_satellites()));
     EXPECT_EQ(rep.clock_jump, k == 20) << "epoch " << k;
     EXPECT_FALSE(rep.restart_needed) << "epoch " << k;
-    if (k == 20) EXPECT_NEAR(rep.clock_jump_m, 299792.458, 20.0);
+    if (k == 20) {
+      EXPECT_NEAR(rep.clock_jump_m, 299792.458, 20.0);
+    }
   }
   EXPECT_LT((f.position_ecef_m() - sim.truth.segment<3>(F::kRx)).norm(), 10.0);
 }

@@ -40,11 +40,6 @@ int GnssOnlyFilter::bias_index(char system) const {
   return k == std::string::npos ? -1 : kFirstBias + static_cast<int>(k);
 }
 
-double GnssOnlyFilter::clock_bias_m(char system) const {
-  const int k = bias_index(system);
-  return k < 0 ? 0.0 : x_(k);
-}
-
 void GnssOnlyFilter::start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix3d& position_covariance_m2,
                            const std::string& solved_systems, const Eigen::VectorXd& biases_m, double bias_sigma_m,
                            double unsolved_bias_sigma_m) {

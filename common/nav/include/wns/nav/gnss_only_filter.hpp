@@ -75,13 +75,9 @@ class GnssOnlyFilter {
   GnssOnlyReport on_epoch(double t_s, const GnssEpoch& epoch);
 
   bool started() const { return started_; }
-  double time_s() const { return t_s_; }
   Vec3 position_ecef_m() const { return x_.segment<3>(kRx); }
   Vec3 velocity_ecef_mps() const { return x_.segment<3>(kVx); }
   Eigen::Matrix3d position_covariance_ecef_m2() const { return p_.block<3, 3>(kRx, kRx); }
-  double clock_drift_mps() const { return x_(kDrift); }
-  /// Clock bias of a system, m; 0 when the system has no state.
-  double clock_bias_m(char system) const;
   const Eigen::VectorXd& state() const { return x_; }
   const Eigen::MatrixXd& covariance() const { return p_; }
 
