@@ -1,15 +1,16 @@
-# The fusion killed with SIGKILL mid-walk and restarted 2 s later (20 s of
-# data at --rate 10): steps and epochs are reliable and transient local with
-# 64 samples per wearer (32 s of steps), so the new fusion receives what was
-# published while none ran. Every step of every wearer gets a pose from one
-# fusion or the other: no step that reached the topic is lost.
+# The fusion killed with SIGKILL mid-walk and restarted 2 s later (10 s of
+# data at --rate 5): steps and epochs are reliable and transient local with
+# 64 samples per wearer (32 s of steps, 6.4 s of wall time at --rate 5, with
+# room for the new participant's start and discovery), so the new fusion
+# receives what was published while none ran. Every step of every wearer gets
+# a pose from one fusion or the other: no step that reached the topic is lost.
 source "$(dirname "$0")/lib.sh"
 S=$SHARED/scenarios/paper_b.json
 T0=$(start_at 4)
-start echo "$BIN/wns-echo" --format json --timeout 12
+start echo "$BIN/wns-echo" --format json --timeout 15
 start fusion "$BIN/wns-fusion" --scenario "$S"
-start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 3 --rate 10 --start-at "$T0"
-start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 3 --rate 10 --start-at "$T0"
+start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 3 --rate 5 --start-at "$T0"
+start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 3 --rate 5 --start-at "$T0"
 sleep $(( T0 - $(date +%s) + 8 ))
 kill -KILL "$PID_fusion"
 wait "$PID_fusion" 2>/dev/null || true
