@@ -4,6 +4,7 @@
 #include "wns/gnss/spp_fde.hpp"
 #include "wns/nav/geodesy.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/io_watchdog.hpp"
 #include "wns/service/notify.hpp"
 
 #include <boost/asio/connect.hpp>
@@ -214,15 +215,7 @@ int run_ubx_stream(const service::Config& c, const std::function<void(const UbxE
   // second, as the log says.
   const service::Notifier& notifier = service::systemd_notifier();
   service::WatchdogPing watchdog(notifier);
-  boost::asio::steady_timer ping_timer(io);
-  std::function<void()> ping = [&] {
-    watchdog.kick();
-    ping_timer.expires_after(watchdog.period());
-    ping_timer.async_wait([&ping](const boost::system::error_code& ec) {
-      if (!ec) ping();
-    });
-  };
-  if (watchdog.enabled()) ping();
+  const service::IoWatchdog pings(io, watchdog);
   notifier.ready("reading UBX from " + (c.get_string("ubx.serial").empty() ? "tcp " + tcp : c.get_string("ubx.serial")));
   io.run();
   notifier.stopping();

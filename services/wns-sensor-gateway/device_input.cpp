@@ -9,6 +9,7 @@
 #include "wns/pdr/io/network_json.hpp"
 #include "wns/pdr/neural_step_length.hpp"
 #include "wns/service/log.hpp"
+#include "wns/service/io_watchdog.hpp"
 #include "wns/service/notify.hpp"
 #include "wns/service/shutdown.hpp"
 
@@ -199,15 +200,7 @@ int run_device_input(const service::Config& c, eprosima::fastdds::dds::DataWrite
   // frame handler: a handler that hangs (a blocked DDS write) stops them.
   const service::Notifier& notifier = service::systemd_notifier();
   service::WatchdogPing watchdog(notifier);
-  boost::asio::steady_timer ping_timer(io);
-  std::function<void()> ping = [&] {
-    watchdog.kick();
-    ping_timer.expires_after(watchdog.period());
-    ping_timer.async_wait([&ping](const boost::system::error_code& ec) {
-      if (!ec) ping();
-    });
-  };
-  if (watchdog.enabled()) ping();
+  const service::IoWatchdog pings(io, watchdog);
   notifier.ready("reading " + kind + " input");
   io.run();
   notifier.stopping();
