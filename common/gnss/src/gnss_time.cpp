@@ -71,4 +71,11 @@ GpsTime add_seconds(const GpsTime& t, double dt_s) {
 
 int full_year(int two_digit_year) { return two_digit_year < 80 ? 2000 + two_digit_year : 1900 + two_digit_year; }
 
+GpsTime within_half_week_of(GpsTime t, const GpsTime& reference) {
+  const double d = seconds_between(t, reference);
+  if (d > 302400.0) t.week -= 1;
+  if (d < -302400.0) t.week += 1;
+  return t;
+}
+
 }  // namespace wns::gnss

@@ -188,15 +188,8 @@ Ephemeris inav_ephemeris(const InavWord& w1, const InavWord& w2, const InavWord&
   // records are read). toe and toc are placed within half a week of the
   // transmission time; the record's week is that of toe ("GAL week to go with toe").
   const GpsTime tx{week, e.transmission_sow_s};
-  auto near_tx = [&](double sow_s) {
-    GpsTime t{tx.week, sow_s};
-    const double d = seconds_between(t, tx);
-    if (d > 302400.0) t.week -= 1;
-    if (d < -302400.0) t.week += 1;
-    return t;
-  };
-  e.toe = near_tx(e.toe_sow_s);
-  e.toc = near_tx(toc_s);
+  e.toe = within_half_week_of(GpsTime{tx.week, e.toe_sow_s}, tx);
+  e.toc = within_half_week_of(GpsTime{tx.week, toc_s}, tx);
   e.week = e.toe.week;
   return e;
 }

@@ -152,15 +152,8 @@ Ephemeris lnav_ephemeris(const LnavSubframe& s1, const LnavSubframe& s2, const L
   e.transmission_sow_s = s1.tow_next_s - 6.0;
   e.week = week;
   const GpsTime tx{week, e.transmission_sow_s < 0.0 ? e.transmission_sow_s + kSecondsPerWeek_s : e.transmission_sow_s};
-  auto near_tx = [&](double sow_s) {
-    GpsTime t{tx.week, sow_s};
-    const double d = seconds_between(t, tx);
-    if (d > 302400.0) t.week -= 1;
-    if (d < -302400.0) t.week += 1;
-    return t;
-  };
-  e.toe = near_tx(e.toe_sow_s);
-  e.toc = near_tx(toc_s);
+  e.toe = within_half_week_of(GpsTime{tx.week, e.toe_sow_s}, tx);
+  e.toc = within_half_week_of(GpsTime{tx.week, toc_s}, tx);
   return e;
 }
 

@@ -290,10 +290,7 @@ class Parser {
     // The broadcast week goes with toe; when toe and toc straddle a week
     // boundary some writers give toc's week. toe is taken in the week that
     // puts it within half a week of toc.
-    const double d = seconds_between(toe, e.toc);
-    if (d > 302400.0) toe.week -= 1;
-    if (d < -302400.0) toe.week += 1;
-    e.toe = toe;
+    e.toe = within_half_week_of(toe, e.toc);
     return e;
   }
 

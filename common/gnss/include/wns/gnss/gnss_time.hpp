@@ -38,6 +38,10 @@ double seconds_between(const GpsTime& a, const GpsTime& b);
 /// week within int (decoders check the times they read; see is_valid_calendar).
 GpsTime add_seconds(const GpsTime& t, double dt_s);
 
+/// t moved by a whole week when that puts it within half a week of reference
+/// (a broadcast time of week placed in the week of the transmission or of toc).
+GpsTime within_half_week_of(GpsTime t, const GpsTime& reference);
+
 /// A two-digit RINEX 2 year: 80-99 -> 19xx, 00-79 -> 20xx (RINEX 2.11, 6.5).
 int full_year(int two_digit_year);
 
