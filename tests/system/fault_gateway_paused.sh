@@ -1,16 +1,20 @@
 # The sensor gateway paused with SIGSTOP for 4 s mid-walk and resumed: each
 # wearer's step deadline (2 s, deploy/dds/wns-qos.xml) is missed, the fusion
 # says so in its log and in the wearer's status; after SIGCONT the reliable
-# writer delivers the held steps and every step still gets its pose.
+# writer delivers the held steps and every step still gets its pose. At
+# --rate 5 the pause holds back 20 s of walk (40 steps per wearer), inside
+# the 64-sample history of the step and pose writers (32 s of steps): a
+# longer outage than that history is not covered by the reliable topics (at
+# --rate 10, 80 steps per wearer, one pose in 1000 was once lost).
 source "$(dirname "$0")/lib.sh"
 S=$SHARED/scenarios/paper_b.json
 T0=$(start_at 4)
-start echo "$BIN/wns-echo" --format json --status true --timeout 12
+start echo "$BIN/wns-echo" --format json --status true --timeout 15
 start fusion "$BIN/wns-fusion" --scenario "$S" --exit-after-idle 4 --set fusion.status_period_s=0.5
-start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 2 --rate 10 --start-at "$T0"
+start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 2 --rate 5 --start-at "$T0"
 # A resumed simulated gateway sends what fell due while it was stopped (by
 # default it skips what is past, which is meant for a late start).
-start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 2 --rate 10 --start-at "$T0" --set sim.skip_past=false
+start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 2 --rate 5 --start-at "$T0" --set sim.skip_past=false
 sleep $(( T0 - $(date +%s) + 6 ))
 kill -STOP "$PID_sensor"
 sleep 4
