@@ -21,12 +21,55 @@ std::vector<std::string> validate(const EngineOptions& o) {
   if (o.reorder_capacity < 2) errors.push_back("reorder_capacity must be at least 2");
   if (!(o.dead_reckoning_after_s > 0.0)) errors.push_back("dead_reckoning_after_s must be > 0");
   if (o.max_wearers < 1) errors.push_back("max_wearers must be at least 1");
+  if (o.standby_capacity < 1) errors.push_back("standby_capacity must be at least 1");
+  return errors;
+}
+
+std::vector<std::string> validate(const Checkpoint& c) {
+  std::vector<std::string> errors = nav::validate(c.filter);
+  if (c.device_id.empty()) errors.push_back("no device id");
+  if (c.step_index == 0) errors.push_back("step index 0 (steps count from 1)");
+  if (c.last_used < 0 || c.last_rejected < 0) errors.push_back("negative satellite counts");
+  if (!std::isfinite(c.last_applied_epoch_t_s) || !std::isfinite(c.latest_t_s)) errors.push_back("non-finite times");
   return errors;
 }
 
 Wearer::Wearer(std::string device_id, const EngineOptions& options)
     : device_id_(std::move(device_id)), options_(options) {
   counters_.device_id = device_id_;
+}
+
+Wearer::Wearer(const Checkpoint& c, const EngineOptions& options)
+    : device_id_(c.device_id),
+      options_(options),
+      filter_(std::make_unique<nav::WnsGpsFilter>(options.filter, c.filter)),
+      newest_t_s_(c.t_s()),
+      released_step_t_s_(c.t_s()),
+      last_step_t_s_(c.t_s()),
+      last_applied_epoch_t_s_(c.last_applied_epoch_t_s),
+      latest_t_s_(c.latest_t_s),
+      last_used_(c.last_used),
+      last_rejected_(c.last_rejected),
+      checkpoint_(c) {
+  counters_.device_id = device_id_;
+  counters_.steps = c.steps;
+  counters_.epochs = c.epochs;
+  counters_.measurements_used = c.measurements_used;
+  counters_.measurements_rejected = c.measurements_rejected;
+  counters_.steps_rejected = c.steps_rejected;
+  counters_.epochs_rejected = c.epochs_rejected;
+}
+
+bool Wearer::take_new_checkpoint() {
+  const bool was_new = checkpoint_new_;
+  checkpoint_new_ = false;
+  return was_new && checkpoint_.has_value();
+}
+
+std::vector<Input> Wearer::inputs_after_checkpoint() const {
+  std::vector<Input> out = since_checkpoint_;
+  out.insert(out.end(), queue_.begin(), queue_.end());
+  return out;
 }
 
 std::vector<Pose> Wearer::add_step(const nav::StepEvent& step) {
@@ -134,6 +177,7 @@ void Wearer::process(const Input& in, std::vector<Pose>& out) {
   if (!in.is_step) {
     if (!filter_) try_initialize(in.epoch);
     if (filter_) account(filter_->on_epoch(in.epoch));
+    if (options_.checkpoints && since_checkpoint_.size() < options_.standby_capacity) since_checkpoint_.push_back(in);
     return;
   }
   if (!filter_) {
@@ -159,6 +203,27 @@ void Wearer::process(const Input& in, std::vector<Pose>& out) {
   p.satellites_rejected = last_rejected_;
   p.mode = mode();
   out.push_back(std::move(p));
+  if (options_.checkpoints) make_checkpoint(in.step.index);
+}
+
+void Wearer::make_checkpoint(std::uint64_t step_index) {
+  Checkpoint c;
+  c.device_id = device_id_;
+  c.step_index = step_index;
+  c.filter = filter_->snapshot();
+  c.steps = counters_.steps;
+  c.epochs = counters_.epochs;
+  c.measurements_used = counters_.measurements_used;
+  c.measurements_rejected = counters_.measurements_rejected;
+  c.steps_rejected = counters_.steps_rejected;
+  c.epochs_rejected = counters_.epochs_rejected;
+  c.last_applied_epoch_t_s = last_applied_epoch_t_s_;
+  c.latest_t_s = latest_t_s_;
+  c.last_used = last_used_;
+  c.last_rejected = last_rejected_;
+  checkpoint_ = std::move(c);
+  checkpoint_new_ = true;
+  since_checkpoint_.clear();
 }
 
 Mode Wearer::mode() const {
@@ -192,7 +257,7 @@ Engine::Engine(EngineOptions options) : options_(std::move(options)) {}
 Wearer* Engine::wearer(const std::string& device_id) {
   auto it = wearers_.find(device_id);
   if (it != wearers_.end()) return it->second.get();
-  if (wearers_.size() >= options_.max_wearers) {
+  if (wearers_.size() + standby_.size() >= options_.max_wearers) {
     ++refused_;
     return nullptr;
   }
@@ -200,13 +265,116 @@ Wearer* Engine::wearer(const std::string& device_id) {
 }
 
 std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::StepEvent& step) {
+  if (owns_ && !owns_(device_id)) {
+    Input in;
+    in.t_s = step.t_s;
+    in.is_step = true;
+    in.step = step;
+    hold(device_id, std::move(in));
+    return {};
+  }
   Wearer* w = wearer(device_id);
   return w ? w->add_step(step) : std::vector<Pose>{};
 }
 
 std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch) {
+  if (owns_ && !owns_(device_id)) {
+    Input in;
+    in.t_s = epoch.t_s;
+    in.epoch = epoch;
+    hold(device_id, std::move(in));
+    return {};
+  }
   Wearer* w = wearer(device_id);
   return w ? w->add_epoch(epoch) : std::vector<Pose>{};
+}
+
+void Engine::hold(const std::string& device_id, Input input) {
+  auto it = standby_.find(device_id);
+  if (it == standby_.end()) {
+    if (wearers_.size() + standby_.size() >= options_.max_wearers) {
+      ++refused_;
+      return;
+    }
+    it = standby_.emplace(device_id, Standby{}).first;
+  }
+  Standby& sb = it->second;
+  // Already inside the owner's checkpoint: not needed for a takeover.
+  if (sb.checkpoint && input.t_s <= sb.checkpoint->t_s()) return;
+  sb.inputs.push_back(std::move(input));
+  if (sb.inputs.size() > options_.standby_capacity) {
+    sb.inputs.pop_front();
+    ++standby_dropped_;
+  }
+}
+
+bool Engine::add_checkpoint(const Checkpoint& checkpoint) {
+  if (!owns_ || owns_(checkpoint.device_id) || wearers_.count(checkpoint.device_id) > 0) return false;
+  auto it = standby_.find(checkpoint.device_id);
+  if (it == standby_.end()) {
+    if (wearers_.size() + standby_.size() >= options_.max_wearers) {
+      ++refused_;
+      return false;
+    }
+    it = standby_.emplace(checkpoint.device_id, Standby{}).first;
+  }
+  Standby& sb = it->second;
+  if (sb.checkpoint && checkpoint.step_index <= sb.checkpoint->step_index) return false;
+  sb.checkpoint = checkpoint;
+  const double cut = checkpoint.t_s();
+  sb.inputs.erase(std::remove_if(sb.inputs.begin(), sb.inputs.end(), [cut](const Input& in) { return in.t_s <= cut; }),
+                  sb.inputs.end());
+  return true;
+}
+
+std::vector<Checkpoint> Engine::take_checkpoints() {
+  std::vector<Checkpoint> out;
+  for (auto& [id, w] : wearers_) {
+    if (w->take_new_checkpoint()) out.push_back(*w->checkpoint());
+  }
+  return out;
+}
+
+Reassignment Engine::reassign(Ownership owns) {
+  owns_ = std::move(owns);
+  Reassignment r;
+  for (auto it = wearers_.begin(); it != wearers_.end();) {
+    if (!owns_ || owns_(it->first)) {
+      ++it;
+      continue;
+    }
+    Standby sb;
+    sb.checkpoint = it->second->checkpoint();
+    for (Input& in : it->second->inputs_after_checkpoint()) sb.inputs.push_back(std::move(in));
+    r.released.push_back(it->first);
+    standby_[it->first] = std::move(sb);
+    it = wearers_.erase(it);
+  }
+  for (auto it = standby_.begin(); it != standby_.end();) {
+    if (owns_ && !owns_(it->first)) {
+      ++it;
+      continue;
+    }
+    const std::string id = it->first;
+    Standby sb = std::move(it->second);
+    it = standby_.erase(it);
+    std::vector<Pose> poses = take_over(id, std::move(sb));
+    r.poses.insert(r.poses.end(), poses.begin(), poses.end());
+    r.taken.push_back(id);
+  }
+  return r;
+}
+
+std::vector<Pose> Engine::take_over(const std::string& device_id, Standby standby) {
+  auto w = standby.checkpoint ? std::make_unique<Wearer>(*standby.checkpoint, options_)
+                              : std::make_unique<Wearer>(device_id, options_);
+  Wearer* wearer = wearers_.emplace(device_id, std::move(w)).first->second.get();
+  std::vector<Pose> out;
+  for (const Input& in : standby.inputs) {
+    std::vector<Pose> p = in.is_step ? wearer->add_step(in.step) : wearer->add_epoch(in.epoch);
+    out.insert(out.end(), p.begin(), p.end());
+  }
+  return out;
 }
 
 std::vector<Pose> Engine::flush() {

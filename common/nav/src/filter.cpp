@@ -54,6 +54,56 @@ WnsGpsFilter::WnsGpsFilter(const FilterOptions& options, const LocalFrame& frame
   p_ = sigma.cwiseAbs2().asDiagonal();
 }
 
+std::vector<std::string> validate(const FilterSnapshot& s) {
+  std::vector<std::string> errors;
+  const auto k = static_cast<Eigen::Index>(s.multipath_keys.size());
+  if (s.multipath_m.size() != k || s.multipath_cross.rows() != (k > 0 ? kStateSize : 0) ||
+      s.multipath_cross.cols() != k || s.multipath_cov.rows() != k || s.multipath_cov.cols() != k) {
+    errors.push_back("multipath state sizes disagree with the " + std::to_string(k) + " satellite keys");
+  }
+  const WnsNominal& x = s.nominal;
+  for (double v : {s.origin.lat_rad, s.origin.lon_rad, s.origin.height_m, x.t_s, x.d_ne_m.x(), x.d_ne_m.y(), x.v_ne_mps.x(),
+                   x.v_ne_mps.y(), x.heading_rad, x.step_length_correction_m, x.gyro_bias_radps, x.clock_bias_m,
+                   x.clock_drift_mps, x.step_length_m, x.step_frequency_hz, x.step_duration_s}) {
+    if (!std::isfinite(v)) {
+      errors.push_back("a non-finite nominal state or origin");
+      break;
+    }
+  }
+  if (!s.covariance.allFinite() || !s.multipath_m.allFinite() || !s.multipath_cross.allFinite() ||
+      !s.multipath_cov.allFinite()) {
+    errors.push_back("a non-finite covariance or multipath state");
+  } else if ((s.covariance - s.covariance.transpose()).cwiseAbs().maxCoeff() >
+                 1e-9 * std::max(1.0, s.covariance.cwiseAbs().maxCoeff()) ||
+             (s.covariance.diagonal().array() < 0.0).any()) {
+    errors.push_back("a covariance that is not symmetric with a non-negative diagonal");
+  }
+  return errors;
+}
+
+WnsGpsFilter::WnsGpsFilter(const FilterOptions& options, const FilterSnapshot& snapshot)
+    : options_(options),
+      frame_(snapshot.origin),
+      nominal_(snapshot.nominal),
+      p_(snapshot.covariance),
+      pseudorange_gate_(chi2_1dof_threshold(options.gate_alpha)),
+      mp_key_(snapshot.multipath_keys),
+      mp_m_(snapshot.multipath_m),
+      p_bm_(snapshot.multipath_cross),
+      p_mm_(snapshot.multipath_cov) {}
+
+FilterSnapshot WnsGpsFilter::snapshot() const {
+  FilterSnapshot s;
+  s.origin = frame_.origin();
+  s.nominal = nominal_;
+  s.covariance = p_;
+  s.multipath_keys = mp_key_;
+  s.multipath_m = mp_m_;
+  s.multipath_cross = p_bm_;
+  s.multipath_cov = p_mm_;
+  return s;
+}
+
 StepReport WnsGpsFilter::on_step(const StepEvent& step) {
   StepReport report;
   if (!(step.t_s > nominal_.t_s) || !(step.frequency_hz > 0.0) || !(step.duration_s > 0.0) ||

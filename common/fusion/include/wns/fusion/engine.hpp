@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -35,6 +36,11 @@ struct EngineOptions {
   std::size_t reorder_capacity = 512;  ///< per wearer; beyond it the oldest input is released
   double dead_reckoning_after_s = 3.0;  ///< without an applied epoch for this long: dead reckoning mode
   std::size_t max_wearers = 100000;
+  /// Inputs held per wearer another instance owns, since its last checkpoint;
+  /// beyond it the oldest is dropped (and counted).
+  std::size_t standby_capacity = 256;
+  /// Keep a checkpoint after every step (for fusion instances that share wearers).
+  bool checkpoints = false;
 };
 std::vector<std::string> validate(const EngineOptions& o);
 
@@ -64,10 +70,43 @@ struct Status {
   std::string last_warning;
 };
 
+/// One step or GNSS epoch of a wearer, as queued.
+struct Input {
+  double t_s = 0.0;
+  bool is_step = false;
+  nav::StepEvent step;
+  nav::GnssEpoch epoch;
+};
+
+/// A wearer's whole state right after a step: what another fusion instance
+/// needs to go on with the wearer exactly where this one stopped, given the
+/// inputs that came after the step (those with a later time).
+struct Checkpoint {
+  std::string device_id;
+  std::uint64_t step_index = 0;
+  nav::FilterSnapshot filter;
+  std::uint64_t steps = 0;
+  std::uint64_t epochs = 0;
+  std::uint64_t measurements_used = 0;
+  std::uint64_t measurements_rejected = 0;
+  std::uint64_t steps_rejected = 0;
+  std::uint64_t epochs_rejected = 0;
+  double last_applied_epoch_t_s = -1.0;
+  double latest_t_s = 0.0;
+  int last_used = 0;
+  int last_rejected = 0;
+  /// The time up to which inputs are in it: the step's.
+  double t_s() const { return filter.nominal.t_s; }
+};
+/// One message per inconsistency; empty when a wearer can go on from it.
+std::vector<std::string> validate(const Checkpoint& c);
+
 /// One wearer.
 class Wearer {
  public:
   Wearer(std::string device_id, const EngineOptions& options);
+  /// Goes on from another instance's checkpoint (validated).
+  Wearer(const Checkpoint& checkpoint, const EngineOptions& options);
 
   /// Queues an input; returns the poses of the steps it released.
   std::vector<Pose> add_step(const nav::StepEvent& step);
@@ -83,18 +122,20 @@ class Wearer {
   bool initialized() const { return filter_ != nullptr; }
   const nav::WnsGpsFilter* filter() const { return filter_.get(); }
 
+  /// The checkpoint after the latest step (none before the first), and whether
+  /// it is newer than the last one taken.
+  const std::optional<Checkpoint>& checkpoint() const { return checkpoint_; }
+  bool take_new_checkpoint();
+  /// The inputs that came after the checkpoint: processed since, or still queued.
+  std::vector<Input> inputs_after_checkpoint() const;
+
  private:
-  struct Input {
-    double t_s = 0.0;
-    bool is_step = false;
-    nav::StepEvent step;
-    nav::GnssEpoch epoch;
-  };
   void queue(Input input);
   std::vector<Pose> release(bool all);
   void process(const Input& input, std::vector<Pose>& out);
   void try_initialize(const nav::GnssEpoch& epoch);
   void account(const nav::UpdateReport& r);
+  void make_checkpoint(std::uint64_t step_index);
   Mode mode() const;
 
   std::string device_id_;
@@ -111,12 +152,37 @@ class Wearer {
   Status counters_;
   double nis_sum_ = 0.0;
   double nis_dof_ = 0.0;
+  std::optional<Checkpoint> checkpoint_;
+  bool checkpoint_new_ = false;
+  std::vector<Input> since_checkpoint_;  ///< epochs processed after the checkpoint's step
 };
 
-/// Every wearer, created on first contact.
+/// Which wearers this instance runs (the others it keeps on standby).
+using Ownership = std::function<bool(const std::string& device_id)>;
+
+/// What a change of ownership did.
+struct Reassignment {
+  std::vector<Pose> poses;             ///< of the steps the taken-over wearers had after their checkpoints
+  std::vector<std::string> taken;      ///< wearers this instance now runs
+  std::vector<std::string> released;   ///< wearers it handed to others
+};
+
+/// Every wearer, created on first contact. Of the wearers other fusion
+/// instances own (see Ownership), only the latest checkpoint and the inputs
+/// after it are kept, so that the wearer can be taken over without a loss.
 class Engine {
  public:
   explicit Engine(EngineOptions options);
+  /// Who owns which wearer; by default this engine owns every one.
+  Reassignment reassign(Ownership owns);
+  /// Another instance's checkpoint; ignored (false) for a wearer this engine
+  /// runs or when older than the one held.
+  bool add_checkpoint(const Checkpoint& checkpoint);
+  /// The checkpoints of the wearers it runs made since the last call.
+  std::vector<Checkpoint> take_checkpoints();
+  std::size_t standby_wearers() const { return standby_.size(); }
+  /// Inputs of standby wearers dropped beyond standby_capacity.
+  std::uint64_t standby_dropped() const { return standby_dropped_; }
   std::vector<Pose> add_step(const std::string& device_id, const nav::StepEvent& step);
   std::vector<Pose> add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch);
   std::vector<Pose> flush();
@@ -133,10 +199,21 @@ class Engine {
   std::uint64_t refused() const { return refused_; }
 
  private:
+  struct Standby {
+    std::optional<Checkpoint> checkpoint;
+    std::deque<Input> inputs;  ///< after the checkpoint, in arrival order
+  };
+  /// The wearer if this engine runs it (taking it over from standby when it
+  /// just became the owner); nullptr when another owns it or max_wearers is reached.
   Wearer* wearer(const std::string& device_id);
+  void hold(const std::string& device_id, Input input);
+  std::vector<Pose> take_over(const std::string& device_id, Standby standby);
   EngineOptions options_;
+  Ownership owns_;
   std::map<std::string, std::unique_ptr<Wearer>> wearers_;
+  std::map<std::string, Standby> standby_;
   std::uint64_t refused_ = 0;
+  std::uint64_t standby_dropped_ = 0;
 };
 
 }  // namespace wns::fusion

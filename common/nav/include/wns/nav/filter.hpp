@@ -99,9 +99,30 @@ struct FilterStart {
   double clock_drift_mps = 0.0;
 };
 
+/// Everything a filter holds right after a step, so that another process can
+/// go on from it exactly (a fusion instance taking over a wearer). Epochs held
+/// for the next step (kInterpolateNextStep) are not part of it: after a step
+/// there are none.
+struct FilterSnapshot {
+  Geodetic origin;                 ///< P0 of the local frame
+  WnsNominal nominal;
+  Mat9 covariance = Mat9::Zero();
+  /// Multipath states (multipath_states): satellite keys (system << 8 | prn),
+  /// estimates, and covariance blocks with the WNS states (9 x K) and among themselves (K x K).
+  std::vector<int> multipath_keys;
+  Eigen::VectorXd multipath_m;
+  Eigen::MatrixXd multipath_cross;
+  Eigen::MatrixXd multipath_cov;
+};
+/// One message per inconsistency (sizes, non-finite values); empty when usable.
+std::vector<std::string> validate(const FilterSnapshot& s);
+
 class WnsGpsFilter {
  public:
   WnsGpsFilter(const FilterOptions& options, const LocalFrame& frame, const FilterStart& start);
+  /// Goes on from a snapshot (validate() it first; the options must be those it was made with).
+  WnsGpsFilter(const FilterOptions& options, const FilterSnapshot& snapshot);
+  FilterSnapshot snapshot() const;
 
   /// Propagates the WNS and its error covariance by one step.
   StepReport on_step(const StepEvent& step);

@@ -1,0 +1,284 @@
+// Fusion instances sharing wearers: a standby engine that holds another's
+// checkpoints and the inputs after them takes a wearer over and goes on
+// exactly as the owner would have; rendezvous ownership is balanced and
+// moves only the wearers of a member that goes.
+#include "wns/fusion/engine.hpp"
+#include "wns/fusion/membership.hpp"
+#include "wns/sim/runner.hpp"
+#include "wns/sim/wearers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+using namespace wns;
+
+namespace {
+
+constexpr const char* kId = "w-000";
+
+struct Walk {
+  fusion::EngineOptions options;
+  sim::RunData data;
+};
+
+// Paper (b) with the multipath states on, so that the checkpoint carries them too.
+Walk paper_b(double window_s) {
+  Walk w;
+  const sim::Scenario sc = sim::load_scenario(std::string(WNS_SHARED_DIR) + "/scenarios/paper_b.json");
+  for (const sim::FilterSetup& f : sim::default_filters(sc)) {
+    if (f.name == "tightly_coupled_multipath") w.options.filter = f.options;
+  }
+  fusion::StartPoint start;
+  start.position = nav::Geodetic{sc.lat_deg * nav::kDegToRad, sc.lon_deg * nav::kDegToRad, sc.height_m};
+  start.heading_rad = (sc.legs[0].heading_deg + sc.errors.initial_heading_error_deg) * nav::kDegToRad;
+  w.options.start = start;
+  w.options.reorder_window_s = window_s;
+  w.options.checkpoints = true;
+  w.data = sim::simulated_wearers(sc, 1, 0, sc.seed, "w")[0].data;
+  return w;
+}
+
+// The inputs in the order a subscriber gets them: epochs and steps by time.
+std::vector<fusion::Input> inputs(const sim::RunData& d) {
+  std::vector<fusion::Input> out;
+  std::size_t j = 0;
+  for (const nav::StepEvent& s : d.steps) {
+    for (; j < d.epochs.size() && d.epochs[j].t_s <= s.t_s; ++j) {
+      fusion::Input e;
+      e.t_s = d.epochs[j].t_s;
+      e.epoch = d.epochs[j];
+      out.push_back(e);
+    }
+    fusion::Input in;
+    in.t_s = s.t_s;
+    in.is_step = true;
+    in.step = s;
+    out.push_back(in);
+  }
+  return out;
+}
+
+std::vector<fusion::Pose> feed(fusion::Engine& e, const fusion::Input& in) {
+  return in.is_step ? e.add_step(kId, in.step) : e.add_epoch(kId, in.epoch);
+}
+
+using PoseMap = std::map<std::uint64_t, fusion::Pose>;
+
+void collect(PoseMap& into, const std::vector<fusion::Pose>& poses) {
+  for (const fusion::Pose& p : poses) into[p.step_index] = p;
+}
+
+// Largest difference of position, heading and covariance between two poses of a step.
+double difference(const fusion::Pose& a, const fusion::Pose& b) {
+  return std::max({(a.solution.d_ne_m - b.solution.d_ne_m).cwiseAbs().maxCoeff(),
+                   std::abs(a.solution.heading_rad - b.solution.heading_rad),
+                   (a.solution.covariance - b.solution.covariance).cwiseAbs().maxCoeff(),
+                   std::abs(a.solution.clock_bias_m - b.solution.clock_bias_m)});
+}
+
+PoseMap reference(const Walk& w) {
+  fusion::Engine r(w.options);
+  PoseMap out;
+  for (const fusion::Input& in : inputs(w.data)) collect(out, feed(r, in));
+  collect(out, r.flush());
+  return out;
+}
+
+// The owner runs the wearer until it dies after input `die_after`; the standby
+// gets every input and the owner's checkpoints except the last `lost` ones,
+// takes over and runs to the end. Returns every pose either published.
+PoseMap handover(const Walk& w, std::size_t die_after, std::size_t lost, PoseMap* from_owner) {
+  fusion::Engine owner(w.options);
+  fusion::Engine standby(w.options);
+  owner.reassign([](const std::string&) { return true; });
+  standby.reassign([](const std::string&) { return false; });
+  std::vector<std::vector<fusion::Checkpoint>> sent;
+  PoseMap all;
+  const std::vector<fusion::Input> in = inputs(w.data);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (i <= die_after) {
+      collect(*from_owner, feed(owner, in[i]));
+      sent.push_back(owner.take_checkpoints());
+    }
+    if (i > die_after) {
+      collect(all, feed(standby, in[i]));
+      continue;
+    }
+    EXPECT_TRUE(feed(standby, in[i]).empty());
+    if (i == die_after) {
+      for (std::size_t k = 0; k + lost < sent.size(); ++k) {
+        for (const fusion::Checkpoint& c : sent[k]) EXPECT_TRUE(standby.add_checkpoint(c));
+      }
+      // The owner is gone: the standby owns the wearer now.
+      const fusion::Reassignment r = standby.reassign([](const std::string&) { return true; });
+      EXPECT_EQ(r.taken, std::vector<std::string>{kId});
+      collect(all, r.poses);
+    }
+  }
+  collect(all, standby.flush());
+  for (const auto& [k, p] : *from_owner) all.emplace(k, p);
+  return all;
+}
+
+}  // namespace
+
+TEST(FusionHandover, TheStandbyGoesOnExactlyAsTheOwnerWould) {
+  for (const double window_s : {0.0, 1.5}) {
+    const Walk w = paper_b(window_s);
+    const PoseMap ref = reference(w);
+    ASSERT_EQ(ref.size(), 500u);
+    PoseMap owner;
+    // Die mid-walk, right after an input that is an epoch between steps.
+    const std::vector<fusion::Input> in = inputs(w.data);
+    std::size_t die_after = in.size() / 2;
+    while (in[die_after].is_step) ++die_after;
+    const PoseMap all = handover(w, die_after, 0, &owner);
+    ASSERT_EQ(all.size(), 500u) << "window " << window_s;
+    EXPECT_GT(owner.size(), 200u);
+    EXPECT_LT(owner.size(), 300u);
+    double worst = 0.0;
+    for (const auto& [k, p] : all) worst = std::max(worst, difference(p, ref.at(k)));
+    EXPECT_LE(worst, 1e-9) << "window " << window_s;
+  }
+}
+
+TEST(FusionHandover, LostCheckpointsAreMadeUpFromTheHeldInputs) {
+  const Walk w = paper_b(0.0);
+  const PoseMap ref = reference(w);
+  PoseMap owner;
+  // The last 3 checkpoints never reach the standby: it runs those steps again
+  // from the inputs it held, and gets the same poses the owner published.
+  const PoseMap all = handover(w, inputs(w.data).size() / 3, 3, &owner);
+  ASSERT_EQ(all.size(), 500u);
+  double worst = 0.0;
+  for (const auto& [k, p] : all) worst = std::max(worst, difference(p, ref.at(k)));
+  EXPECT_LE(worst, 1e-9);
+}
+
+TEST(FusionHandover, AReleasedWearerIsHandedOverWhole) {
+  const Walk w = paper_b(0.0);
+  const PoseMap ref = reference(w);
+  fusion::Engine a(w.options);
+  fusion::Engine b(w.options);
+  bool a_owns = true;
+  a.reassign([&a_owns](const std::string&) { return a_owns; });
+  b.reassign([&a_owns](const std::string&) { return !a_owns; });
+  PoseMap all;
+  const std::vector<fusion::Input> in = inputs(w.data);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    collect(all, feed(a, in[i]));
+    collect(all, feed(b, in[i]));
+    for (const fusion::Checkpoint& c : a.take_checkpoints()) b.add_checkpoint(c);
+    for (const fusion::Checkpoint& c : b.take_checkpoints()) a.add_checkpoint(c);
+    if (i == in.size() / 2) {
+      a_owns = false;  // a new member took the wearer over
+      const fusion::Reassignment ra = a.reassign([&a_owns](const std::string&) { return a_owns; });
+      EXPECT_EQ(ra.released, std::vector<std::string>{kId});
+      EXPECT_EQ(a.wearers(), 0u);
+      EXPECT_EQ(a.standby_wearers(), 1u);
+      const fusion::Reassignment rb = b.reassign([&a_owns](const std::string&) { return !a_owns; });
+      EXPECT_EQ(rb.taken, std::vector<std::string>{kId});
+      collect(all, rb.poses);
+    }
+  }
+  collect(all, b.flush());
+  ASSERT_EQ(all.size(), 500u);
+  double worst = 0.0;
+  for (const auto& [k, p] : all) worst = std::max(worst, difference(p, ref.at(k)));
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_EQ(b.status().front().steps, 500u);  // the counters travel with the checkpoint
+}
+
+TEST(FusionHandover, AStandbyHoldsAtMostItsCapacity) {
+  Walk w = paper_b(0.0);
+  w.options.standby_capacity = 10;
+  fusion::Engine e(w.options);
+  e.reassign([](const std::string&) { return false; });
+  const std::vector<fusion::Input> in = inputs(w.data);
+  for (std::size_t i = 0; i < 40; ++i) feed(e, in[i]);
+  EXPECT_EQ(e.standby_dropped(), 30u);
+  EXPECT_EQ(e.wearers(), 0u);
+  // Taken over without a checkpoint it starts afresh from what it held.
+  const fusion::Reassignment r = e.reassign([](const std::string&) { return true; });
+  EXPECT_EQ(r.taken.size(), 1u);
+  EXPECT_EQ(e.wearers(), 1u);
+}
+
+TEST(FusionHandover, ABadCheckpointIsNamed) {
+  const Walk w = paper_b(0.0);
+  fusion::Engine e(w.options);
+  const std::vector<fusion::Input> in = inputs(w.data);
+  std::vector<fusion::Checkpoint> cps;
+  for (std::size_t i = 0; i < 50; ++i) {
+    feed(e, in[i]);
+    for (fusion::Checkpoint& c : e.take_checkpoints()) cps.push_back(c);
+  }
+  ASSERT_FALSE(cps.empty());
+  fusion::Checkpoint c = cps.back();
+  EXPECT_TRUE(fusion::validate(c).empty());
+  ASSERT_FALSE(c.filter.multipath_keys.empty());
+  fusion::Checkpoint bad = c;
+  bad.filter.covariance(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(fusion::validate(bad).empty());
+  bad = c;
+  bad.filter.multipath_keys.push_back(7);
+  EXPECT_FALSE(fusion::validate(bad).empty());
+  bad = c;
+  bad.device_id.clear();
+  EXPECT_FALSE(fusion::validate(bad).empty());
+  // A checkpoint older than the one held is refused.
+  fusion::Engine s(w.options);
+  s.reassign([](const std::string&) { return false; });
+  EXPECT_TRUE(s.add_checkpoint(c));
+  EXPECT_FALSE(s.add_checkpoint(cps.front()));
+}
+
+TEST(FusionMembership, RendezvousOwnershipIsBalancedAgreedAndMovesOnlyTheGoneMembersWearers) {
+  const std::vector<std::string> names = {"fusion-a", "fusion-b", "fusion-c"};
+  std::vector<fusion::Membership> views;
+  for (const std::string& self : names) {
+    views.emplace_back(self, 1.0);
+    for (const std::string& other : names) views.back().heard(other, 0.0);
+    EXPECT_TRUE(views.back().update(0.5));
+    EXPECT_EQ(views.back().alive(), names);
+  }
+  std::map<std::string, int> count;
+  std::map<std::string, std::string> before;
+  for (int i = 0; i < 3000; ++i) {
+    const std::string d = "wearer-" + std::to_string(i);
+    const std::string& o = views[0].owner(d);
+    EXPECT_EQ(views[1].owner(d), o);
+    EXPECT_EQ(views[2].owner(d), o);
+    EXPECT_EQ(views[0].owns(d) + views[1].owns(d) + views[2].owns(d), 1);
+    ++count[o];
+    before[d] = o;
+  }
+  for (const std::string& n : names) {
+    EXPECT_GT(count[n], 900) << n;
+    EXPECT_LT(count[n], 1100) << n;
+  }
+  // fusion-b goes silent: after the timeout only its wearers move.
+  fusion::Membership& a = views[0];
+  a.heard("fusion-c", 1.0);
+  EXPECT_FALSE(a.update(0.9));
+  EXPECT_TRUE(a.update(1.2));
+  EXPECT_EQ(a.alive(), (std::vector<std::string>{"fusion-a", "fusion-c"}));
+  int moved = 0;
+  for (const auto& [d, o] : before) {
+    if (o == "fusion-b") {
+      EXPECT_NE(a.owner(d), "fusion-b");
+      ++moved;
+    } else {
+      EXPECT_EQ(a.owner(d), o);
+    }
+  }
+  EXPECT_EQ(moved, count["fusion-b"]);
+  a.left("fusion-c");
+  EXPECT_TRUE(a.update(1.7));
+  EXPECT_EQ(a.alive(), std::vector<std::string>{"fusion-a"});
+  EXPECT_TRUE(a.owns("anyone"));
+}
