@@ -31,7 +31,21 @@ const char* mode_text(wns::msg::NavMode m) {
   }
 }
 
-void print_pose(const wns::msg::NavPose& p, bool json) {
+// The writer's participant (its GUID prefix, hex) and the wall time the pose
+// was taken here: which fusion instance published it, and when it came.
+std::string receipt(const fdds::SampleInfo& info) {
+  char guid[25];
+  for (int i = 0; i < 12; ++i) {
+    std::snprintf(guid + 2 * i, 3, "%02x", static_cast<unsigned>(info.publication_handle.value[i]));
+  }
+  const double now_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  char out[96];
+  std::snprintf(out, sizeof out, ", \"writer\": \"%s\", \"received_unix_s\": %.3f", guid, now_s);
+  return out;
+}
+
+void print_pose(const wns::msg::NavPose& p, bool json, const fdds::SampleInfo& info) {
   const double sigma_n = std::sqrt(std::max(p.position_covariance_m2()[0], 0.0));
   const double sigma_e = std::sqrt(std::max(p.position_covariance_m2()[3], 0.0));
   if (json) {
@@ -39,12 +53,12 @@ void print_pose(const wns::msg::NavPose& p, bool json) {
         "{\"device_id\": \"%s\", \"gps_week\": %u, \"t_s\": %.3f, \"step\": %llu, \"lat_deg\": %.9f, "
         "\"lon_deg\": %.9f, \"height_m\": %.3f, \"north_m\": %.4f, \"east_m\": %.4f, \"heading_deg\": %.4f, "
         "\"step_length_m\": %.4f, \"gyro_bias_dps\": %.6f, \"sigma_north_m\": %.4f, \"sigma_east_m\": %.4f, "
-        "\"satellites_used\": %u, \"satellites_rejected\": %u, \"mode\": \"%s\"}\n",
+        "\"satellites_used\": %u, \"satellites_rejected\": %u, \"mode\": \"%s\"%s}\n",
         p.device_id().c_str(), p.gps_week(), p.t_s(), static_cast<unsigned long long>(p.step_index()),
         p.latitude_deg(), p.longitude_deg(), p.height_m(), p.moved_north_m(), p.moved_east_m(),
         p.heading_rad() * 180.0 / 3.14159265358979323846, p.step_length_m(),
         p.gyro_bias_radps() * 180.0 / 3.14159265358979323846, sigma_n, sigma_e, p.satellites_used(),
-        p.satellites_rejected(), mode_text(p.mode()));
+        p.satellites_rejected(), mode_text(p.mode()), receipt(info).c_str());
   } else {
     std::printf("%s step %5llu t %.2f  lat %.7f lon %.7f  N %8.2f E %8.2f m  hdg %6.1f deg  +-%.2f m  sats %u/%u  %s\n",
                 p.device_id().c_str(), static_cast<unsigned long long>(p.step_index()), p.t_s(), p.latitude_deg(),
@@ -150,7 +164,7 @@ int main(int argc, char** argv) {
     fdds::SampleInfo info;
     while (poses->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      print_pose(p, json);
+      print_pose(p, json, info);
       last = std::chrono::steady_clock::now();
       if (max_samples > 0 && ++count >= max_samples) break;
     }

@@ -1,9 +1,15 @@
 // wns-fusion: subscribes to step events and GNSS epochs, runs the tightly
 // coupled filter per wearer, publishes NavPose once per step and
-// FusionStatus per wearer at a fixed period.
+// FusionStatus per wearer at a fixed period. With fusion.instance_id set it
+// shares the wearers with the other instances it hears (heartbeats on
+// wns_fusion_member): it runs the wearers rendezvous hashing gives it,
+// publishes a checkpoint of each after every step (wns_fusion_checkpoint),
+// and holds the others' checkpoints and inputs to take them over when their
+// instance goes.
 #include "options.hpp"
 
 #include "wns/dds/convert.hpp"
+#include "wns/fusion/membership.hpp"
 #include "wns/dds/participant.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
@@ -20,6 +26,7 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <optional>
 
 namespace fdds = eprosima::fastdds::dds;
 using namespace wns;
@@ -35,16 +42,37 @@ struct Counters {
   std::uint64_t epochs = 0;
   std::uint64_t rejected = 0;
   std::uint64_t poses = 0;
+  std::uint64_t checkpoints_sent = 0;
+  std::uint64_t checkpoints_rejected = 0;
+  std::uint64_t taken_over = 0;
 };
+
+using clock_type = std::chrono::steady_clock;
 
 class FusionNode {
  public:
-  FusionNode(const wns::dds::DdsOptions& dds_options, fusion::EngineOptions engine_options)
-      : participant_(dds_options), engine_(std::move(engine_options)) {
+  FusionNode(const wns::dds::DdsOptions& dds_options, fusion::EngineOptions engine_options,
+             fusion_service::ShareOptions share)
+      : participant_(dds_options), engine_(std::move(engine_options)), share_(std::move(share)) {
     steps_ = participant_.reader(wns::dds::topic::kSteps, wns::dds::step_type(), "event_reader");
     gnss_ = participant_.reader(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_reader");
     poses_ = participant_.writer(wns::dds::topic::kPose, wns::dds::pose_type(), "pose_writer");
     status_ = participant_.writer(wns::dds::topic::kStatus, wns::dds::status_type(), "pose_writer");
+    if (share_.enabled()) {
+      membership_.emplace(share_.instance_id, share_.member_timeout_s);
+      members_in_ = participant_.reader(wns::dds::topic::kMembers, wns::dds::member_type(), "share_reader");
+      members_out_ = participant_.writer(wns::dds::topic::kMembers, wns::dds::member_type(), "share_writer");
+      checkpoints_in_ =
+          participant_.reader(wns::dds::topic::kCheckpoints, wns::dds::checkpoint_type(), "share_reader");
+      checkpoints_out_ =
+          participant_.writer(wns::dds::topic::kCheckpoints, wns::dds::checkpoint_type(), "share_writer");
+      for (fdds::DataReader* r : {members_in_, checkpoints_in_}) {
+        r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+        waitset_.attach_condition(r->get_statuscondition());
+      }
+      // Until it has heard the others for one member timeout, a new instance runs no wearer.
+      engine_.reassign([](const std::string&) { return false; });
+    }
     for (fdds::DataReader* r : {steps_, gnss_}) {
       fdds::StatusMask mask = fdds::StatusMask::data_available();
       mask << fdds::StatusMask::liveliness_changed();
@@ -71,12 +99,15 @@ class FusionNode {
     while (!stop_.get_trigger_value()) {
       fdds::ConditionSeq active;
       const auto wait = std::chrono::duration<double>(next_status - clock::now()).count();
-      const eprosima::fastrtps::Duration_t timeout(std::clamp(wait, 0.001, ping_period_s));
+      const double longest_s = membership_ ? std::min(ping_period_s, share_.heartbeat_period_s / 2) : ping_period_s;
+      const eprosima::fastrtps::Duration_t timeout(std::clamp(wait, 0.001, longest_s));
       waitset_.wait(active, timeout);
       watchdog.kick();
       const std::uint64_t before = counters_.steps + counters_.epochs;
+      if (membership_) share_inputs();
       drain_epochs();
       drain_steps();
+      if (membership_) share_outputs(false);
       check_liveliness();
       if (counters_.steps + counters_.epochs != before) {
         last_input = clock::now();
@@ -97,17 +128,101 @@ class FusionNode {
     }
     publish(engine_.flush());
     for (std::size_t i = 0; i < kSlices; ++i) publish_status(i);
+    if (membership_) share_outputs(true);
     // Reliable writers: give the readers time to acknowledge the last poses before the participant goes.
     poses_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2.0));
     status_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1.0));
+    if (membership_) {
+      checkpoints_out_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1.0));
+      members_out_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1.0));
+    }
     log_info(summary());
   }
 
  private:
   std::string summary() const {
-    return "steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
-           ", rejected samples " + std::to_string(counters_.rejected) + ", poses " + std::to_string(counters_.poses) +
-           ", wearers " + std::to_string(engine_.wearers());
+    std::string s = "steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
+                    ", rejected samples " + std::to_string(counters_.rejected) + ", poses " +
+                    std::to_string(counters_.poses) + ", wearers " + std::to_string(engine_.wearers());
+    if (membership_) {
+      s += ", on standby " + std::to_string(engine_.standby_wearers()) + ", taken over " +
+           std::to_string(counters_.taken_over) + ", checkpoints sent " + std::to_string(counters_.checkpoints_sent) +
+           ", checkpoints rejected " + std::to_string(counters_.checkpoints_rejected) + ", standby inputs dropped " +
+           std::to_string(engine_.standby_dropped());
+    }
+    return s;
+  }
+
+  double now_s() const { return std::chrono::duration<double>(clock_type::now() - started_).count(); }
+
+  // Heartbeats and checkpoints of the other instances, then the ownership
+  // they give: wearers move only here, before this round's inputs.
+  void share_inputs() {
+    const double now = now_s();
+    msg::FusionMember member;
+    fdds::SampleInfo info;
+    while (members_in_->take_next_sample(&member, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const std::string id = member.instance_id().to_string();
+      if (member.leaving()) {
+        membership_->left(id);
+      } else {
+        membership_->heard(id, now);
+      }
+    }
+    msg::FusionCheckpoint m;
+    while (checkpoints_in_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || m.instance_id().to_string() == share_.instance_id) continue;
+      fusion::Checkpoint c;
+      const std::string problem = wns::dds::from_msg(m, c);
+      if (!problem.empty()) {
+        ++counters_.checkpoints_rejected;
+        log_warn("checkpoint of " + m.device_id().to_string() + " from " + m.instance_id().to_string() +
+                 " rejected: " + problem);
+        continue;
+      }
+      week_[c.device_id] = m.gps_week();
+      engine_.add_checkpoint(c);
+    }
+    const bool changed = membership_->update(now);
+    const bool settled = now >= share_.member_timeout_s;
+    if ((changed && settled) || (settled && !settled_)) {
+      settled_ = true;
+      const fusion::Reassignment r = engine_.reassign([this](const std::string& d) { return membership_->owns(d); });
+      counters_.taken_over += r.taken.size();
+      publish(r.poses);
+      std::string alive;
+      for (const std::string& a : membership_->alive()) alive += (alive.empty() ? "" : ", ") + a;
+      log_info("instances alive: " + alive + "; running " + std::to_string(engine_.wearers()) + " wearers (took " +
+               std::to_string(r.taken.size()) + ", handed over " + std::to_string(r.released.size()) + "), " +
+               std::to_string(engine_.standby_wearers()) + " on standby");
+    }
+  }
+
+  // This instance's checkpoints and, when due (or when it leaves), its heartbeat.
+  void share_outputs(bool leaving) {
+    for (const fusion::Checkpoint& c : engine_.take_checkpoints()) {
+      msg::FusionCheckpoint m;
+      std::string problem;
+      if (!wns::dds::to_msg(share_.instance_id, week_[c.device_id], c, m, &problem)) {
+        log_warn(c.device_id + ": no checkpoint sent: " + problem);
+        continue;
+      }
+      checkpoints_out_->write(&m);
+      ++counters_.checkpoints_sent;
+    }
+    const auto now = clock_type::now();
+    if (!leaving && now < next_heartbeat_) return;
+    next_heartbeat_ = now + std::chrono::duration_cast<clock_type::duration>(
+                                std::chrono::duration<double>(share_.heartbeat_period_s));
+    msg::FusionMember m;
+    m.instance_id(share_.instance_id);
+    m.heartbeat(++heartbeats_);
+    m.heartbeat_period_s(share_.heartbeat_period_s);
+    m.wearers_owned(static_cast<std::uint32_t>(engine_.wearers()));
+    m.wearers_standby(static_cast<std::uint32_t>(engine_.standby_wearers()));
+    m.leaving(leaving);
+    members_out_->write(&m);
   }
 
   void drain_steps() {
@@ -208,6 +323,16 @@ class FusionNode {
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> step_instances_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> epoch_instances_;
   Counters counters_;
+  fusion_service::ShareOptions share_;
+  std::optional<fusion::Membership> membership_;
+  fdds::DataReader* members_in_ = nullptr;
+  fdds::DataWriter* members_out_ = nullptr;
+  fdds::DataReader* checkpoints_in_ = nullptr;
+  fdds::DataWriter* checkpoints_out_ = nullptr;
+  clock_type::time_point started_ = clock_type::now();
+  clock_type::time_point next_heartbeat_ = started_;
+  std::uint64_t heartbeats_ = 0;
+  bool settled_ = false;
   static constexpr std::size_t kSlices = 10;
   std::size_t slice_ = 0;
 };
@@ -227,8 +352,10 @@ int main(int argc, char** argv) {
   if (parsed >= 0) return parsed;
 
   fusion::EngineOptions options;
+  fusion_service::ShareOptions share;
   try {
     options = fusion_service::engine_options(config);
+    share = fusion_service::share_options(config);
   } catch (const service::ConfigError& e) {
     std::cerr << "wns-fusion: " << e.what() << "\n";
     return service::kExitConfig;
@@ -239,12 +366,13 @@ int main(int argc, char** argv) {
     if (node) node->request_stop();
   });
   try {
-    node = std::make_unique<FusionNode>(wns::dds::dds_options(config), options);
+    node = std::make_unique<FusionNode>(wns::dds::dds_options(config), options, share);
   } catch (const wns::dds::DdsError& e) {
     service::log_error(e.what());
     return service::kExitDds;
   }
-  log_info(std::string("running, filter ") + config.get_string("filter.variant"));
+  log_info(std::string("running, filter ") + config.get_string("filter.variant") +
+           (share.enabled() ? ", sharing the wearers as " + share.instance_id : std::string()));
   // Ready: the readers and writers exist.
   const service::Notifier& notifier = service::systemd_notifier();
   service::WatchdogPing watchdog(notifier);

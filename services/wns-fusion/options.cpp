@@ -40,6 +40,13 @@ void add_keys(Config& c) {
   c.add_double("fusion.dead_reckoning_after_s", 3.0, 0.1, 3600.0, "s", "no applied epoch for this long: dead reckoning mode");
   c.add_double("fusion.status_period_s", 1.0, 0.05, 3600.0, "s", "FusionStatus period");
   c.add_int("fusion.max_wearers", 100000, 1, 10000000, "", "wearers one process serves");
+  c.add_string("fusion.instance_id", "",
+               "this instance's name among fusion instances sharing the wearers (empty: it runs every wearer alone)");
+  c.add_double("fusion.heartbeat_period_s", 0.2, 0.01, 10.0, "s", "period of a sharing instance's heartbeat");
+  c.add_double("fusion.member_timeout_s", 1.0, 0.05, 60.0, "s",
+               "a sharing instance not heard for this long is gone: its wearers are taken over");
+  c.add_int("fusion.standby_capacity", 256, 1, 100000, "",
+            "inputs held per wearer another instance runs, since its last checkpoint");
   c.add_double("run.exit_after_idle_s", 0.0, 0.0, 86400.0, "s",
                "leave after this long without input once input has come (0: run until a signal)");
 }
@@ -94,8 +101,22 @@ fusion::EngineOptions engine_options(const Config& c) {
   o.reorder_window_s = c.get_double("fusion.reorder_window_s");
   o.dead_reckoning_after_s = c.get_double("fusion.dead_reckoning_after_s");
   o.max_wearers = static_cast<std::size_t>(c.get_int("fusion.max_wearers"));
+  o.standby_capacity = static_cast<std::size_t>(c.get_int("fusion.standby_capacity"));
+  o.checkpoints = !c.get_string("fusion.instance_id").empty();
   const std::vector<std::string> errors = fusion::validate(o);
   if (!errors.empty()) throw ConfigError("filter options: " + errors.front());
+  return o;
+}
+
+ShareOptions share_options(const Config& c) {
+  ShareOptions o;
+  o.instance_id = c.get_string("fusion.instance_id");
+  o.heartbeat_period_s = c.get_double("fusion.heartbeat_period_s");
+  o.member_timeout_s = c.get_double("fusion.member_timeout_s");
+  if (o.instance_id.size() > 64) throw ConfigError("fusion.instance_id: longer than 64 characters");
+  if (o.member_timeout_s < 3.0 * o.heartbeat_period_s) {
+    throw ConfigError("fusion.member_timeout_s: must be at least 3 heartbeat periods (fusion.heartbeat_period_s)");
+  }
   return o;
 }
 

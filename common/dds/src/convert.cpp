@@ -142,4 +142,111 @@ std::string from_msg(const msg::GnssEpoch& m, nav::GnssEpoch& out) {
   return "";
 }
 
+bool to_msg(const std::string& instance_id, int gps_week, const fusion::Checkpoint& c, msg::FusionCheckpoint& m,
+            std::string* problem) {
+  const nav::FilterSnapshot& f = c.filter;
+  const std::size_t k = f.multipath_keys.size();
+  if (k > 64) {
+    *problem = std::to_string(k) + " multipath states, more than the 64 a checkpoint carries";
+    return false;
+  }
+  m.device_id(c.device_id);
+  m.instance_id(instance_id);
+  m.gps_week(static_cast<std::uint16_t>(gps_week));
+  m.step_index(c.step_index);
+  m.origin_latitude_rad(f.origin.lat_rad);
+  m.origin_longitude_rad(f.origin.lon_rad);
+  m.origin_height_m(f.origin.height_m);
+  const nav::WnsNominal& x = f.nominal;
+  m.t_s(x.t_s);
+  m.moved_north_m(x.d_ne_m.x());
+  m.moved_east_m(x.d_ne_m.y());
+  m.velocity_north_mps(x.v_ne_mps.x());
+  m.velocity_east_mps(x.v_ne_mps.y());
+  m.heading_rad(x.heading_rad);
+  m.step_length_correction_m(x.step_length_correction_m);
+  m.gyro_bias_radps(x.gyro_bias_radps);
+  m.clock_bias_m(x.clock_bias_m);
+  m.clock_drift_mps(x.clock_drift_mps);
+  m.step_length_m(x.step_length_m);
+  m.step_frequency_hz(x.step_frequency_hz);
+  m.step_duration_s(x.step_duration_s);
+  for (int i = 0; i < nav::kStateSize; ++i) {
+    for (int j = 0; j < nav::kStateSize; ++j) m.covariance()[i * nav::kStateSize + j] = f.covariance(i, j);
+  }
+  m.multipath_keys().assign(f.multipath_keys.begin(), f.multipath_keys.end());
+  m.multipath_m().assign(f.multipath_m.data(), f.multipath_m.data() + f.multipath_m.size());
+  m.multipath_cross().clear();
+  for (Eigen::Index i = 0; i < f.multipath_cross.rows(); ++i) {
+    for (Eigen::Index j = 0; j < f.multipath_cross.cols(); ++j) m.multipath_cross().push_back(f.multipath_cross(i, j));
+  }
+  m.multipath_cov().clear();
+  for (Eigen::Index i = 0; i < f.multipath_cov.rows(); ++i) {
+    for (Eigen::Index j = 0; j < f.multipath_cov.cols(); ++j) m.multipath_cov().push_back(f.multipath_cov(i, j));
+  }
+  m.steps(c.steps);
+  m.epochs(c.epochs);
+  m.measurements_used(c.measurements_used);
+  m.measurements_rejected(c.measurements_rejected);
+  m.steps_rejected(c.steps_rejected);
+  m.epochs_rejected(c.epochs_rejected);
+  m.last_applied_epoch_t_s(c.last_applied_epoch_t_s);
+  m.latest_t_s(c.latest_t_s);
+  m.last_used(static_cast<std::uint16_t>(c.last_used));
+  m.last_rejected(static_cast<std::uint16_t>(c.last_rejected));
+  return true;
+}
+
+std::string from_msg(const msg::FusionCheckpoint& m, fusion::Checkpoint& c) {
+  const std::size_t k = m.multipath_keys().size();
+  if (m.multipath_m().size() != k || m.multipath_cross().size() != (k > 0 ? nav::kStateSize * k : 0) ||
+      m.multipath_cov().size() != k * k) {
+    return "multipath_m, multipath_cross or multipath_cov does not fit " + std::to_string(k) + " multipath_keys";
+  }
+  c = fusion::Checkpoint{};
+  c.device_id = m.device_id().to_string();
+  c.step_index = m.step_index();
+  nav::FilterSnapshot& f = c.filter;
+  f.origin = nav::Geodetic{m.origin_latitude_rad(), m.origin_longitude_rad(), m.origin_height_m()};
+  nav::WnsNominal& x = f.nominal;
+  x.t_s = m.t_s();
+  x.d_ne_m = nav::Vec2(m.moved_north_m(), m.moved_east_m());
+  x.v_ne_mps = nav::Vec2(m.velocity_north_mps(), m.velocity_east_mps());
+  x.heading_rad = m.heading_rad();
+  x.step_length_correction_m = m.step_length_correction_m();
+  x.gyro_bias_radps = m.gyro_bias_radps();
+  x.clock_bias_m = m.clock_bias_m();
+  x.clock_drift_mps = m.clock_drift_mps();
+  x.step_length_m = m.step_length_m();
+  x.step_frequency_hz = m.step_frequency_hz();
+  x.step_duration_s = m.step_duration_s();
+  for (int i = 0; i < nav::kStateSize; ++i) {
+    for (int j = 0; j < nav::kStateSize; ++j) f.covariance(i, j) = m.covariance()[i * nav::kStateSize + j];
+  }
+  const auto kk = static_cast<Eigen::Index>(k);
+  f.multipath_keys.assign(m.multipath_keys().begin(), m.multipath_keys().end());
+  f.multipath_m = Eigen::Map<const Eigen::VectorXd>(m.multipath_m().data(), kk);
+  f.multipath_cross = Eigen::MatrixXd(kk > 0 ? nav::kStateSize : 0, kk);
+  f.multipath_cov = Eigen::MatrixXd(kk, kk);
+  for (Eigen::Index i = 0; i < f.multipath_cross.rows(); ++i) {
+    for (Eigen::Index j = 0; j < kk; ++j) f.multipath_cross(i, j) = m.multipath_cross()[i * kk + j];
+  }
+  for (Eigen::Index i = 0; i < kk; ++i) {
+    for (Eigen::Index j = 0; j < kk; ++j) f.multipath_cov(i, j) = m.multipath_cov()[i * kk + j];
+  }
+  c.steps = m.steps();
+  c.epochs = m.epochs();
+  c.measurements_used = m.measurements_used();
+  c.measurements_rejected = m.measurements_rejected();
+  c.steps_rejected = m.steps_rejected();
+  c.epochs_rejected = m.epochs_rejected();
+  c.last_applied_epoch_t_s = m.last_applied_epoch_t_s();
+  c.latest_t_s = m.latest_t_s();
+  c.last_used = m.last_used();
+  c.last_rejected = m.last_rejected();
+  const std::vector<std::string> errors = fusion::validate(c);
+  if (!errors.empty()) return errors.front();
+  return "";
+}
+
 }  // namespace wns::dds

@@ -16,6 +16,8 @@ std::string step_type() { return wns::msg::StepEventPubSubType().getName(); }
 std::string gnss_type() { return wns::msg::GnssEpochPubSubType().getName(); }
 std::string pose_type() { return wns::msg::NavPosePubSubType().getName(); }
 std::string status_type() { return wns::msg::FusionStatusPubSubType().getName(); }
+std::string member_type() { return wns::msg::FusionMemberPubSubType().getName(); }
+std::string checkpoint_type() { return wns::msg::FusionCheckpointPubSubType().getName(); }
 
 Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListener* listener) {
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
@@ -43,6 +45,8 @@ Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListe
   register_type(fdds::TypeSupport(new wns::msg::GnssEpochPubSubType()));
   register_type(fdds::TypeSupport(new wns::msg::NavPosePubSubType()));
   register_type(fdds::TypeSupport(new wns::msg::FusionStatusPubSubType()));
+  register_type(fdds::TypeSupport(new wns::msg::FusionMemberPubSubType()));
+  register_type(fdds::TypeSupport(new wns::msg::FusionCheckpointPubSubType()));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

@@ -264,8 +264,14 @@ Wearer* Engine::wearer(const std::string& device_id) {
   return wearers_.emplace(device_id, std::make_unique<Wearer>(device_id, options_)).first->second.get();
 }
 
+bool Engine::held_elsewhere(const std::string& device_id) const {
+  if (wearers_.count(device_id) > 0) return false;
+  if (standby_.count(device_id) > 0) return true;
+  return owns_ && !owns_(device_id);
+}
+
 std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::StepEvent& step) {
-  if (owns_ && !owns_(device_id)) {
+  if (held_elsewhere(device_id)) {
     Input in;
     in.t_s = step.t_s;
     in.is_step = true;
@@ -278,7 +284,7 @@ std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::Step
 }
 
 std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch) {
-  if (owns_ && !owns_(device_id)) {
+  if (held_elsewhere(device_id)) {
     Input in;
     in.t_s = epoch.t_s;
     in.epoch = epoch;

@@ -38,6 +38,8 @@ constexpr const char* kSteps = "wns_step_event";
 constexpr const char* kGnss = "wns_gnss_epoch";
 constexpr const char* kPose = "wns_nav_pose";
 constexpr const char* kStatus = "wns_fusion_status";
+constexpr const char* kMembers = "wns_fusion_member";
+constexpr const char* kCheckpoints = "wns_fusion_checkpoint";
 }  // namespace topic
 
 class Participant {
@@ -74,6 +76,8 @@ std::string step_type();
 std::string gnss_type();
 std::string pose_type();
 std::string status_type();
+std::string member_type();
+std::string checkpoint_type();
 
 }  // namespace wns::dds
 

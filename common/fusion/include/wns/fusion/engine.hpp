@@ -173,7 +173,8 @@ struct Reassignment {
 class Engine {
  public:
   explicit Engine(EngineOptions options);
-  /// Who owns which wearer; by default this engine owns every one.
+  /// Who owns which wearer; by default this engine owns every one. A known
+  /// wearer changes hands only here; a new one goes by `owns` when first seen.
   Reassignment reassign(Ownership owns);
   /// Another instance's checkpoint; ignored (false) for a wearer this engine
   /// runs or when older than the one held.
@@ -206,6 +207,9 @@ class Engine {
   /// The wearer if this engine runs it (taking it over from standby when it
   /// just became the owner); nullptr when another owns it or max_wearers is reached.
   Wearer* wearer(const std::string& device_id);
+  /// A wearer on standby, or new and owned by another: its inputs are held.
+  /// (Ownership takes effect for known wearers only at reassign().)
+  bool held_elsewhere(const std::string& device_id) const;
   void hold(const std::string& device_id, Input input);
   std::vector<Pose> take_over(const std::string& device_id, Standby standby);
   EngineOptions options_;
