@@ -1,0 +1,106 @@
+# Two fusion instances on two hosts share 8 wearers; the gateways, a Fast DDS
+# Discovery Server and a pose subscriber run on a third host. The hosts are
+# network namespaces joined by veth pairs to a bridge, on 10.213.0.0/24, which
+# exists only inside this test's own namespace; every participant is a
+# discovery client of the server (deploy/dds/discovery-client.xml.in) and
+# talks UDP over its host's address only.
+#
+# What is checked, at --rate 5 (500 steps per wearer in 50 s):
+#   - both instances run wearers (rendezvous hashing splits them);
+#   - fusion-2's link is cut for 6 s: fusion-1 stops hearing it and takes its
+#     wearers over from their checkpoints (fusion.member_timeout_s = 1 s);
+#     when the link is back, the wearers go back to fusion-2;
+#   - fusion-1 is killed (SIGKILL): fusion-2 takes its wearers over;
+#   - every step of every wearer gets a pose, and no wearer's pose stream is
+#     silent for longer than the stated takeover bound, 2.5 s (member timeout
+#     1 s, plus a heartbeat period, a step interval and the delivery).
+source "$(dirname "$0")/lib.sh"
+S=$SHARED/scenarios/paper_b.json
+TEMPLATE=$(cd "$(dirname "$0")/../../deploy/dds" && pwd)/discovery-client.xml.in
+QOS=$(cd "$(dirname "$0")/../../deploy/dds" && pwd)/wns-qos.xml
+BOUND_S=2.5
+SERVER=10.213.0.1
+
+# Hosts: a namespace each, held by a sleeping process; host i has 10.213.0.(i+1).
+ip link add br0 type bridge
+ip link set br0 up
+HOLD=()
+for i in 0 1 2; do
+  unshare -n sleep 600 &
+  HOLD[$i]=$!
+  PIDS+=($!)
+  sleep 0.2
+  ip link add "h$i" type veth peer name eth0 netns "${HOLD[$i]}"
+  ip link set "h$i" master br0
+  ip link set "h$i" up
+  nsenter -t "${HOLD[$i]}" -n sh -c "ip link set lo up && ip addr add 10.213.0.$((i + 1))/24 dev eth0 && ip link set eth0 up"
+  sed -e "s/@HOST_ADDRESS@/10.213.0.$((i + 1))/" -e "s/@SERVER_ADDRESS@/$SERVER/" "$TEMPLATE" > "$WORK/host$i.xml"
+done
+on() {  # on HOST NAME COMMAND...: starts NAME on host HOST with that host's DDS profile
+  local host=$1 name=$2; shift 2
+  start "$name" nsenter -t "${HOLD[$host]}" -n "$@" --set "dds.profiles=$QOS,$WORK/host$host.xml" \
+    --set dds.participant_profile=discovery_client
+}
+
+start server nsenter -t "${HOLD[0]}" -n fastdds discovery -i 0 -l "$SERVER" -p 11811
+sleep 1
+T0=$(start_at 8)
+on 0 echo "$BIN/wns-echo" --format json --timeout 12
+on 1 fa "$BIN/wns-fusion" --scenario "$S" --set fusion.instance_id=fusion-1
+on 2 fb "$BIN/wns-fusion" --scenario "$S" --set fusion.instance_id=fusion-2 --exit-after-idle 10
+on 0 gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 8 --rate 5 --start-at "$T0"
+on 0 sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 8 --rate 5 --start-at "$T0"
+
+sleep $(( T0 - $(date +%s) + 10 ))
+CUT=$(date +%s.%N)
+ip link set h2 down
+sleep 6
+ip link set h2 up
+HEAL=$(date +%s.%N)
+sleep $(( T0 - $(date +%s) + 32 ))
+KILL=$(date +%s.%N)
+kill -KILL "$PID_fa"
+wait "$PID_sensor" "$PID_gnss" || fail "a gateway failed"
+wait "$PID_fb" || fail "fusion-2 failed"
+wait "$PID_echo" || true
+grep "instances alive" "$WORK/fa.log" "$WORK/fb.log" | sed 's/^.*wns-fusion info: /  /'
+tail -n 1 "$WORK/fb.log"
+
+python3 - "$WORK/echo.out" "$CUT" "$HEAL" "$KILL" "$BOUND_S" <<'PY' || fail "pose streams"
+import collections, json, sys
+path, cut, heal, kill, bound = sys.argv[1], *map(float, sys.argv[2:])
+poses = collections.defaultdict(list)
+for line in open(path):
+    if '"step"' in line:
+        p = json.loads(line)
+        poses[p["device_id"]].append(p)
+ok = len(poses) == 8
+print(f"{len(poses)} wearers with poses")
+writers_before_cut = collections.defaultdict(set)
+worst_gap, duplicates = 0.0, 0
+for dev, ps in sorted(poses.items()):
+    steps = {p["step"] for p in ps}
+    duplicates += len(ps) - len(steps)
+    t = sorted(p["received_unix_s"] for p in ps)
+    gap = max(b - a for a, b in zip(t, t[1:]))
+    worst_gap = max(worst_gap, gap)
+    before = {p["writer"] for p in ps if p["received_unix_s"] < cut}
+    back = {p["writer"] for p in ps if heal + 3 < p["received_unix_s"] < kill}
+    after = {p["writer"] for p in ps if p["received_unix_s"] > kill + bound}
+    for w in before:
+        writers_before_cut[w].add(dev)
+    print(f"{dev}: {len(steps)} of 500 steps, longest silence {gap:.2f} s, "
+          f"writers before the cut {len(before)}, after the heal {len(back)}, after the kill {len(after)}")
+    if len(steps) != 500 or min(steps) != 1 or max(steps) != 500:
+        print(f"FAIL {dev}: steps without a pose"); ok = False
+    if gap > bound:
+        print(f"FAIL {dev}: silent for {gap:.2f} s, more than {bound} s"); ok = False
+    if len(before) != 1 or len(after) != 1 or back != before:
+        print(f"FAIL {dev}: not one instance at a time, or not back to its owner after the heal"); ok = False
+if len(writers_before_cut) != 2:
+    print(f"FAIL: {len(writers_before_cut)} instances ran wearers before the cut, not 2"); ok = False
+print(f"wearers per instance before the cut: {sorted(len(d) for d in writers_before_cut.values())}; "
+      f"longest silence {worst_gap:.2f} s (bound {bound} s); {duplicates} poses published twice")
+sys.exit(0 if ok else 1)
+PY
+echo "PASS: wearers split, taken over after a link cut and a kill within $BOUND_S s, no step without a pose"
