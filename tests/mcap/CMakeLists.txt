@@ -2,7 +2,8 @@
 # @foxglove/omgidl-serialization) and the record/replay system tests. The
 # reader's fuzz target is in tests/fuzz; mcap_seed_files writes its seeds.
 include(GoogleTest)
-add_executable(test_mcap test_mcap_round_trip.cpp test_mcap_bad_files.cpp test_mcap_recover.cpp)
+add_executable(test_mcap test_mcap_round_trip.cpp test_mcap_bad_files.cpp test_mcap_recover.cpp
+  test_mcap_write_errors.cpp)
 target_link_libraries(test_mcap PRIVATE wns_mcap wns_test_support wns_warnings)
 gtest_discover_tests(test_mcap)
 add_executable(mcap_seed_files seed_files.cpp)
@@ -15,6 +16,10 @@ if(TARGET wns_record_files)
   # Sample files for the independent reader, which node reads (installed into the build tree by the test).
   add_executable(sample_navpose_files sample_navpose_files.cpp)
   target_link_libraries(sample_navpose_files PRIVATE wns_record_files wns_idl wns_warnings)
+  # The recorder's file side on a full disk.
+  add_executable(test_record_files test_record_files.cpp)
+  target_link_libraries(test_record_files PRIVATE wns_record_files wns_mcap wns_test_support wns_warnings)
+  gtest_discover_tests(test_record_files)
   find_program(NODE node)
   find_program(NPM npm)
   if(NODE AND NPM)

@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace wns::mcap {
 
@@ -13,8 +17,8 @@ using detail::ByteWriter;
 
 namespace {
 
-std::string io_error(const std::string& what, const std::string& path) {
-  return what + " " + path + ": " + std::strerror(errno);
+std::string io_error(const std::string& what, const std::string& path, int error = errno) {
+  return what + " " + path + ": " + std::strerror(error);
 }
 
 void put_schema(ByteWriter& w, const Schema& s) {
@@ -41,8 +45,8 @@ void put_channel(ByteWriter& w, const Channel& c) {
 Writer::Writer(const std::string& path, WriterOptions options)
     : path_(path), temp_path_(path + options.temp_suffix), options_(std::move(options)) {
   if (options_.chunk_size_bytes == 0) options_.chunk_size_bytes = 1;
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr) throw McapError(ErrorKind::kIo, io_error("cannot create", temp_path_));
+  fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw McapError(ErrorKind::kIo, io_error("cannot create", temp_path_));
   std::vector<std::uint8_t> out;
   ByteWriter w(out);
   w.raw(kMagic, kMagicSize);
@@ -50,30 +54,56 @@ Writer::Writer(const std::string& path, WriterOptions options)
   w.str(options_.profile);
   w.str(options_.library);
   w.end_record(r);
-  emit(out, true);
-  std::fflush(file_);
+  try {
+    emit(out, true);
+  } catch (const McapError&) {
+    abandon();
+    std::remove(temp_path_.c_str());  // it holds nothing
+    throw;
+  }
 }
 
 Writer::~Writer() {
-  if (file_ == nullptr) return;
+  if (fd_ < 0) return;
   try {
     close();
   } catch (const McapError&) {
-    if (file_ != nullptr) std::fclose(file_);
-    file_ = nullptr;
+    // close() has left the temporary file with its complete records.
   }
 }
 
 void Writer::check_open(const char* what) const {
-  if (file_ == nullptr) throw McapError(ErrorKind::kIo, std::string(what) + " on the closed file " + path_);
+  if (fd_ < 0) throw McapError(ErrorKind::kIo, std::string(what) + " on the closed file " + path_);
 }
 
+// A record is written whole or not at all: after a short write (a full disk,
+// a file size limit) the file is cut back to the end of the last complete
+// record, so that it stays readable (and recoverable) up to there and the
+// writer's offsets and CRC still describe it.
 void Writer::emit(const std::vector<std::uint8_t>& bytes, bool in_data_section) {
-  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
-    throw McapError(ErrorKind::kIo, io_error("cannot write", temp_path_));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : ENOSPC;
+      std::string what = io_error("cannot write", temp_path_, error);
+      if (done > 0 && (::ftruncate(fd_, static_cast<off_t>(offset_)) != 0 ||
+                       ::lseek(fd_, static_cast<off_t>(offset_), SEEK_SET) < 0)) {
+        what += " (and cannot cut it back to its last complete record: " + std::string(std::strerror(errno)) + ")";
+      }
+      throw McapError(ErrorKind::kIo, what);
+    }
+    done += static_cast<std::size_t>(n);
   }
   if (in_data_section) data_crc_ = crc32_update(data_crc_, bytes.data(), bytes.size());
   offset_ += bytes.size();
+}
+
+void Writer::abandon() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  fd_ = -1;
 }
 
 std::uint16_t Writer::add_schema(const std::string& name, const std::string& encoding, const std::string& data) {
@@ -124,15 +154,17 @@ void Writer::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64
   w.u64(publish_time_ns);
   w.raw(data, size);
   w.end_record(r);
-  if (stats_.message_count == 0) {
-    stats_.message_start_time_ns = log_time_ns;
-    stats_.message_end_time_ns = log_time_ns;
-  }
-  stats_.message_start_time_ns = std::min(stats_.message_start_time_ns, log_time_ns);
-  stats_.message_end_time_ns = std::max(stats_.message_end_time_ns, log_time_ns);
-  ++stats_.message_count;
-  ++stats_.channel_message_counts[channel_id];
+  ++chunk_message_count_;
   if (chunk_records_.size() >= options_.chunk_size_bytes) flush_chunk();
+}
+
+std::map<std::uint16_t, std::uint64_t> Writer::discard_chunk() {
+  std::map<std::uint16_t, std::uint64_t> discarded;
+  for (const auto& [channel_id, entries] : chunk_message_index_) discarded[channel_id] = entries.size();
+  chunk_records_.clear();
+  chunk_message_index_.clear();
+  chunk_message_count_ = 0;
+  return discarded;
 }
 
 void Writer::flush_chunk() {
@@ -175,17 +207,52 @@ void Writer::flush_chunk() {
     }
     index.message_index_length = out.size() - index.chunk_length;
     emit(out, true);
+    // The statistics count what is in the file, not what failed to reach it.
+    if (stats_.message_count == 0) {
+      stats_.message_start_time_ns = chunk_start_ns_;
+      stats_.message_end_time_ns = chunk_end_ns_;
+    }
+    stats_.message_start_time_ns = std::min(stats_.message_start_time_ns, chunk_start_ns_);
+    stats_.message_end_time_ns = std::max(stats_.message_end_time_ns, chunk_end_ns_);
+    stats_.message_count += chunk_message_count_;
+    for (const auto& [channel_id, entries] : chunk_message_index_) {
+      stats_.channel_message_counts[channel_id] += entries.size();
+    }
     chunk_indexes_.push_back(std::move(index));
     ++stats_.chunk_count;
-    chunk_records_.clear();
-    chunk_message_index_.clear();
+    discard_chunk();
   }
-  if (std::fflush(file_) != 0) throw McapError(ErrorKind::kIo, io_error("cannot write", temp_path_));
 }
 
 void Writer::close() {
   check_open("close");
-  flush_chunk();
+  // Without its summary the file is left under the temporary name, ending
+  // with its last complete chunk, as a killed writer would leave it.
+  try {
+    flush_chunk();
+  } catch (const McapError&) {
+    abandon();
+    throw;
+  }
+  const std::uint64_t data_end = offset_;
+  try {
+    write_summary();
+  } catch (const McapError& e) {
+    const bool cut = ::ftruncate(fd_, static_cast<off_t>(data_end)) == 0;
+    abandon();
+    if (cut) throw;
+    throw McapError(e.kind(), std::string(e.what()) + " (and cannot cut off its partial summary: " +
+                                  std::strerror(errno) + ")");
+  }
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) throw McapError(ErrorKind::kIo, io_error("cannot close", temp_path_));
+  if (temp_path_ != path_ && std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    throw McapError(ErrorKind::kIo, io_error("cannot rename " + temp_path_ + " to", path_));
+  }
+}
+
+void Writer::write_summary() {
   std::vector<std::uint8_t> out;
   ByteWriter w(out);
   std::size_t r = w.begin_record(Opcode::kDataEnd);
@@ -270,12 +337,6 @@ void Writer::close() {
   s.u32(crc32_update(0, summary.data(), summary.size()));
   s.raw(kMagic, kMagicSize);
   emit(summary, false);
-  std::FILE* file = file_;
-  file_ = nullptr;
-  if (std::fclose(file) != 0) throw McapError(ErrorKind::kIo, io_error("cannot close", temp_path_));
-  if (temp_path_ != path_ && std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    throw McapError(ErrorKind::kIo, io_error("cannot rename " + temp_path_ + " to", path_));
-  }
 }
 
 }  // namespace wns::mcap
