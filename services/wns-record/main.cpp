@@ -16,11 +16,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <iostream>
 
 namespace fdds = eprosima::fastdds::dds;
 using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+using wns::service::log_error;
 using wns::service::log_info;
 using wns::service::log_warn;
 
@@ -53,9 +55,19 @@ void add_keys(wns::service::Config& c) {
                "the open chunk is written at least this often (what a killed recorder can lose)");
   c.add_double("record.split_size_mb", 0.0, 0.0, 1e6, "MB", "start a new file after this many MB (0: never)");
   c.add_double("record.split_duration_s", 0.0, 0.0, 1e7, "s", "start a new file after this long (0: never)");
+  c.add_double("record.retry_period_s", 1.0, 0.01, 3600.0, "s",
+               "after a failed write (a full disk) a new part file is tried this often; samples are counted "
+               "as dropped meanwhile");
   c.add_double("record.duration_s", 0.0, 0.0, 1e7, "s", "stop after this long (0: run until a signal)");
   c.add_double("record.exit_after_idle_s", 0.0, 0.0, 86400.0, "s",
                "stop after this long without a sample once one came (0: never)");
+}
+
+// Seconds for a log line: "0.5", "5.19".
+std::string seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", s);
+  return text;
 }
 
 // The output path with each "{time}" replaced by the UTC time given.
@@ -154,7 +166,10 @@ int main(int argc, char** argv) {
   const double duration_s = config.get_double("record.duration_s");
   const double idle_s = config.get_double("record.exit_after_idle_s");
   const double flush_period_s = config.get_double("record.flush_period_s");
-  std::vector<std::uint64_t> per_topic(topics.size(), 0);
+  const double retry_period_s = config.get_double("record.retry_period_s");
+  auto suspended_at = started;
+  auto last_retry = started;
+  std::uint64_t dropped_before = 0;
   std::uint64_t rejected = 0;
   std::vector<Taken> batch;
   wns::raw::RawSample sample;
@@ -184,19 +199,46 @@ int main(int argc, char** argv) {
       // Arrival order across topics.
       std::stable_sort(batch.begin(), batch.end(),
                        [](const Taken& a, const Taken& b) { return a.log_time_ns < b.log_time_ns; });
-      for (const Taken& t : batch) {
-        files->write(t.topic, t.log_time_ns, t.publish_time_ns, t.bytes);
-        ++per_topic[t.topic];
-      }
+      const bool was_suspended = files->suspended();
+      for (const Taken& t : batch) files->write(t.topic, t.log_time_ns, t.publish_time_ns, t.bytes);
       const auto now = clock::now();
       if (!batch.empty()) {
         last_sample = now;
         had_sample = true;
       }
-      if (std::chrono::duration<double>(now - last_flush).count() >= flush_period_s) {
+      const bool flush_due = std::chrono::duration<double>(now - last_flush).count() >= flush_period_s;
+      if (flush_due) {
         files->flush();
         last_flush = now;
-        notifier.status("recording to " + options.output + ": " + std::to_string(files->messages()) + " samples");
+      }
+      if (files->suspended() && !was_suspended) {
+        // The readers keep taking samples (so that no writer waits on us); they are counted, not written.
+        suspended_at = now;
+        last_retry = now;
+        dropped_before = files->dropped();
+        log_error("writing the recording failed: " + files->error() + "; " + files->error_file_note() +
+                  "; samples are dropped and counted until a new file can be written (tried every " +
+                  seconds(retry_period_s) + " s)");
+        notifier.status("not recording: " + files->error() + "; " + std::to_string(files->dropped()) +
+                        " samples dropped");
+      } else if (files->suspended() &&
+                 std::chrono::duration<double>(now - last_retry).count() >= retry_period_s) {
+        last_retry = now;
+        if (files->try_resume()) {
+          const double out_s = std::chrono::duration<double>(now - suspended_at).count();
+          log_info("writing again, to " + files->current_file() + ", after " + seconds(out_s) + " s: " +
+                   std::to_string(files->dropped() - dropped_before) + " samples dropped meanwhile, " +
+                   std::to_string(files->dropped()) + " in all");
+          notifier.status("recording to " + files->current_file() + ": " + std::to_string(files->messages()) +
+                          " samples, " + std::to_string(files->dropped()) + " dropped");
+        } else if (flush_due) {
+          notifier.status("not recording: " + files->error() + "; " + std::to_string(files->dropped()) +
+                          " samples dropped");
+        }
+      } else if (flush_due && !files->suspended()) {
+        notifier.status("recording to " + files->current_file() + ": " + std::to_string(files->messages()) +
+                        " samples" +
+                        (files->dropped() > 0 ? ", " + std::to_string(files->dropped()) + " dropped" : ""));
       }
       if (duration_s > 0.0 && std::chrono::duration<double>(now - started).count() >= duration_s) break;
       if (idle_s > 0.0 && had_sample && std::chrono::duration<double>(now - last_sample).count() >= idle_s) {
@@ -205,18 +247,27 @@ int main(int argc, char** argv) {
       }
     }
     notifier.stopping();
+    const bool suspended_before_close = files->suspended();
     files->close();
+    if (files->suspended() && !suspended_before_close) {
+      log_error("closing the recording failed: " + files->error() + "; " + files->error_file_note());
+    }
   } catch (const wns::mcap::McapError& e) {
     wns::service::log_error(std::string("recording failed: ") + e.what());
     status = wns::service::kExitRuntimeError;
   }
   std::string counts;
+  std::string dropped;
   for (std::size_t i = 0; i < topics.size(); ++i) {
-    counts += (i ? ", " : "") + topics[i]->topic + " " + std::to_string(per_topic[i]);
+    counts += (i ? ", " : "") + topics[i]->topic + " " + std::to_string(files->messages(i));
+    dropped += (i ? ", " : "") + topics[i]->topic + " " + std::to_string(files->dropped(i));
   }
   log_info("recorded " + std::to_string(files->messages()) + " samples (" + counts + "), " +
            std::to_string(files->bytes()) + " bytes in " + std::to_string(files->files().size()) + " file(s), " +
-           std::to_string(rejected) + " rejected");
+           std::to_string(rejected) + " rejected, " + std::to_string(files->dropped()) +
+           " dropped on write errors (" + dropped + ")");
+  // Samples lost to write errors make the run a failed one, for scripts and for systemd.
+  if (files->dropped() > 0 && status == wns::service::kExitOk) status = wns::service::kExitRuntimeError;
   for (const std::string& f : files->files()) std::cout << f << "\n";
   return status;
 }

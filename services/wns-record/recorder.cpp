@@ -2,6 +2,7 @@
 
 #include "tool_args.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace wns::record {
@@ -16,53 +17,155 @@ std::string part_path(const std::string& output, int index) {
 }
 
 RecordingFiles::RecordingFiles(RecordOptions options, std::vector<const raw::TopicInfo*> topics)
-    : options_(std::move(options)), topics_(std::move(topics)) {
+    : options_(std::move(options)),
+      topics_(std::move(topics)),
+      written_(topics_.size(), 0),
+      dropped_(topics_.size(), 0) {
   rotating_ = options_.split_size_bytes > 0 || options_.split_duration_s > 0.0;
   open_next();
+  // Without rotation the files after a failed write are NAME_001.mcap, ...
+  if (!rotating_) part_ = 1;
 }
 
+// Throws McapError, with no file left behind, when the new file cannot be started.
 void RecordingFiles::open_next() {
-  const std::string path = rotating_ ? part_path(options_.output, part_++) : options_.output;
+  const std::string path = rotating_ || !files_.empty() || suspended_ ? part_path(options_.output, part_)
+                                                                      : options_.output;
   writer_ = std::make_unique<mcap::Writer>(path, options_.writer);
-  channel_ids_.clear();
-  sequences_.assign(topics_.size(), 0);
-  for (const raw::TopicInfo* t : topics_) {
-    const std::uint16_t schema = writer_->add_schema(t->type_name, "omgidl", raw::kWnsIdl);
-    channel_ids_.push_back(writer_->add_channel(schema, t->topic, "cdr",
-                                                {{"dds_type", t->type_name},
-                                                 {"qos_reader_profile", t->reader_profile},
-                                                 {"qos_writer_profile", t->writer_profile}}));
+  try {
+    channel_ids_.clear();
+    for (const raw::TopicInfo* t : topics_) {
+      const std::uint16_t schema = writer_->add_schema(t->type_name, "omgidl", raw::kWnsIdl);
+      channel_ids_.push_back(writer_->add_channel(schema, t->topic, "cdr",
+                                                  {{"dds_type", t->type_name},
+                                                   {"qos_reader_profile", t->reader_profile},
+                                                   {"qos_writer_profile", t->writer_profile}}));
+    }
+  } catch (const mcap::McapError&) {
+    writer_->abandon();
+    std::remove(writer_->temp_path().c_str());
+    writer_.reset();
+    throw;
   }
+  if (rotating_) ++part_;
+  sequences_.assign(topics_.size(), 0);
   file_has_messages_ = false;
 }
 
 void RecordingFiles::write(std::size_t topic_index, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
                            const std::vector<std::uint8_t>& bytes) {
-  if (rotating_ && file_has_messages_) {
-    const bool too_big = options_.split_size_bytes > 0 && writer_->bytes_written() >= options_.split_size_bytes;
-    const bool too_long = options_.split_duration_s > 0.0 && log_time_ns >= file_start_ns_ &&
-                          static_cast<double>(log_time_ns - file_start_ns_) * 1e-9 >= options_.split_duration_s;
-    if (too_big || too_long) {
-      close();
-      open_next();
+  if (suspended_) {
+    ++dropped_[topic_index];
+    ++dropped_total_;
+    return;
+  }
+  try {
+    if (rotating_ && file_has_messages_) {
+      const bool too_big = options_.split_size_bytes > 0 && writer_->bytes_written() >= options_.split_size_bytes;
+      const bool too_long = options_.split_duration_s > 0.0 && log_time_ns >= file_start_ns_ &&
+                            static_cast<double>(log_time_ns - file_start_ns_) * 1e-9 >= options_.split_duration_s;
+      if (too_big || too_long) {
+        close();
+        if (!suspended_) open_next();
+      }
     }
+  } catch (const mcap::McapError& e) {
+    if (e.kind() != mcap::ErrorKind::kIo) throw;
+    suspend(e);
+  }
+  if (suspended_) {
+    ++dropped_[topic_index];
+    ++dropped_total_;
+    return;
   }
   if (!file_has_messages_) {
     file_start_ns_ = log_time_ns;
     file_has_messages_ = true;
   }
-  writer_->write(channel_ids_[topic_index], sequences_[topic_index]++, log_time_ns, publish_time_ns, bytes.data(),
-                 bytes.size());
   ++messages_;
+  ++written_[topic_index];
+  try {
+    writer_->write(channel_ids_[topic_index], sequences_[topic_index]++, log_time_ns, publish_time_ns,
+                   bytes.data(), bytes.size());
+  } catch (const mcap::McapError& e) {
+    if (e.kind() != mcap::ErrorKind::kIo) throw;
+    suspend(e);
+  }
 }
 
 void RecordingFiles::flush() {
-  if (writer_) writer_->flush_chunk();
+  if (!writer_) return;
+  try {
+    writer_->flush_chunk();
+  } catch (const mcap::McapError& e) {
+    if (e.kind() != mcap::ErrorKind::kIo) throw;
+    suspend(e);
+  }
+}
+
+void RecordingFiles::suspend(const mcap::McapError& e) {
+  suspended_ = true;
+  error_ = e.what();
+  if (!writer_) {  // a new part file could not be started: nothing of it is left
+    error_file_note_ = "no new file started";
+    return;
+  }
+  // The open chunk did not reach the file: its samples are dropped.
+  for (const auto& [channel, n] : writer_->discard_chunk()) {
+    const auto topic = static_cast<std::size_t>(
+        std::find(channel_ids_.begin(), channel_ids_.end(), channel) - channel_ids_.begin());
+    written_[topic] -= n;
+    dropped_[topic] += n;
+    messages_ -= n;
+    dropped_total_ += n;
+  }
+  std::string close_problem;
+  bool closed = false;
+  if (writer_->is_open()) {
+    try {
+      writer_->close();
+      closed = true;
+    } catch (const mcap::McapError& close_error) {
+      close_problem = std::string(" (") + close_error.what() + ")";
+    }
+  }
+  const std::string samples = std::to_string(writer_->message_count()) + " samples";
+  if (closed) {
+    error_file_note_ = writer_->path() + " closed with its " + samples;
+    files_.push_back(writer_->path());
+  } else {
+    error_file_note_ = writer_->temp_path() + " left without its summary" + close_problem +
+                       ": wns-info --recover salvages its " + samples;
+    files_.push_back(writer_->temp_path());
+  }
+  bytes_closed_ += writer_->bytes_written();
+  writer_.reset();
+}
+
+bool RecordingFiles::try_resume() {
+  if (!suspended_) return true;
+  try {
+    open_next();
+  } catch (const mcap::McapError& e) {
+    if (e.kind() != mcap::ErrorKind::kIo) throw;
+    error_ = e.what();
+    return false;
+  }
+  if (!rotating_) ++part_;
+  suspended_ = false;
+  return true;
 }
 
 void RecordingFiles::close() {
   if (!writer_) return;
-  writer_->close();
+  try {
+    writer_->flush_chunk();
+    writer_->close();
+  } catch (const mcap::McapError& e) {
+    if (e.kind() != mcap::ErrorKind::kIo) throw;
+    suspend(e);
+    return;
+  }
   bytes_closed_ += writer_->bytes_written();
   files_.push_back(writer_->path());
   writer_.reset();
