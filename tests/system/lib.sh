@@ -25,3 +25,9 @@ start() {  # start NAME COMMAND...: runs in the background, logs to $WORK/NAME.l
   echo "$! $name" >> "$WORK/pids.txt"
 }
 start_at() { echo $(( $(date +%s) + ${1:-3} )); }
+kill_at() {  # kill_at SECONDS NAME: SIGKILLs the service NAME at $T0 + SECONDS and reaps it
+  sleep $(( T0 - $(date +%s) + $1 ))
+  local pid_var="PID_${2//-/_}"
+  kill -KILL "${!pid_var}"
+  wait "${!pid_var}" 2>/dev/null || true
+}
