@@ -5,7 +5,7 @@
 # restarted simulated gateway skips the steps that fell due while none ran
 # (sim.skip_past), and poses resume with its first step. What is lost: the
 # steps the killed gateway never published (the outage and the restart,
-# about 20 s of walk at --rate 5, 36 steps per wearer once measured) are
+# about 20 s of walk at --rate 5, 34 to 38 steps per wearer measured) are
 # not on the topic, and no one can give them a pose. Every step that did
 # reach the topic (as counted by a recorder on it) gets its pose, from the
 # first gateway and the second.
