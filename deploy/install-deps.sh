@@ -8,7 +8,7 @@ packages=(
   gnuplot-nox
   libfastrtps-dev fastddsgen fastdds-tools
   libprotobuf-dev protobuf-compiler libboost-system-dev
-  iproute2 util-linux libzstd-dev liblz4-dev
+  iproute2 util-linux python3 libzstd-dev liblz4-dev
   chromium gpsbabel openssl tcpdump
 )
 missing=()
