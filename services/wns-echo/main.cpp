@@ -45,7 +45,7 @@ std::string receipt(const fdds::SampleInfo& info) {
   return out;
 }
 
-void print_pose(const wns::msg::NavPose& p, bool json, const fdds::SampleInfo& info) {
+void print_pose(const wns::msg::NavPose& p, bool json, const fdds::SampleInfo* info) {
   const double sigma_n = std::sqrt(std::max(p.position_covariance_m2()[0], 0.0));
   const double sigma_e = std::sqrt(std::max(p.position_covariance_m2()[3], 0.0));
   if (json) {
@@ -58,7 +58,7 @@ void print_pose(const wns::msg::NavPose& p, bool json, const fdds::SampleInfo& i
         p.latitude_deg(), p.longitude_deg(), p.height_m(), p.moved_north_m(), p.moved_east_m(),
         p.heading_rad() * 180.0 / 3.14159265358979323846, p.step_length_m(),
         p.gyro_bias_radps() * 180.0 / 3.14159265358979323846, sigma_n, sigma_e, p.satellites_used(),
-        p.satellites_rejected(), mode_text(p.mode()), receipt(info).c_str());
+        p.satellites_rejected(), mode_text(p.mode()), info ? receipt(*info).c_str() : "");
   } else {
     std::printf("%s step %5llu t %.2f  lat %.7f lon %.7f  N %8.2f E %8.2f m  hdg %6.1f deg  +-%.2f m  sats %u/%u  %s\n",
                 p.device_id().c_str(), static_cast<unsigned long long>(p.step_index()), p.t_s(), p.latitude_deg(),
@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
   config.add_string("echo.format", "text", "text or json (one JSON object per line)",
                     [](const std::string& v) { return v == "text" || v == "json" ? "" : "must be text or json"; });
   config.add_bool("echo.status", false, "print the fusion status too");
+  config.add_bool("echo.receipt", false,
+                  "JSON poses also name their writer (the publishing participant) and the wall time they came");
   config.add_bool("echo.latest", false, "keep only each wearer's latest pose (a dashboard's view) instead of every one");
   config.add_int("echo.samples", 0, 0, 1000000000, "", "leave after this many poses (0: no limit)");
   config.add_double("echo.timeout_s", 0.0, 0.0, 86400.0, "s",
@@ -152,6 +154,7 @@ int main(int argc, char** argv) {
   }
   std::uint64_t count = 0;
   const bool latest = config.get_bool("echo.latest");
+  const bool with_receipt = config.get_bool("echo.receipt");
   auto last = std::chrono::steady_clock::now();
   while (!stop.get_trigger_value()) {
     fdds::ConditionSeq active;
@@ -164,7 +167,7 @@ int main(int argc, char** argv) {
     fdds::SampleInfo info;
     while (poses->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      print_pose(p, json, info);
+      print_pose(p, json, with_receipt ? &info : nullptr);
       last = std::chrono::steady_clock::now();
       if (max_samples > 0 && ++count >= max_samples) break;
     }

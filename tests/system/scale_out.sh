@@ -45,7 +45,7 @@ on() {  # on HOST NAME COMMAND...: starts NAME on host HOST with that host's DDS
 start server nsenter -t "${HOLD[0]}" -n fastdds discovery -i 0 -l "$SERVER" -p 11811
 sleep 1
 T0=$(start_at 8)
-on 0 echo "$BIN/wns-echo" --format json --timeout 12
+on 0 echo "$BIN/wns-echo" --format json --set echo.receipt=true --timeout 12
 on 1 fa "$BIN/wns-fusion" --scenario "$S" --set fusion.instance_id=fusion-1
 on 2 fb "$BIN/wns-fusion" --scenario "$S" --set fusion.instance_id=fusion-2 --exit-after-idle 10
 on 0 gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 8 --rate 5 --start-at "$T0"
