@@ -1,6 +1,6 @@
 # Installation (cmake --install) and the Debian package (cpack -G DEB):
 #   PREFIX/bin                    the services and tools
-#   PREFIX/share/wns-gps/dds      the Fast DDS profiles (QoS, loopback, LAN)
+#   PREFIX/share/wns-gps/dds      the Fast DDS profiles (QoS, loopback, LAN, discovery client template)
 #   PREFIX/lib/systemd/system     the units (deploy/systemd)
 #   /etc/wns-gps                  one configuration per service (conffiles in the package)
 # The package is built from the targets it installs only:
@@ -24,7 +24,7 @@ add_dependencies(wns-package ${wns_installed_programs})
 # Installing (and so cpack) needs only what is installed, not every test.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE PARENT_SCOPE)
 
-install(FILES dds/wns-qos.xml dds/loopback.xml dds/lan.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/wns-gps/dds)
+install(FILES dds/wns-qos.xml dds/loopback.xml dds/lan.xml dds/discovery-client.xml.in DESTINATION ${CMAKE_INSTALL_DATADIR}/wns-gps/dds)
 
 # The units and configurations name /usr/bin and /usr/share; another prefix
 # gets its own paths written in.

@@ -184,10 +184,24 @@ class FusionNode {
       week_[c.device_id] = m.gps_week();
       engine_.add_checkpoint(c);
     }
-    const bool changed = membership_->update(now);
-    const bool settled = now >= share_.member_timeout_s;
-    if ((changed && settled) || (settled && !settled_)) {
+    if (membership_->update(now)) reassign_pending_ = true;
+    if (now < share_.member_timeout_s) return;  // still listening for the others
+    if (!settled_) reassign_pending_ = true;
+    // An instance that went silent is taken over only once input has come
+    // here after its last heartbeat (two heartbeat periods later): else this
+    // instance may be the one whose link is cut, and would run every wearer
+    // with nothing to run it on.
+    const double dropped_s = membership_->dropped_heard_s();
+    const bool proof = last_input_s_ > dropped_s + 2.0 * share_.heartbeat_period_s;
+    if (reassign_pending_ && !proof && !deferral_logged_) {
+      log_warn("no input since an instance went silent: its wearers are taken over once input comes");
+      deferral_logged_ = true;
+    }
+    if (reassign_pending_ && proof) {
       settled_ = true;
+      reassign_pending_ = false;
+      deferral_logged_ = false;
+      membership_->clear_dropped();
       const fusion::Reassignment r = engine_.reassign([this](const std::string& d) { return membership_->owns(d); });
       counters_.taken_over += r.taken.size();
       publish(r.poses);
@@ -240,6 +254,7 @@ class FusionNode {
         continue;
       }
       ++counters_.steps;
+      last_input_s_ = now_s();
       week_[id] = m.gps_week();
       step_instances_[info.instance_handle] = id;
       publish(engine_.add_step(id, s));
@@ -261,6 +276,7 @@ class FusionNode {
         continue;
       }
       ++counters_.epochs;
+      last_input_s_ = now_s();
       week_[id] = m.gps_week();
       epoch_instances_[info.instance_handle] = id;
       publish(engine_.add_epoch(id, e));
@@ -333,6 +349,9 @@ class FusionNode {
   clock_type::time_point next_heartbeat_ = started_;
   std::uint64_t heartbeats_ = 0;
   bool settled_ = false;
+  bool reassign_pending_ = false;
+  bool deferral_logged_ = false;
+  double last_input_s_ = -1e300;  ///< now_s() of the latest step or epoch taken
   static constexpr std::size_t kSlices = 10;
   std::size_t slice_ = 0;
 };

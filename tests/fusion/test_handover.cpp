@@ -265,7 +265,11 @@ TEST(FusionMembership, RendezvousOwnershipIsBalancedAgreedAndMovesOnlyTheGoneMem
   fusion::Membership& a = views[0];
   a.heard("fusion-c", 1.0);
   EXPECT_FALSE(a.update(0.9));
+  EXPECT_EQ(a.dropped_heard_s(), -std::numeric_limits<double>::infinity());
   EXPECT_TRUE(a.update(1.2));
+  EXPECT_EQ(a.dropped_heard_s(), 0.0);  // fusion-b, last heard at 0
+  a.clear_dropped();
+  EXPECT_EQ(a.dropped_heard_s(), -std::numeric_limits<double>::infinity());
   EXPECT_EQ(a.alive(), (std::vector<std::string>{"fusion-a", "fusion-c"}));
   int moved = 0;
   for (const auto& [d, o] : before) {
@@ -279,6 +283,7 @@ TEST(FusionMembership, RendezvousOwnershipIsBalancedAgreedAndMovesOnlyTheGoneMem
   EXPECT_EQ(moved, count["fusion-b"]);
   a.left("fusion-c");
   EXPECT_TRUE(a.update(1.7));
+  EXPECT_EQ(a.dropped_heard_s(), -std::numeric_limits<double>::infinity());  // it said it leaves
   EXPECT_EQ(a.alive(), std::vector<std::string>{"fusion-a"});
   EXPECT_TRUE(a.owns("anyone"));
 }

@@ -9,7 +9,8 @@
 #   - both instances run wearers (rendezvous hashing splits them);
 #   - fusion-2's link is cut for 6 s: fusion-1 stops hearing it and takes its
 #     wearers over from their checkpoints (fusion.member_timeout_s = 1 s);
-#     when the link is back, the wearers go back to fusion-2;
+#     fusion-2, cut off and without input, takes nothing (it may be the one
+#     cut off); when the link is back, the wearers go back to fusion-2;
 #   - fusion-1 is killed (SIGKILL): fusion-2 takes its wearers over;
 #   - every step of every wearer gets a pose, and no wearer's pose stream is
 #     silent for longer than the stated takeover bound, 2.5 s (member timeout

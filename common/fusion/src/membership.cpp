@@ -1,5 +1,7 @@
 #include "wns/fusion/membership.hpp"
 
+#include <algorithm>
+
 namespace wns::fusion {
 
 std::uint64_t rendezvous_weight(std::string_view member, std::string_view device_id) {
@@ -23,7 +25,10 @@ std::uint64_t rendezvous_weight(std::string_view member, std::string_view device
   return h;
 }
 
-Membership::Membership(std::string self, double timeout_s) : self_(std::move(self)), timeout_s_(timeout_s) {}
+Membership::Membership(std::string self, double timeout_s)
+    : self_(std::move(self)), timeout_s_(timeout_s), dropped_heard_s_(-std::numeric_limits<double>::infinity()) {}
+
+void Membership::clear_dropped() { dropped_heard_s_ = -std::numeric_limits<double>::infinity(); }
 
 void Membership::heard(const std::string& member, double now_s) {
   if (member == self_) return;
@@ -39,6 +44,7 @@ void Membership::left(const std::string& member) {
 bool Membership::update(double now_s) {
   for (auto it = last_heard_s_.begin(); it != last_heard_s_.end();) {
     if (now_s - it->second > timeout_s_) {
+      dropped_heard_s_ = std::max(dropped_heard_s_, it->second);
       it = last_heard_s_.erase(it);
       changed_ = true;
     } else {

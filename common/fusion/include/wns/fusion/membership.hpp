@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <string_view>
@@ -30,6 +31,12 @@ class Membership {
   /// alive members changed since the last call.
   bool update(double now_s);
 
+  /// The latest last-heard time of the members dropped by the timeout since
+  /// clear_dropped() (-infinity when none): an instance that has had input
+  /// after it knows the silence is the other's, not its own link's.
+  double dropped_heard_s() const { return dropped_heard_s_; }
+  void clear_dropped();
+
   /// The alive members, sorted; this instance is always one.
   std::vector<std::string> alive() const;
   const std::string& self() const { return self_; }
@@ -42,6 +49,7 @@ class Membership {
   double timeout_s_;
   std::map<std::string, double> last_heard_s_;  ///< the others
   bool changed_ = true;
+  double dropped_heard_s_;
 };
 
 }  // namespace wns::fusion

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Scale-out benchmark in a private network namespace: WEARERS simulated
+# wearers (steps at 2 Hz, 1 Hz epochs of 8 satellites) for SECONDS, first
+# through one wns-fusion alone (the baseline), then through two instances
+# sharing the wearers (fusion.instance_id set: heartbeats, a checkpoint after
+# every step, standby inputs). Prints one JSON line per run with the
+# pipeline's figures (lost = steps without a pose, latency percentiles) and
+# each instance's CPU share (CPU seconds per wall second) and resident memory,
+# then one line comparing them. Fusions on CPU 0, the load generator on CPU 1.
+# usage: run_scale_out_bench.sh BUILD_BIN_DIR [WEARERS] [SECONDS]
+set -euo pipefail
+bin=$(realpath "$1")
+export bin wearers=${2:-500} seconds=${3:-60}
+export FASTRTPS_DEFAULT_PROFILES_FILE=$(realpath "$(dirname "$0")/../../deploy/dds/loopback.xml")
+unshare -n bash -c '
+set -euo pipefail
+ip link set lo up
+start="--set start.lat_deg=37.6195 --set start.lon_deg=127.0586 --set start.height_m=50 --set start.heading_deg=5"
+cpu_s() { awk -v hz=$(getconf CLK_TCK) "{ print (\$14 + \$15) / hz }" /proc/$1/stat; }
+rss_mb() { awk "/^VmRSS/ { print \$2 / 1024 }" /proc/$1/status; }
+run() {  # run NAME INSTANCE_IDS...: one measured run with that many fusion instances
+  local name=$1; shift
+  local pids=() ids=("$@")
+  for id in "${ids[@]}"; do
+    if [ "$id" = alone ]; then
+      taskset -c 0 "$bin/wns-fusion" $start --log-level warn & pids+=($!)
+    else
+      taskset -c 0 "$bin/wns-fusion" $start --log-level warn --set fusion.instance_id=$id & pids+=($!)
+    fi
+  done
+  sleep 3
+  local before=() i
+  for i in "${!pids[@]}"; do before[$i]=$(cpu_s ${pids[$i]}); done
+  local t0=$(date +%s.%N)
+  local result
+  result=$(taskset -c 1 "$bin/bench_pipeline" measure --target fusion --wearers "$wearers" --seconds "$seconds")
+  local t1=$(date +%s.%N)
+  local shares="" rss=""
+  for i in "${!pids[@]}"; do
+    shares+="${shares:+, }$(echo "$(cpu_s ${pids[$i]}) ${before[$i]} $t0 $t1" | awk "{ printf \"%.3f\", (\$1 - \$2) / (\$4 - \$3) }")"
+    rss+="${rss:+, }$(rss_mb ${pids[$i]})"
+  done
+  for p in "${pids[@]}"; do kill $p; done
+  wait "${pids[@]}" || true
+  echo "{\"run\": \"$name\", \"instances\": ${#pids[@]}, \"cpu_share\": [$shares], \"rss_mb\": [$rss], \"pipeline\": $result}"
+}
+single=$(run alone alone)
+echo "$single"
+shared=$(run shared fusion-1 fusion-2)
+echo "$shared"
+python3 -c "
+import json, sys
+a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+one, two = a[\"cpu_share\"][0], b[\"cpu_share\"]
+print(json.dumps({\"wearers\": a[\"pipeline\"][\"wearers\"], \"alone_cpu\": one, \"shared_cpu_per_instance\": two,
+                  \"busiest_instance_vs_alone\": round(max(two) / one, 3), \"sum_vs_alone\": round(sum(two) / one, 3),
+                  \"lost_alone\": a[\"pipeline\"][\"lost\"], \"lost_shared\": b[\"pipeline\"][\"lost\"],
+                  \"p99_ms_alone\": a[\"pipeline\"][\"latency_ms_p99\"], \"p99_ms_shared\": b[\"pipeline\"][\"latency_ms_p99\"]}))
+" "$single" "$shared"
+'
