@@ -66,6 +66,9 @@ wait "$PID_fb" || fail "fusion-2 failed"
 wait "$PID_echo" || true
 grep "instances alive" "$WORK/fa.log" "$WORK/fb.log" | sed 's/^.*wns-fusion info: /  /'
 tail -n 1 "$WORK/fb.log"
+grep -q "no input since an instance went silent" "$WORK/fb.log" || fail "fusion-2, cut off, did not wait for input"
+early=$(awk -v k="$KILL" '$1 < k && /instances alive/ && !/took 0,/' "$WORK/fb.log")
+[ -z "$early" ] || fail "fusion-2 took wearers over before fusion-1 was killed: $early"
 
 python3 - "$WORK/echo.out" "$CUT" "$HEAL" "$KILL" "$BOUND_S" <<'PY' || fail "pose streams"
 import collections, json, sys
