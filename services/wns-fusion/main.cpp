@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -153,6 +154,13 @@ class FusionNode {
     return s;
   }
 
+  // The time of this input, and when input came again after a pause of half a member timeout.
+  void note_input() {
+    const double now = now_s();
+    if (now - last_input_s_ > share_.member_timeout_s / 2) input_resumed_s_ = now;
+    last_input_s_ = now;
+  }
+
   double now_s() const { return std::chrono::duration<double>(clock_type::now() - started_).count(); }
 
   // Heartbeats and checkpoints of the other instances, then the ownership
@@ -188,11 +196,15 @@ class FusionNode {
     if (now < share_.member_timeout_s) return;  // still listening for the others
     if (!settled_) reassign_pending_ = true;
     // An instance that went silent is taken over only once input has come
-    // here after its last heartbeat (two heartbeat periods later): else this
-    // instance may be the one whose link is cut, and would run every wearer
-    // with nothing to run it on.
+    // here after its last heartbeat (two heartbeat periods later), and, when
+    // the input itself had stopped meanwhile, has come again for a member
+    // timeout: else this instance may be the one whose link was cut, and
+    // would run every wearer on a held-back burst before hearing the others.
     const double dropped_s = membership_->dropped_heard_s();
-    const bool proof = last_input_s_ > dropped_s + 2.0 * share_.heartbeat_period_s;
+    const double after_s = dropped_s + 2.0 * share_.heartbeat_period_s;
+    const bool proof = dropped_s == -std::numeric_limits<double>::infinity() ||
+                       (last_input_s_ > after_s &&
+                        (input_resumed_s_ <= after_s || now - input_resumed_s_ >= share_.member_timeout_s));
     if (reassign_pending_ && !proof && !deferral_logged_) {
       log_warn("no input since an instance went silent: its wearers are taken over once input comes");
       deferral_logged_ = true;
@@ -254,7 +266,7 @@ class FusionNode {
         continue;
       }
       ++counters_.steps;
-      last_input_s_ = now_s();
+      note_input();
       week_[id] = m.gps_week();
       step_instances_[info.instance_handle] = id;
       publish(engine_.add_step(id, s));
@@ -276,7 +288,7 @@ class FusionNode {
         continue;
       }
       ++counters_.epochs;
-      last_input_s_ = now_s();
+      note_input();
       week_[id] = m.gps_week();
       epoch_instances_[info.instance_handle] = id;
       publish(engine_.add_epoch(id, e));
@@ -308,7 +320,7 @@ class FusionNode {
     const auto it = instances.find(st.last_instance_handle);
     const std::string id = it == instances.end() ? std::string("an unknown wearer") : it->second;
     const std::string why = "deadline missed: no " + what + " for " + std::to_string(period_s).substr(0, 4) + " s";
-    engine_.warn(id, why);
+    engine_.warn_missing(id, what == "step", why);
     log_warn(id + ": " + why + " (" + std::to_string(st.total_count) + " misses on this topic)");
   }
 
@@ -352,6 +364,7 @@ class FusionNode {
   bool reassign_pending_ = false;
   bool deferral_logged_ = false;
   double last_input_s_ = -1e300;  ///< now_s() of the latest step or epoch taken
+  double input_resumed_s_ = -1e300;  ///< now_s() when input came after a pause
   static constexpr std::size_t kSlices = 10;
   std::size_t slice_ = 0;
 };

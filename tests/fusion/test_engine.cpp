@@ -139,3 +139,28 @@ TEST(FusionEngine, WithoutAStartPointAWearerWaitsForAFix) {
   EXPECT_FALSE(engine.add_step("w-000", w.data.steps[2]).empty());
   EXPECT_TRUE(engine.find("w-000")->initialized());
 }
+
+TEST(FusionEngine, AMissingInputIsInTheStatusUntilItComesAgain) {
+  Walk w = paper_b();
+  fusion::Engine engine(w.options);
+  const sim::RunData& d = w.data;
+  std::size_t j = 0;
+  std::size_t k = 0;
+  for (; k < 100; ++k) {
+    for (; j < d.epochs.size() && d.epochs[j].t_s <= d.steps[k].t_s; ++j) engine.add_epoch("w-000", d.epochs[j]);
+    engine.add_step("w-000", d.steps[k]);
+  }
+  const std::string why = "deadline missed: no step for 2.00 s";
+  EXPECT_FALSE(engine.warn_missing("nobody", true, why));
+  EXPECT_TRUE(engine.warn_missing("w-000", true, why));
+  // The walker's steps stop, its epochs go on: the filter's own warnings
+  // (epochs applied standing) come after, and the status still names the gap.
+  for (int n = 0; n < 10 && j < d.epochs.size(); ++n, ++j) engine.add_epoch("w-000", d.epochs[j]);
+  EXPECT_EQ(engine.status().front().last_warning, why);
+  EXPECT_EQ(engine.status().front().last_warning, why);  // not only in one status
+  for (; k < d.steps.size() && d.steps[k].t_s <= d.epochs[j - 1].t_s; ++k) {
+  }
+  ASSERT_LT(k, d.steps.size());
+  engine.add_step("w-000", d.steps[k]);
+  EXPECT_NE(engine.status().front().last_warning, why);
+}

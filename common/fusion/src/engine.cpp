@@ -72,7 +72,12 @@ std::vector<Input> Wearer::inputs_after_checkpoint() const {
   return out;
 }
 
+void Wearer::warn_missing(bool steps, const std::string& why) {
+  (steps ? missing_steps_ : missing_epochs_) = why;
+}
+
 std::vector<Pose> Wearer::add_step(const nav::StepEvent& step) {
+  missing_steps_.clear();
   Input in;
   in.t_s = step.t_s;
   in.is_step = true;
@@ -92,6 +97,7 @@ std::vector<Pose> Wearer::add_step(const nav::StepEvent& step) {
 }
 
 std::vector<Pose> Wearer::add_epoch(const nav::GnssEpoch& epoch) {
+  missing_epochs_.clear();
   if (!std::isfinite(epoch.t_s)) {
     ++counters_.epochs_rejected;
     counters_.last_warning = "epoch with a non-finite time rejected";
@@ -242,6 +248,8 @@ void Wearer::reject(bool is_step, const std::string& why) {
 
 Status Wearer::status() {
   Status s = counters_;
+  if (!missing_epochs_.empty()) s.last_warning = missing_epochs_;
+  if (!missing_steps_.empty()) s.last_warning = missing_steps_;
   s.t_s = latest_t_s_;
   s.mode = mode();
   s.last_gnss_t_s = last_applied_epoch_t_s_;
@@ -407,10 +415,10 @@ void Engine::reject(const std::string& device_id, bool is_step, const std::strin
   if (Wearer* w = wearer(device_id)) w->reject(is_step, why);
 }
 
-bool Engine::warn(const std::string& device_id, const std::string& why) {
+bool Engine::warn_missing(const std::string& device_id, bool steps, const std::string& why) {
   auto it = wearers_.find(device_id);
   if (it == wearers_.end()) return false;
-  it->second->warn(why);
+  it->second->warn_missing(steps, why);
   return true;
 }
 

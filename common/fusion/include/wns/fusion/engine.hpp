@@ -116,8 +116,10 @@ class Wearer {
   Status status();
   /// Counts an input that did not even convert (malformed), with why.
   void reject(bool is_step, const std::string& why);
-  /// A warning about the wearer's inputs (a missed deadline), shown in its status.
-  void warn(const std::string& why) { counters_.last_warning = why; }
+  /// A warning that one of the wearer's inputs is missing (a missed
+  /// deadline): its status says so, before any other warning, until that
+  /// input comes again.
+  void warn_missing(bool steps, const std::string& why);
 
   bool initialized() const { return filter_ != nullptr; }
   const nav::WnsGpsFilter* filter() const { return filter_.get(); }
@@ -155,6 +157,8 @@ class Wearer {
   std::optional<Checkpoint> checkpoint_;
   bool checkpoint_new_ = false;
   std::vector<Input> since_checkpoint_;  ///< epochs processed after the checkpoint's step
+  std::string missing_steps_;   ///< why steps are missing, until the next one
+  std::string missing_epochs_;  ///< why epochs are missing, until the next one
 };
 
 /// Which wearers this instance runs (the others it keeps on standby).
@@ -192,8 +196,8 @@ class Engine {
   /// statuses can go out spread over the period rather than in one burst.
   std::vector<Status> status(std::size_t slice, std::size_t slices);
   void reject(const std::string& device_id, bool is_step, const std::string& why);
-  /// Sets a known wearer's last warning; false when the wearer is unknown.
-  bool warn(const std::string& device_id, const std::string& why);
+  /// Wearer::warn_missing of a known wearer; false when the wearer is unknown.
+  bool warn_missing(const std::string& device_id, bool steps, const std::string& why);
   std::size_t wearers() const { return wearers_.size(); }
   const Wearer* find(const std::string& device_id) const;
   /// Inputs refused because max_wearers was reached.
