@@ -14,7 +14,7 @@ command -v tcpdump > /dev/null || fail "tcpdump is missing (deploy/install-deps.
 udp_only() { sed '/<userTransports>/,/<\/userTransports>/{/<transport_id>shm/d}' "$1" > "$2"; }
 udp_only "$REPO/deploy/dds/loopback.xml" "$WORK/loopback-udp.xml"
 udp_only "$PKI/secure-profiles.xml" "$WORK/secure-udp.xml"
-grep -q shm_secure "$WORK/secure-udp.xml" && ! sed -n '/<userTransports>/,/<\/userTransports>/p' "$WORK/secure-udp.xml" | grep -q shm \
+grep -q shm_secure "$WORK/secure-udp.xml" && ! sed -n '/<userTransports>/,/<\/userTransports>/p' "$WORK/secure-udp.xml" | grep -c shm > /dev/null \
   || fail "the UDP-only variant still lists shared memory"
 markers=(wearer-000 'wns::msg::NavPose')
 count() { { grep -a -o -F -- "$1" "$2" || true; } | wc -l; }  # count TEXT FILE: occurrences

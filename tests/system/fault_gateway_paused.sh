@@ -26,7 +26,7 @@ misses=$(grep -c "deadline missed: no step" "$WORK/fusion.log" || true)
 named=$(sed -n 's/.*warn: \([^:]*\): deadline missed: no step.*/\1/p' "$WORK/fusion.log" | sort -u | wc -l)
 echo "fusion log: $misses step deadline warnings naming $named wearers"
 [ "$named" -eq 2 ] || fail "the paused gateway's deadline was reported for $named of 2 wearers"
-grep '"status": true' "$WORK/echo.out" | grep -q 'deadline missed: no step' ||
+grep '"status": true' "$WORK/echo.out" | grep -c 'deadline missed: no step' > /dev/null ||
   fail "no status carried the missed deadline"
 for d in $(sed -n 's/.*"device_id": "\([^"]*\)", "gps_week".*/\1/p' "$WORK/echo.out" | sort -u); do
   n=$(sed -n "s/.*\"device_id\": \"$d\", \"gps_week\".*\"step\": \([0-9]*\),.*/\1/p" "$WORK/echo.out" | sort -nu | wc -l)

@@ -62,7 +62,7 @@ cat "$WORK/rec.log"
 [ "$rec_status" -eq 1 ] || fail "a recorder that dropped samples exited with $rec_status, not 1"
 
 # The failure: named file, the reason, the file left readable.
-grep "writing the recording failed" "$WORK/rec.log" | grep -q "$DISK/rec.mcap.part: No space left on device" ||
+grep "writing the recording failed" "$WORK/rec.log" | grep -c "$DISK/rec.mcap.part: No space left on device" > /dev/null ||
   fail "the error does not name the file and the full disk"
 failed_at=$(awk '/writing the recording failed/ { print $1; exit }' "$WORK/rec.log")
 grep -q "STATUS=not recording: .*No space left on device" "$WORK/notify.txt" || fail "systemd was not told: $(cat "$WORK/notify.txt")"

@@ -27,7 +27,7 @@ wait "$PID_echo" || true
 
 named=$(sed -n 's/.*warn: \([^:]*\): deadline missed: no step.*/\1/p' "$WORK/fusion.log" | sort -u | wc -l)
 [ "$named" -eq 2 ] || fail "the step deadline was reported for $named of 2 wearers"
-grep '"status": true' "$WORK/echo.out" | grep -q 'deadline missed: no step' || fail "no status carried the missed deadline"
+grep '"status": true' "$WORK/echo.out" | grep -c 'deadline missed: no step' > /dev/null || fail "no status carried the missed deadline"
 # Not asserted: the 3 s liveliness lease does not show the killed writer lost
 # within the run (the fusion logs "sensor gateway alive (alive writers: 2)"
 # when the second one comes); the deadline is what reports the outage.
