@@ -47,6 +47,9 @@ void add_keys(Config& c) {
                "a sharing instance not heard for this long is gone: its wearers are taken over");
   c.add_int("fusion.standby_capacity", 256, 1, 100000, "",
             "inputs held per wearer another instance runs, since its last checkpoint");
+  c.add_int("fusion.checkpoint_every_steps", 1, 1, 1000, "",
+            "a sharing instance checkpoints a wearer after every this many steps (a takeover publishes the steps "
+            "after the last checkpoint again)");
   c.add_double("run.exit_after_idle_s", 0.0, 0.0, 86400.0, "s",
                "leave after this long without input once input has come (0: run until a signal)");
 }
@@ -103,6 +106,7 @@ fusion::EngineOptions engine_options(const Config& c) {
   o.max_wearers = static_cast<std::size_t>(c.get_int("fusion.max_wearers"));
   o.standby_capacity = static_cast<std::size_t>(c.get_int("fusion.standby_capacity"));
   o.checkpoints = !c.get_string("fusion.instance_id").empty();
+  o.checkpoint_every_steps = static_cast<std::uint64_t>(c.get_int("fusion.checkpoint_every_steps"));
   const std::vector<std::string> errors = fusion::validate(o);
   if (!errors.empty()) throw ConfigError("filter options: " + errors.front());
   return o;

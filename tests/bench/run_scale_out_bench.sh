@@ -3,7 +3,8 @@
 # wearers (steps at 2 Hz, 1 Hz epochs of 8 satellites) for SECONDS, first
 # through one wns-fusion alone (the baseline), then through two instances
 # sharing the wearers (fusion.instance_id set: heartbeats, a checkpoint after
-# every step, standby inputs). Prints one JSON line per run with the
+# every step, standby inputs), then the same with a checkpoint after every
+# 10th step (fusion.checkpoint_every_steps). Prints one JSON line per run with the
 # pipeline's figures (lost = steps without a pose, latency percentiles) and
 # each instance's CPU share (CPU seconds per wall second) and resident memory,
 # then one line comparing them. Fusions on CPU 0, the load generator on CPU 1.
@@ -18,14 +19,15 @@ ip link set lo up
 start="--set start.lat_deg=37.6195 --set start.lon_deg=127.0586 --set start.height_m=50 --set start.heading_deg=5"
 cpu_s() { awk -v hz=$(getconf CLK_TCK) "{ print (\$14 + \$15) / hz }" /proc/$1/stat; }
 rss_mb() { awk "/^VmRSS/ { print \$2 / 1024 }" /proc/$1/status; }
-run() {  # run NAME INSTANCE_IDS...: one measured run with that many fusion instances
-  local name=$1; shift
+run() {  # run NAME CHECKPOINT_EVERY INSTANCE_IDS...: one measured run with that many fusion instances
+  local name=$1 every=$2; shift 2
   local pids=() ids=("$@")
   for id in "${ids[@]}"; do
     if [ "$id" = alone ]; then
-      taskset -c 0 "$bin/wns-fusion" $start --log-level warn & pids+=($!)
+      taskset -c 0 "$bin/wns-fusion" $start --log-level error & pids+=($!)
     else
-      taskset -c 0 "$bin/wns-fusion" $start --log-level warn --set fusion.instance_id=$id & pids+=($!)
+      taskset -c 0 "$bin/wns-fusion" $start --log-level error --set fusion.instance_id=$id \
+        --set fusion.checkpoint_every_steps=$every & pids+=($!)
     fi
   done
   sleep 3
@@ -44,17 +46,21 @@ run() {  # run NAME INSTANCE_IDS...: one measured run with that many fusion inst
   wait "${pids[@]}" || true
   echo "{\"run\": \"$name\", \"instances\": ${#pids[@]}, \"cpu_share\": [$shares], \"rss_mb\": [$rss], \"pipeline\": $result}"
 }
-single=$(run alone alone)
+single=$(run alone 1 alone)
 echo "$single"
-shared=$(run shared fusion-1 fusion-2)
+shared=$(run shared 1 fusion-1 fusion-2)
 echo "$shared"
+sparse=$(run shared_checkpoint_every_10 10 fusion-1 fusion-2)
+echo "$sparse"
 python3 -c "
 import json, sys
-a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
-one, two = a[\"cpu_share\"][0], b[\"cpu_share\"]
-print(json.dumps({\"wearers\": a[\"pipeline\"][\"wearers\"], \"alone_cpu\": one, \"shared_cpu_per_instance\": two,
-                  \"busiest_instance_vs_alone\": round(max(two) / one, 3), \"sum_vs_alone\": round(sum(two) / one, 3),
-                  \"lost_alone\": a[\"pipeline\"][\"lost\"], \"lost_shared\": b[\"pipeline\"][\"lost\"],
-                  \"p99_ms_alone\": a[\"pipeline\"][\"latency_ms_p99\"], \"p99_ms_shared\": b[\"pipeline\"][\"latency_ms_p99\"]}))
-" "$single" "$shared"
+a = json.loads(sys.argv[1])
+one = a[\"cpu_share\"][0]
+for b in map(json.loads, sys.argv[2:]):
+    two = b[\"cpu_share\"]
+    print(json.dumps({\"run\": b[\"run\"], \"wearers\": a[\"pipeline\"][\"wearers\"], \"alone_cpu\": one,
+                      \"shared_cpu_per_instance\": two, \"busiest_instance_vs_alone\": round(max(two) / one, 3),
+                      \"sum_vs_alone\": round(sum(two) / one, 3), \"lost_alone\": a[\"pipeline\"][\"lost\"],
+                      \"lost_shared\": b[\"pipeline\"][\"lost\"]}))
+" "$single" "$shared" "$sparse"
 '

@@ -159,6 +159,19 @@ TEST(FusionHandover, LostCheckpointsAreMadeUpFromTheHeldInputs) {
   EXPECT_LE(worst, 1e-9);
 }
 
+TEST(FusionHandover, SparseCheckpointsAreMadeUpFromTheHeldSteps) {
+  Walk w = paper_b(0.0);
+  w.options.checkpoint_every_steps = 10;
+  const PoseMap ref = reference(w);
+  PoseMap owner;
+  // Up to 9 steps after the last checkpoint: the standby runs them again from the inputs it held.
+  const PoseMap all = handover(w, inputs(w.data).size() / 2 + 7, 0, &owner);
+  ASSERT_EQ(all.size(), 500u);
+  double worst = 0.0;
+  for (const auto& [k, p] : all) worst = std::max(worst, difference(p, ref.at(k)));
+  EXPECT_LE(worst, 1e-9);
+}
+
 TEST(FusionHandover, AReleasedWearerIsHandedOverWhole) {
   const Walk w = paper_b(0.0);
   const PoseMap ref = reference(w);

@@ -22,6 +22,7 @@ std::vector<std::string> validate(const EngineOptions& o) {
   if (!(o.dead_reckoning_after_s > 0.0)) errors.push_back("dead_reckoning_after_s must be > 0");
   if (o.max_wearers < 1) errors.push_back("max_wearers must be at least 1");
   if (o.standby_capacity < 1) errors.push_back("standby_capacity must be at least 1");
+  if (o.checkpoint_every_steps < 1) errors.push_back("checkpoint_every_steps must be at least 1");
   return errors;
 }
 
@@ -209,7 +210,13 @@ void Wearer::process(const Input& in, std::vector<Pose>& out) {
   p.satellites_rejected = last_rejected_;
   p.mode = mode();
   out.push_back(std::move(p));
-  if (options_.checkpoints) make_checkpoint(in.step.index);
+  if (options_.checkpoints) {
+    if (counters_.steps % options_.checkpoint_every_steps == 0) {
+      make_checkpoint(in.step.index);
+    } else if (since_checkpoint_.size() < options_.standby_capacity) {
+      since_checkpoint_.push_back(in);
+    }
+  }
 }
 
 void Wearer::make_checkpoint(std::uint64_t step_index) {

@@ -39,8 +39,11 @@ struct EngineOptions {
   /// Inputs held per wearer another instance owns, since its last checkpoint;
   /// beyond it the oldest is dropped (and counted).
   std::size_t standby_capacity = 256;
-  /// Keep a checkpoint after every step (for fusion instances that share wearers).
+  /// Keep checkpoints (for fusion instances that share wearers), after every
+  /// checkpoint_every_steps-th step: fewer checkpoints to send, but a
+  /// takeover runs (and publishes) again the steps after the last one.
   bool checkpoints = false;
+  std::uint64_t checkpoint_every_steps = 1;
 };
 std::vector<std::string> validate(const EngineOptions& o);
 
@@ -156,7 +159,7 @@ class Wearer {
   double nis_dof_ = 0.0;
   std::optional<Checkpoint> checkpoint_;
   bool checkpoint_new_ = false;
-  std::vector<Input> since_checkpoint_;  ///< epochs processed after the checkpoint's step
+  std::vector<Input> since_checkpoint_;  ///< inputs processed after the checkpoint's step
   std::string missing_steps_;   ///< why steps are missing, until the next one
   std::string missing_epochs_;  ///< why epochs are missing, until the next one
 };
