@@ -1,3 +1,7 @@
 add_executable(test_fusion test_engine.cpp test_handover.cpp)
 target_link_libraries(test_fusion PRIVATE wns_fusion wns_sim wns_test_support wns_warnings)
 gtest_discover_tests(test_fusion)
+
+add_executable(test_checkpoint_msg test_checkpoint_msg.cpp)
+target_link_libraries(test_checkpoint_msg PRIVATE wns_dds wns_fusion wns_sim wns_test_support wns_warnings)
+gtest_discover_tests(test_checkpoint_msg)

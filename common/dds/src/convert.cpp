@@ -142,6 +142,21 @@ std::string from_msg(const msg::GnssEpoch& m, nav::GnssEpoch& out) {
   return "";
 }
 
+namespace {
+
+// The IDL carries matrices row major.
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMajorMap = Eigen::Map<RowMajor>;
+using ConstRowMajorMap = Eigen::Map<const RowMajor>;
+
+std::vector<double> row_major(const Eigen::MatrixXd& a) {
+  std::vector<double> out(static_cast<std::size_t>(a.size()));
+  RowMajorMap(out.data(), a.rows(), a.cols()) = a;
+  return out;
+}
+
+}  // namespace
+
 bool to_msg(const std::string& instance_id, int gps_week, const fusion::Checkpoint& c, msg::FusionCheckpoint& m,
             std::string* problem) {
   const nav::FilterSnapshot& f = c.filter;
@@ -171,25 +186,17 @@ bool to_msg(const std::string& instance_id, int gps_week, const fusion::Checkpoi
   m.step_length_m(x.step_length_m);
   m.step_frequency_hz(x.step_frequency_hz);
   m.step_duration_s(x.step_duration_s);
-  for (int i = 0; i < nav::kStateSize; ++i) {
-    for (int j = 0; j < nav::kStateSize; ++j) m.covariance()[i * nav::kStateSize + j] = f.covariance(i, j);
-  }
+  RowMajorMap(m.covariance().data(), nav::kStateSize, nav::kStateSize) = f.covariance;
   m.multipath_keys().assign(f.multipath_keys.begin(), f.multipath_keys.end());
   m.multipath_m().assign(f.multipath_m.data(), f.multipath_m.data() + f.multipath_m.size());
-  m.multipath_cross().clear();
-  for (Eigen::Index i = 0; i < f.multipath_cross.rows(); ++i) {
-    for (Eigen::Index j = 0; j < f.multipath_cross.cols(); ++j) m.multipath_cross().push_back(f.multipath_cross(i, j));
-  }
-  m.multipath_cov().clear();
-  for (Eigen::Index i = 0; i < f.multipath_cov.rows(); ++i) {
-    for (Eigen::Index j = 0; j < f.multipath_cov.cols(); ++j) m.multipath_cov().push_back(f.multipath_cov(i, j));
-  }
-  m.steps(c.steps);
-  m.epochs(c.epochs);
-  m.measurements_used(c.measurements_used);
-  m.measurements_rejected(c.measurements_rejected);
-  m.steps_rejected(c.steps_rejected);
-  m.epochs_rejected(c.epochs_rejected);
+  m.multipath_cross() = row_major(f.multipath_cross);
+  m.multipath_cov() = row_major(f.multipath_cov);
+  m.steps(c.counters.steps);
+  m.epochs(c.counters.epochs);
+  m.measurements_used(c.counters.measurements_used);
+  m.measurements_rejected(c.counters.measurements_rejected);
+  m.steps_rejected(c.counters.steps_rejected);
+  m.epochs_rejected(c.counters.epochs_rejected);
   m.last_applied_epoch_t_s(c.last_applied_epoch_t_s);
   m.latest_t_s(c.latest_t_s);
   m.last_used(static_cast<std::uint16_t>(c.last_used));
@@ -220,26 +227,18 @@ std::string from_msg(const msg::FusionCheckpoint& m, fusion::Checkpoint& c) {
   x.step_length_m = m.step_length_m();
   x.step_frequency_hz = m.step_frequency_hz();
   x.step_duration_s = m.step_duration_s();
-  for (int i = 0; i < nav::kStateSize; ++i) {
-    for (int j = 0; j < nav::kStateSize; ++j) f.covariance(i, j) = m.covariance()[i * nav::kStateSize + j];
-  }
+  f.covariance = ConstRowMajorMap(m.covariance().data(), nav::kStateSize, nav::kStateSize);
   const auto kk = static_cast<Eigen::Index>(k);
   f.multipath_keys.assign(m.multipath_keys().begin(), m.multipath_keys().end());
   f.multipath_m = Eigen::Map<const Eigen::VectorXd>(m.multipath_m().data(), kk);
-  f.multipath_cross = Eigen::MatrixXd(kk > 0 ? nav::kStateSize : 0, kk);
-  f.multipath_cov = Eigen::MatrixXd(kk, kk);
-  for (Eigen::Index i = 0; i < f.multipath_cross.rows(); ++i) {
-    for (Eigen::Index j = 0; j < kk; ++j) f.multipath_cross(i, j) = m.multipath_cross()[i * kk + j];
-  }
-  for (Eigen::Index i = 0; i < kk; ++i) {
-    for (Eigen::Index j = 0; j < kk; ++j) f.multipath_cov(i, j) = m.multipath_cov()[i * kk + j];
-  }
-  c.steps = m.steps();
-  c.epochs = m.epochs();
-  c.measurements_used = m.measurements_used();
-  c.measurements_rejected = m.measurements_rejected();
-  c.steps_rejected = m.steps_rejected();
-  c.epochs_rejected = m.epochs_rejected();
+  f.multipath_cross = ConstRowMajorMap(m.multipath_cross().data(), kk > 0 ? nav::kStateSize : 0, kk);
+  f.multipath_cov = ConstRowMajorMap(m.multipath_cov().data(), kk, kk);
+  c.counters.steps = m.steps();
+  c.counters.epochs = m.epochs();
+  c.counters.measurements_used = m.measurements_used();
+  c.counters.measurements_rejected = m.measurements_rejected();
+  c.counters.steps_rejected = m.steps_rejected();
+  c.counters.epochs_rejected = m.epochs_rejected();
   c.last_applied_epoch_t_s = m.last_applied_epoch_t_s();
   c.latest_t_s = m.latest_t_s();
   c.last_used = m.last_used();

@@ -53,12 +53,12 @@ Wearer::Wearer(const Checkpoint& c, const EngineOptions& options)
       last_rejected_(c.last_rejected),
       checkpoint_(c) {
   counters_.device_id = device_id_;
-  counters_.steps = c.steps;
-  counters_.epochs = c.epochs;
-  counters_.measurements_used = c.measurements_used;
-  counters_.measurements_rejected = c.measurements_rejected;
-  counters_.steps_rejected = c.steps_rejected;
-  counters_.epochs_rejected = c.epochs_rejected;
+  counters_.steps = c.counters.steps;
+  counters_.epochs = c.counters.epochs;
+  counters_.measurements_used = c.counters.measurements_used;
+  counters_.measurements_rejected = c.counters.measurements_rejected;
+  counters_.steps_rejected = c.counters.steps_rejected;
+  counters_.epochs_rejected = c.counters.epochs_rejected;
 }
 
 bool Wearer::take_new_checkpoint() {
@@ -224,12 +224,7 @@ void Wearer::make_checkpoint(std::uint64_t step_index) {
   c.device_id = device_id_;
   c.step_index = step_index;
   c.filter = filter_->snapshot();
-  c.steps = counters_.steps;
-  c.epochs = counters_.epochs;
-  c.measurements_used = counters_.measurements_used;
-  c.measurements_rejected = counters_.measurements_rejected;
-  c.steps_rejected = counters_.steps_rejected;
-  c.epochs_rejected = counters_.epochs_rejected;
+  c.counters = counters_;
   c.last_applied_epoch_t_s = last_applied_epoch_t_s_;
   c.latest_t_s = latest_t_s_;
   c.last_used = last_used_;
@@ -295,7 +290,10 @@ std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::Step
     return {};
   }
   Wearer* w = wearer(device_id);
-  return w ? w->add_step(step) : std::vector<Pose>{};
+  if (!w) return {};
+  std::vector<Pose> poses = w->add_step(step);
+  note_checkpoint(device_id, *w);
+  return poses;
 }
 
 std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch) {
@@ -307,52 +305,60 @@ std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::Gns
     return {};
   }
   Wearer* w = wearer(device_id);
-  return w ? w->add_epoch(epoch) : std::vector<Pose>{};
+  if (!w) return {};
+  std::vector<Pose> poses = w->add_epoch(epoch);
+  note_checkpoint(device_id, *w);
+  return poses;
+}
+
+Engine::Standby* Engine::standby(const std::string& device_id) {
+  auto it = standby_.find(device_id);
+  if (it != standby_.end()) return &it->second;
+  if (wearers_.size() + standby_.size() >= options_.max_wearers) {
+    ++refused_;
+    return nullptr;
+  }
+  return &standby_.emplace(device_id, Standby{}).first->second;
+}
+
+void Engine::note_checkpoint(const std::string& device_id, Wearer& w) {
+  if (w.take_new_checkpoint()) new_checkpoints_.push_back(device_id);
 }
 
 void Engine::hold(const std::string& device_id, Input input) {
-  auto it = standby_.find(device_id);
-  if (it == standby_.end()) {
-    if (wearers_.size() + standby_.size() >= options_.max_wearers) {
-      ++refused_;
-      return;
-    }
-    it = standby_.emplace(device_id, Standby{}).first;
-  }
-  Standby& sb = it->second;
+  Standby* sb = standby(device_id);
+  if (!sb) return;
   // Already inside the owner's checkpoint: not needed for a takeover.
-  if (sb.checkpoint && input.t_s <= sb.checkpoint->t_s()) return;
-  sb.inputs.push_back(std::move(input));
-  if (sb.inputs.size() > options_.standby_capacity) {
-    sb.inputs.pop_front();
+  if (sb->checkpoint && input.t_s <= sb->checkpoint->t_s()) return;
+  sb->inputs.push_back(std::move(input));
+  if (sb->inputs.size() > options_.standby_capacity) {
+    sb->inputs.pop_front();
     ++standby_dropped_;
   }
 }
 
 bool Engine::add_checkpoint(const Checkpoint& checkpoint) {
   if (!owns_ || owns_(checkpoint.device_id) || wearers_.count(checkpoint.device_id) > 0) return false;
-  auto it = standby_.find(checkpoint.device_id);
-  if (it == standby_.end()) {
-    if (wearers_.size() + standby_.size() >= options_.max_wearers) {
-      ++refused_;
-      return false;
-    }
-    it = standby_.emplace(checkpoint.device_id, Standby{}).first;
-  }
-  Standby& sb = it->second;
-  if (sb.checkpoint && checkpoint.step_index <= sb.checkpoint->step_index) return false;
-  sb.checkpoint = checkpoint;
+  Standby* sb = standby(checkpoint.device_id);
+  if (!sb || (sb->checkpoint && checkpoint.step_index <= sb->checkpoint->step_index)) return false;
+  sb->checkpoint = checkpoint;
   const double cut = checkpoint.t_s();
-  sb.inputs.erase(std::remove_if(sb.inputs.begin(), sb.inputs.end(), [cut](const Input& in) { return in.t_s <= cut; }),
-                  sb.inputs.end());
+  sb->inputs.erase(
+      std::remove_if(sb->inputs.begin(), sb->inputs.end(), [cut](const Input& in) { return in.t_s <= cut; }),
+      sb->inputs.end());
   return true;
 }
 
 std::vector<Checkpoint> Engine::take_checkpoints() {
+  // Only the wearers whose inputs made one: not a pass over every wearer per call.
+  std::sort(new_checkpoints_.begin(), new_checkpoints_.end());
+  new_checkpoints_.erase(std::unique(new_checkpoints_.begin(), new_checkpoints_.end()), new_checkpoints_.end());
   std::vector<Checkpoint> out;
-  for (auto& [id, w] : wearers_) {
-    if (w->take_new_checkpoint()) out.push_back(*w->checkpoint());
+  for (const std::string& id : new_checkpoints_) {
+    const auto it = wearers_.find(id);  // gone to standby meanwhile: its checkpoint is not this engine's to send
+    if (it != wearers_.end() && it->second->checkpoint()) out.push_back(*it->second->checkpoint());
   }
+  new_checkpoints_.clear();
   return out;
 }
 
@@ -395,6 +401,7 @@ std::vector<Pose> Engine::take_over(const std::string& device_id, Standby standb
     std::vector<Pose> p = in.is_step ? wearer->add_step(in.step) : wearer->add_epoch(in.epoch);
     out.insert(out.end(), p.begin(), p.end());
   }
+  note_checkpoint(device_id, *wearer);
   return out;
 }
 
@@ -403,6 +410,7 @@ std::vector<Pose> Engine::flush() {
   for (auto& [id, w] : wearers_) {
     std::vector<Pose> p = w->flush();
     out.insert(out.end(), p.begin(), p.end());
+    note_checkpoint(id, *w);
   }
   return out;
 }

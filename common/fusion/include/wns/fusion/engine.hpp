@@ -88,12 +88,9 @@ struct Checkpoint {
   std::string device_id;
   std::uint64_t step_index = 0;
   nav::FilterSnapshot filter;
-  std::uint64_t steps = 0;
-  std::uint64_t epochs = 0;
-  std::uint64_t measurements_used = 0;
-  std::uint64_t measurements_rejected = 0;
-  std::uint64_t steps_rejected = 0;
-  std::uint64_t epochs_rejected = 0;
+  /// The wearer's running counts (steps, epochs, measurements used and
+  /// rejected, steps and epochs rejected); its other fields are not carried.
+  Status counters;
   double last_applied_epoch_t_s = -1.0;
   double latest_t_s = 0.0;
   int last_used = 0;
@@ -222,7 +219,12 @@ class Engine {
   EngineOptions options_;
   Ownership owns_;
   std::map<std::string, std::unique_ptr<Wearer>> wearers_;
+  /// Finds or creates a wearer's standby entry; nullptr when max_wearers is reached.
+  Standby* standby(const std::string& device_id);
+  /// Notes the wearer when its last input left a new checkpoint.
+  void note_checkpoint(const std::string& device_id, Wearer& w);
   std::map<std::string, Standby> standby_;
+  std::vector<std::string> new_checkpoints_;  ///< wearers with a checkpoint not yet taken
   std::uint64_t refused_ = 0;
   std::uint64_t standby_dropped_ = 0;
 };
