@@ -111,5 +111,10 @@ if(NOT "export" IN_LIST WNS_EXCLUDE AND TARGET wns_gnss)
   endif()
 endif()
 
+# The offline tools' bad-input tests; last, once every tool's target exists.
+if(WNS_BUILD_TESTS AND NOT "tools" IN_LIST WNS_EXCLUDE)
+  add_subdirectory(tests/tools)
+endif()
+
 # Installation rules and the Debian package (deploy/CMakeLists.txt).
 add_subdirectory(deploy)

@@ -8,7 +8,10 @@ add_library(wns_gnss
   src/rinex_nav.cpp
   src/ephemeris.cpp
   src/corrections.cpp
+  src/signals.cpp
+  src/group_delay.cpp
   src/measurements.cpp
+  src/iono_levelling.cpp
   src/spp_fde.cpp
   src/pos_writer.cpp
   src/sp3.cpp
@@ -24,6 +27,7 @@ add_library(wns_gnss
   src/pos_reader.cpp
   src/iono_dual_frequency.cpp
   src/filter_epoch.cpp
+  src/log_epochs.cpp
   src/gnss_filter_run.cpp
   src/android_raw.cpp)
 target_include_directories(wns_gnss PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

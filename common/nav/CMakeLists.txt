@@ -7,6 +7,7 @@ add_library(wns_nav
   src/measurement_model.cpp
   src/mechanization.cpp
   src/range_model.cpp
+  src/point_solver.cpp
   src/spp.cpp)
 target_include_directories(wns_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_nav PUBLIC Eigen3::Eigen PRIVATE GeographicLib::GeographicLib wns_warnings)

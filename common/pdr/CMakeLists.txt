@@ -20,4 +20,5 @@ add_library(wns_pdr_io
   src/io/imu_readers.cpp
   src/io/network_json.cpp)
 target_include_directories(wns_pdr_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(wns_pdr_io PUBLIC wns_pdr PRIVATE nlohmann_json::nlohmann_json wns_warnings)
+# Unix time to GPS time through common/gnss gnss_time (its leap second table).
+target_link_libraries(wns_pdr_io PUBLIC wns_pdr PRIVATE wns_gnss nlohmann_json::nlohmann_json wns_warnings)

@@ -46,6 +46,7 @@ struct Counters {
   std::uint64_t checkpoints_sent = 0;
   std::uint64_t checkpoints_rejected = 0;
   std::uint64_t taken_over = 0;
+  std::uint64_t week_mismatches = 0;  ///< steps of another GPS week than their wearer's epochs
 };
 
 using clock_type = std::chrono::steady_clock;
@@ -145,6 +146,8 @@ class FusionNode {
     std::string s = "steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
                     ", rejected samples " + std::to_string(counters_.rejected) + ", poses " +
                     std::to_string(counters_.poses) + ", wearers " + std::to_string(engine_.wearers());
+    if (counters_.week_mismatches > 0) s += ", steps of another week than their epochs " +
+                                            std::to_string(counters_.week_mismatches);
     if (membership_) {
       s += ", on standby " + std::to_string(engine_.standby_wearers()) + ", taken over " +
            std::to_string(counters_.taken_over) + ", checkpoints sent " + std::to_string(counters_.checkpoints_sent) +
@@ -265,12 +268,30 @@ class FusionNode {
         engine_.reject(id, true, "malformed step: " + problem);
         continue;
       }
+      note_week(id, m.gps_week());
       ++counters_.steps;
       note_input();
       week_[id] = m.gps_week();
       step_instances_[info.instance_handle] = id;
       publish(engine_.add_step(id, s));
     }
+  }
+
+  // Steps and epochs pair on time of week. A step of another week than the
+  // wearer's epochs is counted, and said once per pair of weeks: the sensor
+  // gateway's imu.gps_week (inputs whose times carry no week) is not the
+  // receiver's. It is not rejected: a wearable that sends GPS time of week
+  // pairs rightly whatever week its gateway was told.
+  void note_week(const std::string& id, std::uint16_t step_week) {
+    const auto epoch_week = epoch_week_.find(id);
+    if (epoch_week == epoch_week_.end() || epoch_week->second == step_week) return;
+    ++counters_.week_mismatches;
+    const std::pair<std::uint16_t, std::uint16_t> weeks{step_week, epoch_week->second};
+    if (warned_weeks_[id] == weeks) return;
+    warned_weeks_[id] = weeks;
+    log_warn(id + ": steps of GPS week " + std::to_string(step_week) + ", epochs of week " +
+             std::to_string(epoch_week->second) + ": paired by time of week (the sensor gateway's imu.gps_week is " +
+             "not the receiver's week)");
   }
 
   void drain_epochs() {
@@ -290,6 +311,7 @@ class FusionNode {
       ++counters_.epochs;
       note_input();
       week_[id] = m.gps_week();
+      epoch_week_[id] = m.gps_week();
       epoch_instances_[info.instance_handle] = id;
       publish(engine_.add_epoch(id, e));
     }
@@ -347,7 +369,9 @@ class FusionNode {
   fdds::DataWriter* status_ = nullptr;
   fdds::WaitSet waitset_;
   fdds::GuardCondition stop_;
-  std::map<std::string, std::uint16_t> week_;
+  std::map<std::string, std::uint16_t> week_;        ///< of each wearer's latest input: its poses'
+  std::map<std::string, std::uint16_t> epoch_week_;  ///< of each wearer's latest epoch
+  std::map<std::string, std::pair<std::uint16_t, std::uint16_t>> warned_weeks_;  ///< step and epoch weeks said
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> step_instances_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> epoch_instances_;
   Counters counters_;
@@ -378,8 +402,14 @@ int main(int argc, char** argv) {
   const service::CliSpec spec{
       "wns-fusion",
       "Runs the tightly coupled WNS/GPS filter for every wearer seen on the step and GNSS topics and "
-      "publishes each wearer's pose once per step (wns_nav_pose) and its health (wns_fusion_status).",
-      {{"--scenario", "scenario"}, {"--variant", "filter.variant"}, {"--exit-after-idle", "run.exit_after_idle_s"}}};
+      "publishes each wearer's pose once per step (wns_nav_pose) and its health (wns_fusion_status). "
+      "Without a scenario or start point a wearer starts from its walk (start.from). A real walk from a "
+      "handheld receiver and IMU, as wns-fuse runs it: --tuning handheld --set fusion.reorder_window_s=30 "
+      "(with the GNSS gateway's ubx.navigation=whole-log for a UBX file, the same measurements as wns-fuse).",
+      {{"--scenario", "scenario"},
+       {"--variant", "filter.variant"},
+       {"--tuning", "filter.tuning"},
+       {"--exit-after-idle", "run.exit_after_idle_s"}}};
   const int parsed = service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
 
@@ -402,6 +432,10 @@ int main(int argc, char** argv) {
   } catch (const wns::dds::DdsError& e) {
     service::log_error(e.what());
     return service::kExitDds;
+  }
+  if (config.get_string("filter.tuning") == "handheld" && options.reorder_window_s == 0.0) {
+    log_warn("fusion.reorder_window_s is 0: steps and epochs go to the filter in the order they arrive; two "
+             "gateways replaying files (or any lag between them) want a few seconds to give the time order");
   }
   log_info(std::string("running, filter ") + config.get_string("filter.variant") +
            (share.enabled() ? ", sharing the wearers as " + share.instance_id : std::string()));

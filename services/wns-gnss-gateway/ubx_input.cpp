@@ -1,6 +1,7 @@
 #include "ubx_input.hpp"
 
 #include "wns/gnss/filter_epoch.hpp"
+#include "wns/gnss/log_epochs.hpp"
 #include "wns/gnss/spp_fde.hpp"
 #include "wns/nav/geodesy.hpp"
 #include "wns/service/log.hpp"
@@ -30,6 +31,14 @@ void add_ubx_keys(service::Config& c) {
   c.add_string("ubx.systems", "GE", "systems to use, e.g. G or GE");
   c.add_string("ubx.device_id", "device-000", "the wearer the receiver belongs to");
   c.add_double("ubx.elevation_mask_deg", 10.0, 0.0, 60.0, "deg", "satellites below are left out");
+  c.add_string("ubx.navigation", "received",
+               "input ubx: received (each epoch with the ephemerides decoded before it and no ionosphere "
+               "estimate, as the receiver gave them live) or whole-log (the log post-processed as wns-fuse reads "
+               "it: every ephemeris in it, the GPS L1-L2C ionosphere's centred mean, single point fixes for the "
+               "approximate position; the same epochs as wns-fuse)",
+               [](const std::string& v) {
+                 return v == "received" || v == "whole-log" ? "" : "must be received or whole-log";
+               });
 }
 
 UbxEpochs::UbxEpochs(const service::Config& c)
@@ -109,18 +118,51 @@ void UbxEpochs::end_of_stream() {
 
 UbxEpochs::Counters UbxEpochs::counters() const { return counters_; }
 
+namespace {
+
+// ubx.navigation=whole-log: the epochs as wns-fuse prepares them (common/gnss log_epochs).
+std::vector<UbxEpochs::Epoch> whole_log_epochs(const service::Config& c, const std::string& path,
+                                               const std::vector<std::uint8_t>& bytes) {
+  const gnss::UbxStream stream = gnss::split_ubx(bytes, path);  // as read_ubx_log reads it for wns-fuse
+  const gnss::UbxLog log = gnss::decode_ubx_log(stream, path);
+  for (const gnss::ParseError& e : log.errors) service::log_warn(gnss::to_string(e));
+  gnss::LogEpochOptions o;
+  o.systems = c.get_string("ubx.systems");
+  o.elevation_mask_deg = c.get_double("ubx.elevation_mask_deg");
+  if (const std::vector<std::string> bad = o.validate("ubx"); !bad.empty()) throw ConfigError(bad.front());
+  const gnss::LogEpochs prepared = gnss::prepare_log_epochs(log, o);
+  for (const std::string& n : prepared.notes) service::log_info("UBX " + path + ": " + n);
+  std::vector<UbxEpochs::Epoch> out;
+  for (const gnss::LogEpoch& e : prepared.epochs) {
+    if (e.usable) out.push_back(UbxEpochs::Epoch{e.time.week, e.epoch});
+  }
+  service::log_info("UBX " + path + " (whole log): frames " + std::to_string(stream.frames.size()) + ", errors " +
+                    std::to_string(log.errors.size()) + ", epochs " + std::to_string(prepared.epochs.size()) +
+                    ", unusable " + std::to_string(prepared.epochs.size() - out.size()) + ", ephemerides " +
+                    std::to_string(log.ephemerides.size()) + ", single point failures " +
+                    std::to_string(prepared.counters.spp_failures));
+  return out;
+}
+
+}  // namespace
+
 std::vector<UbxEpochs::Epoch> load_ubx_file(const service::Config& c) {
   const std::string path = c.get_string("ubx.file");
   if (path.empty()) throw ConfigError("ubx.file: a UBX log is needed for input ubx");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("ubx.file: cannot read " + path);
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  UbxEpochs decoder(c);
-  std::vector<UbxEpochs::Epoch> epochs = decoder.feed(bytes.data(), bytes.size());
-  const UbxEpochs::Counters k = decoder.counters();
-  service::log_info("UBX " + path + ": frames " + std::to_string(k.frames) + ", bad " + std::to_string(k.bad_frames) +
-                    ", epochs " + std::to_string(k.epochs) + ", unusable " + std::to_string(k.unusable_epochs) +
-                    ", ephemerides " + std::to_string(decoder.log().ephemerides.size()));
+  std::vector<UbxEpochs::Epoch> epochs;
+  if (c.get_string("ubx.navigation") == "whole-log") {
+    epochs = whole_log_epochs(c, path, bytes);
+  } else {
+    UbxEpochs decoder(c);
+    epochs = decoder.feed(bytes.data(), bytes.size());
+    const UbxEpochs::Counters k = decoder.counters();
+    service::log_info("UBX " + path + ": frames " + std::to_string(k.frames) + ", bad " + std::to_string(k.bad_frames) +
+                      ", epochs " + std::to_string(k.epochs) + ", unusable " + std::to_string(k.unusable_epochs) +
+                      ", ephemerides " + std::to_string(decoder.log().ephemerides.size()));
+  }
   if (epochs.empty()) throw ConfigError("ubx.file: no usable epoch in " + path);
   return epochs;
 }

@@ -45,8 +45,15 @@ void add_device_keys(service::Config& c) {
   c.add_string("csv.device_id", "device-000", "CSV input: device id of the file's samples");
   c.add_string("csv.pace", "recorded", "CSV input: recorded (at the file's pace) or fast");
   c.add_double("csv.rate", 1.0, 0.001, 10000.0, "", "CSV input: multiplier of the recorded pace");
+  c.add_double("csv.time_offset_s", 0.0, -604800.0, 604800.0, "s",
+               "CSV input (and csv serial lines): seconds added to the times once on GPS time; unset: the "
+               "format's own, -18 for longmont-imu (its clock is GPS time written as Unix time, as wns-fuse "
+               "--imu-time-offset takes it), 0 for the others");
   c.add_int("imu.batch_size", 10, 1, 256, "", "samples per ImuBatch");
-  c.add_int("imu.gps_week", 0, 0, 10000, "", "GPS week stamped on the samples");
+  c.add_int("imu.gps_week", 0, 0, 10000, "",
+            "GPS week stamped on the samples and steps of inputs whose times carry none (protobuf frames, "
+            "generic, navigine and oxford lines); longmont-imu takes its week from its Unix times and must "
+            "not set it");
   c.add_string("pdr.model", "", "step-length network weights (JSON); empty: Weinberg model");
 }
 
@@ -56,6 +63,22 @@ template <class Options>
 void must_validate(const Options& o, const std::string& prefix) {
   const std::vector<std::string> errors = o.validate(prefix);
   if (!errors.empty()) throw ConfigError(errors.front());
+}
+
+/// The csv.time_offset_s key, or the format's own offset when it is not set.
+pdr::io::ImuTimeOptions time_options(const service::Config& c, pdr::io::ImuFormat format) {
+  pdr::io::ImuTimeOptions t;
+  t.offset_s =
+      c.is_set("csv.time_offset_s") ? c.get_double("csv.time_offset_s") : pdr::io::default_time_offset_s(format);
+  return t;
+}
+
+/// A format with absolute times gives the week; a configured one would be a second source.
+void check_week_source(const service::Config& c, pdr::io::ImuFormat format) {
+  if (pdr::io::has_absolute_time(format) && c.is_set("imu.gps_week")) {
+    throw ConfigError("imu.gps_week: csv.format " + c.get_string("csv.format") +
+                      " gives each sample's GPS week from its Unix time; leave imu.gps_week unset");
+  }
 }
 
 io::SerialOptions serial_options(const service::Config& c) {
@@ -72,6 +95,8 @@ io::SerialOptions serial_options(const service::Config& c) {
   if (!pdr::io::parse_format(c.get_string("csv.format"), o.csv.format)) throw ConfigError("csv.format: unknown format");
   o.csv.device_id = c.get_string("csv.device_id");
   o.csv.batch_size = static_cast<std::size_t>(c.get_int("imu.batch_size"));
+  o.csv.time = time_options(c, o.csv.format);
+  if (o.payload == io::SerialPayload::kCsv) check_week_source(c, o.csv.format);
   must_validate(o, "serial");
   return o;
 }
@@ -84,6 +109,8 @@ io::CsvReplayOptions csv_options(const service::Config& c) {
   if (!io::parse_replay_pace(c.get_string("csv.pace"), o.pace)) throw ConfigError("csv.pace: must be recorded or fast");
   o.rate_multiplier = c.get_double("csv.rate");
   o.batch_size = static_cast<std::size_t>(c.get_int("imu.batch_size"));
+  o.time = time_options(c, o.format);
+  check_week_source(c, o.format);
   must_validate(o, "csv");
   return o;
 }
@@ -106,7 +133,8 @@ io::TcpOptions tcp_options(const service::Config& c) {
   return o;
 }
 
-/// One front end per device, created on its first frame.
+/// One front end per device, created on its first frame. A frame's week is
+/// its own when the input's times carry one, else the configured imu.gps_week.
 class Devices {
  public:
   Devices(const service::Config& c, eprosima::fastdds::dds::DataWriter* imu, eprosima::fastdds::dds::DataWriter* steps)
@@ -123,10 +151,11 @@ class Devices {
   }
 
   void on_frame(const io::ImuFrame& f) {
+    const int week = f.gps_week >= 0 ? f.gps_week : week_;
     msg::ImuBatch batch;
     batch.device_id(f.device_id);
     batch.batch_number(f.sequence);
-    batch.gps_week(static_cast<std::uint16_t>(week_));
+    batch.gps_week(static_cast<std::uint16_t>(week));
     for (const pdr::ImuSample& s : f.samples) {
       msg::ImuSample m;
       m.t_s(s.t_s);
@@ -136,28 +165,60 @@ class Devices {
       batch.samples().push_back(m);
     }
     imu_->write(&batch);
-    auto it = front_ends_.find(f.device_id);
-    if (it == front_ends_.end()) {
-      it = front_ends_.emplace(f.device_id, std::make_unique<pdr::FrontEnd>(pdr::FrontEndOptions{}, *model_)).first;
+    auto it = devices_.find(f.device_id);
+    if (it == devices_.end()) {
+      it = devices_.emplace(f.device_id, Device{std::make_unique<pdr::FrontEnd>(pdr::FrontEndOptions{}, *model_), week})
+               .first;
       service::log_info("new device " + f.device_id);
     }
-    for (const pdr::ImuSample& s : f.samples) it->second->process(s);
-    for (const pdr::StepRecord& r : it->second->take_steps()) {
-      msg::StepEvent m = dds::to_msg(f.device_id, week_, r.event);
-      steps_->write(&m);
-      ++steps_sent_;
+    it->second.week = week;
+    for (const pdr::ImuSample& s : f.samples) it->second.front_end->process(s);
+    publish_steps(f.device_id, it->second);
+  }
+
+  /// The input ended: each front end closes its last bout, and its steps go out.
+  void finish() {
+    for (auto& [id, d] : devices_) {
+      d.front_end->finish();
+      publish_steps(id, d);
     }
   }
   std::uint64_t steps_sent() const { return steps_sent_; }
 
  private:
+  struct Device {
+    std::unique_ptr<pdr::FrontEnd> front_end;
+    int week = 0;  ///< of its latest frame
+  };
+
+  void publish_steps(const std::string& id, Device& d) {
+    for (const pdr::StepRecord& r : d.front_end->take_steps()) {
+      msg::StepEvent m = dds::to_msg(id, d.week, r.event);
+      steps_->write(&m);
+      ++steps_sent_;
+    }
+  }
+
   eprosima::fastdds::dds::DataWriter* imu_;
   eprosima::fastdds::dds::DataWriter* steps_;
   int week_;
   std::unique_ptr<pdr::StepLengthModel> model_;
-  std::map<std::string, std::unique_ptr<pdr::FrontEnd>> front_ends_;
+  std::map<std::string, Device> devices_;
   std::uint64_t steps_sent_ = 0;
 };
+
+/// Inputs whose times carry no week take imu.gps_week; said once when it was left at 0.
+void note_week_source(const service::Config& c) {
+  const std::string& kind = c.get_string("input.kind");
+  pdr::io::ImuFormat format = pdr::io::ImuFormat::kGeneric;
+  pdr::io::parse_format(c.get_string("csv.format"), format);
+  const bool lines = kind == "csv" || (kind == "serial" && c.get_string("serial.payload") == "csv");
+  if (lines && pdr::io::has_absolute_time(format)) return;
+  if (!c.is_set("imu.gps_week")) {
+    service::log_warn("imu.gps_week is not set: the " + kind +
+                      " input's times carry no GPS week, so its samples and steps go out on week 0");
+  }
+}
 
 }  // namespace
 
@@ -173,10 +234,14 @@ int run_device_input(const service::Config& c, eprosima::fastdds::dds::DataWrite
                      eprosima::fastdds::dds::DataWriter* steps, std::function<void(std::function<void()>)> on_stop) {
   boost::asio::io_context io;
   Devices devices(c, imu, steps);
+  note_week_source(c);
   io::Handlers handlers;
   handlers.on_frame = [&devices](const io::ImuFrame& f) { devices.on_frame(f); };
   handlers.on_error = [](const io::StreamError& e) { service::log_warn(e.text()); };
-  handlers.on_end = [&io] { io.stop(); };
+  handlers.on_end = [&io, &devices] {
+    devices.finish();
+    io.stop();
+  };
   std::unique_ptr<io::ImuSource> source;
   const std::string& kind = c.get_string("input.kind");
   if (kind == "serial") source = std::make_unique<io::SerialSource>(io, serial_options(c), handlers);

@@ -2,6 +2,7 @@
 
 #include "wns/sim/runner.hpp"
 #include "wns/sim/wearers.hpp"
+#include "wns/service/shutdown.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -85,7 +86,7 @@ int compare_live_run(const Scenario& s, const CompareRequest& r) {
   std::ifstream in(r.poses_path);
   if (!in) {
     std::cerr << "wns-sim: cannot open " << r.poses_path << "\n";
-    return 4;
+    return wns::service::kExitInput;
   }
   std::map<std::string, std::map<std::uint64_t, LivePose>> live;
   std::string line;
@@ -116,7 +117,7 @@ int compare_live_run(const Scenario& s, const CompareRequest& r) {
   }
   if (!found) {
     std::cerr << "wns-sim: no filter named " << r.filter << "\n";
-    return 2;
+    return wns::service::kExitUsage;
   }
   std::map<std::string, Track> tracks;
   std::printf("%-14s %6s %9s %12s %12s %12s\n", "wearer", "poses", "missing", "live_rms_m", "offline_rms_m",
@@ -157,8 +158,9 @@ int compare_live_run(const Scenario& s, const CompareRequest& r) {
     tracks[id] = std::move(t);
   }
   if (tracks.empty()) {
-    std::cerr << "wns-sim: no poses of wearers " << r.device_prefix << "-NNN in " << r.poses_path << "\n";
-    return 4;
+    std::cerr << "wns-sim: no poses of wearers " << r.device_prefix << "-NNN in " << r.poses_path << " (" << bad
+              << " lines rejected)\n";
+    return wns::service::kExitInput;
   }
   std::printf("all wearers: live rms %.3f m, offline rms %.3f m (filter %s), ratio %.3f, missing poses %ld\n",
               rms(all_live), rms(all_offline), r.filter.c_str(), rms(all_live) / rms(all_offline), missing_total);
@@ -166,7 +168,7 @@ int compare_live_run(const Scenario& s, const CompareRequest& r) {
     const std::string e = plot(tracks, r.plot_path, s.name + " live run against truth");
     if (!e.empty()) {
       std::cerr << "wns-sim: " << e << "\n";
-      return 4;
+      return wns::service::kExitRuntimeError;
     }
   }
   return 0;

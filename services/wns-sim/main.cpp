@@ -6,6 +6,7 @@
 #include "wns/sim/report.hpp"
 #include "wns/sim/runner.hpp"
 #include "wns/sim/scenario.hpp"
+#include "wns/service/shutdown.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -33,9 +34,15 @@ constexpr const char* kUsage =
     "(step detection, step length with a Weinberg constant calibrated on a separate walk,\n"
     "gyro heading) before the filters.\n"
     "\n"
-    "exit status: 0 success, 2 bad command line, 3 bad scenario, 4 cannot write an output\n";
+    "exit status: 0 success, 1 cannot write an output, 2 bad command line, 3 bad scenario,\n"
+    "5 nothing usable in the --compare file\n";
 
-enum Exit { kOk = 0, kUsageError = 2, kScenarioError = 3, kOutputError = 4 };
+enum Exit {
+  kOk = wns::service::kExitOk,
+  kUsageError = wns::service::kExitUsage,
+  kScenarioError = wns::service::kExitConfig,
+  kOutputError = wns::service::kExitRuntimeError,
+};
 
 struct Args {
   std::string scenario;

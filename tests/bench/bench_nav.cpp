@@ -1,6 +1,9 @@
 // Navigation core benchmarks: one step propagation, one GNSS update with 2,
-// 6 and 12 satellites, and a whole 100-run Monte Carlo of paper A.
+// 6 and 12 satellites, one GNSS-only filter epoch of 6 satellites on one
+// band and of 30 on three (the point solver's model, gnss_only_filter.hpp),
+// and a whole 100-run Monte Carlo of paper A.
 #include "wns/nav/filter.hpp"
+#include "wns/nav/gnss_only_filter.hpp"
 #include "wns/nav/range_model.hpp"
 #include "wns/sim/runner.hpp"
 
@@ -89,6 +92,56 @@ void BM_FilterCopy(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterCopy);
 BENCHMARK(BM_GnssUpdate)->Arg(2)->Arg(6)->Arg(12);
+
+// An epoch of n satellites with `bands` codes each (L1, L2, L5), the models
+// as the runner makes them (ionosphere shape with gradients).
+nav::MultiFrequencyEpoch multi_epoch(int n_sats, int bands) {
+  const nav::GnssEpoch base = epoch(n_sats, 0.0);
+  const double freqs[] = {1575.42e6, 1227.60e6, 1176.45e6};
+  nav::MultiFrequencyEpoch e;
+  for (const nav::SatelliteMeasurement& m : base.satellites) {
+    nav::PointSatellite s;
+    s.prn = m.prn;
+    s.r_sat_ecef_m = m.r_sat_ecef_m;
+    for (int j = 0; j < bands; ++j) {
+      nav::PointCode c;
+      c.frequency_hz = freqs[j];
+      c.band = j;
+      c.band_rank = j;
+      c.pseudorange_m = m.pseudorange_m + 0.1 * j;
+      s.codes.push_back(c);
+    }
+    nav::PathModel pm;
+    pm.iono_ref_m = 4.0;
+    pm.iono_shape = nav::IonoVector(4.0, 300.0 * std::cos(m.prn), 300.0 * std::sin(m.prn));
+    pm.iono_sigma_m = 2.0;
+    pm.common_sigma_m = 0.5;
+    pm.code_sigma_m.assign(static_cast<std::size_t>(bands), 0.5);
+    e.satellites.push_back(s);
+    e.models.push_back(pm);
+  }
+  return e;
+}
+
+void BM_GnssOnlyEpoch(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int bands = static_cast<int>(state.range(1));
+  nav::GnssOnlyOptions o;
+  o.iono_init_sigma = nav::IonoVector(0.5, 0.004, 0.004);
+  o.iono_psd = o.iono_init_sigma.array().square() / 3600.0;
+  o.gate_alpha = 1e-12;  // nothing excluded
+  nav::GnssOnlyFilter f(o);
+  f.start(0.0, kFrame.origin_ecef_m(), Eigen::Matrix3d::Identity(), "G", Eigen::VectorXd::Zero(1), 1.0);
+  const nav::MultiFrequencyEpoch e = multi_epoch(n, bands);
+  f.on_epoch(1.0, e);  // band bias states added: the timed epochs are steady-state ones
+  const nav::GnssOnlyFilter converged = f;
+  for (auto _ : state) {
+    f = converged;
+    benchmark::DoNotOptimize(f.on_epoch(2.0, e));
+  }
+  state.SetLabel(std::to_string(n) + " satellites x " + std::to_string(bands) + " bands");
+}
+BENCHMARK(BM_GnssOnlyEpoch)->Args({6, 1})->Args({30, 3});
 
 void BM_MonteCarloPaperA(benchmark::State& state) {
   const sim::Scenario s = sim::load_scenario(std::string(WNS_SCENARIO_DIR) + "/paper_a.json");

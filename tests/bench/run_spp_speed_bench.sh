@@ -4,6 +4,10 @@
 # see the same machine load. Prints one JSON line: medians of wall and CPU
 # (user + system) time per tool and the ratios rnx2rtkp / wns-gnss.
 # usage: run_spp_speed_bench.sh BUILD_BIN_DIR [RUNS] [DATA_DIR]
+# WNS_ARGS: further wns-gnss options (e.g. "--mode filter"; default: none,
+# wns-gnss's defaults: every system and band). RTKLIB_CONF: l1 (GPS L1,
+# broadcast ionosphere; the default) or if (GPS, Galileo, QZSS, BeiDou,
+# L1+L2 ionosphere-free).
 set -euo pipefail
 bin=$(realpath "$1")
 runs=${2:-11}
@@ -13,11 +17,16 @@ nav="$data/rinex-nagoya-static-2024/base.nav"
 command -v rnx2rtkp >/dev/null || { echo "rnx2rtkp not installed (apt-get install rtklib)" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-printf 'pos1-posmode=single\npos1-frequency=l1\npos1-elmask=10\npos1-ionoopt=brdc\npos1-tropopt=saas\npos1-sateph=brdc\npos1-navsys=1\nout-solformat=llh\n' > "$tmp/l1.conf"
+if [ "${RTKLIB_CONF:-l1}" = if ]; then
+  printf 'pos1-posmode=single\npos1-frequency=l1+l2\npos1-elmask=10\npos1-ionoopt=dual-freq\npos1-tropopt=saas\npos1-sateph=brdc\npos1-navsys=57\nout-solformat=llh\n' > "$tmp/l1.conf"
+else
+  printf 'pos1-posmode=single\npos1-frequency=l1\npos1-elmask=10\npos1-ionoopt=brdc\npos1-tropopt=saas\npos1-sateph=brdc\npos1-navsys=1\nout-solformat=llh\n' > "$tmp/l1.conf"
+fi
+read -r -a wns_args <<< "${WNS_ARGS:-}"
 for ((i = 0; i < runs; ++i)); do
   /usr/bin/time -o "$tmp/t" -f '%e %U %S' rnx2rtkp -k "$tmp/l1.conf" -o "$tmp/r.pos" "$obs" "$nav" 2>/dev/null
   echo "rtklib $(cat "$tmp/t")" >> "$tmp/times"
-  /usr/bin/time -o "$tmp/t" -f '%e %U %S' "$bin/wns-gnss" --rinex "$obs" "$nav" --out "$tmp/w.pos" >/dev/null
+  /usr/bin/time -o "$tmp/t" -f '%e %U %S' "$bin/wns-gnss" --rinex "$obs" "$nav" --out "$tmp/w.pos" "${wns_args[@]}" >/dev/null
   echo "wns $(cat "$tmp/t")" >> "$tmp/times"
 done
 median() {  # $1 tool, $2 "wall" or "cpu"
@@ -25,7 +34,8 @@ median() {  # $1 tool, $2 "wall" or "cpu"
     awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
 rw=$(median rtklib wall); rc=$(median rtklib cpu); ww=$(median wns wall); wc=$(median wns cpu)
-awk -v rw="$rw" -v rc="$rc" -v ww="$ww" -v wc="$wc" -v n="$runs" 'BEGIN {
-  printf "{\"bench\":\"spp_nagoya_whole_process\",\"runs\":%d,\"rnx2rtkp_wall_s\":%.3f,\"wns_gnss_wall_s\":%.3f,", n, rw, ww
+awk -v rw="$rw" -v rc="$rc" -v ww="$ww" -v wc="$wc" -v n="$runs" -v wargs="${WNS_ARGS:-}" -v rconf="${RTKLIB_CONF:-l1}" 'BEGIN {
+  printf "{\"bench\":\"nagoya_whole_process\",\"wns_args\":\"%s\",\"rtklib\":\"%s\",\"runs\":%d,", wargs, rconf, n
+  printf "\"rnx2rtkp_wall_s\":%.3f,\"wns_gnss_wall_s\":%.3f,", rw, ww
   printf "\"rnx2rtkp_cpu_s\":%.3f,\"wns_gnss_cpu_s\":%.3f,", rc, wc
   printf "\"wall_ratio\":%.2f,\"cpu_ratio\":%.2f}\n", rw / (ww > 0 ? ww : 0.001), rc / (wc > 0 ? wc : 0.001) }'

@@ -1,4 +1,4 @@
-add_executable(test_fusion test_engine.cpp test_handover.cpp)
+add_executable(test_fusion test_engine.cpp test_handover.cpp test_walk_start.cpp)
 target_link_libraries(test_fusion PRIVATE wns_fusion wns_sim wns_test_support wns_warnings)
 gtest_discover_tests(test_fusion)
 

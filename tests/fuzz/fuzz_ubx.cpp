@@ -4,9 +4,12 @@
 // the RINEX-side structures. Checked: every frame is the input's bytes at
 // its offset with a good checksum, frames do not overlap, every byte is
 // accounted for at most once, error offsets lie in the input, the decoder's
-// counters add up to the frames it was given, and decoded times are normalised.
+// counters add up to the frames it was given, and decoded times are normalised;
+// the multi-signal RAWX conversion keeps only the signals of the table, each
+// under its own system, and counts every other one.
 #include "fuzz_check.hpp"
 #include "wns/gnss/ubx.hpp"
+#include "wns/gnss/signals.hpp"
 #include "wns/gnss/ubx_nav.hpp"
 
 #include <cstring>
@@ -68,11 +71,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const wns::gnss::ObsFile obs = wns::gnss::obs_file_from_ubx(log);
   WNS_FUZZ_CHECK(obs.epochs.size() == log.rawx.size());
+  long unknown = 0;
   for (std::size_t k = 0; k < obs.epochs.size(); ++k) {
+    std::size_t known = 0;
+    for (const wns::gnss::RawxMeasurement& m : log.rawx[k].measurements)
+      known += wns::gnss::rawx_signal_code(m.system, m.signal_id).empty() ? 0 : 1;
+    unknown += static_cast<long>(log.rawx[k].measurements.size() - known);
     std::size_t values = 0;
-    for (const wns::gnss::ObsSatellite& s : obs.epochs[k].satellites) values += s.values.size();
-    WNS_FUZZ_CHECK(values <= 3 * log.rawx[k].measurements.size());
+    for (const wns::gnss::ObsSatellite& s : obs.epochs[k].satellites) {
+      values += s.values.size();
+      for (const wns::gnss::ObsValue& v : s.values)
+        WNS_FUZZ_CHECK(wns::gnss::parse_obs_code(s.system, v.code).kind == wns::gnss::ObsCode::Kind::kSignal);
+    }
+    WNS_FUZZ_CHECK(values <= 3 * known);
   }
+  WNS_FUZZ_CHECK(unknown == c.rawx_unknown_signals);
   const wns::gnss::NavFile nav = wns::gnss::nav_file_from_ubx(log);
   WNS_FUZZ_CHECK(nav.ephemerides.size() == log.ephemerides.size());
   return 0;

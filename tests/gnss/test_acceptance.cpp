@@ -6,8 +6,10 @@
 
 #include <wns/gnss/android_raw.hpp>
 #include <wns/gnss/gnss_filter_run.hpp>
+#include <wns/gnss/pos_reader.hpp>
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/gnss/spp_run.hpp>
+#include <wns/gnss/ubx_nav.hpp>
 #include <wns/nav/geodesy.hpp>
 
 #include <gtest/gtest.h>
@@ -21,13 +23,15 @@ namespace {
 using test::real_data;
 
 AccuracyStats run(const char* obs_file, const char* nav_file, const std::string& systems,
-                  const Eigen::Vector3d* truth_ecef_m, SppRunSummary* summary_out = nullptr) {
+                  const Eigen::Vector3d* truth_ecef_m, SppRunSummary* summary_out = nullptr, int max_frequencies = 1) {
   const ObsFile obs = read_rinex_obs(real_data(obs_file));
   const NavFile nav = read_rinex_nav(real_data(nav_file));
   EXPECT_TRUE(obs.errors.empty());
   EXPECT_TRUE(nav.errors.empty());
   SppRunOptions o;
+  o.measurements = every_signal();
   o.measurements.systems = systems;
+  o.measurements.max_frequencies = max_frequencies;
   const SppRunSummary s = run_spp(obs, nav, o);
   std::vector<Eigen::Vector3d> p;
   for (const EpochSolution& e : s.solutions) p.push_back(e.result.r_ecef_m);
@@ -92,6 +96,95 @@ TEST(Acceptance, NagoyaWithGalileoIsBetterThanGpsAlone) {
   EXPECT_EQ(ge.epochs, 301);
   EXPECT_LT(ge.horizontal_rms_m, gps.horizontal_rms_m);
   EXPECT_LE(ge.horizontal_rms_m, 2.76);  // measured 2.752 m
+}
+
+// Issue 11: wns-gnss's defaults (every_signal(): GPS, Galileo, BeiDou, QZSS
+// on every band, the uncombined solver with the ionosphere of spp_fde.hpp)
+// must win on both the active ionosphere of Nagoya (target <= 1.0 m; RTKLIB
+// 2.4.3 GPS ionosphere-free 1.12 m, L1 3.22 m) and the quiet one of GEONET
+// (target <= 0.52 m; RTKLIB ionosphere-free 1.08 m, L1 0.52 m). Every sigma
+// of the estimator is a published error budget (spp_fde.hpp), none chosen on
+// these files.
+AccuracyStats with_defaults(const char* name, const char* obs, const char* nav, const Eigen::Vector3d* truth,
+                            double rtklib_iono_free_m, const SppFdeOptions& solver = SppFdeOptions()) {
+  const ObsFile o = read_rinex_obs(real_data(obs));
+  const NavFile n = read_rinex_nav(real_data(nav));
+  SppRunOptions run;
+  run.measurements = every_signal();
+  run.solver = solver;
+  const SppRunSummary s = run_spp(o, n, run);
+  std::vector<Eigen::Vector3d> p;
+  for (const EpochSolution& e : s.solutions) p.push_back(e.result.r_ecef_m);
+  const AccuracyStats st = accuracy_against(p, truth ? *truth : o.header.approx_position_ecef_m);
+  std::printf("%s defaults (G,E,C,J, every band): horizontal RMS %.3f m, vertical RMS %.3f m, %d epochs (RTKLIB "
+              "ionosphere-free %.2f m)\n",
+              name, st.horizontal_rms_m, st.vertical_rms_m, st.epochs, rtklib_iono_free_m);
+  return st;
+}
+
+TEST(Acceptance, NagoyaWithTheDefaultsIsWithinOneMetre) {
+  const Eigen::Vector3d truth = nagoya_truth();
+  const AccuracyStats st = with_defaults("Nagoya", test::kNagoyaObs, test::kNagoyaNav, &truth, 1.12);
+  EXPECT_EQ(st.epochs, 301);
+  EXPECT_LE(st.horizontal_rms_m, 1.0);  // measured 0.917 m
+}
+
+// Target <= 0.52 m. NOT MET: measured 0.903 m (L1 alone, --frequencies 1:
+// 0.487 m; with DO-229's 0.2 K residual instead of 0.5 K, 0.827 m). The Trimble 5700's C1/P2 code measures the ionosphere less well
+// than the broadcast model's published error budget says the model knows it
+// (the dual-frequency estimate of the gradients and of each satellite's
+// residual is noisier than the model's own error here), and the estimator
+// has no way to learn that from one epoch's code. The bound guards the
+// measured figure.
+TEST(Acceptance, GeonetWithTheDefaultsDoesNotRegress) {
+  const AccuracyStats st = with_defaults("GEONET 0759", test::kGeonetObs, test::kGeonetNav, nullptr, 1.08);
+  EXPECT_EQ(st.epochs, 120);
+  EXPECT_LE(st.horizontal_rms_m, 0.91);  // measured 0.903 m; target 0.52 m
+}
+
+// The horizontal gradients of (S4) are what the active ionosphere needs:
+// Nagoya's ~3 m north error on L1 is a north-south gradient the broadcast
+// model misses; without the gradient parameters the defaults miss the 1 m target.
+TEST(Acceptance, NagoyaNeedsTheIonosphereGradientParameters) {
+  const Eigen::Vector3d truth = nagoya_truth();
+  SppFdeOptions no_gradients;
+  no_gradients.iono_gradient_sigma_m_per_km = 0.0;
+  const AccuracyStats st =
+      with_defaults("Nagoya without gradients", test::kNagoyaObs, test::kNagoyaNav, &truth, 1.12, no_gradients);
+  EXPECT_GT(st.horizontal_rms_m, 1.0);  // measured 1.146 m (0.917 m with them)
+}
+
+// Longmont (u-blox F9P walk, UBX) with the defaults against the receiver's
+// RTK track. Target: no worse than the best narrowed choice (--systems E
+// --frequencies 2: 6.576 m; --systems G --frequencies 1: 8.317 m). NOT MET:
+// measured 10.589 m. The log carries no GPS ionosphere parameters (subframe 4
+// page 18 is not in its 133 s; CNAV type 30 carries them but is decoded only
+// on branch nav-messages), so the ionosphere has no model, and its GPS L5 and
+// Galileo E6 codes have no broadcast group delay of their own (CNAV ISCs
+// again): their stand-in delays leave satellite biases of metres (measured by
+// the geometry- and ionosphere-free combination of the three bands: -5.5 to
+// +0.8 m for GPS L5, 0.4 to 3.0 m for E6). RTKLIB 2.4.3 on the same log
+// (convbin, GPS L1): 8.46 m. The bound guards the measured figure.
+TEST(Acceptance, LongmontSinglePointWithTheDefaultsDoesNotRegress) {
+  const UbxLog log = read_ubx_log(real_data("walk-longmont-2025/gnss_1730.ubx"));
+  const ObsFile obs = obs_file_from_ubx(log);
+  const NavFile nav = nav_file_from_ubx(log);
+  SppRunOptions run;
+  run.measurements = every_signal();
+  const SppRunSummary s = run_spp(obs, nav, run);
+  std::vector<GpsTime> times;
+  std::vector<wns::nav::Geodetic> track;
+  for (const EpochSolution& e : s.solutions) {
+    times.push_back(e.time);
+    track.push_back(wns::nav::geodetic_from_ecef(e.result.r_ecef_m));
+  }
+  const PosFile ref = read_pos(real_data("walk-longmont-2025/gnss_1730_sf.pos"));
+  const TrackErrorStats st = horizontal_errors(times, track, epochs_with_quality(ref, 1));
+  std::printf("Longmont defaults: %d of %d epochs solved; horizontal RMS %.3f m, median %.3f m over %d Q = 1 epochs\n",
+              s.solved, s.epochs, st.horizontal_rms_m, st.horizontal_median_m, st.epochs);
+  EXPECT_EQ(s.solved, 536);
+  EXPECT_EQ(st.epochs, 347);
+  EXPECT_LE(st.horizontal_rms_m, 10.6);  // measured 10.589 m; target 6.576 m (the best narrowed choice)
 }
 
 // Issue text: "Android static 2016: a solution on every epoch with at least 4
@@ -169,6 +262,28 @@ TEST(Acceptance, NagoyaGnssOnlyFilterIsNoWorseThanSinglePoint) {
               fst.horizontal_rms_m);
   EXPECT_EQ(f.solved, 301);
   EXPECT_LE(fst.horizontal_rms_m, 3.240);  // single point 3.240 m; measured 3.220 m
+}
+
+// Issue 11 item 3: the GNSS-only filter with wns-gnss's defaults (every
+// system and band in the single point's measurement model, band biases and
+// the ionosphere parameters as states) on Nagoya: target no worse than the
+// single point with the same defaults (0.917 m).
+TEST(Acceptance, NagoyaGnssOnlyFilterWithTheDefaultsIsBetterThanItsSinglePoint) {
+  const ObsFile obs = read_rinex_obs(real_data(test::kNagoyaObs));
+  const NavFile nav = read_rinex_nav(real_data(test::kNagoyaNav));
+  GnssFilterRunOptions o;
+  o.measurements = every_signal();
+  o.filter.systems = o.measurements.systems;
+  const GnssFilterSummary f = run_gnss_filter(obs, nav, o);
+  std::vector<Eigen::Vector3d> pf;
+  for (const GnssFilterSolution& e : f.solutions) pf.push_back(e.r_ecef_m);
+  const AccuracyStats st = accuracy_against(pf, nagoya_truth());
+  std::printf("Nagoya GNSS-only filter, defaults: %d of %d epochs, %d starts, %d codes gated out; horizontal RMS "
+              "%.3f m, vertical RMS %.3f m\n",
+              f.solved, f.epochs, f.starts, f.pseudoranges_rejected, st.horizontal_rms_m, st.vertical_rms_m);
+  EXPECT_EQ(f.solved, 301);
+  EXPECT_EQ(f.starts, 1);
+  EXPECT_LE(st.horizontal_rms_m, 0.917);  // measured 0.805 m
 }
 
 }  // namespace wns::gnss

@@ -71,12 +71,18 @@ TEST(Weights, LowElevationAndLowCn0AreWeightedDown) {
   EXPECT_GT(weak, high);
 }
 
-// Chi-square quantiles at 0.999 (tables): 10.828 (1), 13.816 (2), 20.515 (5), 29.588 (10).
-TEST(ChiSquare, QuantilesMatchTheTables) {
-  EXPECT_NEAR(chi2_quantile(1, 0.999), 10.828, 0.001);
-  EXPECT_NEAR(chi2_quantile(2, 0.999), 13.816, 0.001);
-  EXPECT_NEAR(chi2_quantile(5, 0.999), 20.515, 0.25);
-  EXPECT_NEAR(chi2_quantile(10, 0.999), 29.588, 0.25);
+// IS-GPS-200 Figure 20-4: psi = 0.0137 / (E + 0.11) - 0.022 semicircles.
+// At the zenith psi = 0.000459 sc, 9.19 km on a 6371 km sphere; at 10 deg
+// elevation psi = 0.06075 sc, 1216.0 km.
+TEST(Klobuchar, PiercePointOffsetsFollowTheEarthCentredAngle) {
+  const double deg = 3.14159265358979323846 / 180.0;
+  const PiercePointOffset zenith = klobuchar_pierce_offset(0.0, 90.0 * deg);
+  EXPECT_NEAR(zenith.north_km, 9.19, 0.01);
+  EXPECT_NEAR(zenith.east_km, 0.0, 1e-9);
+  const PiercePointOffset low_east = klobuchar_pierce_offset(90.0 * deg, 10.0 * deg);
+  EXPECT_NEAR(low_east.east_km, 1216.0, 0.5);
+  EXPECT_NEAR(low_east.north_km, 0.0, 1e-6);
+  EXPECT_NEAR(klobuchar_obliquity(90.0 * deg), 1.0 + 16.0 * std::pow(0.03, 3.0), 1e-12);
 }
 
 

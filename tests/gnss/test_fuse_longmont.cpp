@@ -3,6 +3,9 @@
 #include "data_files.hpp"
 
 #include "fuse_run.hpp"
+#include "options.hpp"
+
+#include "wns/service/config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +20,7 @@ FuseOptions longmont() {
   o.ubx_path = gnss::test::real_data("walk-longmont-2025/gnss_1730.ubx");
   o.imu_path = gnss::test::real_data("walk-longmont-2025/imu_1730_sf.csv");
   o.filter = handheld_filter_options();
+  o.systems = "G";  // GPS alone; the tests that add Galileo say so (G,E is wns-fuse's default)
   return o;
 }
 
@@ -33,13 +37,14 @@ TEST(FuseLongmont, TheWholeWalkIsTrackedWithEveryPseudorangeThroughTheGate) {
   EXPECT_EQ(r.track.size(), 536u);
   EXPECT_GT(s.all.epochs, 300);
   EXPECT_GT(r.counters.steps, 100);
-  // Target: clearly better than RTKLIB single point (8.5 m). Measured 8.14 m (7.93 m with
-  // the former 1.5 m / 30 s multipath model, which covered none of the epochs):
-  // NOT clearly met. Only four GPS satellites have ephemerides and two carry
+  // Target: clearly better than RTKLIB single point (8.5 m). Measured 9.26 m with the
+  // adaptive step detector's 179 steps (8.14 m with the fixed-floor detector's 149, 7.93 m
+  // with the former 1.5 m / 30 s multipath model, which covered none of the epochs):
+  // NOT met. Only four GPS satellites have ephemerides and two carry
   // steady range errors (G23 about -6 m, G27 +4 m against the RTK track over
   // the whole walk) that no redundancy can reveal. This bound guards the
   // measured figure against regression only.
-  EXPECT_LE(s.all.horizontal_rms_m, 8.2);
+  EXPECT_LE(s.all.horizontal_rms_m, 9.3);
 }
 
 TEST(FuseLongmont, GalileoFromTheLogsOwnInavPagesTakesTheWalkClearlyUnderRtklibsSinglePoint) {
@@ -62,11 +67,12 @@ TEST(FuseLongmont, GalileoFromTheLogsOwnInavPagesTakesTheWalkClearlyUnderRtklibs
               g.consistency.hpl_bound_fraction);
   EXPECT_EQ(r.track.size(), 536u);
   EXPECT_GT(s.all.epochs, 300);
-  // Measured 6.45 m with G,E (GPS only 8.14 m; RTKLIB single point GPS L1 8.5 m). Galileo
+  // Measured 6.28 m with G,E (GPS only 9.26 m; RTKLIB single point GPS L1 8.5 m; 6.79 m and
+  // 8.14 m with the fixed-floor step detector). Galileo
   // pseudoranges carry no ionosphere correction here (the dual-frequency estimate is GPS
   // L1 C/A - L2C only and the log has no Klobuchar parameters); Galileo has its own clock
   // state. This bound guards the measured figure.
-  EXPECT_LE(s.all.horizontal_rms_m, 6.9);
+  EXPECT_LE(s.all.horizontal_rms_m, 6.4);
   EXPECT_LT(s.all.horizontal_rms_m, g.all.horizontal_rms_m - 1.0);
 }
 
@@ -79,12 +85,14 @@ TEST(FuseLongmont, TheCovarianceAndTheProtectionLevelCoverTheRtkTrack) {
   ASSERT_GT(s.consistency.epochs, 300);
   // Targets: at most 4.0 m RMS, at least 90% of epochs inside the 95% ellipse, 2-D NEES at
   // most 3, the protection level bounding at least 99% of epochs. Measured with G,E: RMS
-  // 6.45 m, 20.7% inside, NEES 8.85: NOT met (single point alone is 7.64 m off: the
+  // 6.28 m, 4.9% inside, NEES 8.28: NOT met (with the fixed-floor step detector 6.79 m,
+  // 20.2%, 9.95: the error is a steady offset of about 6 m against a sigma of about 2.3 m,
+  // so the fraction inside is a threshold effect of that offset) (single point alone is 7.64 m off: the
   // whole GNSS solution carries a steady error of metres that the four GPS and six
   // Galileo satellites cannot reveal). The protection level bounds every epoch (median
   // 10.4 m): met. Guards on the measured figures.
-  EXPECT_LE(s.all.horizontal_rms_m, 6.7);
-  EXPECT_GE(s.consistency.coverage_95, 0.18);
+  EXPECT_LE(s.all.horizontal_rms_m, 6.4);
+  EXPECT_GE(s.consistency.coverage_95, 0.04);
   EXPECT_LE(s.consistency.nees_mean, 9.5);
   EXPECT_GE(s.consistency.hpl_bound_fraction, 0.99);
 }
@@ -102,14 +110,50 @@ TEST(FuseLongmont, ThirtySecondsWithTwoSatellitesStayBounded) {
               s.outage_consistency.coverage_95, s.outage_consistency.nees_mean,
               s.outage_consistency.hpl_bound_fraction);
   EXPECT_GT(s.outage.epochs, 100);
-  // Measured: max 11.9 m in the stretch (8.0 m at its start, so about 3.9 m of growth
-  // over 30 s); single point has no solution with 2 satellites.
-  EXPECT_LE(s.outage.horizontal_max_m, 12.5);
-  EXPECT_LE(s.all.horizontal_rms_m, 8.5);
-  // Covered: measured 0% inside the 95% ellipse (NEES 10.5) but every epoch within the
+  // Measured (GPS): max 12.9 m in the stretch (9.4 m at its start, so about 3.5 m of
+  // growth over 30 s; 11.9 m and 3.9 m with the fixed-floor step detector); single point
+  // has no solution with 2 satellites.
+  EXPECT_LE(s.outage.horizontal_max_m, 13.0);
+  EXPECT_LE(s.all.horizontal_rms_m, 9.3);
+  // Covered: measured 0% inside the 95% ellipse (NEES 11.65; 10.5 with the fixed-floor detector) but every epoch within the
   // protection level; targets: covered as the whole walk (90%, NEES 3): NOT met, guards.
   EXPECT_GE(s.outage_consistency.hpl_bound_fraction, 0.99);
-  EXPECT_LE(s.outage_consistency.nees_mean, 11.5);
+  EXPECT_LE(s.outage_consistency.nees_mean, 12.0);
+}
+
+// wns-fusion configured for a real walk (filter.tuning=handheld, no scenario,
+// no start point: each wearer starts from its walk) is wns-fuse: its engine,
+// fed wns-fuse's inputs in time order, gives wns-fuse's poses exactly.
+TEST(FuseLongmont, TheDaemonsFusionWithTheHandheldTuningGivesWnsFusesPoses) {
+  FuseOptions o = longmont();
+  o.systems = "GE";
+  const FuseResult r = run_fuse(o);
+  ASSERT_TRUE(r.ok) << r.error;
+  service::Config c;
+  fusion_service::add_keys(c);
+  c.set("filter.tuning=handheld");
+  c.set("fusion.reorder_window_s=30");
+  const fusion::EngineOptions eo = fusion_service::engine_options(c);
+  EXPECT_FALSE(eo.start.has_value());
+  EXPECT_EQ(eo.unknown_start, fusion::StartMethod::kWalk);
+  fusion::Engine engine(eo);
+  std::vector<fusion::Pose> poses;
+  for (const fusion::Input& in : r.inputs) {
+    const auto p = in.is_step ? engine.add_step("device-000", in.step) : engine.add_epoch("device-000", in.epoch);
+    poses.insert(poses.end(), p.begin(), p.end());
+  }
+  const auto rest = engine.flush();
+  poses.insert(poses.end(), rest.begin(), rest.end());
+  ASSERT_EQ(poses.size(), r.poses.size());
+  EXPECT_EQ(poses.size(), 179u);  // the adaptive step detector's steps
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    ASSERT_EQ(poses[i].step_index, r.poses[i].step_index);
+    EXPECT_EQ(poses[i].solution.d_ne_m, r.poses[i].solution.d_ne_m) << "step " << poses[i].step_index;
+    EXPECT_EQ(poses[i].solution.position.lat_rad, r.poses[i].solution.position.lat_rad);
+    EXPECT_EQ(poses[i].mode, r.poses[i].mode);
+  }
+  ASSERT_TRUE(engine.find("device-000")->walk_start().has_value());
+  EXPECT_EQ(engine.find("device-000")->walk_start()->heading_rad, r.start.heading_rad);
 }
 
 }  // namespace

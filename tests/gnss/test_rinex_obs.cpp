@@ -291,4 +291,54 @@ TEST(RinexObs3, NonFiniteAndDoublySignedValuesAreNotNumbers) {
 }
 
 }  // namespace
+// RINEX 3.04 5.3: LLI is blank or 0-7, SSI blank or 0-9. Any other
+// character is reported with its line and counted, and the value it flags
+// is dropped rather than read with a guessed flag.
+TEST(RinexObs3, BadLossOfLockAndSignalStrengthFlagsAreReportedCountedAndTheirValuesDropped) {
+  const std::string text = file_text(real_data(test::kNagoyaObs));
+  const ObsFile full = parse_text(text);
+  std::vector<std::string> lines = split_lines(text);
+  const long l = full.epochs[10].line;  // epoch line; the satellite lines follow
+  std::string& sat_line = lines[static_cast<std::size_t>(l)];
+  // First field (X1 of the first satellite) at columns 4-19: LLI column 18, SSI column 19 (1-based).
+  ASSERT_GE(sat_line.size(), 35u);
+  sat_line[17] = 'x';
+  std::string& next_line = lines[static_cast<std::size_t>(l) + 1];
+  next_line[34] = '#';  // SSI of the second field
+  const ObsFile f = parse_text(join_lines(lines, lines.size()));
+  EXPECT_EQ(f.counters.bad_lli, 1);
+  EXPECT_EQ(f.counters.bad_ssi, 1);
+  ASSERT_EQ(f.errors.size(), 2u);
+  EXPECT_EQ(f.errors[0].line, l + 1);
+  EXPECT_NE(f.errors[0].message.find("loss-of-lock indicator 'x'"), std::string::npos) << f.errors[0].message;
+  EXPECT_EQ(f.errors[1].line, l + 2);
+  EXPECT_NE(f.errors[1].message.find("signal strength indicator '#'"), std::string::npos) << f.errors[1].message;
+  EXPECT_EQ(f.epochs[10].satellites[0].values.size() + 1, full.epochs[10].satellites[0].values.size());
+  EXPECT_EQ(f.epochs.size(), full.epochs.size());
+}
+
+TEST(RinexObs3, AnObservationCodeThatIsNoCodeOfItsSystemIsReportedAndCounted) {
+  const std::string text = file_text(real_data(test::kNagoyaObs));
+  std::vector<std::string> lines = split_lines(text);
+  long at = -1;
+  for (std::size_t i = 0; i < lines.size() && at < 0; ++i) {
+    if (lines[i].rfind("G   17", 0) == 0) at = static_cast<long>(i);
+  }
+  ASSERT_GE(at, 0);
+  lines[static_cast<std::size_t>(at)].replace(11, 3, "C9Z");  // the second code, C1C, becomes C9Z
+  const ObsFile f = parse_text(join_lines(lines, lines.size()));
+  EXPECT_EQ(f.counters.unknown_codes, 1);
+  ASSERT_EQ(f.errors.size(), 1u);
+  EXPECT_EQ(f.errors[0].line, at + 1);
+  EXPECT_NE(f.errors[0].message.find("'C9Z' is no code of system G"), std::string::npos) << f.errors[0].message;
+  EXPECT_EQ(f.epochs.size(), 301u);
+}
+
+TEST(RinexObs, TheRealFilesHaveNoBadFlagsOrCodes) {
+  for (const char* name : {test::kNagoyaObs, test::kGeonetObs}) {
+    const ObsFile f = read_rinex_obs(real_data(name));
+    EXPECT_EQ(f.counters.unknown_codes + f.counters.bad_lli + f.counters.bad_ssi, 0) << name;
+  }
+}
+
 }  // namespace wns::gnss

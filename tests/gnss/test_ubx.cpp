@@ -196,4 +196,48 @@ TEST(UbxFramer, PiecesOfAnySizeGiveTheFramesEpochsAndEphemeridesOfTheWholeLog) {
 }
 
 }  // namespace
+// RXM-RAWX measurements of a gnssId / sigId the F9 interface description
+// does not define are counted and named with the frame's offset, not
+// silently dropped; the defined ones of the same frame are kept.
+TEST(UbxNav, RawxMeasurementsOfUndefinedSignalsAreCountedAndNamedWithTheirOffset) {
+  UbxFrame f;
+  f.msg_class = 0x02;
+  f.msg_id = 0x15;
+  f.offset = 1234;
+  f.payload.assign(16 + 2 * 32, 0);
+  const double tow_s = 408640.0;
+  std::memcpy(f.payload.data(), &tow_s, sizeof tow_s);
+  const std::uint16_t week = 2381;
+  std::memcpy(f.payload.data() + 8, &week, sizeof week);
+  f.payload[11] = 2;
+  for (int k = 0; k < 2; ++k) {
+    std::uint8_t* m = f.payload.data() + 16 + 32 * k;
+    const double pr_m = 2.2e7 + k;
+    std::memcpy(m, &pr_m, sizeof pr_m);
+    m[20] = 0;                    // GPS
+    m[21] = 5;                    // svId
+    m[22] = k == 0 ? 0 : 9;       // L1 C/A; sigId 9 is not a GPS signal of the F9 description
+    m[26] = 40;
+    m[30] = 0x01;                 // pseudorange valid
+  }
+  UbxLog log;
+  UbxNavDecoder d("test.ubx", week);
+  d.add(f, log);
+  ASSERT_EQ(log.rawx.size(), 1u);
+  EXPECT_EQ(log.counters.rawx_unknown_signals, 1);
+  ASSERT_EQ(log.errors.size(), 1u);
+  EXPECT_EQ(log.errors[0].line, 1234);
+  EXPECT_NE(log.errors[0].message.find("G5 sigId 9"), std::string::npos) << log.errors[0].message;
+  const ObsFile obs = obs_file_from_ubx(log);
+  ASSERT_EQ(obs.epochs.size(), 1u);
+  ASSERT_EQ(obs.epochs[0].satellites.size(), 1u);
+  EXPECT_NE(obs.epochs[0].satellites[0].find("C1C"), nullptr);
+  EXPECT_EQ(obs.epochs[0].satellites[0].values.size(), 3u);  // C1C, D1C, S1C of the defined signal only
+}
+
+TEST(UbxNav, TheLongmontLogHasNoUndefinedSignals) {
+  const UbxLog log = read_ubx_log(test::real_data(kLongmontUbx));
+  EXPECT_EQ(log.counters.rawx_unknown_signals, 0);
+}
+
 }  // namespace wns::gnss

@@ -166,6 +166,46 @@ TEST(CsvReplaySource, RejectsBadLinesNanAndBackwardsSamplesAndReplaysTheRest) {
   EXPECT_EQ(c.errors[2].place, "csv " + file.path() + " line 4");
 }
 
+TEST(CsvReplaySource, LongmontFramesCarryTheirGpsWeekAndABadTimeIsNamedWithItsLine) {
+  // Unix times (UTC) on the last seconds of GPS week 2380 and into 2381, with the format's offset.
+  const TempFile file("1755993598.0,0,0,1,0,0,0\n1755993599.0,0,0,1,0,0,0\n1755993600.0,0,0,1,0,0,0\n"
+                      "oops,0,0,1,0,0,0\n1755993601.0,0,0,1,0,0,0\n");
+  asio::io_context io;
+  FakeReplayClock clock(io);
+  Collector c;
+  CsvReplayOptions o = options_for(file, ReplayPace::kFast);
+  o.format = wns::pdr::io::ImuFormat::kLongmontImu;
+  o.time.offset_s = wns::pdr::io::default_time_offset_s(o.format);
+  o.batch_size = 10;
+  CsvReplaySource source(io, o, c.handlers(), &clock);
+  source.start();
+  drain(io);
+  // 2025-08-24 00:00:00 GPS time (Sunday) starts week 2381: a frame never spans two weeks.
+  ASSERT_EQ(c.frames.size(), 2u);
+  EXPECT_EQ(c.frames[0].gps_week, 2380);
+  EXPECT_EQ(c.frames[0].samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.frames[0].samples[1].t_s, 604799.0);
+  EXPECT_EQ(c.frames[1].gps_week, 2381);
+  EXPECT_EQ(c.frames[1].samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.frames[1].samples[0].t_s, 0.0);
+  EXPECT_EQ(source.counters().count(ErrorKind::kTimeOrder), 0u);
+  ASSERT_EQ(c.errors.size(), 1u);
+  EXPECT_EQ(c.errors[0].place, "csv " + file.path() + " line 4");
+  EXPECT_EQ(source.counters().count(ErrorKind::kBadCsvLine), 1u);
+}
+
+TEST(CsvReplaySource, AFileWithoutAbsoluteTimesLeavesTheWeekToTheGateway) {
+  const TempFile file(ten_samples());
+  asio::io_context io;
+  FakeReplayClock clock(io);
+  Collector c;
+  CsvReplaySource source(io, options_for(file, ReplayPace::kFast), c.handlers(), &clock);
+  source.start();
+  drain(io);
+  ASSERT_FALSE(c.frames.empty());
+  for (const ImuFrame& f : c.frames) EXPECT_EQ(f.gps_week, -1);
+}
+
 TEST(CsvReplaySource, ReplaysARealNavigineWalk) {
   asio::io_context io;
   FakeReplayClock clock(io);

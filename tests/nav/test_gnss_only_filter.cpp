@@ -261,4 +261,135 @@ TEST(GnssOnlyFilter, BadOptionsAreNamed) {
 }
 
 }  // namespace
+// ---- Multi-frequency epochs: the point solver's model (S1)-(S4) in the filter ----
+
+namespace {
+
+constexpr double kL2_hz = 1227.60e6;
+constexpr double kL5_hz = 1176.45e6;
+
+struct MultiTruth {
+  Vec3 r_ecef_m = ecef_from_geodetic(kSite) + Vec3(2.0, -1.0, 0.5);
+  double clock_m = 500.0;
+  double l2_bias_m = -2.5;
+  double l5_bias_m = 1.5;
+  IonoVector q = IonoVector(0.3, 0.002, -0.001);
+};
+
+GnssOnlyOptions multi_options() {
+  GnssOnlyOptions o;
+  o.iono_init_sigma = IonoVector(0.5, 0.004, 0.004);
+  o.iono_psd = o.iono_init_sigma.array().square() / 3600.0;
+  o.use_doppler = false;
+  return o;
+}
+
+PathModel multi_model(const SatelliteMeasurement& m, std::size_t codes) {
+  PathModel p;
+  const double f = 1.0 + 16.0 * std::pow(0.53 - m.elevation_rad / 3.14159265358979, 3.0);
+  p.iono_ref_m = 3.0 * f;
+  p.iono_shape = IonoVector(p.iono_ref_m, f * 700.0 * std::cos(m.prn), f * 700.0 * std::sin(2.0 * m.prn));
+  p.iono_sigma_m = 0.05;
+  p.code_sigma_m.assign(codes, 0.3);
+  return p;
+}
+
+// Three bands per satellite from (S1) with (S4), r_i = 0, plus code noise of sigma_m.
+MultiFrequencyEpoch multi_epoch(const MultiTruth& t, std::mt19937& rng, double sigma_m) {
+  std::normal_distribution<double> noise(0.0, sigma_m);
+  MultiFrequencyEpoch e;
+  for (const SatelliteMeasurement& m : six_satellites()) {
+    PointSatellite s;
+    s.prn = m.prn;
+    s.r_sat_ecef_m = m.r_sat_ecef_m;
+    const PathModel model = multi_model(m, 3);
+    const RangeGeometry g = range_geometry(m.r_sat_ecef_m, t.r_ecef_m);
+    const double iono_m = model.iono_ref_m + model.iono_shape.dot(t.q);
+    const double freqs[] = {kIonoReference_hz, kL2_hz, kL5_hz};
+    const double biases[] = {0.0, t.l2_bias_m, t.l5_bias_m};
+    for (int j = 0; j < 3; ++j) {
+      PointCode c;
+      c.frequency_hz = freqs[j];
+      c.band = j;
+      c.band_rank = j;
+      c.sat_clock_m = 3.0 * m.prn;
+      const double k = std::pow(kIonoReference_hz / freqs[j], 2.0);
+      c.pseudorange_m = predicted_pseudorange_m(g, t.clock_m + biases[j], c.sat_clock_m, k * iono_m) + noise(rng);
+      s.codes.push_back(c);
+    }
+    e.satellites.push_back(s);
+    e.models.push_back(model);
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST(GnssOnlyFilter, MultiFrequencyCodeBlockIsTheDerivativeOfThePredictedCodes) {
+  std::mt19937 rng(7);
+  const MultiTruth t;
+  GnssOnlyFilter f(multi_options());
+  f.start(0.0, t.r_ecef_m, Eigen::Matrix3d::Identity(), "G", Eigen::VectorXd::Constant(1, t.clock_m), 1.0);
+  const MultiFrequencyEpoch e = multi_epoch(t, rng, 0.0);
+  ASSERT_FALSE(f.on_epoch(1.0, e).restart_needed);  // adds the band bias states
+  ASSERT_GE(f.band_bias_index('G', 1), 0);
+  ASSERT_GE(f.band_bias_index('G', 2), 0);
+  EXPECT_EQ(f.band_bias_index('G', 0), -1);  // the rank-0 band is the clock's own
+  Eigen::VectorXd x = f.state();
+  x(f.iono_index()) = 0.2;
+  x(f.iono_index() + 1) = 0.001;
+  x(f.band_bias_index('G', 1)) = -1.0;
+  for (std::size_t i = 0; i < e.satellites.size(); ++i) {
+    const auto fn = [&](const Eigen::VectorXd& xx) { return f.code_block(xx, e.satellites[i], e.models[i]).predicted; };
+    Eigen::VectorXd h = Eigen::VectorXd::Constant(x.size(), 1e-3);
+    h.segment<kMaxIonoParameters>(f.iono_index()) = IonoVector(1e-2, 1e-3, 1e-3);  // linear in q: wide steps, little rounding
+    const Eigen::MatrixXd numeric = test::numerical_jacobian(fn, x, h);
+    Eigen::MatrixXd analytic = f.code_block(x, e.satellites[i], e.models[i]).h;
+    // The velocity and drift do not enter a pseudorange.
+    EXPECT_MATRIX_NEAR(analytic, numeric, 1e-5);
+  }
+}
+
+TEST(GnssOnlyFilter, MultiFrequencyEpochsRecoverTheBandBiasesAndStayWithinTheirCovariance) {
+  std::mt19937 rng(11);
+  const MultiTruth t;
+  GnssOnlyFilter f(multi_options());
+  f.start(0.0, t.r_ecef_m + Vec3(3.0, 2.0, -2.0), Eigen::Matrix3d::Identity() * 25.0, "G",
+          Eigen::VectorXd::Constant(1, t.clock_m + 5.0), 10.0);
+  GnssOnlyReport last;
+  for (int k = 1; k <= 120; ++k) last = f.on_epoch(k, multi_epoch(t, rng, 0.3));
+  EXPECT_EQ(last.pseudoranges_used, 18);
+  EXPECT_EQ(last.pseudoranges_rejected, 0);
+  const Vec3 dr = f.position_ecef_m() - t.r_ecef_m;
+  const double nees = dr.dot(f.position_covariance_ecef_m2().llt().solve(dr));
+  EXPECT_LT(nees, 16.27);  // chi-square, 3 dof, 1e-3
+  const int b2 = f.band_bias_index('G', 1);
+  const int b5 = f.band_bias_index('G', 2);
+  EXPECT_NEAR(f.state()(b2), t.l2_bias_m, 4.0 * std::sqrt(f.covariance()(b2, b2)));
+  EXPECT_NEAR(f.state()(b5), t.l5_bias_m, 4.0 * std::sqrt(f.covariance()(b5, b5)));
+  EXPECT_LT(std::sqrt(f.covariance()(b2, b2)), 1.0);  // learned from 30 m
+}
+
+TEST(GnssOnlyFilter, AFaultyCodeFailsItsSatellitesBlockGate) {
+  std::mt19937 rng(3);
+  const MultiTruth t;
+  GnssOnlyFilter f(multi_options());
+  f.start(0.0, t.r_ecef_m, Eigen::Matrix3d::Identity(), "G", Eigen::VectorXd::Constant(1, t.clock_m), 1.0);
+  for (int k = 1; k <= 30; ++k) f.on_epoch(k, multi_epoch(t, rng, 0.3));
+  MultiFrequencyEpoch e = multi_epoch(t, rng, 0.3);
+  e.satellites[2].codes[2].pseudorange_m += 40.0;
+  const GnssOnlyReport rep = f.on_epoch(31.0, e);
+  EXPECT_EQ(rep.pseudoranges_rejected, 3);  // the satellite's three codes, as one block
+  EXPECT_EQ(rep.pseudoranges_used, 15);
+}
+
+TEST(GnssOnlyFilter, BadMultiFrequencyOptionsAreNamed) {
+  GnssOnlyOptions o;
+  o.band_bias_init_sigma_m = 0.0;
+  EXPECT_NE(validate(o).find("band_bias_init_sigma_m"), std::string::npos);
+  o = GnssOnlyOptions();
+  o.iono_psd(2) = -1.0;
+  EXPECT_NE(validate(o).find("iono_psd"), std::string::npos);
+}
+
 }  // namespace wns::nav

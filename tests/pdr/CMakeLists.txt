@@ -13,7 +13,8 @@ wns_pdr_test(test_pdr_step_length test_step_length.cpp)
 wns_pdr_test(test_pdr_synthesis test_imu_synthesis.cpp)
 wns_pdr_test(test_pdr_readers test_imu_readers.cpp)
 wns_pdr_test(test_pdr_real_data test_real_data.cpp longmont_reference.cpp)
-target_compile_definitions(test_pdr_real_data PRIVATE WNS_PDR_PLOT_DIR="${CMAKE_BINARY_DIR}/pdr-plots")
+target_compile_definitions(test_pdr_real_data PRIVATE WNS_PDR_PLOT_DIR="${CMAKE_BINARY_DIR}/pdr-plots"
+                                                   WNS_PDR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command: one JSON line on a real log, and a clear error on a bad line.
 if(TARGET wns-pdr)

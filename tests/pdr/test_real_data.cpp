@@ -13,11 +13,25 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace wns::pdr {
 namespace {
 
 const std::string kData = std::string(WNS_DATA_DIR) + "/";
+const std::string kPdrData = std::string(WNS_PDR_TEST_DATA_DIR) + "/";
+
+std::vector<double> read_reference_steps(const std::string& path) {
+  std::vector<double> out;
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') out.push_back(std::stod(line));
+  return out;
+}
 
 struct Walk {
   std::string name;
@@ -45,13 +59,19 @@ std::vector<std::string> files_in(const std::string& dir, const std::string& ext
   return out;
 }
 
-void check_counts(const std::vector<std::string>& files, io::ImuFormat format, std::size_t expected_files) {
+struct CountErrors {
+  double sum_abs_percent = 0.0;
+  double worst_percent = 0.0;
+};
+
+CountErrors check_counts(const std::vector<std::string>& files, io::ImuFormat format, std::size_t expected_files) {
   const WeinbergModel model;
-  ASSERT_EQ(files.size(), expected_files);
+  EXPECT_EQ(files.size(), expected_files);
   double sum_abs = 0.0, worst = 0.0;
   for (const std::string& f : files) {
     const Walk w = run_file(f, format, model);
-    ASSERT_TRUE(w.log.has_true_steps) << f;
+    EXPECT_TRUE(w.log.has_true_steps) << f;
+    if (!w.log.has_true_steps) continue;
     const double err = 100.0 * (static_cast<double>(w.steps.size()) - w.log.true_steps) / w.log.true_steps;
     std::printf("  %-40s steps %4zu true %4.0f error %+6.2f %%\n", w.name.c_str(), w.steps.size(), w.log.true_steps,
                 err);
@@ -60,27 +80,22 @@ void check_counts(const std::vector<std::string>& files, io::ImuFormat format, s
     EXPECT_LE(std::abs(err), 8.0) << w.name;
   }
   std::printf("  mean absolute error %.2f %%, worst %.2f %%\n", sum_abs / files.size(), worst);
+  return {sum_abs, worst};
 }
 
 TEST(RealData, StepCountsOfAllNavigineAndOxfordWalksAreWithinThreePercentOnAverage) {
   std::vector<std::string> nav = files_in(kData + "steps-navigine", ".log");
   std::vector<std::string> ox = files_in(kData + "steps-oxford", ".csv");
-  check_counts(nav, io::ImuFormat::kNavigine, 7);
-  check_counts(ox, io::ImuFormat::kOxford, 6);
-  // Mean over all 13 files.
-  const WeinbergModel model;
-  double sum_abs = 0.0;
-  for (const auto& f : nav) {
-    const Walk w = run_file(f, io::ImuFormat::kNavigine, model);
-    sum_abs += std::abs(100.0 * (w.steps.size() - w.log.true_steps) / w.log.true_steps);
-  }
-  for (const auto& f : ox) {
-    const Walk w = run_file(f, io::ImuFormat::kOxford, model);
-    sum_abs += std::abs(100.0 * (w.steps.size() - w.log.true_steps) / w.log.true_steps);
-  }
-  const double mae = sum_abs / 13.0;
-  std::printf("  all 13 files: mean absolute error %.2f %%\n", mae);
+  const CountErrors a = check_counts(nav, io::ImuFormat::kNavigine, 7);
+  const CountErrors b = check_counts(ox, io::ImuFormat::kOxford, 6);
+  const double mae = (a.sum_abs_percent + b.sum_abs_percent) / 13.0;
+  const double worst = std::max(a.worst_percent, b.worst_percent);
+  std::printf("  all 13 files: mean absolute error %.2f %%, worst %.2f %%\n", mae, worst);
   EXPECT_LE(mae, 3.0);
+  // Issue 11 item 7: the adaptive detector keeps the 13 walks within a 1 % mean
+  // and a 3.5 % worst error.
+  EXPECT_LE(mae, 1.0);
+  EXPECT_LE(worst, 3.5);
 }
 
 TEST(RealData, NavigineMeanStepLengthFromModelsNotTrainedOnTheLogIsWithinEightPercent) {
@@ -101,6 +116,29 @@ TEST(RealData, NavigineMeanStepLengthFromModelsNotTrainedOnTheLogIsWithinEightPe
   std::printf("  leave-one-out mean absolute error %.2f %%, worst %.2f %%\n", rep.mean_abs_error_percent,
               rep.max_abs_error_percent);
   EXPECT_LE(rep.mean_abs_error_percent, 8.0);
+}
+
+TEST(RealData, LongmontStandingStillBeforeAndAfterTheWalkCountsNoStep) {
+  // The held device at rest in the walker's hand: the 10 s before the walk and
+  // the 18 s after it (sensor noise and the hand's tremor only).
+  const WeinbergModel model;
+  io::ImuLog log;
+  std::string error;
+  ASSERT_TRUE(io::read_imu_file(kData + "walk-longmont-2025/imu_1730_sf.csv", io::ImuFormat::kLongmontImu, log, error))
+      << error;
+  const double t_first = log.samples.front().t_s;
+  for (const auto& [from_s, to_s] : {std::pair{0.0, 10.2}, std::pair{115.0, 1e9}}) {
+    FrontEnd fe(FrontEndOptions{}, model);
+    std::size_t n = 0;
+    for (const ImuSample& s : log.samples) {
+      if (s.t_s - t_first < from_s || s.t_s - t_first > to_s) continue;
+      fe.process(s);
+      ++n;
+    }
+    fe.finish();
+    ASSERT_GT(n, 1000u);
+    EXPECT_EQ(fe.steps().size(), 0u) << "standing from " << from_s << " s";
+  }
 }
 
 void write_plot(const std::vector<test::ReferenceEpoch>& ref, const std::vector<std::pair<double, double>>& track) {
@@ -159,11 +197,29 @@ TEST(RealData, LongmontDeadReckoningCalibratedOnTheFirstThirtySecondsTravelsTheR
               dr_cal, scale);
   std::printf("  distance over the fixed span (%.0f s): reference %.2f m, dead reckoning %.2f m, error %+.2f %%\n",
               t1 - t0, ref_all, scale * dr_all, err);
-  // Target: within 5 %. Measured +5.83 %: NOT met (the held device's vertical
-  // acceleration at the step rate, ~0.14 m/s^2, is below the detector's floor,
-  // so about a quarter of the steps are missed). This bound guards the
-  // measured figure against regression only.
-  EXPECT_LE(std::abs(err), 6.5);
+  // Target: within 3 %. Measured -2.30 % with the adaptive detector (+5.83 %
+  // before, with a quarter of the steps missed). The figure is sensitive: with
+  // all the reference steps below and the same Weinberg model it would be about
+  // -10 %, because the walker's steps in the calibration window (the start of
+  // the walk) are 12 % shorter than the walk's mean, which the held device's
+  // acceleration does not show.
+  EXPECT_LE(std::abs(err), 3.0);
+
+  // Step count against the offline reference steps (data/longmont_reference_steps.txt).
+  const std::vector<double> ref_steps = read_reference_steps(kPdrData + "longmont_reference_steps.txt");
+  ASSERT_GT(ref_steps.size(), 150u);
+  std::size_t n_ref = 0, n_dr = 0;
+  for (double t : ref_steps) n_ref += (t - al.time_offset_s >= t0 && t - al.time_offset_s <= t1) ? 1 : 0;
+  for (const StepRecord& s : w.steps) n_dr += (s.event.t_s - al.time_offset_s >= t0 && s.event.t_s - al.time_offset_s <= t1) ? 1 : 0;
+  std::size_t filled = 0;
+  for (const StepRecord& s : w.steps) filled += s.filled ? 1 : 0;
+  const double count_err = 100.0 * (static_cast<double>(w.steps.size()) - ref_steps.size()) / ref_steps.size();
+  std::printf("  steps: %zu of %zu reference steps over the walk (%+.2f %%, %zu filled); %zu of %zu over the fixed span\n",
+              w.steps.size(), ref_steps.size(), count_err, filled, n_dr, n_ref);
+  // No target stated. Measured -8.7 % (179 of 196, 8 of them filled; 149, -24 %, before): the
+  // misses are at the start of the walk and in stretches where both steps of a
+  // stride stay under half the signal's RMS. Guards the measured figure.
+  EXPECT_LE(std::abs(count_err), 10.0);
 
   // Track: heading aligned over the walk, start at the reference position of the first step.
   std::vector<std::pair<double, double>> track;

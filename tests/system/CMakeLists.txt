@@ -21,3 +21,10 @@ foreach(name one_wearer_paper_b twenty_wearers late_joiner gnss_restart bad_samp
             ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(system.${name} PROPERTIES TIMEOUT 180)
 endforeach()
+
+# The Longmont walk's real UBX log and IMU through the daemons against wns-fuse
+# (about 45 s at --rate 4).
+add_test(NAME system.real_walk_longmont
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/real_walk_longmont.sh
+          ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(system.real_walk_longmont PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE)

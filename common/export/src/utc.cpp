@@ -8,37 +8,7 @@
 
 namespace wns::exports {
 
-namespace {
-
-// The UTC dates from which each leap second applies (IERS Bulletin C): on
-// each, GPST - UTC grew by one second. The last, 2017-01-01, made it 18 s;
-// none has been announced since as this is written; a new one goes here.
-struct LeapDate {
-  int year, month;
-};
-constexpr LeapDate kLeapDates[] = {
-    {1981, 7}, {1982, 7}, {1983, 7}, {1985, 7}, {1988, 1}, {1990, 1}, {1991, 1}, {1992, 7}, {1993, 7},
-    {1994, 7}, {1996, 1}, {1997, 7}, {1999, 1}, {2006, 1}, {2009, 1}, {2012, 7}, {2015, 7}, {2017, 1}};
-
-// Seconds since the GPS epoch of the instant with n leap seconds in force at
-// 00:00:00 UTC of the first day of year-month: that UTC reading taken as
-// GPS calendar time, plus n.
-double gps_seconds_at(const LeapDate& d, int n) {
-  const gnss::GpsTime t = gnss::gps_time_from_calendar(gnss::CalendarTime{d.year, d.month, 1, 0, 0, 0.0});
-  return static_cast<double>(t.week) * gnss::kSecondsPerWeek_s + t.tow_s + n;
-}
-
-}  // namespace
-
-int gps_utc_leap_seconds(int week, double tow_s) {
-  const double s = static_cast<double>(week) * gnss::kSecondsPerWeek_s + tow_s;
-  int n = 0;
-  for (const LeapDate& d : kLeapDates) {
-    if (s < gps_seconds_at(d, n + 1)) break;
-    ++n;
-  }
-  return n;
-}
+int gps_utc_leap_seconds(int week, double tow_s) { return gnss::gps_utc_leap_seconds(gnss::GpsTime{week, tow_s}); }
 
 UtcTime gps_to_utc(int week, double tow_s, int decimals) {
   std::int64_t unit = 1;

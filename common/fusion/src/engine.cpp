@@ -23,6 +23,10 @@ std::vector<std::string> validate(const EngineOptions& o) {
   if (o.max_wearers < 1) errors.push_back("max_wearers must be at least 1");
   if (o.standby_capacity < 1) errors.push_back("standby_capacity must be at least 1");
   if (o.checkpoint_every_steps < 1) errors.push_back("checkpoint_every_steps must be at least 1");
+  if (!o.start && o.unknown_start == StartMethod::kWalk) {
+    const std::vector<std::string> w = o.walk_start.validate("walk_start");
+    errors.insert(errors.end(), w.begin(), w.end());
+  }
   return errors;
 }
 
@@ -34,6 +38,14 @@ std::vector<std::string> validate(const Checkpoint& c) {
   if (!std::isfinite(c.last_applied_epoch_t_s) || !std::isfinite(c.latest_t_s)) errors.push_back("non-finite times");
   return errors;
 }
+
+namespace {
+// Time order of inputs: epochs sort before steps of the same time (an epoch
+// at a step's time belongs before the step).
+bool input_before(const Input& a, const Input& b) {
+  return a.t_s < b.t_s || (a.t_s == b.t_s && !a.is_step && b.is_step);
+}
+}  // namespace
 
 Wearer::Wearer(std::string device_id, const EngineOptions& options)
     : device_id_(std::move(device_id)), options_(options) {
@@ -69,6 +81,7 @@ bool Wearer::take_new_checkpoint() {
 
 std::vector<Input> Wearer::inputs_after_checkpoint() const {
   std::vector<Input> out = since_checkpoint_;
+  out.insert(out.end(), start_hold_.inputs.begin(), start_hold_.inputs.end());
   out.insert(out.end(), queue_.begin(), queue_.end());
   return out;
 }
@@ -122,19 +135,24 @@ std::vector<Pose> Wearer::flush() { return release(true); }
 
 void Wearer::queue(Input input) {
   newest_t_s_ = std::max(newest_t_s_, input.t_s);
-  // Epochs sort before steps of the same time (an epoch at a step's time belongs before the step).
-  const auto later = [](const Input& a, const Input& b) {
-    return a.t_s < b.t_s || (a.t_s == b.t_s && !a.is_step && b.is_step);
-  };
-  auto it = std::upper_bound(queue_.begin(), queue_.end(), input, later);
+  double& newest_of_stream = input.is_step ? newest_step_t_s_ : newest_epoch_t_s_;
+  newest_of_stream = std::max(newest_of_stream, input.t_s);
+  auto it = std::upper_bound(queue_.begin(), queue_.end(), input, input_before);
   queue_.insert(it, std::move(input));
+}
+
+bool Wearer::passed_by_both(const Input& in) const {
+  // Its own stream has (it is here). An epoch goes before a step of the same
+  // time, so a step waits for a later epoch, an epoch for a step at its time.
+  return in.is_step ? newest_epoch_t_s_ > in.t_s : newest_step_t_s_ >= in.t_s;
 }
 
 std::vector<Pose> Wearer::release(bool all) {
   std::vector<Pose> out;
+  const bool windowed = options_.reorder_window_s > 0.0;
   while (!queue_.empty() &&
          (all || queue_.front().t_s <= newest_t_s_ - options_.reorder_window_s ||
-          queue_.size() > options_.reorder_capacity)) {
+          queue_.size() > options_.reorder_capacity || (windowed && passed_by_both(queue_.front())))) {
     const Input in = std::move(queue_.front());
     queue_.pop_front();
     if (in.is_step) released_step_t_s_ = std::max(released_step_t_s_, in.t_s);
@@ -171,7 +189,9 @@ void Wearer::account(const nav::UpdateReport& r) {
   counters_.measurements_rejected += static_cast<std::uint64_t>(r.rejected);
   last_used_ = r.used;
   last_rejected_ = r.rejected;
+  counters_.warnings += r.warnings.size();
   if (r.used > 0) {
+    ++counters_.updates;
     last_applied_epoch_t_s_ = r.t_s;
     nis_sum_ += r.nis;
     nis_dof_ += r.nis_dof;
@@ -179,11 +199,85 @@ void Wearer::account(const nav::UpdateReport& r) {
   if (!r.warnings.empty()) counters_.last_warning = r.warnings.back();
 }
 
+bool Wearer::waits_for_walk_start() const {
+  return !filter_ && !options_.start && options_.unknown_start == StartMethod::kWalk;
+}
+
+void Wearer::drop_held_through(double t_s) {
+  StartHold& h = start_hold_;
+  while (!h.inputs.empty() && h.inputs.front().t_s <= t_s) h.inputs.pop_front();
+  const auto fix_end = std::find_if(h.fixes.begin(), h.fixes.end(), [t_s](const Fix& f) { return f.t_s > t_s; });
+  h.fixes.erase(h.fixes.begin(), fix_end);
+  const auto step_end =
+      std::find_if(h.steps.begin(), h.steps.end(), [t_s](const nav::StepEvent& st) { return st.t_s > t_s; });
+  h.steps.erase(h.steps.begin(), step_end);
+}
+
+void Wearer::hold_for_start(const Input& in, std::vector<Pose>& out) {
+  latest_t_s_ = std::max(latest_t_s_, in.t_s);
+  StartHold& h = start_hold_;
+  // In time order, an epoch before a step of its time: an epoch late for the
+  // reorder window (none with one wide enough) still goes to its place.
+  h.inputs.insert(std::upper_bound(h.inputs.begin(), h.inputs.end(), in, input_before), in);
+  if (in.is_step) {
+    h.steps.push_back(in.step);  // steps come in order (add_step rejects older ones)
+  } else {
+    nav::SppOptions spp;
+    spp.pseudorange_sigma_m = options_.filter.pseudorange_sigma_m;
+    spp.elevation_weighting = options_.filter.elevation_weighting;
+    // The first from the Earth's centre (it converges from anywhere on the surface side), then from the last fix.
+    const nav::Vec3 guess = h.fixes.empty() ? nav::Vec3(6378137.0, 0, 0) : h.fixes.back().r_ecef_m;
+    const double clock_guess_m = h.fixes.empty() ? 0.0 : h.fixes.back().clock_bias_m;
+    const nav::SppResult fix = nav::solve_spp(in.epoch, guess, clock_guess_m, spp);
+    if (fix.ok) {
+      const Fix f{in.t_s, fix.r_ecef_m, fix.clock_bias_m};
+      const auto at = std::upper_bound(h.fixes.begin(), h.fixes.end(), f,
+                                       [](const Fix& a, const Fix& b) { return a.t_s < b.t_s; });
+      h.fixes.insert(at, f);
+    }
+  }
+  drop_held_through(in.t_s - options_.walk_start.max_hold_s);
+  if (h.fixes.empty() || h.steps.empty()) return;
+  // In time order: once an input is past the course window, every fix and step the estimate uses is here.
+  if (in.t_s <= walk_start_complete_s(h.fixes.front().t_s, h.steps.front().t_s, options_.walk_start)) return;
+  start_from_walk(out);
+}
+
+void Wearer::start_from_walk(std::vector<Pose>& out) {
+  const WalkStart ws = estimate_walk_start(start_hold_.fixes, start_hold_.steps, options_.walk_start);
+  if (!ws.ok) {
+    counters_.last_warning = "start from the walk: " + ws.error + "; trying again from the next step";
+    drop_held_through(start_hold_.steps.front().t_s);
+    return;
+  }
+  nav::FilterStart fs;
+  fs.t_s = ws.t0_s;
+  fs.heading_rad = ws.heading_rad;
+  fs.clock_bias_m = ws.clock_bias_m;
+  fs.clock_drift_mps = ws.clock_drift_mps;
+  filter_ = std::make_unique<nav::WnsGpsFilter>(options_.filter, nav::LocalFrame(ws.p0), fs);
+  walk_start_ = ws;
+  const std::deque<Input> held = std::move(start_hold_.inputs);
+  start_hold_ = StartHold{};
+  // As the filter starts at the first fix: the epochs from it on, the steps after it.
+  for (const Input& in : held) {
+    if (in.is_step ? in.t_s > ws.t0_s : in.t_s >= ws.t0_s) process(in, out);
+  }
+}
+
 void Wearer::process(const Input& in, std::vector<Pose>& out) {
+  if (waits_for_walk_start()) {
+    hold_for_start(in, out);
+    return;
+  }
   latest_t_s_ = std::max(latest_t_s_, in.t_s);
   if (!in.is_step) {
     if (!filter_) try_initialize(in.epoch);
-    if (filter_) account(filter_->on_epoch(in.epoch));
+    if (filter_) {
+      const nav::UpdateReport r = filter_->on_epoch(in.epoch);
+      account(r);
+      if (observer_) observer_(in.epoch, r, *filter_);
+    }
     if (options_.checkpoints && since_checkpoint_.size() < options_.standby_capacity) since_checkpoint_.push_back(in);
     return;
   }

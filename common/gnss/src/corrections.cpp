@@ -9,13 +9,31 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kC_mps = 299792458.0;
 }  // namespace
 
+double klobuchar_obliquity(double elevation_rad) {
+  // IS-GPS-200 Figure 20-4: F = 1 + 16 (0.53 - E)^3, E in semicircles.
+  const double e = elevation_rad / kPi;
+  return 1.0 + 16.0 * std::pow(0.53 - e, 3.0);
+}
+
+double klobuchar_earth_angle_sc(double elevation_rad) {
+  // IS-GPS-200 Figure 20-4: psi = 0.0137 / (E + 0.11) - 0.022 semicircles, E in semicircles.
+  return 0.0137 / (elevation_rad / kPi + 0.11) - 0.022;
+}
+
+PiercePointOffset klobuchar_pierce_offset(double azimuth_rad, double elevation_rad) {
+  // The arc psi on a sphere of the Earth's mean radius, along the azimuth.
+  constexpr double kMeanRadius_km = 6371.0;
+  const double d_km = klobuchar_earth_angle_sc(elevation_rad) * kPi * kMeanRadius_km;
+  return PiercePointOffset{d_km * std::cos(azimuth_rad), d_km * std::sin(azimuth_rad)};
+}
+
 double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic& user, double azimuth_rad,
                          double elevation_rad, double gps_tow_s) {
   // Angles in semicircles as in IS-GPS-200 Figure 20-4.
   const double e = elevation_rad / kPi;
   const double phi_u = user.lat_rad / kPi;
   const double lambda_u = user.lon_rad / kPi;
-  const double psi = 0.0137 / (e + 0.11) - 0.022;  // Earth-centred angle
+  const double psi = klobuchar_earth_angle_sc(elevation_rad);  // Earth-centred angle
   double phi_i = phi_u + psi * std::cos(azimuth_rad);  // sub-ionospheric latitude
   if (phi_i > 0.416) phi_i = 0.416;
   if (phi_i < -0.416) phi_i = -0.416;
@@ -24,7 +42,7 @@ double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic&
   double t = 4.32e4 * lambda_i + gps_tow_s;  // local time
   t = std::fmod(t, 86400.0);
   if (t < 0.0) t += 86400.0;
-  const double f = 1.0 + 16.0 * std::pow(0.53 - e, 3.0);  // obliquity factor
+  const double f = klobuchar_obliquity(elevation_rad);
   double amp = 0.0;
   double per = 0.0;
   for (int n = 0; n < 4; ++n) {

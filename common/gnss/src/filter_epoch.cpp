@@ -11,6 +11,22 @@ constexpr double kC_mps = 299792458.0;
 constexpr double kL1_hz = 1575.42e6;
 }  // namespace
 
+wns::nav::SatelliteMeasurement satellite_measurement(const Candidate& c, double elevation_rad, double extra_delay_m) {
+  wns::nav::SatelliteMeasurement s;
+  s.prn = c.prn;
+  s.system = c.system;
+  s.pseudorange_m = c.pseudorange_m;
+  s.has_doppler = c.has_doppler;
+  s.pseudorange_rate_mps = -kC_mps / c.frequency_hz * c.doppler_hz;
+  s.cn0_dbhz = c.cn0_dbhz;
+  s.r_sat_ecef_m = c.state.r_ecef_m;
+  s.v_sat_ecef_mps = c.state.v_ecef_mps;
+  s.sat_clock_m = c.sat_clock_m;
+  s.elevation_rad = elevation_rad;
+  s.extra_delay_m = extra_delay_m;
+  return s;
+}
+
 FilterEpochResult filter_epoch(const CandidateSet& cs, const wns::nav::Geodetic& user,
                                const KlobucharParameters& klobuchar, const DualFrequencyIonosphere* dual_frequency,
                                const FilterEpochOptions& o) {
@@ -40,19 +56,7 @@ FilterEpochResult filter_epoch(const CandidateSet& cs, const wns::nav::Geodetic&
       }
     }
     const double tropo = o.troposphere ? troposphere_delay_m(user, el) : 0.0;
-    wns::nav::SatelliteMeasurement s;
-    s.prn = c.prn;
-    s.system = c.system;
-    s.pseudorange_m = c.pseudorange_m;
-    s.has_doppler = c.has_doppler;
-    s.pseudorange_rate_mps = -kC_mps / c.frequency_hz * c.doppler_hz;
-    s.cn0_dbhz = c.cn0_dbhz;
-    s.r_sat_ecef_m = c.state.r_ecef_m;
-    s.v_sat_ecef_mps = c.state.v_ecef_mps;
-    s.sat_clock_m = c.sat_clock_m;
-    s.elevation_rad = el;
-    s.extra_delay_m = iono + tropo;
-    out.epoch.satellites.push_back(s);
+    out.epoch.satellites.push_back(satellite_measurement(c, el, iono + tropo));
   }
   return out;
 }

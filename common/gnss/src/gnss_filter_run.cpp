@@ -11,6 +11,17 @@ namespace {
 
 double continuous_s(const GpsTime& t) { return t.week * 604800.0 + t.tow_s; }
 
+// The filter's ionosphere states as the single point's priors (spp_fde.hpp),
+// each free to change by its prior sigma in an hour.
+wns::nav::GnssOnlyOptions with_ionosphere(wns::nav::GnssOnlyOptions f, const SppFdeOptions& o,
+                                          const KlobucharParameters& klob) {
+  if (!o.ionosphere) return f;
+  f.iono_init_sigma = wns::nav::IonoVector(klob.valid ? o.iono_scale_sigma : o.iono_vertical_sigma_without_model_m,
+                                           o.iono_gradient_sigma_m_per_km, o.iono_gradient_sigma_m_per_km);
+  f.iono_psd = f.iono_init_sigma.array().square() / 3600.0;
+  return f;
+}
+
 std::string at(const GpsTime& t) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "week %d tow %.3f s: ", t.week, t.tow_s);
@@ -21,7 +32,10 @@ std::string at(const GpsTime& t) {
 
 GnssFilterRunner::GnssFilterRunner(const NavFile& nav, const GnssFilterRunOptions& options,
                                    const Eigen::Vector3d& first_guess_ecef_m)
-    : nav_(nav), options_(options), guess_(first_guess_ecef_m), filter_(options.filter) {
+    : nav_(nav),
+      options_(options),
+      guess_(first_guess_ecef_m),
+      filter_(with_ionosphere(options.filter, options.start, nav.klobuchar_gps)) {
   options_.measurements.systems = options.filter.systems;
 }
 
@@ -53,6 +67,48 @@ void GnssFilterRunner::record(const GpsTime& t, int used, bool started_here) {
   summary_.solutions.push_back(s);
 }
 
+static bool single_frequency(const CandidateSet& cs) {
+  for (const Candidate& c : cs.satellites) {
+    if (!c.other_signals.empty()) return false;
+  }
+  return true;
+}
+
+// A single-frequency epoch keeps the broadcast-model path: the modelled
+// atmosphere in extra_delay_m and the filter's own code sigma (measured: the
+// point solver's C/N0 weights on the Android phone's code give 4.69 m median
+// against 3.34 m with this path).
+wns::nav::GnssOnlyReport GnssFilterRunner::single_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs) {
+  const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(filter_.position_ecef_m());
+  const FilterEpochResult fe = filter_epoch(cs, user, nav_.klobuchar_gps, nullptr, options_.epoch);
+  return filter_.on_epoch(continuous_s(epoch.time), fe.epoch);
+}
+
+// The candidates in the point solver's model seen from the filter's
+// position; the gradients of q enter only when the epoch can observe them
+// (spp_fde.hpp), and the mask is the filter epoch's.
+wns::nav::MultiFrequencyEpoch GnssFilterRunner::multi_frequency_epoch(const CandidateSet& cs) const {
+  wns::nav::MultiFrequencyEpoch e;
+  e.satellites = point_satellites(cs);
+  const Eigen::Vector3d r = filter_.position_ecef_m();
+  const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(r);
+  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(user);
+  const bool gradients = iono_parameter_sigma(cs, nav_.klobuchar_gps, options_.start)(1) > 0.0;
+  SppFdeOptions o = options_.start;
+  o.elevation_mask_rad = options_.epoch.elevation_mask_rad;
+  o.ionosphere = options_.epoch.ionosphere;
+  o.troposphere = options_.epoch.troposphere;
+  for (std::size_t i = 0; i < cs.satellites.size(); ++i) {
+    const Candidate& c = cs.satellites[i];
+    const wns::nav::LookAngle look = wns::nav::look_angle(c.state.r_ecef_m, r, ned);
+    wns::nav::PathModel m = point_path_model(c, cs, nav_.klobuchar_gps, o, user, look);
+    if (!gradients) m.iono_shape.tail<2>().setZero();
+    if (m.usable && c.has_doppler) e.rates.push_back(satellite_measurement(c, look.elevation_rad, 0.0));
+    e.models.push_back(std::move(m));
+  }
+  return e;
+}
+
 void GnssFilterRunner::add(const ObsEpoch& epoch) {
   ++summary_.epochs;
   const CandidateSet cs = build_candidates(epoch, nav_.ephemerides, options_.measurements);
@@ -60,9 +116,8 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
     if (!start(epoch, cs)) ++summary_.no_solution;
     return;
   }
-  const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(filter_.position_ecef_m());
-  const FilterEpochResult fe = filter_epoch(cs, user, nav_.klobuchar_gps, nullptr, options_.epoch);
-  const wns::nav::GnssOnlyReport rep = filter_.on_epoch(continuous_s(epoch.time), fe.epoch);
+  const wns::nav::GnssOnlyReport rep = single_frequency(cs) ? single_frequency_update(epoch, cs)
+                                                              : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs));
   summary_.pseudoranges_rejected += rep.pseudoranges_rejected;
   summary_.rates_used += rep.rates_used;
   if (rep.clock_jump) ++summary_.clock_jumps;

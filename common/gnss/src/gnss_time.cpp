@@ -29,7 +29,52 @@ void civil_from_days(long z, int& y, int& m, int& d) {
 }
 
 const long kGpsEpochDays = days_from_civil(1980, 1, 6);
+
+// The UTC dates from which each leap second applies (IERS Bulletin C): on
+// each, GPST - UTC grew by one second. The last, 2017-01-01, made it 18 s;
+// none has been announced since as this is written; a new one goes here.
+struct LeapDate {
+  int year, month;
+};
+constexpr LeapDate kLeapDates[] = {
+    {1981, 7}, {1982, 7}, {1983, 7}, {1985, 7}, {1988, 1}, {1990, 1}, {1991, 1}, {1992, 7}, {1993, 7},
+    {1994, 7}, {1996, 1}, {1997, 7}, {1999, 1}, {2006, 1}, {2009, 1}, {2012, 7}, {2015, 7}, {2017, 1}};
+
+// Unix time of 00:00:00 UTC on the first day of the leap date's month.
+double unix_at(const LeapDate& d) { return static_cast<double>(days_from_civil(d.year, d.month, 1)) * 86400.0; }
+
+constexpr double kUnixEndOf9999_s = 253402300800.0;  // 10000-01-01 00:00:00 UTC
 }  // namespace
+
+int gps_utc_leap_seconds(const GpsTime& t) {
+  // The instant of a leap date in GPS seconds, with n leap seconds in force
+  // before it: its UTC reading taken as GPS calendar time, plus n + 1.
+  const double s = static_cast<double>(t.week) * kSecondsPerWeek_s + t.tow_s;
+  int n = 0;
+  for (const LeapDate& d : kLeapDates) {
+    if (s < unix_at(d) - kUnixAtGpsEpoch_s + (n + 1)) break;
+    ++n;
+  }
+  return n;
+}
+
+bool is_valid_unix_time(double unix_s) {
+  return std::isfinite(unix_s) && unix_s >= kUnixAtGpsEpoch_s && unix_s < kUnixEndOf9999_s;
+}
+
+GpsTime gps_time_from_unix(double unix_s) {
+  int n = 0;
+  for (const LeapDate& d : kLeapDates) {
+    if (unix_s < unix_at(d)) break;
+    ++n;
+  }
+  const double gps_s = unix_s - kUnixAtGpsEpoch_s + n;
+  GpsTime t;
+  const double weeks = std::floor(gps_s / kSecondsPerWeek_s);
+  t.week = static_cast<int>(weeks);
+  t.tow_s = gps_s - weeks * kSecondsPerWeek_s;
+  return t;
+}
 
 bool is_valid_calendar(const CalendarTime& c) {
   return c.year >= 1980 && c.year <= 9999 && c.month >= 1 && c.month <= 12 && c.day >= 1 && c.day <= 31 &&

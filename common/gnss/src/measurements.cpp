@@ -1,15 +1,111 @@
 #include "wns/gnss/measurements.hpp"
 
+#include "wns/gnss/group_delay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
 namespace wns::gnss {
 
 namespace {
+
 constexpr double kC_mps = 299792458.0;
+
+struct PickedCode {
+  const BandInfo* band = nullptr;
+  char attribute = 0;
+  const ObsValue* code = nullptr;
+  int preference = 0;  ///< index of the attribute in the band's list
+};
+
+bool allowed(const MeasurementOptions& o, Band b) {
+  return o.bands.empty() || std::find(o.bands.begin(), o.bands.end(), b) != o.bands.end();
+}
+
+// One code per band: the attribute first in the band's preference list; bands in rank order.
+std::vector<PickedCode> pick_codes(const ObsSatellite& sat, const MeasurementOptions& o) {
+  std::vector<PickedCode> picked;
+  for (const ObsValue& v : sat.values) {
+    if (v.code.empty() || (v.code[0] != 'C' && v.code[0] != 'P')) continue;
+    const ObsCode c = parse_obs_code(sat.system, v.code);
+    if (c.kind != ObsCode::Kind::kSignal || c.type != 'C' || !allowed(o, c.band)) continue;
+    const BandInfo& b = band_info(c.band);
+    const int pref = static_cast<int>(std::strchr(b.attributes, c.attribute) - b.attributes);
+    auto it = std::find_if(picked.begin(), picked.end(), [&](const PickedCode& p) { return p.band == &b; });
+    if (it == picked.end()) {
+      picked.push_back(PickedCode{&b, c.attribute, &v, pref});
+    } else if (pref < it->preference) {
+      *it = PickedCode{&b, c.attribute, &v, pref};
+    }
+  }
+  std::sort(picked.begin(), picked.end(), [](const PickedCode& a, const PickedCode& b) { return a.band->rank < b.band->rank; });
+  return picked;
+}
+
+// The Doppler or strength of the same signal: the code's first letter replaced (P1 -> D1).
+const ObsValue* companion(const ObsSatellite& sat, const std::string& code, char type) {
+  std::string c = code;
+  c[0] = type;
+  return sat.find(c);
+}
+
+bool plausible(const ObsValue& v, const ObsSatellite& sat, CandidateSet& out) {
+  if (v.value >= kMinPseudorange_m && v.value <= kMaxPseudorange_m) return true;
+  ++out.rejected_codes;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%c%02d %s %.3f m outside [%.0f, %.0f] m; code rejected", sat.system, sat.prn,
+                v.code.c_str(), v.value, kMinPseudorange_m, kMaxPseudorange_m);
+  out.warnings.push_back(buf);
+  return false;
+}
+
+SignalMeasurement measurement_of(const ObsSatellite& sat, const PickedCode& p, const Ephemeris& eph,
+                                 double clock_s) {
+  SignalMeasurement m;
+  m.band = p.band->band;
+  m.code = p.code->code;
+  m.attribute = p.attribute;
+  m.frequency_hz = p.band->frequency_hz;
+  m.pseudorange_m = p.code->value;
+  if (const ObsValue* d = companion(sat, m.code, 'D')) {
+    m.has_doppler = true;
+    m.doppler_hz = d->value;
+  }
+  if (const ObsValue* s = companion(sat, m.code, 'S')) m.cn0_dbhz = s->value;
+  if (const ObsValue* l = companion(sat, m.code, 'L'); l && l->value != 0.0) {
+    m.has_phase = true;
+    m.phase_m = l->value * kC_mps / m.frequency_hz;
+    m.phase_lli = l->lli;
+  }
+  m.sat_clock_m = kC_mps * (clock_s - signal_group_delay_s(eph, m.band, m.attribute));
+  return m;
+}
+
+}  // namespace
+
+MeasurementOptions every_signal() {
+  MeasurementOptions o;
+  o.systems = "GECJ";
+  o.max_frequencies = 0;
+  return o;
+}
+
+std::string validate(const MeasurementOptions& o) {
+  if (o.systems.empty()) return "systems: empty";
+  for (char s : o.systems) {
+    if (std::string("GECJ").find(s) == std::string::npos)
+      return std::string("systems: '") + s + "' has no broadcast orbit decoder (G, E, C, J)";
+  }
+  if (o.max_frequencies < 0) return "max_frequencies: must be >= 0 (0: every band)";
+  return std::string();
 }
 
 double signal_frequency_hz(char system) {
   switch (system) {
-    case 'C': return 1561.098e6;  // B1I
-    default: return 1575.42e6;    // GPS/QZSS L1, Galileo E1
+    case 'C': return band_info(Band::kBdsB1I).frequency_hz;
+    default: return band_info(Band::kGpsL1).frequency_hz;  // GPS/QZSS L1, Galileo E1
   }
 }
 
@@ -22,27 +118,22 @@ CandidateSet build_candidates(const ObsEpoch& epoch, const std::vector<Ephemeris
       ++out.skipped_system;
       continue;
     }
-    const ObsValue* code = nullptr;
-    const ObsValue* doppler = nullptr;
-    const ObsValue* cn0 = nullptr;
-    if (sat.system == 'C') {
-      code = select_observation(sat, {"C2I", "C1I", "C2"});
-      doppler = select_observation(sat, {"D2I", "D1I", "D2"});
-      cn0 = select_observation(sat, {"S2I", "S1I", "S2"});
-    } else if (sat.system == 'E') {
-      code = select_observation(sat, {"C1C", "C1X", "C1B", "C1"});
-      doppler = select_observation(sat, {"D1C", "D1X", "D1B", "D1"});
-      cn0 = select_observation(sat, {"S1C", "S1X", "S1B", "S1"});
-    } else {
-      code = select_observation(sat, {"C1C", "C1"});
-      doppler = select_observation(sat, {"D1C", "D1"});
-      cn0 = select_observation(sat, {"S1C", "S1"});
+    const Ephemeris* eph = nullptr;
+    std::vector<PickedCode> codes = pick_codes(sat, options);
+    if (!codes.empty()) eph = select_ephemeris(ephemerides, sat.system, sat.prn, epoch.time, options.selection);
+    std::vector<PickedCode> usable;
+    for (const PickedCode& p : codes) {
+      if (!plausible(*p.code, sat, out)) continue;
+      if (eph && !signal_healthy(*eph, p.band->band)) {
+        ++out.unhealthy_signals;
+        continue;
+      }
+      if (options.max_frequencies == 0 || static_cast<int>(usable.size()) < options.max_frequencies) usable.push_back(p);
     }
-    if (!code || code->value <= 0.0) {
+    if (usable.empty()) {
       ++out.no_code;
       continue;
     }
-    const Ephemeris* eph = select_ephemeris(ephemerides, sat.system, sat.prn, epoch.time, options.selection);
     if (!eph) {
       ++out.no_ephemeris;
       continue;
@@ -50,17 +141,21 @@ CandidateSet build_candidates(const ObsEpoch& epoch, const std::vector<Ephemeris
     Candidate c;
     c.system = sat.system;
     c.prn = sat.prn;
-    c.pseudorange_m = code->value;
-    c.frequency_hz = signal_frequency_hz(sat.system);
-    if (doppler) {
-      c.has_doppler = true;
-      c.doppler_hz = doppler->value;
-    }
-    if (cn0) c.cn0_dbhz = cn0->value;
     c.ephemeris = eph;
-    c.state = state_at_transmission(*eph, epoch.time, c.pseudorange_m);
-    c.sat_clock_m = kC_mps * (c.state.clock_s - l1_group_delay_s(*eph));
-    out.satellites.push_back(c);
+    c.state = state_at_transmission(*eph, epoch.time, usable.front().code->value);
+    const SignalMeasurement first = measurement_of(sat, usable.front(), *eph, c.state.clock_s);
+    c.band = first.band;
+    c.code = first.code;
+    c.pseudorange_m = first.pseudorange_m;
+    c.has_doppler = first.has_doppler;
+    c.doppler_hz = first.doppler_hz;
+    c.cn0_dbhz = first.cn0_dbhz;
+    c.frequency_hz = first.frequency_hz;
+    c.sat_clock_m = first.sat_clock_m;
+    c.first = first;
+    for (std::size_t k = 1; k < usable.size(); ++k)
+      c.other_signals.push_back(measurement_of(sat, usable[k], *eph, c.state.clock_s));
+    out.satellites.push_back(std::move(c));
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "wns/gnss/rinex_obs.hpp"
 
 #include "wns/gnss/fields.hpp"
+#include "wns/gnss/signals.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -188,6 +189,11 @@ class Parser {
         const std::string t = column(line, 7 + 4 * k, 3);
         if (is_blank(t)) break;
         types.push_back(t);
+        if (known_system(v3_system_) && parse_obs_code(v3_system_, t).kind == ObsCode::Kind::kInvalid) {
+          ++out_.counters.unknown_codes;
+          error(line_no_, std::string("observation code '") + t + "' is no code of system " + v3_system_ +
+                              "; its values are read but never used");
+        }
       }
     }
   }
@@ -252,13 +258,28 @@ class Parser {
                       std::string(v) + "'); value dropped");
       return;
     }
+    // RINEX 3.04 5.3: LLI bits 0-2 (0-7), SSI 1-9 (0 or blank: unknown).
+    const std::optional<int> lli = flag_digit(column_view(field, 14, 1), 7);
+    const std::optional<int> ssi = flag_digit(column_view(field, 15, 1), 9);
+    if (!lli || !ssi) {
+      ++(lli ? out_.counters.bad_ssi : out_.counters.bad_lli);
+      error(line, std::string(lli ? "signal strength indicator '" : "loss-of-lock indicator '") +
+                      std::string(column_view(field, lli ? 15 : 14, 1)) + "' of " + code + " of " + sat.system +
+                      std::to_string(sat.prn) + " is not a RINEX flag; value dropped");
+      return;
+    }
     ObsValue& o = sat.values.emplace_back();
     o.code = code;
     o.value = *value;
-    const std::string_view lli = column_view(field, 14, 1);
-    const std::string_view ssi = column_view(field, 15, 1);
-    if (!is_blank(lli)) o.lli = parse_int(lli).value_or(0);
-    if (!is_blank(ssi)) o.ssi = parse_int(ssi).value_or(0);
+    o.lli = *lli;
+    o.ssi = *ssi;
+  }
+
+  // A one-character flag: blank is 0, else a digit from 0 to max; nullopt when neither.
+  static std::optional<int> flag_digit(std::string_view c, int max) {
+    if (is_blank(c)) return 0;
+    if (c.size() != 1 || c[0] < '0' || c[0] > '0' + max) return std::nullopt;
+    return c[0] - '0';
   }
 
   void event_records(const EpochLine& e, long line, int n) {

@@ -1,10 +1,9 @@
 #include "wns/gnss/spp_fde.hpp"
 
-#include <wns/nav/chi2.hpp>
-#include <wns/nav/geodesy.hpp>
-#include <wns/nav/range_model.hpp>
+#include "wns/gnss/filter_epoch.hpp"
+#include "wns/gnss/group_delay.hpp"
 
-#include <Eigen/Cholesky>
+#include <wns/nav/chi2.hpp>
 
 #include <cmath>
 
@@ -12,258 +11,188 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kL1_hz = 1575.42e6;
-
-struct Row {
-  bool used = false;
-  Eigen::Vector3d los = Eigen::Vector3d::Zero();
-  double v_m = 0.0;
-  double var_m2 = 0.0;
-  SatelliteResidual info;
-};
-
-struct Lsq {
-  bool ok = false;
-  std::string error;
-  Eigen::Vector3d r = Eigen::Vector3d::Zero();
-  std::string systems;
-  Eigen::VectorXd clocks;
-  Eigen::MatrixXd h;       // used rows only
-  Eigen::VectorXd v;
-  Eigen::VectorXd var;
-  std::vector<int> used_index;  // candidate index of each used row
-  Eigen::MatrixXd cov;
-  std::vector<Row> rows;
-};
-
-// Residual of every active candidate at position r with the clocks of `clocks`.
-std::vector<Row> linearise(const CandidateSet& cs, const std::vector<bool>& active, const Eigen::Vector3d& r,
-                           const std::string& systems, const Eigen::VectorXd& clocks,
-                           const KlobucharParameters& klob, const SppFdeOptions& o) {
-  std::vector<Row> rows(cs.satellites.size());
-  const bool located = r.norm() > 6.0e6;  // corrections and mask need a position near the Earth's surface
-  const wns::nav::Geodetic user = located ? wns::nav::geodetic_from_ecef(r) : wns::nav::Geodetic{};
-  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(user);
-  for (std::size_t i = 0; i < cs.satellites.size(); ++i) {
-    const Candidate& c = cs.satellites[i];
-    Row& row = rows[i];
-    row.info.system = c.system;
-    row.info.prn = c.prn;
-    if (!active[i]) {
-      row.info.status = "excluded by FDE";
-      continue;
-    }
-    const wns::nav::RangeGeometry g = wns::nav::range_geometry(c.state.r_ecef_m, r);
-    double el = 3.14159265358979323846 / 2.0;
-    double az = 0.0;
-    if (located) {
-      const Eigen::Vector3d u_ned = ned * (-g.los_sat_to_user);  // user to satellite
-      el = std::asin(u_ned.z() * -1.0);
-      az = std::atan2(u_ned.y(), u_ned.x());
-      if (el < o.elevation_mask_rad) {
-        row.info.elevation_rad = el;
-        row.info.azimuth_rad = az;
-        row.info.status = "below mask";
-        continue;
-      }
-    }
-    double iono = 0.0;
-    double tropo = 0.0;
-    double mapping = 1.0;
-    if (located && o.ionosphere && klob.valid) {
-      const double scale = (kL1_hz / c.frequency_hz) * (kL1_hz / c.frequency_hz);
-      iono = scale * klobuchar_delay_m(klob, user, az, el, cs.time.tow_s);
-    }
-    if (located && o.troposphere) {
-      tropo = troposphere_delay_m(user, el);
-      mapping = tropo_mapping(el);
-    }
-    const std::size_t k = systems.find(c.system);
-    const double clock = k == std::string::npos ? 0.0 : clocks(static_cast<Eigen::Index>(k));
-    row.used = true;
-    row.los = g.los_sat_to_user;
-    row.v_m = c.pseudorange_m - wns::nav::predicted_pseudorange_m(g, clock, c.sat_clock_m, iono + tropo);
-    row.var_m2 = located ? pseudorange_variance_m2(o.weights, c.system, el, c.cn0_dbhz, c.ephemeris->accuracy_m, iono,
-                                                   mapping)
-                         : 100.0;
-    row.info.elevation_rad = el;
-    row.info.azimuth_rad = az;
-    row.info.iono_m = iono;
-    row.info.tropo_m = tropo;
-    row.info.sigma_m = std::sqrt(row.var_m2);
-    row.info.status = "used";
-  }
-  return rows;
+int dual_frequency_satellites(const CandidateSet& cs) {
+  int n = 0;
+  for (const Candidate& c : cs.satellites) n += c.other_signals.empty() ? 0 : 1;
+  return n;
 }
 
-Lsq least_squares(const CandidateSet& cs, const std::vector<bool>& active, const Eigen::Vector3d& r0,
-                  const KlobucharParameters& klob, const SppFdeOptions& o) {
-  Lsq out;
-  Eigen::Vector3d r = r0;
-  std::string systems;
-  Eigen::VectorXd clocks;
-  for (int it = 0; it < o.max_iterations; ++it) {
-    std::vector<Row> rows = linearise(cs, active, r, systems, clocks, klob, o);
-    // Clock parameters: the systems of the used rows, keeping the estimates of those already there.
-    std::string now;
-    for (const Row& row : rows) {
-      if (row.used && now.find(row.info.system) == std::string::npos) now.push_back(row.info.system);
+wns::nav::PointCode code_of(double pseudorange_m, double frequency_hz, double sat_clock_m, Band band) {
+  return wns::nav::PointCode{pseudorange_m, frequency_hz, sat_clock_m, static_cast<int>(band), band_info(band).rank};
+}
+
+}  // namespace
+
+std::vector<wns::nav::PointSatellite> point_satellites(const CandidateSet& cs) {
+  std::vector<wns::nav::PointSatellite> out;
+  out.reserve(cs.satellites.size());
+  for (const Candidate& c : cs.satellites) {
+    wns::nav::PointSatellite s;
+    s.system = c.system;
+    s.prn = c.prn;
+    s.r_sat_ecef_m = c.state.r_ecef_m;
+    s.codes.push_back(code_of(c.pseudorange_m, c.frequency_hz, c.sat_clock_m, c.band));
+    for (const SignalMeasurement& m : c.other_signals)
+      s.codes.push_back(code_of(m.pseudorange_m, m.frequency_hz, m.sat_clock_m, m.band));
+    if (c.has_levelled_iono) {
+      // (S3), the pair's bias one unknown per system: band identifiers past the table's.
+      wns::nav::PointCode l;
+      l.pseudorange_m = c.levelled_iono_m;
+      l.band = 1000 + static_cast<int>(c.other_signals.front().band);
+      l.band_rank = 1000;
+      l.ionosphere_only = true;
+      s.codes.push_back(l);
     }
-    if (now != systems) {
-      Eigen::VectorXd c = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(now.size()));
-      for (std::size_t k = 0; k < now.size(); ++k) {
-        const std::size_t old = systems.find(now[k]);
-        if (old != std::string::npos) c(static_cast<Eigen::Index>(k)) = clocks(static_cast<Eigen::Index>(old));
-      }
-      systems = now;
-      clocks = c;
-      rows = linearise(cs, active, r, systems, clocks, klob, o);
-    }
-    const int m = 3 + static_cast<int>(systems.size());
-    std::vector<int> idx;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i].used) idx.push_back(static_cast<int>(i));
-    }
-    const int n = static_cast<int>(idx.size());
-    if (n < m) {
-      out.error = "too few satellites (" + std::to_string(n) + " for " + std::to_string(m) + " unknowns)";
-      return out;
-    }
-    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, m);
-    Eigen::VectorXd v(n);
-    Eigen::VectorXd var(n);
-    for (int j = 0; j < n; ++j) {
-      const Row& row = rows[static_cast<std::size_t>(idx[static_cast<std::size_t>(j)])];
-      // d rho / d r_u = e (line of sight satellite to user); d rho / d clock = 1.
-      h.block<1, 3>(j, 0) = row.los.transpose();
-      h(j, 3 + static_cast<Eigen::Index>(systems.find(row.info.system))) = 1.0;
-      v(j) = row.v_m;
-      var(j) = row.var_m2;
-    }
-    const Eigen::VectorXd w = var.cwiseInverse();
-    const Eigen::MatrixXd normal = h.transpose() * w.asDiagonal() * h;
-    const Eigen::LLT<Eigen::MatrixXd> llt(normal);
-    if (llt.info() != Eigen::Success) {
-      out.error = "singular geometry";
-      return out;
-    }
-    const Eigen::VectorXd dx = llt.solve(h.transpose() * w.asDiagonal() * v);
-    r += dx.head<3>();
-    clocks += dx.tail(m - 3);
-    if (dx.norm() < o.convergence_m) {
-      // Residuals at the solution.
-      rows = linearise(cs, active, r, systems, clocks, klob, o);
-      for (int j = 0; j < n; ++j) {
-        const Row& row = rows[static_cast<std::size_t>(idx[static_cast<std::size_t>(j)])];
-        if (!row.used) {
-          out.error = "satellite set changed at convergence";
-          return out;
-        }
-        v(j) = row.v_m;
-      }
-      out.ok = true;
-      out.r = r;
-      out.systems = systems;
-      out.clocks = clocks;
-      out.h = h;
-      out.v = v;
-      out.var = var;
-      out.used_index = idx;
-      out.cov = llt.solve(Eigen::MatrixXd::Identity(m, m));
-      out.rows = rows;
-      return out;
-    }
+    out.push_back(std::move(s));
   }
-  out.error = "no convergence";
+  return out;
+}
+
+namespace {
+
+// sigma_ij of one code: noise and multipath from elevation and C/N0, and the
+// inter-signal bias a broadcast group delay leaves when it is not the signal's own.
+double code_sigma_m(const Candidate& c, const SignalMeasurement& m, double el, const SppFdeOptions& o) {
+  double var = pseudorange_variance_m2(o.weights, c.system, el, m.cn0_dbhz, 0.0, 0.0, 0.0);
+  if (c.ephemeris && !group_delay_broadcast(*c.ephemeris, m.band, m.attribute))
+    var += o.inter_signal_bias_sigma_m * o.inter_signal_bias_sigma_m;
+  return std::sqrt(var);
+}
+
+}  // namespace
+
+wns::nav::PathModel point_path_model(const Candidate& c, const CandidateSet& cs, const KlobucharParameters& klob,
+                               const SppFdeOptions& o, const wns::nav::Geodetic& user,
+                               const wns::nav::LookAngle& look) {
+  wns::nav::PathModel p;
+  const std::size_t n = 1 + c.other_signals.size() + (c.has_levelled_iono ? 1 : 0);
+  if (!look.located) {
+    p.code_sigma_m.assign(n, 10.0);
+    return p;
+  }
+  const double el = look.elevation_rad;
+  if (el < o.elevation_mask_rad) {
+    p.usable = false;
+    return p;
+  }
+  double mapping = 0.0;
+  if (o.troposphere) {
+    p.tropo_m = troposphere_delay_m(user, el);
+    mapping = tropo_mapping(el);
+  }
+  if (o.ionosphere) {
+    // (S4): I = K + K q_0 + F (d_N q_N + d_E q_E) + r with the broadcast model K,
+    //       I = F (q_0 + d_N q_N + d_E q_E) + r without one (q_0 the vertical delay).
+    const double f = klobuchar_obliquity(el);
+    const PiercePointOffset d = klobuchar_pierce_offset(look.azimuth_rad, el);
+    if (klob.valid) p.iono_ref_m = klobuchar_delay_m(klob, user, look.azimuth_rad, el, cs.time.tow_s);
+    p.iono_shape << (klob.valid ? p.iono_ref_m : f), f * d.north_km, f * d.east_km;
+    p.iono_sigma_m = klob.valid ? o.iono_residual_fraction * p.iono_ref_m : o.iono_vertical_residual_without_model_m * f;
+  }
+  const double ura = c.ephemeris ? c.ephemeris->accuracy_m : 0.0;
+  const double tropo_sigma = o.weights.tropo_sigma_zenith_m * mapping;
+  p.common_sigma_m = std::sqrt(ura * ura + tropo_sigma * tropo_sigma);
+  p.code_sigma_m.push_back(code_sigma_m(c, c.first, el, o));
+  for (const SignalMeasurement& m : c.other_signals) p.code_sigma_m.push_back(code_sigma_m(c, m, el, o));
+  if (c.has_levelled_iono) p.code_sigma_m.push_back(c.levelled_iono_sigma_m);
+  return p;
+}
+
+wns::nav::IonoVector iono_parameter_sigma(const CandidateSet& cs, const KlobucharParameters& klob,
+                                          const SppFdeOptions& o) {
+  if (!o.ionosphere) return wns::nav::IonoVector::Zero();
+  const double gradient =
+      dual_frequency_satellites(cs) >= o.min_dual_frequency_for_gradients ? o.iono_gradient_sigma_m_per_km : 0.0;
+  return wns::nav::IonoVector(klob.valid ? o.iono_scale_sigma : o.iono_vertical_sigma_without_model_m, gradient,
+                              gradient);
+}
+
+namespace {
+
+wns::nav::PointSolverOptions point_options(const SppFdeOptions& o) {
+  wns::nav::PointSolverOptions po;
+  po.false_alarm = o.false_alarm;
+  po.max_exclusions = o.max_exclusions;
+  po.max_iterations = o.max_iterations;
+  po.convergence_m = o.convergence_m;
+  po.max_gdop = o.max_gdop;
+  return po;
+}
+
+// The candidates as the solver takes them: (S3) rows only when asked for.
+CandidateSet chosen_signals(const CandidateSet& cs, const SppFdeOptions& o) {
+  CandidateSet out = cs;
+  if (o.levelled_rows) return out;
+  for (Candidate& c : out.satellites) c.has_levelled_iono = false;
   return out;
 }
 
 }  // namespace
 
-double chi2_quantile(int dof, double p) {
-  if (dof == 1) return std::pow(wns::nav::normal_quantile(0.5 + p / 2.0), 2.0);
-  if (dof == 2) return -2.0 * std::log(1.0 - p);
-  const double k = static_cast<double>(dof);
-  const double z = wns::nav::normal_quantile(p);
-  const double a = 2.0 / (9.0 * k);
-  return k * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
+std::string validate(const SppFdeOptions& o) {
+  if (!(o.elevation_mask_rad >= 0.0 && o.elevation_mask_rad < 1.5707963267948966))
+    return "elevation_mask_rad: must be in [0, pi/2)";
+  if (!(o.inter_signal_bias_sigma_m >= 0.0)) return "inter_signal_bias_sigma_m: must be >= 0";
+  if (!(o.iono_scale_sigma > 0.0)) return "iono_scale_sigma: must be > 0";
+  if (!(o.iono_residual_fraction >= 0.0)) return "iono_residual_fraction: must be >= 0";
+  if (!(o.iono_gradient_sigma_m_per_km >= 0.0)) return "iono_gradient_sigma_m_per_km: must be >= 0";
+  if (o.min_dual_frequency_for_gradients < 4) return "min_dual_frequency_for_gradients: must be >= 4";
+  if (!(o.iono_vertical_sigma_without_model_m > 0.0)) return "iono_vertical_sigma_without_model_m: must be > 0";
+  if (!(o.iono_vertical_residual_without_model_m >= 0.0))
+    return "iono_vertical_residual_without_model_m: must be >= 0";
+  return wns::nav::validate(point_options(o));
 }
 
 SppFdeResult solve_spp_fde(const CandidateSet& cs, const KlobucharParameters& klob, const Eigen::Vector3d& r_guess,
                            const SppFdeOptions& o) {
   SppFdeResult out;
-  std::vector<bool> active(cs.satellites.size(), true);
-  Lsq lsq = least_squares(cs, active, r_guess, klob, o);
-  if (!lsq.ok && r_guess.norm() > 0.0) lsq = least_squares(cs, active, Eigen::Vector3d::Zero(), klob, o);
-  for (int excluded = 0;; ++excluded) {
-    if (!lsq.ok) {
-      out.error = lsq.error;
-      return out;
-    }
-    const int n = static_cast<int>(lsq.v.size());
-    const int m = static_cast<int>(lsq.h.cols());
-    const Eigen::VectorXd w = lsq.var.cwiseInverse();
-    out.chi2 = lsq.v.dot(w.asDiagonal() * lsq.v);
-    out.chi2_threshold = n > m ? chi2_quantile(n - m, 1.0 - o.false_alarm) : 0.0;
-    out.chi2_passed = n > m && out.chi2 <= out.chi2_threshold;
-    // A failed test can only be repaired while excluding one more satellite keeps a test possible.
-    if (out.chi2_passed || n - m < 2 || excluded >= o.max_exclusions) break;
-    // Standardised residuals: v_i / sqrt(Q_vv,ii), Q_vv = R - H (H^T W H)^-1 H^T.
-    const Eigen::MatrixXd qvv = Eigen::MatrixXd(lsq.var.asDiagonal()) - lsq.h * lsq.cov * lsq.h.transpose();
-    int worst = -1;
-    double worst_value = -1.0;
-    for (int j = 0; j < n; ++j) {
-      const double q = qvv(j, j);
-      if (q <= 0.0) continue;
-      const double s = std::abs(lsq.v(j)) / std::sqrt(q);
-      if (s > worst_value) {
-        worst_value = s;
-        worst = j;
-      }
-    }
-    if (worst < 0) break;
-    active[static_cast<std::size_t>(lsq.used_index[static_cast<std::size_t>(worst)])] = false;
-    lsq = least_squares(cs, active, lsq.r, klob, o);
-  }
-  out.r_ecef_m = lsq.r;
-  out.clock_systems = lsq.systems;
-  out.clock_bias_m = lsq.clocks;
-  out.covariance = lsq.cov;
-  out.satellites_used = static_cast<int>(lsq.v.size());
-  {
-    // GDOP from the unweighted geometry: sqrt(trace((H^T H)^-1)).
-    const Eigen::MatrixXd g = lsq.h.transpose() * lsq.h;
-    out.gdop = std::sqrt(g.llt().solve(Eigen::MatrixXd::Identity(g.rows(), g.cols())).trace());
-  }
-  const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(lsq.r);
-  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(user);
-  out.covariance_ned_m2 = ned * lsq.cov.topLeftCorner<3, 3>() * ned.transpose();
+  wns::nav::PointSolverOptions po = point_options(o);
+  po.iono_parameter_sigma = iono_parameter_sigma(cs, klob, o);
+  const CandidateSet used = chosen_signals(cs, o);
+  const wns::nav::PathModelFn model = [&](std::size_t i, const wns::nav::Geodetic& user,
+                                          const wns::nav::LookAngle& look) {
+    return point_path_model(used.satellites[i], used, klob, o, user, look);
+  };
+  const wns::nav::PointSolution p = wns::nav::solve_point(point_satellites(used), model, r_guess, po);
+  out.error = p.error;
+  if (p.satellites.empty()) return out;  // no solution to report
+  out.r_ecef_m = p.r_ecef_m;
+  out.clock_systems = p.clock_systems;
+  out.clock_bias_m = p.clock_bias_m;
+  out.covariance = p.covariance;
+  out.covariance_ned_m2 = p.covariance_ned_m2;
+  out.band_biases = p.band_biases;
+  out.iono_parameter = p.iono_parameter;
+  out.iono_parameter_sigma = p.iono_parameter_sigma;
+  out.satellites_used = p.satellites_used;
+  out.codes_used = p.codes_used;
+  out.gdop = p.gdop;
+  out.chi2 = p.chi2;
+  out.chi2_threshold = p.chi2_threshold;
+  out.chi2_passed = p.chi2_passed;
   out.epoch.t_s = cs.time.tow_s;
-  for (std::size_t i = 0; i < lsq.rows.size(); ++i) {
-    const Row& row = lsq.rows[i];
-    out.residuals.push_back(row.info);
-    if (!row.used) continue;
+  for (std::size_t i = 0; i < cs.satellites.size(); ++i) {
     const Candidate& c = cs.satellites[i];
-    out.residuals.back().residual_m = row.v_m;
-    wns::nav::SatelliteMeasurement s;
-    s.prn = c.prn;
-    s.system = c.system;
-    s.pseudorange_m = c.pseudorange_m;
-    s.has_doppler = c.has_doppler;
-    s.pseudorange_rate_mps = -299792458.0 / c.frequency_hz * c.doppler_hz;
-    s.cn0_dbhz = c.cn0_dbhz;
-    s.r_sat_ecef_m = c.state.r_ecef_m;
-    s.v_sat_ecef_mps = c.state.v_ecef_mps;
-    s.sat_clock_m = c.sat_clock_m;
-    s.elevation_rad = row.info.elevation_rad;
-    s.extra_delay_m = row.info.iono_m + row.info.tropo_m;
-    out.epoch.satellites.push_back(s);
+    const wns::nav::PointSatelliteResult& ps = p.satellites[i];
+    SatelliteResidual r;
+    r.system = c.system;
+    r.prn = c.prn;
+    r.elevation_rad = ps.look.elevation_rad;
+    r.azimuth_rad = ps.look.azimuth_rad;
+    r.used = ps.used;
+    r.status = ps.status;
+    if (ps.used) {
+      const double k = (wns::nav::kIonoReference_hz / c.frequency_hz) * (wns::nav::kIonoReference_hz / c.frequency_hz);
+      r.iono_m = k * ps.iono_ref_m;
+      r.tropo_m = ps.tropo_m;
+      r.residual_m = ps.residual_m.front();
+      r.sigma_m = ps.sigma_m.front();
+      r.codes = static_cast<int>(ps.residual_m.size());
+      out.epoch.satellites.push_back(satellite_measurement(c, r.elevation_rad, r.iono_m + r.tropo_m));
+    }
+    out.residuals.push_back(r);
   }
-  if (out.gdop > o.max_gdop) {
-    out.error = "GDOP " + std::to_string(out.gdop) + " above the limit";
-    return out;
-  }
-  out.ok = true;
+  out.ok = p.ok;
   return out;
 }
 

@@ -5,7 +5,8 @@ namespace wns::gnss {
 void SppRunner::add(const ObsEpoch& epoch) {
   SppRunSummary& s = summary_;
   ++s.epochs;
-  const CandidateSet cs = build_candidates(epoch, nav_.ephemerides, options_.measurements);
+  CandidateSet cs = build_candidates(epoch, nav_.ephemerides, options_.measurements);
+  if (options_.carrier_levelling) levelling_.apply(cs);
   SppFdeResult r = solve_spp_fde(cs, nav_.klobuchar_gps, guess_, options_.solver);
   if (!r.ok) {
     ++s.failed;

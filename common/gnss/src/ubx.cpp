@@ -1,5 +1,7 @@
 #include "wns/gnss/ubx.hpp"
 
+#include "wns/gnss/signals.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -201,14 +203,10 @@ bool decode_nav_pvt(const UbxFrame& f, NavPvt& out, std::string& error) {
 }
 
 std::string rawx_signal_code(char system, int signal_id) {
-  switch (system) {
-    case 'G': return signal_id == 0 ? "1C" : signal_id == 3 ? "2L" : signal_id == 4 ? "2S" : "";
-    case 'E': return signal_id == 0 ? "1C" : signal_id == 1 ? "1B" : signal_id == 5 ? "7I" : signal_id == 6 ? "7Q" : "";
-    case 'C': return signal_id <= 1 ? "2I" : signal_id <= 3 ? "7I" : "";
-    case 'J': return signal_id == 0 ? "1C" : signal_id == 5 ? "2L" : "";
-    case 'R': return signal_id == 0 ? "1C" : signal_id == 2 ? "2C" : "";
-    default: return "";
+  for (const SignalInfo& sig : ubx_signals()) {
+    if (sig.system == system && sig.ubx_sig_id == signal_id) return rinex_signal_code(sig);
   }
+  return "";
 }
 
 ObsEpoch obs_epoch_from_rawx(const RawxEpoch& rawx) {

@@ -57,6 +57,24 @@ bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error) {
   return true;
 }
 
+// Measurements of a gnssId / sigId the F9 interface description does not
+// define (signals.hpp): counted, and named once per frame; the observation
+// conversion leaves them out.
+void UbxNavDecoder::count_unknown_signals(const RawxEpoch& e, long offset, UbxLog& log) const {
+  std::string which;
+  int n = 0;
+  for (const RawxMeasurement& m : e.measurements) {
+    if (!rawx_signal_code(m.system, m.signal_id).empty()) continue;
+    ++n;
+    which += std::string(which.empty() ? "" : ", ") + m.system + std::to_string(m.prn) + " sigId " +
+             std::to_string(m.signal_id);
+  }
+  if (n == 0) return;
+  log.counters.rawx_unknown_signals += n;
+  log.errors.push_back(ParseError{name_, offset, "RAWX: " + std::to_string(n) + " measurement(s) of a signal the "
+                                                 "interface description does not define (" + which + "); not used"});
+}
+
 UbxNavDecoder::UbxNavDecoder(std::string name, int reference_week)
     : name_(std::move(name)),
       gps_(reference_week),
@@ -77,6 +95,7 @@ void UbxNavDecoder::add(const UbxFrame& f, UbxLog& log) {
       log.errors.push_back(ParseError{name_, f.offset, err + "; epoch dropped"});
       return;
     }
+    count_unknown_signals(e, f.offset, log);
     gps_.set_reference_week(e.time.week);
     gal_.set_reference_week(e.time.week);
     cnav_.set_reference_week(e.time.week);

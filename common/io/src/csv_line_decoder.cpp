@@ -57,25 +57,32 @@ void CsvLineDecoder::reject(std::uint64_t line_number, ErrorKind kind, const std
 
 void CsvLineDecoder::line(const std::string& text) {
   std::istringstream in(text);
-  const wns::pdr::io::ImuLog log = wns::pdr::io::read_imu_log(in, options_.format);
+  const wns::pdr::io::ImuLog log = wns::pdr::io::read_imu_log(in, options_.format, options_.time);
   if (!log.issues.empty()) {
     reject(line_number_, ErrorKind::kBadCsvLine, log.issues.front().message);
     return;
   }
-  for (const wns::pdr::ImuSample& s : log.samples) {
+  for (std::size_t i = 0; i < log.samples.size(); ++i) {
+    const wns::pdr::ImuSample& s = log.samples[i];
     if (!is_finite_sample(s)) {
       reject(line_number_, ErrorKind::kNonFinite, "non-finite value");
       continue;
     }
-    if (has_last_ && !(s.t_s > last_t_s_)) {
+    // Absolute times are ordered across the week: a sample's week counts.
+    const int week = log.gps_weeks.empty() ? -1 : log.gps_weeks[i];
+    const double t_s = week < 0 ? s.t_s : week * 604800.0 + s.t_s;
+    if (has_last_ && !(t_s > last_s_)) {
       std::ostringstream m;
       m.precision(12);
       m << "t_s " << s.t_s << " not after " << last_t_s_;
       reject(line_number_, ErrorKind::kTimeOrder, m.str());
       continue;
     }
+    if (week != batch_.gps_week) flush();  // a frame never spans two weeks
     has_last_ = true;
+    last_s_ = t_s;
     last_t_s_ = s.t_s;
+    batch_.gps_week = week;
     batch_.samples.push_back(s);
     if (batch_.samples.size() >= options_.batch_size) flush();
   }

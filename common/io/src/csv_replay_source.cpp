@@ -42,15 +42,22 @@ void CsvReplaySource::load() {
   text << in.rdbuf();
   outlet_.bytes_received(text.str().size());
   std::istringstream lines(text.str());
-  const wns::pdr::io::ImuLog log = wns::pdr::io::read_imu_log(lines, options_.format);
+  const wns::pdr::io::ImuLog log = wns::pdr::io::read_imu_log(lines, options_.format, options_.time);
   for (const wns::pdr::io::LineIssue& issue : log.issues)
     outlet_.error({ErrorKind::kBadCsvLine, place_ + " line " + std::to_string(issue.line), issue.message});
 
   ImuFrame batch;
   batch.device_id = options_.device_id;
   batch.time_base = options_.time_base;
+  const auto close_batch = [&] {
+    if (batch.samples.empty()) return;
+    batches_.push_back(batch);
+    batch_last_s_.push_back(last_s_);
+    ++batch.sequence;
+    batch.samples.clear();
+  };
   bool has_last = false;
-  double last_t_s = 0.0;
+  double last_t_s = 0.0;  // as read: time of week for the absolute formats
   for (std::size_t i = 0; i < log.samples.size(); ++i) {
     const wns::pdr::ImuSample& s = log.samples[i];
     const std::string where = place_ + " line " + std::to_string(log.lines[i]);
@@ -58,28 +65,30 @@ void CsvReplaySource::load() {
       outlet_.error({ErrorKind::kNonFinite, where, "non-finite value"});
       continue;
     }
-    if (has_last && !(s.t_s > last_t_s)) {
+    // Absolute times are ordered across the week: a sample's week counts.
+    const int week = log.gps_weeks.empty() ? -1 : log.gps_weeks[i];
+    const double t_s = week < 0 ? s.t_s : week * 604800.0 + s.t_s;
+    if (has_last && !(t_s > last_s_)) {
       std::ostringstream m;
       m.precision(12);
       m << "t_s " << s.t_s << " not after " << last_t_s;
       outlet_.error({ErrorKind::kTimeOrder, where, m.str()});
       continue;
     }
-    if (!has_last) first_t_s_ = s.t_s;
+    if (week != batch.gps_week) close_batch();  // a frame never spans two weeks
+    if (!has_last) first_s_ = t_s;
     has_last = true;
+    last_s_ = t_s;
     last_t_s = s.t_s;
+    batch.gps_week = week;
     batch.samples.push_back(s);
-    if (batch.samples.size() == options_.batch_size) {
-      batches_.push_back(batch);
-      ++batch.sequence;
-      batch.samples.clear();
-    }
+    if (batch.samples.size() == options_.batch_size) close_batch();
   }
-  if (!batch.samples.empty()) batches_.push_back(batch);
+  close_batch();
 }
 
-ReplayClock::Duration CsvReplaySource::due(const ImuFrame& batch) const {
-  const double offset_s = (batch.samples.back().t_s - first_t_s_) / options_.rate_multiplier;
+ReplayClock::Duration CsvReplaySource::due(std::size_t batch) const {
+  const double offset_s = (batch_last_s_[batch] - first_s_) / options_.rate_multiplier;
   return start_ + std::chrono::duration_cast<ReplayClock::Duration>(std::chrono::duration<double>(offset_s));
 }
 
@@ -97,7 +106,7 @@ void CsvReplaySource::schedule() {
     });
     return;
   }
-  clock_->wait_until(due(batches_[next_]), [this, alive](bool reached) {
+  clock_->wait_until(due(next_), [this, alive](bool reached) {
     if (!alive.expired() && running_ && reached) deliver();
   });
 }

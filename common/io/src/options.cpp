@@ -36,6 +36,11 @@ void check_batch_size(std::size_t n, const std::string& key, std::vector<std::st
     out.push_back(key + ": " + std::to_string(n) + " is outside 1.." + std::to_string(kMaxBatchSize));
 }
 
+void check_time_offset(const wns::pdr::io::ImuTimeOptions& t, const std::string& key, std::vector<std::string>& out) {
+  if (!(std::isfinite(t.offset_s) && std::abs(t.offset_s) <= 604800.0))
+    out.push_back(key + ": " + std::to_string(t.offset_s) + " s is not a finite offset of at most a week");
+}
+
 void check_port(int port, int lowest, const std::string& key, std::vector<std::string>& out) {
   if (port < lowest || port > 65535)
     out.push_back(key + ": " + std::to_string(port) + " is outside " + std::to_string(lowest) + "..65535");
@@ -52,6 +57,7 @@ std::vector<std::string> CsvLineOptions::validate(const std::string& prefix) con
     out.push_back(prefix + ".device_id: '" + device_id + "' is not 1-64 of A-Z a-z 0-9 . _ : - (the lines carry none)");
   check_batch_size(batch_size, prefix + ".batch_size", out);
   if (max_line_bytes < 16) out.push_back(prefix + ".max_line_bytes: " + std::to_string(max_line_bytes) + " is below 16");
+  check_time_offset(time, prefix + ".time_offset_s", out);
   return out;
 }
 
@@ -98,6 +104,7 @@ std::vector<std::string> CsvReplayOptions::validate(const std::string& prefix) c
   if (!(std::isfinite(rate_multiplier) && rate_multiplier > 0.0))
     out.push_back(prefix + ".rate_multiplier: " + std::to_string(rate_multiplier) + " must be > 0");
   check_batch_size(batch_size, prefix + ".batch_size", out);
+  check_time_offset(time, prefix + ".time_offset_s", out);
   return out;
 }
 

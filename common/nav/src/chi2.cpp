@@ -42,4 +42,14 @@ double chi2_1dof_threshold(double alpha) {
 
 double chi2_2dof_threshold(double alpha) { return -2.0 * std::log(alpha); }
 
+double chi2_quantile(int dof, double p) {
+  if (dof == 1) return chi2_1dof_threshold(1.0 - p);
+  if (dof == 2) return chi2_2dof_threshold(1.0 - p);
+  // chi2_k(p) ~ k (1 - 2/(9k) + z_p sqrt(2/(9k)))^3.
+  const double k = static_cast<double>(dof);
+  const double z = normal_quantile(p);
+  const double a = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
+}
+
 }  // namespace wns::nav

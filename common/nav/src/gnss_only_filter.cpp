@@ -4,6 +4,8 @@
 #include "wns/nav/geodesy.hpp"
 #include "wns/nav/range_model.hpp"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 
@@ -25,14 +27,37 @@ std::string validate(const GnssOnlyOptions& o) {
   if (!positive(o.init_velocity_sigma_mps)) return "init_velocity_sigma_mps: must be > 0";
   if (!positive(o.init_clock_drift_sigma_mps)) return "init_clock_drift_sigma_mps: must be > 0";
   if (!positive(o.max_gap_s)) return "max_gap_s: must be > 0";
+  if (!positive(o.band_bias_init_sigma_m)) return "band_bias_init_sigma_m: must be > 0";
+  if (!(o.band_bias_psd_m2ps >= 0.0)) return "band_bias_psd_m2ps: must be >= 0";
+  if (!(o.iono_init_sigma.array() >= 0.0).all()) return "iono_init_sigma: must be >= 0";
+  if (!(o.iono_psd.array() >= 0.0).all()) return "iono_psd: must be >= 0";
   return std::string();
 }
 
 GnssOnlyFilter::GnssOnlyFilter(const GnssOnlyOptions& options)
     : o_(options), gate_(chi2_1dof_threshold(options.gate_alpha)) {
-  const int n = kFirstBias + static_cast<int>(o_.systems.size());
+  int n = kFirstBias + static_cast<int>(o_.systems.size());
+  if ((o_.iono_init_sigma.array() > 0.0).any()) {
+    iono_index_ = n;
+    n += kMaxIonoParameters;
+  }
+  first_band_state_ = n;
+  for (std::size_t d = 0; d < block_gates_.size(); ++d)
+    block_gates_[d] = chi2_quantile(static_cast<int>(d) + 1, 1.0 - o_.gate_alpha);
   x_ = Eigen::VectorXd::Zero(n);
   p_ = Eigen::MatrixXd::Zero(n, n);
+}
+
+double GnssOnlyFilter::block_gate(int dof) const {
+  if (dof >= 1 && dof <= static_cast<int>(block_gates_.size())) return block_gates_[static_cast<std::size_t>(dof - 1)];
+  return chi2_quantile(dof, 1.0 - o_.gate_alpha);
+}
+
+int GnssOnlyFilter::band_bias_index(char system, int band) const {
+  for (std::size_t k = 0; k < band_ids_.size(); ++k) {
+    if (band_systems_[k] == system && band_ids_[k] == band) return first_band_state_ + static_cast<int>(k);
+  }
+  return -1;
 }
 
 int GnssOnlyFilter::bias_index(char system) const {
@@ -43,8 +68,14 @@ int GnssOnlyFilter::bias_index(char system) const {
 void GnssOnlyFilter::start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix3d& position_covariance_m2,
                            const std::string& solved_systems, const Eigen::VectorXd& biases_m, double bias_sigma_m,
                            double unsolved_bias_sigma_m) {
-  x_.setZero();
-  p_.setZero();
+  band_systems_.clear();
+  band_ids_.clear();
+  x_ = Eigen::VectorXd::Zero(first_band_state_);
+  p_ = Eigen::MatrixXd::Zero(first_band_state_, first_band_state_);
+  if (iono_index_ >= 0) {
+    p_.block<kMaxIonoParameters, kMaxIonoParameters>(iono_index_, iono_index_) =
+        Eigen::Matrix3d(o_.iono_init_sigma.array().square().matrix().asDiagonal());
+  }
   x_.segment<3>(kRx) = r_ecef_m;
   p_.block<3, 3>(kRx, kRx) = position_covariance_m2;
   p_.block<3, 3>(kVx, kVx) = Eigen::Matrix3d::Identity() * o_.init_velocity_sigma_mps * o_.init_velocity_sigma_mps;
@@ -62,12 +93,14 @@ void GnssOnlyFilter::start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix
   started_ = true;
 }
 
-// Phi over dt: r += v dt; every clock bias += drift dt (Groves 9.147-9.148).
+// Phi over dt: r += v dt; every clock bias += drift dt (Groves 9.147-9.148);
+// q and the band biases are random walks (Phi = 1).
 Eigen::MatrixXd GnssOnlyFilter::transition(double dt_s) const {
   const Eigen::Index n = x_.size();
+  const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
   Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n, n);
   phi.block<3, 3>(kRx, kVx) = Eigen::Matrix3d::Identity() * dt_s;
-  for (Eigen::Index k = kFirstBias; k < n; ++k) phi(k, kDrift) = dt_s;
+  for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) phi(k, kDrift) = dt_s;
   return phi;
 }
 
@@ -77,9 +110,11 @@ Eigen::MatrixXd GnssOnlyFilter::transition(double dt_s) const {
 //   Q_rr = S_a dt^3/3, Q_rv = S_a dt^2/2, Q_vv = S_a dt;
 //   Q_bb = S_b dt + S_d dt^3/3, Q_bd = S_d dt^2/2, Q_dd = S_d dt.
 // The drift is common to every system, so two systems' biases share its
-// S_d dt^3/3; their own white parts are independent.
+// S_d dt^3/3; their own white parts are independent. Random walks of PSD S:
+// Q = S dt (q, band biases).
 Eigen::MatrixXd GnssOnlyFilter::process_noise(double dt_s) const {
   const Eigen::Index n = x_.size();
+  const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n);
   const Eigen::Matrix3d ned = LocalFrame::ned_from_ecef_rotation(geodetic_from_ecef(x_.segment<3>(kRx)));
   const Eigen::Matrix3d s_a =
@@ -95,11 +130,15 @@ Eigen::MatrixXd GnssOnlyFilter::process_noise(double dt_s) const {
   q.block<3, 3>(kVx, kVx) = s_a * dt_s;
   const double sd = o_.clock_drift_psd_m2ps3;
   q(kDrift, kDrift) = sd * dt_s;
-  for (Eigen::Index k = kFirstBias; k < n; ++k) {
+  for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) {
     q(k, kDrift) = q(kDrift, k) = sd * dt2 / 2.0;
-    for (Eigen::Index j = kFirstBias; j < n; ++j) q(k, j) = sd * dt3 / 3.0;
+    for (Eigen::Index j = kFirstBias; j < clocks_end; ++j) q(k, j) = sd * dt3 / 3.0;
     q(k, k) += o_.clock_bias_psd_m2ps * dt_s;
   }
+  if (iono_index_ >= 0) {
+    for (int m = 0; m < kMaxIonoParameters; ++m) q(iono_index_ + m, iono_index_ + m) = o_.iono_psd(m) * dt_s;
+  }
+  for (Eigen::Index k = first_band_state_; k < n; ++k) q(k, k) = o_.band_bias_psd_m2ps * dt_s;
   return q;
 }
 
@@ -111,16 +150,52 @@ void GnssOnlyFilter::predict(double dt_s) {
 }
 
 bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance) {
-  const Eigen::VectorXd ph = p_ * h.transpose();
-  const double s = h.dot(ph) + variance;
+  const double s = h.dot(p_ * h.transpose()) + variance;
   if (!(s > 0.0) || innovation * innovation / s > gate_) return false;
-  const Eigen::VectorXd k = ph / s;
-  x_ += k * innovation;
-  // Joseph form: P = (I - K H) P (I - K H)' + K R K'.
-  const Eigen::Index n = x_.size();
-  const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(n, n) - k * h;
-  p_ = a * p_ * a.transpose() + k * variance * k.transpose();
+  apply(h, innovation, variance);
   return true;
+}
+
+double GnssOnlyFilter::apply(const Eigen::RowVectorXd& h, double innovation, double variance) {
+  ph_.noalias() = p_ * h.transpose();
+  const double s = h.dot(ph_) + variance;
+  k_ = ph_ / s;
+  x_.noalias() += k_ * innovation;
+  // Joseph form, P = (I - K H) P (I - K H)' + K R K', expanded for one row
+  // (P symmetric, so H P = (P H')'): P - K (P H')' - (P H') K' + (H P H' + R) K K', O(n^2).
+  // One pass over the lower triangle, mirrored: P stays exactly symmetric.
+  const Eigen::Index n = p_.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      const double v = p_(i, j) - k_(i) * ph_(j) - ph_(i) * k_(j) + s * k_(i) * k_(j);
+      p_(i, j) = v;
+      p_(j, i) = v;
+    }
+  }
+  return innovation * innovation / s;
+}
+
+// The whitened block: with C = L L^T, the rows L^-1 H and innovations
+// L^-1 nu have unit, independent noise, and are applied one by one. The
+// gate: nu^T (H P H^T + C)^-1 nu <= chi2_n(1 - alpha), where the quadratic
+// form is the sum of the rows' normalised squared innovations taken in
+// sequence; a rejected block leaves the state as it was.
+bool GnssOnlyFilter::update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation,
+                                  const Eigen::MatrixXd& c) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(c);
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd hw = llt.matrixL().solve(h);
+  const Eigen::VectorXd vw = llt.matrixL().solve(innovation);
+  const Eigen::Index n = vw.size();
+  saved_x_ = x_;
+  saved_p_ = p_;
+  // Each row's innovation against the state the previous rows left (the rows are linear about x0).
+  double chi2 = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) chi2 += apply(hw.row(j), vw(j) - hw.row(j).dot(x_ - saved_x_), 1.0);
+  if (chi2 <= block_gate(static_cast<int>(n))) return true;
+  x_ = saved_x_;
+  p_ = saved_p_;
+  return false;
 }
 
 GnssOnlyFilter::Row GnssOnlyFilter::pseudorange_row(const Eigen::VectorXd& x, int bias_index,
@@ -156,23 +231,28 @@ double GnssOnlyFilter::rate_sigma_mps(const SatelliteMeasurement& m) const {
 }
 
 void GnssOnlyFilter::absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& rep) {
-  std::vector<double> residuals;
-  int outside = 0;
+  std::vector<double> v;
+  std::vector<double> s;
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
     if (b < 0) continue;
     const Row row = pseudorange_row(x_, b, m);
-    const double v = m.pseudorange_m - row.predicted;
     const double sigma = pseudorange_sigma_m(m);
-    const double s = row.h * p_ * row.h.transpose() + sigma * sigma;
-    if (v * v / s > gate_) ++outside;
-    residuals.push_back(v);
+    v.push_back(m.pseudorange_m - row.predicted);
+    s.push_back(row.h * p_ * row.h.transpose() + sigma * sigma);
   }
-  const int n = static_cast<int>(residuals.size());
+  absorb_clock_jump(std::move(v), s, rep);
+}
+
+void GnssOnlyFilter::absorb_clock_jump(std::vector<double> v, const std::vector<double>& s, GnssOnlyReport& rep) {
+  int outside = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) outside += v[i] * v[i] / s[i] > gate_ ? 1 : 0;
+  const int n = static_cast<int>(v.size());
   if (n < 2 || outside * 2 <= n) return;
-  std::nth_element(residuals.begin(), residuals.begin() + n / 2, residuals.end());
-  const double jump = residuals[static_cast<std::size_t>(n / 2)];
-  for (Eigen::Index k = kFirstBias; k < x_.size(); ++k) {
+  std::nth_element(v.begin(), v.begin() + n / 2, v.end());
+  const double jump = v[static_cast<std::size_t>(n / 2)];
+  const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
+  for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) {
     x_(k) += jump;
     p_(k, k) += jump * jump;
   }
@@ -180,21 +260,55 @@ void GnssOnlyFilter::absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& r
   rep.clock_jump_m = jump;
 }
 
-GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
-  GnssOnlyReport rep;
+bool GnssOnlyFilter::check_start(double t_s, GnssOnlyReport& rep) {
   if (!started_) {
     rep.restart_needed = true;
     rep.warnings.push_back("not started");
-    return rep;
+    return false;
   }
   const double dt = t_s - t_s_;
   if (dt > o_.max_gap_s || dt < 0.0) {
     rep.restart_needed = true;
     rep.warnings.push_back("gap of " + std::to_string(dt) + " s since the last epoch");
-    return rep;
+    return false;
   }
   predict(dt);
   t_s_ = t_s;
+  return true;
+}
+
+void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep) {
+  if (!o_.use_doppler) return;
+  for (const SatelliteMeasurement& m : rates) {
+    if (!m.has_doppler || bias_index(m.system) < 0) continue;
+    const Row row = rate_row(x_, m);
+    const double sigma = rate_sigma_mps(m);
+    if (update(row.h, m.pseudorange_rate_mps - row.predicted, sigma * sigma)) {
+      ++rep.rates_used;
+    } else {
+      ++rep.rates_rejected;
+    }
+  }
+}
+
+namespace {
+
+// Most pseudoranges out of their gates after any clock jump was taken in is
+// a wrong state, not a set of faulty satellites: the caller restarts.
+void check_rejections(GnssOnlyReport& rep) {
+  const int tested = rep.pseudoranges_used + rep.pseudoranges_rejected;
+  if (tested >= 4 && rep.pseudoranges_rejected * 2 > tested) {
+    rep.restart_needed = true;
+    rep.warnings.push_back(std::to_string(rep.pseudoranges_rejected) + " of " + std::to_string(tested) +
+                           " pseudoranges rejected");
+  }
+}
+
+}  // namespace
+
+GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
+  GnssOnlyReport rep;
+  if (!check_start(t_s, rep)) return rep;
   absorb_clock_jump(epoch, rep);
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
@@ -210,26 +324,99 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
       ++rep.pseudoranges_rejected;
     }
   }
-  if (o_.use_doppler) {
-    for (const SatelliteMeasurement& m : epoch.satellites) {
-      if (!m.has_doppler || bias_index(m.system) < 0) continue;
-      const Row row = rate_row(x_, m);
-      const double sigma = rate_sigma_mps(m);
-      if (update(row.h, m.pseudorange_rate_mps - row.predicted, sigma * sigma)) {
-        ++rep.rates_used;
-      } else {
-        ++rep.rates_rejected;
-      }
+  apply_rates(epoch.satellites, rep);
+  check_rejections(rep);
+  return rep;
+}
+
+void GnssOnlyFilter::add_band_biases(const MultiFrequencyEpoch& epoch) {
+  for (const PointSatellite& s : epoch.satellites) {
+    for (const PointCode& c : s.codes) {
+      if (c.ionosphere_only || c.band_rank == 0 || band_bias_index(s.system, c.band) >= 0) continue;
+      band_systems_.push_back(s.system);
+      band_ids_.push_back(c.band);
+      const Eigen::Index n = x_.size();
+      x_.conservativeResize(n + 1);
+      x_(n) = 0.0;
+      p_.conservativeResize(n + 1, n + 1);
+      p_.row(n).setZero();
+      p_.col(n).setZero();
+      p_(n, n) = o_.band_bias_init_sigma_m * o_.band_bias_init_sigma_m;
     }
   }
-  // Most pseudoranges out of their gates after any clock jump was taken in is
-  // a wrong state, not a set of faulty satellites: the caller restarts.
-  const int tested = rep.pseudoranges_used + rep.pseudoranges_rejected;
-  if (tested >= 4 && rep.pseudoranges_rejected * 2 > tested) {
-    rep.restart_needed = true;
-    rep.warnings.push_back(std::to_string(rep.pseudoranges_rejected) + " of " + std::to_string(tested) +
-                           " pseudoranges rejected");
+}
+
+GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const PointSatellite& s,
+                                                 const PathModel& m) const {
+  const RangeGeometry g = range_geometry(s.r_sat_ecef_m, x.segment<3>(kRx));
+  const Eigen::Index n = static_cast<Eigen::Index>(s.codes.size());
+  const int clock = bias_index(s.system);
+  Block b;
+  b.predicted.resize(n);
+  b.h = Eigen::MatrixXd::Zero(n, x.size());
+  const double iono_m = m.iono_ref_m + (iono_index_ >= 0 ? m.iono_shape.dot(x.segment<kMaxIonoParameters>(iono_index_)) : 0.0);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const PointCode& c = s.codes[static_cast<std::size_t>(j)];
+    const double k = std::pow(kIonoReference_hz / c.frequency_hz, 2.0);
+    const int bias = band_bias_index(s.system, c.band);
+    // (S1) with (S4): P = range + c_s + b_band - c (dt_sv - TGD_j) + T + k (I_model + g^T q).
+    b.predicted(j) = predicted_pseudorange_m(g, x(clock) + (bias >= 0 ? x(bias) : 0.0), c.sat_clock_m,
+                                             m.tropo_m + k * iono_m);
+    b.h.block<1, 3>(j, kRx) = g.los_sat_to_user.transpose();
+    b.h(j, clock) = 1.0;
+    if (bias >= 0) b.h(j, bias) = 1.0;
+    if (iono_index_ >= 0) b.h.block<1, kMaxIonoParameters>(j, iono_index_) = k * m.iono_shape.transpose();
   }
+  return b;
+}
+
+// Every block is linearized once, at the predicted state x0 (after any clock
+// jump): a block applied after others takes the innovation z - h(x0) - H (x - x0).
+GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& epoch) {
+  GnssOnlyReport rep;
+  if (!check_start(t_s, rep)) return rep;
+  add_band_biases(epoch);
+  struct Prepared {
+    std::size_t i;
+    Block block;
+    Eigen::MatrixXd c;
+  };
+  std::vector<Prepared> blocks;
+  std::vector<double> v;
+  std::vector<double> s;
+  for (std::size_t i = 0; i < epoch.satellites.size(); ++i) {
+    const PointSatellite& sat = epoch.satellites[i];
+    const PathModel& m = epoch.models[i];
+    if (bias_index(sat.system) < 0) {
+      ++rep.skipped_system;
+      continue;
+    }
+    if (!m.usable || sat.codes.empty() || sat.codes.front().ionosphere_only ||
+        m.code_sigma_m.size() != sat.codes.size())
+      continue;
+    blocks.push_back(Prepared{i, code_block(x_, sat, m), satellite_covariance(sat, m)});
+    const Prepared& b = blocks.back();
+    v.push_back(sat.codes.front().pseudorange_m - b.block.predicted(0));
+    s.push_back(b.block.h.row(0) * p_ * b.block.h.row(0).transpose() + b.c(0, 0));
+  }
+  const Eigen::VectorXd x_before_jump = x_;
+  absorb_clock_jump(std::move(v), s, rep);
+  // A jump moved only clock states, whose rows are 1: the linearization point moves with it.
+  const Eigen::VectorXd x0 = x_before_jump;
+  for (Prepared& b : blocks) {
+    const PointSatellite& sat = epoch.satellites[b.i];
+    Eigen::VectorXd nu(b.block.predicted.size());
+    for (Eigen::Index j = 0; j < nu.size(); ++j) nu(j) = sat.codes[static_cast<std::size_t>(j)].pseudorange_m;
+    nu -= b.block.predicted + b.block.h * (x_ - x0);
+    const int codes = static_cast<int>(nu.size());
+    if (update_block(b.block.h, nu, b.c)) {
+      rep.pseudoranges_used += codes;
+    } else {
+      rep.pseudoranges_rejected += codes;
+    }
+  }
+  apply_rates(epoch.rates, rep);
+  check_rejections(rep);
   return rep;
 }
 

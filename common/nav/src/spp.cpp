@@ -1,57 +1,60 @@
 #include "wns/nav/spp.hpp"
 
-#include "wns/nav/range_model.hpp"
+#include "wns/nav/point_solver.hpp"
 
-#include <Eigen/Cholesky>
-
+#include <algorithm>
 #include <cmath>
 
 namespace wns::nav {
 
-SppResult solve_spp(const GnssEpoch& epoch, const Vec3& r_guess_ecef_m, double clock_guess_m,
+// The epoch's satellites as single-frequency codes with their modelled
+// delays (extra_delay_m) and one sigma, no mask and no exclusion, through
+// the one point solver.
+SppResult solve_spp(const GnssEpoch& epoch, const Vec3& r_guess_ecef_m, double /*clock_guess_m*/,
                     const SppOptions& options) {
   SppResult out;
-  const int n = static_cast<int>(epoch.satellites.size());
-  if (n < 4) {
+  std::vector<PointSatellite> sats;
+  for (const SatelliteMeasurement& m : epoch.satellites) {
+    PointSatellite s;
+    s.system = m.system;
+    s.prn = m.prn;
+    s.r_sat_ecef_m = m.r_sat_ecef_m;
+    s.codes.push_back(PointCode{m.pseudorange_m, kIonoReference_hz, m.sat_clock_m, 0, 0});
+    sats.push_back(s);
+  }
+  if (sats.size() < 4) {
     out.error = "fewer than 4 satellites";
     return out;
   }
-  Vec3 r = r_guess_ecef_m;
-  double cb = clock_guess_m;
-  Eigen::MatrixXd a(n, 4);
-  Eigen::VectorXd y(n);
-  const double w = 1.0 / (options.pseudorange_sigma_m * options.pseudorange_sigma_m);
-  for (int it = 0; it < options.max_iterations; ++it) {
-    for (int i = 0; i < n; ++i) {
-      const SatelliteMeasurement& sat = epoch.satellites[static_cast<std::size_t>(i)];
-      const RangeGeometry g = range_geometry(sat.r_sat_ecef_m, r);
-      a.block<1, 3>(i, 0) = g.los_sat_to_user.transpose();
-      a(i, 3) = 1.0;
-      y(i) = sat.pseudorange_m - predicted_pseudorange_m(g, cb, sat.sat_clock_m, sat.extra_delay_m);
-    }
-    const Eigen::Matrix4d n_mat = a.transpose() * a * w;
-    const Eigen::LLT<Eigen::Matrix4d> llt(n_mat);
-    if (llt.info() != Eigen::Success) {
-      out.error = "singular geometry";
-      return out;
-    }
-    const Eigen::Vector4d dx = llt.solve(a.transpose() * y * w);
-    r += dx.head<3>();
-    cb += dx(3);
-    if (dx.norm() < options.convergence_m) {
-      out.ok = true;
-      out.covariance = llt.solve(Eigen::Matrix4d::Identity());
-      break;
-    }
-  }
-  if (!out.ok) {
-    out.error = "no convergence";
+  const PathModelFn model = [&](std::size_t i, const Geodetic&, const LookAngle&) {
+    PathModel p;
+    p.tropo_m = epoch.satellites[i].extra_delay_m;
+    // sigma / max(sin(el), 0.1) under elevation weighting, for satellites with an elevation.
+    const double el = epoch.satellites[i].elevation_rad;
+    const double scale = options.elevation_weighting && el >= 0.0 ? 1.0 / std::max(std::sin(el), 0.1) : 1.0;
+    p.code_sigma_m.assign(1, options.pseudorange_sigma_m * scale);
+    return p;
+  };
+  PointSolverOptions po;
+  po.max_exclusions = 0;
+  po.max_iterations = options.max_iterations;
+  po.convergence_m = options.convergence_m;
+  po.max_gdop = 1e9;
+  const PointSolution p = solve_point(sats, model, r_guess_ecef_m, po);
+  if (!p.ok) {
+    out.error = p.error;
     return out;
   }
-  out.r_ecef_m = r;
-  out.clock_bias_m = cb;
-  out.satellites = n;
-  out.residual_rms_m = std::sqrt(y.squaredNorm() / n);
+  out.ok = true;
+  out.r_ecef_m = p.r_ecef_m;
+  out.clock_bias_m = p.clock_bias_m(0);
+  out.covariance = p.covariance.topLeftCorner<4, 4>();
+  out.satellites = p.satellites_used;
+  double sum2 = 0.0;
+  for (const PointSatelliteResult& s : p.satellites) {
+    for (double v : s.residual_m) sum2 += v * v;
+  }
+  out.residual_rms_m = std::sqrt(sum2 / std::max(p.codes_used, 1));
   return out;
 }
 

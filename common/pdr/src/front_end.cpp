@@ -46,6 +46,7 @@ void FrontEnd::emit(const DetectedStep& d) {
   StepRecord r;
   r.features = d.features;
   r.heading_rad = d.heading_rad;
+  r.filled = d.filled;
   nav::StepEvent& e = r.event;
   e.t_s = d.t_s;
   e.index = ++step_index_;

@@ -2,6 +2,8 @@
 // tuning for a handheld receiver and IMU, parsed and validated in one place.
 #pragma once
 
+#include <wns/fusion/handheld.hpp>
+#include <wns/fusion/walk_start.hpp>
 #include <wns/nav/filter.hpp>
 
 #include <optional>
@@ -20,23 +22,25 @@ struct FuseOptions {
   std::string ubx_path;
   std::string imu_path;
   std::string imu_format = "longmont-imu";
-  /// Added to the reader's IMU times. The longmont-imu reader converts Unix to
-  /// GPS time (+18 s), but imu_1730_sf.csv already holds GPS time (heading
-  /// against the RTK course: 18.5 s off with the conversion), so -18 s.
-  double imu_time_offset_s = -18.0;
+  /// Added to the reader's IMU times once on GPS time; unset: the format's
+  /// own (wns::pdr::io::default_time_offset_s: -18 s for longmont-imu, whose
+  /// imu_1730_sf.csv holds GPS time written as Unix time). The sensor
+  /// gateway's csv.time_offset_s is the same.
+  std::optional<double> imu_time_offset_s;
   std::string out_path;
+  std::string poses_path;      ///< a pose per step as wns-echo's JSON lines; empty when none
   std::string reference_path;  ///< RTKLIB .pos, Q = 1 epochs are the truth; empty when none
-  std::string systems = "G";
+  std::string systems = "GE";  ///< every system the log path decodes (G, E); --systems narrows it
   Outage outage;
   double elevation_mask_deg = 10.0;
-  double start_window_s = 10.0;     ///< fixes averaged for the start point, before the first step
-  double course_window_s = 6.0;     ///< the course is taken from the start point to the fixes this long after the first step
+  wns::fusion::WalkStartOptions walk_start;  ///< the start from the data, as wns-fusion's wearers start
   double weinberg_k = 0.48;
   wns::nav::FilterOptions filter;   ///< the best variant with the handheld tuning below
 };
 
-/// The tuning used on real data (kExactStep, kInterpolateNextStep, multipath states).
-wns::nav::FilterOptions handheld_filter_options();
+/// The tuning used on real data (kExactStep, kInterpolateNextStep, multipath
+/// states): common/fusion's, which wns-fusion takes with filter.tuning=handheld.
+using wns::fusion::handheld_filter_options;
 
 /// Parses argv; nullopt with a message naming the option on error (empty message for --help).
 std::optional<FuseOptions> parse_fuse_options(int argc, char** argv, std::string& error);

@@ -1,8 +1,6 @@
 #include "fuse_run.hpp"
 
-#include <wns/gnss/filter_epoch.hpp>
-#include <wns/gnss/iono_dual_frequency.hpp>
-#include <wns/gnss/spp_fde.hpp>
+#include <wns/gnss/log_epochs.hpp>
 #include <wns/nav/filter.hpp>
 #include <wns/pdr/front_end.hpp>
 #include <wns/pdr/io/imu_readers.hpp>
@@ -11,8 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <set>
 
 namespace wns::fuse {
 
@@ -23,9 +19,12 @@ using wns::gnss::GpsTime;
 std::vector<wns::nav::StepEvent> steps_from_imu(const FuseOptions& o, FuseResult& r) {
   wns::pdr::io::ImuFormat format{};
   wns::pdr::io::parse_format(o.imu_format, format);
+  // The alignment the sensor gateway's CSV input makes too (csv.time_offset_s).
+  wns::pdr::io::ImuTimeOptions time;
+  time.offset_s = o.imu_time_offset_s.value_or(wns::pdr::io::default_time_offset_s(format));
   wns::pdr::io::ImuLog log;
   std::string error;
-  if (!wns::pdr::io::read_imu_file(o.imu_path, format, log, error)) {
+  if (!wns::pdr::io::read_imu_file(o.imu_path, format, log, error, time)) {
     r.error = o.imu_path + ": " + error;
     return {};
   }
@@ -33,24 +32,119 @@ std::vector<wns::nav::StepEvent> steps_from_imu(const FuseOptions& o, FuseResult
   for (std::size_t i = 0; i < log.issues.size() && i < 5; ++i)
     r.notes.push_back(o.imu_path + ":" + std::to_string(log.issues[i].line) + ": " + log.issues[i].message +
                       ", line skipped");
+  if (log.samples.empty()) {
+    r.error = o.imu_path + ": no valid IMU sample (" + std::to_string(log.issues.size()) + " lines rejected)";
+    return {};
+  }
   const wns::pdr::WeinbergModel model(o.weinberg_k);
   wns::pdr::FrontEnd fe(wns::pdr::FrontEndOptions{}, model);
-  for (wns::pdr::ImuSample s : log.samples) {
-    s.t_s += o.imu_time_offset_s;
-    fe.process(s);
-  }
+  for (const wns::pdr::ImuSample& s : log.samples) fe.process(s);
   fe.finish();
   r.counters.imu_samples_dropped = static_cast<int>(fe.validation().dropped());
   std::vector<wns::nav::StepEvent> steps;
   for (const wns::pdr::StepRecord& s : fe.take_steps()) steps.push_back(s.event);
+  if (steps.empty()) r.error = o.imu_path + ": no step detected in " + std::to_string(log.samples.size()) + " samples";
   return steps;
 }
 
-wns::gnss::CandidateSet corrected_for_spp(wns::gnss::CandidateSet cs, const wns::gnss::DualFrequencyIonosphere& dfi) {
-  for (wns::gnss::Candidate& c : cs.satellites) {
-    if (const auto i = dfi.l1_delay_m(c.system, c.prn, cs.time)) c.pseudorange_m -= *i;
+/// The satellites kept through the outage: the highest at its start.
+void keep_for_outage(const Outage& outage, std::vector<std::pair<char, int>>& kept,
+                     std::vector<wns::nav::SatelliteMeasurement>& sats) {
+  if (kept.empty()) {
+    std::vector<wns::nav::SatelliteMeasurement> by_el = sats;
+    std::sort(by_el.begin(), by_el.end(),
+              [](const auto& a, const auto& b) { return a.elevation_rad > b.elevation_rad; });
+    for (std::size_t j = 0; j < by_el.size() && static_cast<int>(j) < outage.satellites_kept; ++j)
+      kept.push_back({by_el[j].system, by_el[j].prn});
+    if (kept.empty()) kept.push_back({'\0', -1});  // none kept: the choice is made
   }
-  return cs;
+  sats.erase(std::remove_if(sats.begin(), sats.end(),
+                            [&](const auto& s) {
+                              return std::find(kept.begin(), kept.end(), std::make_pair(s.system, s.prn)) == kept.end();
+                            }),
+             sats.end());
+}
+
+bool in_outage(const Outage& outage, double since_first_s) {
+  return outage.enabled && since_first_s >= outage.start_s && since_first_s < outage.start_s + outage.duration_s;
+}
+
+/// The steps and the usable epochs, in time order (an epoch before a step of the same time).
+std::vector<wns::fusion::Input> merged_inputs(const std::vector<wns::nav::StepEvent>& steps,
+                                              const wns::gnss::LogEpochs& prepared, const FuseOptions& o) {
+  std::vector<wns::fusion::Input> out;
+  const double t_first = prepared.epochs.front().time.tow_s;
+  std::vector<std::pair<char, int>> kept;
+  std::size_t k = 0;
+  const auto add_steps_before = [&](double t_s, bool inclusive) {
+    for (; k < steps.size() && (inclusive ? steps[k].t_s <= t_s : steps[k].t_s < t_s); ++k) {
+      wns::fusion::Input in;
+      in.t_s = steps[k].t_s;
+      in.is_step = true;
+      in.step = steps[k];
+      out.push_back(in);
+    }
+  };
+  for (const wns::gnss::LogEpoch& e : prepared.epochs) {
+    if (!e.usable) continue;
+    add_steps_before(e.time.tow_s, false);
+    wns::fusion::Input in;
+    in.t_s = e.time.tow_s;
+    in.epoch = e.epoch;
+    if (in_outage(o.outage, e.time.tow_s - t_first)) keep_for_outage(o.outage, kept, in.epoch.satellites);
+    out.push_back(std::move(in));
+  }
+  add_steps_before(1e300, true);
+  return out;
+}
+
+// Track point at the epoch: the last step's position carried on at its velocity for at most one step.
+FusePoint track_point(const GpsTime& t, const wns::nav::GnssEpoch& epoch, const wns::nav::WnsGpsFilter& filter) {
+  const wns::nav::WnsNominal& x = filter.nominal();
+  const double dt_s = std::clamp(t.tow_s - x.t_s, 0.0, x.step_duration_s);
+  FusePoint p;
+  p.time = t;
+  p.position = filter.frame().geodetic_from_moved(x.d_ne_m + x.v_ne_mps * dt_s);
+  p.covariance_ne_m2 = filter.covariance().topLeftCorner<2, 2>();
+  p.protection_level_m = filter.solution().protection_level_m;
+  p.satellites = static_cast<int>(epoch.satellites.size());
+  return p;
+}
+
+/// The inputs through one wearer of the fusion engine: its poses and a track point per epoch.
+void run_wearer(const FuseOptions& o, const std::vector<wns::fusion::Input>& inputs, double t_first_s,
+                FuseResult& r) {
+  wns::fusion::EngineOptions eo;
+  eo.filter = o.filter;
+  eo.unknown_start = wns::fusion::StartMethod::kWalk;
+  eo.walk_start = o.walk_start;
+  wns::fusion::Wearer wearer("wns-fuse", eo);
+  wearer.set_epoch_observer(
+      [&](const wns::nav::GnssEpoch& e, const wns::nav::UpdateReport&, const wns::nav::WnsGpsFilter& filter) {
+        ++r.counters.epochs;
+        FusePoint p = track_point(GpsTime{r.gps_week, e.t_s}, e, filter);
+        p.in_outage = in_outage(o.outage, e.t_s - t_first_s);
+        r.track.push_back(p);
+      });
+  const auto keep = [&](std::vector<wns::fusion::Pose> poses) {
+    r.poses.insert(r.poses.end(), poses.begin(), poses.end());
+  };
+  for (const wns::fusion::Input& in : inputs) keep(in.is_step ? wearer.add_step(in.step) : wearer.add_epoch(in.epoch));
+  keep(wearer.flush());
+  const wns::fusion::Status st = wearer.status();
+  r.counters.updates = static_cast<int>(st.updates);
+  r.counters.measurements_used = static_cast<int>(st.measurements_used);
+  r.counters.measurements_rejected = static_cast<int>(st.measurements_rejected);
+  r.counters.filter_warnings = static_cast<int>(st.warnings);
+  if (!wearer.walk_start() || !wearer.filter()) {
+    r.error = "start: " + (st.last_warning.empty() ? std::string("the walk gave no start") : st.last_warning);
+    return;
+  }
+  r.start = *wearer.walk_start();
+  const wns::nav::NavSolution sol = wearer.filter()->solution();
+  r.step_length_correction_m = sol.step_length_correction_m;
+  r.gyro_bias_dps = sol.gyro_bias_radps * wns::nav::kRadToDeg;
+  r.ok = true;
 }
 
 }  // namespace
@@ -66,135 +160,33 @@ FuseResult run_fuse(const FuseOptions& o) {
     r.error = o.ubx_path + ": no complete broadcast ephemeris in the log";
     return r;
   }
-  std::set<char> with_eph;
-  for (const auto& e : r.ubx.ephemerides) with_eph.insert(e.system);
-  for (char s : o.systems) {
-    if (!with_eph.count(s))
-      r.notes.push_back(std::string("no ") + s + " ephemeris decoded from the log; " + s + " satellites are not used");
+  wns::gnss::LogEpochOptions lo;
+  lo.systems = o.systems;
+  lo.elevation_mask_deg = o.elevation_mask_deg;
+  const wns::gnss::LogEpochs prepared = wns::gnss::prepare_log_epochs(r.ubx, lo);
+  r.notes = prepared.notes;
+  r.counters.ionosphere_samples_rejected = prepared.counters.ionosphere_samples_rejected;
+  r.counters.spp_failures = prepared.counters.spp_failures;
+  r.counters.below_mask = prepared.counters.below_mask;
+  r.counters.without_ionosphere = prepared.counters.without_ionosphere;
+  for (const wns::gnss::LogEpoch& e : prepared.epochs) {
+    if (e.has_fix) r.spp.push_back(SppFix{e.time, e.fix.r_ecef_m, e.fix.clock_bias_m});
   }
-  const wns::gnss::ObsFile obs = wns::gnss::obs_file_from_ubx(r.ubx);
-  const wns::gnss::NavFile nav = wns::gnss::nav_file_from_ubx(r.ubx);
-  const wns::gnss::DualFrequencyIonosphere dfi(obs, nav.ephemerides);
-  r.counters.ionosphere_samples_rejected = dfi.rejected();
-  const bool use_dfi = dfi.samples() > 0;
-  if (use_dfi) {
-    r.notes.push_back("ionosphere: L1 delay from the L1 C/A - L2C code difference (" + std::to_string(dfi.samples()) +
-                      " samples, 60 s mean)" + (nav.klobuchar_gps.valid ? "" : "; the log has no Klobuchar parameters"));
-  } else if (nav.klobuchar_gps.valid) {
-    r.notes.push_back("ionosphere: broadcast Klobuchar");
-  } else {
-    r.notes.push_back("ionosphere: not modelled (no Klobuchar parameters and no second frequency)");
-  }
+  r.counters.spp_fixes = static_cast<int>(r.spp.size());
+  r.gps_week = prepared.epochs.front().time.week;
 
   const std::vector<wns::nav::StepEvent> steps = steps_from_imu(o, r);
   if (!r.error.empty()) return r;
   r.counters.steps = static_cast<int>(steps.size());
   for (const auto& s : steps) r.mean_model_step_m += s.length_m / std::max<double>(1.0, static_cast<double>(steps.size()));
-
-  // Single point with the same corrections: start point, course, comparison.
-  wns::gnss::MeasurementOptions mopt;
-  mopt.systems = o.systems;
-  wns::gnss::SppFdeOptions sopt;
-  sopt.elevation_mask_rad = o.elevation_mask_deg * wns::nav::kDegToRad;
-  sopt.ionosphere = !use_dfi;
-  std::vector<wns::gnss::CandidateSet> candidates;
-  Eigen::Vector3d guess = Eigen::Vector3d::Zero();
-  for (const wns::gnss::ObsEpoch& e : obs.epochs) {
-    candidates.push_back(wns::gnss::build_candidates(e, nav.ephemerides, mopt));
-    const wns::gnss::CandidateSet cs = use_dfi ? corrected_for_spp(candidates.back(), dfi) : candidates.back();
-    const wns::gnss::SppFdeResult s = wns::gnss::solve_spp_fde(cs, nav.klobuchar_gps, guess, sopt);
-    if (!s.ok || (!s.chi2_passed && s.chi2_threshold > 0.0)) {
-      ++r.counters.spp_failures;
-      continue;
-    }
-    guess = s.r_ecef_m;
-    r.spp.push_back(SppFix{e.time, s.r_ecef_m, s.clock_bias_m.size() ? s.clock_bias_m(0) : 0.0});
-  }
-  r.counters.spp_fixes = static_cast<int>(r.spp.size());
-  r.start = estimate_start(r.spp, steps, o.start_window_s, o.course_window_s);
-  if (!r.start.ok) {
-    r.error = "start: " + r.start.error;
-    return r;
-  }
-
   const std::vector<std::string> bad = wns::nav::validate(o.filter);
   if (!bad.empty()) {
     r.error = "filter options: " + bad.front();
+    r.options_error = true;
     return r;
   }
-  const wns::nav::LocalFrame frame(r.start.p0);
-  wns::nav::FilterStart fs;
-  fs.t_s = r.start.t0.tow_s;
-  fs.heading_rad = r.start.heading_rad;
-  fs.clock_bias_m = r.start.clock_bias_m;
-  fs.clock_drift_mps = r.start.clock_drift_mps;
-  wns::nav::WnsGpsFilter filter(o.filter, frame, fs);
-
-  auto account = [&](const wns::nav::UpdateReport& u) {
-    if (u.held) return;
-    r.counters.filter_warnings += static_cast<int>(u.warnings.size());
-    r.counters.measurements_used += u.used;
-    r.counters.measurements_rejected += u.rejected;
-    if (u.used > 0) ++r.counters.updates;
-  };
-  wns::gnss::FilterEpochOptions fopt;
-  fopt.elevation_mask_rad = sopt.elevation_mask_rad;
-  const double t_first = obs.epochs.front().time.tow_s;
-  std::vector<std::pair<char, int>> kept;
-  bool outage_started = false;
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < obs.epochs.size(); ++i) {
-    const GpsTime t = obs.epochs[i].time;
-    if (t.tow_s < fs.t_s) continue;
-    for (; k < steps.size() && steps[k].t_s <= t.tow_s; ++k) {
-      if (steps[k].t_s <= fs.t_s) continue;
-      for (const auto& u : filter.on_step(steps[k]).updates) account(u);
-    }
-    const wns::nav::Geodetic user = frame.geodetic_from_moved(filter.nominal().d_ne_m);
-    wns::gnss::FilterEpochResult fe =
-        wns::gnss::filter_epoch(candidates[i], user, nav.klobuchar_gps, use_dfi ? &dfi : nullptr, fopt);
-    r.counters.below_mask += fe.below_mask;
-    r.counters.without_ionosphere += fe.without_ionosphere;
-    const double since_first_s = t.tow_s - t_first;
-    const bool in_outage = o.outage.enabled && since_first_s >= o.outage.start_s &&
-                           since_first_s < o.outage.start_s + o.outage.duration_s;
-    if (in_outage) {
-      auto& sats = fe.epoch.satellites;
-      if (!outage_started) {
-        // The satellites kept through the stretch: the highest at its start.
-        std::vector<wns::nav::SatelliteMeasurement> by_el = sats;
-        std::sort(by_el.begin(), by_el.end(),
-                  [](const auto& a, const auto& b) { return a.elevation_rad > b.elevation_rad; });
-        for (std::size_t j = 0; j < by_el.size() && static_cast<int>(j) < o.outage.satellites_kept; ++j)
-          kept.push_back({by_el[j].system, by_el[j].prn});
-        outage_started = true;
-      }
-      sats.erase(std::remove_if(sats.begin(), sats.end(),
-                                [&](const auto& s) {
-                                  return std::find(kept.begin(), kept.end(), std::make_pair(s.system, s.prn)) ==
-                                         kept.end();
-                                }),
-                 sats.end());
-    }
-    ++r.counters.epochs;
-    account(filter.on_epoch(fe.epoch));
-
-    // Track point at the epoch: the last step's position carried on at its velocity for at most one step.
-    const wns::nav::WnsNominal& x = filter.nominal();
-    const double dt_s = std::clamp(t.tow_s - x.t_s, 0.0, x.step_duration_s);
-    FusePoint p;
-    p.time = t;
-    p.position = frame.geodetic_from_moved(x.d_ne_m + x.v_ne_mps * dt_s);
-    p.covariance_ne_m2 = filter.covariance().topLeftCorner<2, 2>();
-    p.protection_level_m = filter.solution().protection_level_m;
-    p.satellites = static_cast<int>(fe.epoch.satellites.size());
-    p.in_outage = in_outage;
-    r.track.push_back(p);
-  }
-  const wns::nav::NavSolution sol = filter.solution();
-  r.step_length_correction_m = sol.step_length_correction_m;
-  r.gyro_bias_dps = sol.gyro_bias_radps * wns::nav::kRadToDeg;
-  r.ok = true;
+  r.inputs = merged_inputs(steps, prepared, o);
+  run_wearer(o, r.inputs, prepared.epochs.front().time.tow_s, r);
   return r;
 }
 

@@ -1,12 +1,15 @@
-// The whole WNS/GPS tightly coupled filter over real files: IMU samples
-// through the WNS front end to steps, UBX RAWX epochs with the broadcast
-// ephemerides from SFRBX to satellite measurements, both fed in time order to
-// WnsGpsFilter; one track point per receiver epoch.
+// The whole WNS/GPS tightly coupled filter over real files, by the code the
+// daemons run: IMU samples through the WNS front end to steps (as the sensor
+// gateway's CSV input), UBX RAWX epochs with the broadcast ephemerides from
+// SFRBX to satellite measurements (common/gnss log_epochs, as the GNSS
+// gateway's ubx.navigation=whole-log), both fed in time order to one
+// wearer of the fusion engine (common/fusion, as wns-fusion), which starts
+// from the walk; a pose per step and one track point per receiver epoch.
 #pragma once
 
 #include "fuse_options.hpp"
-#include "fuse_start.hpp"
 
+#include <wns/fusion/engine.hpp>
 #include <wns/gnss/pos_reader.hpp>
 #include <wns/gnss/ubx_nav.hpp>
 
@@ -40,13 +43,24 @@ struct FuseCounters {
   int filter_warnings = 0;
 };
 
+/// A single point fix with the same corrections, for comparison.
+struct SppFix {
+  wns::gnss::GpsTime time;
+  Eigen::Vector3d r_ecef_m = Eigen::Vector3d::Zero();
+  double clock_bias_m = 0.0;
+};
+
 struct FuseResult {
   bool ok = false;
   std::string error;
+  bool options_error = false;  ///< error is in the filter options, not in the input files
   std::vector<std::string> notes;  ///< what was decided and what was missing, for the user
   wns::gnss::UbxLog ubx;           ///< the decoded log (counters, errors)
-  StartEstimate start;
+  wns::fusion::WalkStart start;
   std::vector<FusePoint> track;
+  std::vector<wns::fusion::Pose> poses;    ///< one per step the filter took
+  std::vector<wns::fusion::Input> inputs;  ///< the steps and usable epochs the wearer was fed, in time order
+  int gps_week = 0;                ///< of the first receiver epoch (the filter runs on time of week)
   std::vector<SppFix> spp;         ///< single point with the same corrections, for comparison
   FuseCounters counters;
   double mean_model_step_m = 0.0;        ///< mean step length of the uncorrected step model

@@ -3,11 +3,35 @@
 #include "fuse_options.hpp"
 #include "fuse_run.hpp"
 
+#include <wns/fusion/pose_json.hpp>
 #include <wns/gnss/pos_writer.hpp>
+#include <wns/service/shutdown.hpp>
 
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+
+namespace {
+
+void print_summary(const wns::fuse::FuseResult& r) {
+  const wns::fuse::FuseCounters& c = r.counters;
+  const auto& u = r.ubx.counters;
+  std::printf("UBX: %zu RAWX epochs, %zu ephemerides; GPS LNAV subframes %d, parity rejected %d\n", r.ubx.rawx.size(),
+              r.ubx.ephemerides.size(), u.gps_lnav_subframes, u.gps_parity_failures);
+  std::printf("UBX: Galileo I/NAV words %d, pages rejected %d, ephemerides %d\n", u.gal_inav_words,
+              u.gal_inav_rejected, u.gal_inav_ephemerides);
+  std::printf("IMU: %d steps (mean model step %.2f m), %d lines rejected, %d samples dropped\n", c.steps,
+              r.mean_model_step_m, c.imu_lines_rejected, c.imu_samples_dropped);
+  std::printf("start: %d fixes averaged, heading %.1f deg (course over %.1f m); %zu poses\n", r.start.fixes_averaged,
+              r.start.heading_rad * wns::nav::kRadToDeg, r.start.course_distance_m, r.poses.size());
+  std::printf("filter: %d epochs, %d updates, %d pseudoranges used, %d gated out, %d warnings\n", c.epochs, c.updates,
+              c.measurements_used, c.measurements_rejected, c.filter_warnings);
+  std::printf("step-length correction %.3f m (scale %.3f), gyro bias %.4f deg/s\n", r.step_length_correction_m,
+              r.mean_model_step_m > 0 ? (r.mean_model_step_m - r.step_length_correction_m) / r.mean_model_step_m : 0.0,
+              r.gyro_bias_dps);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace wns::fuse;
@@ -24,7 +48,7 @@ int main(int argc, char** argv) {
   for (const std::string& n : r.notes) std::printf("%s\n", n.c_str());
   if (!r.ok) {
     std::cerr << "wns-fuse: " << r.error << "\n";
-    return 1;
+    return r.options_error ? wns::service::kExitConfig : wns::service::kExitInput;
   }
   std::ofstream out(opt->out_path);
   if (!out) {
@@ -48,24 +72,23 @@ int main(int argc, char** argv) {
     rec.satellites = p.satellites;
     wns::gnss::write_pos_record(out, rec);
   }
-  const FuseCounters& c = r.counters;
-  const auto& u = r.ubx.counters;
-  std::printf("UBX: %zu RAWX epochs, %zu ephemerides; GPS LNAV subframes %d, parity rejected %d\n", r.ubx.rawx.size(),
-              r.ubx.ephemerides.size(), u.gps_lnav_subframes, u.gps_parity_failures);
-  std::printf("UBX: Galileo I/NAV words %d, pages rejected %d, ephemerides %d\n", u.gal_inav_words,
-              u.gal_inav_rejected, u.gal_inav_ephemerides);
-  std::printf("IMU: %d steps (mean model step %.2f m), %d lines rejected, %d samples dropped\n", c.steps,
-              r.mean_model_step_m, c.imu_lines_rejected, c.imu_samples_dropped);
-  std::printf("start: %d fixes averaged, heading %.1f deg (course over %.1f m)\n", r.start.fixes_averaged,
-              r.start.heading_rad * wns::nav::kRadToDeg, r.start.course_distance_m);
-  std::printf("filter: %d epochs, %d updates, %d pseudoranges used, %d gated out, %d warnings\n", c.epochs, c.updates,
-              c.measurements_used, c.measurements_rejected, c.filter_warnings);
-  std::printf("step-length correction %.3f m (scale %.3f), gyro bias %.4f deg/s\n", r.step_length_correction_m,
-              r.mean_model_step_m > 0 ? (r.mean_model_step_m - r.step_length_correction_m) / r.mean_model_step_m : 0.0,
-              r.gyro_bias_dps);
+  if (!opt->poses_path.empty()) {
+    std::ofstream poses(opt->poses_path);
+    for (const wns::fusion::Pose& p : r.poses) poses << wns::fusion::pose_json_line(p, r.gps_week);
+    if (!poses) {
+      std::cerr << "wns-fuse: cannot write " << opt->poses_path << "\n";
+      return 1;
+    }
+  }
+  print_summary(r);
   if (!opt->reference_path.empty()) {
     const wns::gnss::PosFile ref = wns::gnss::read_pos(opt->reference_path);
-    const FuseScore s = score_fuse(r, wns::gnss::epochs_with_quality(ref, 1));
+    const std::vector<wns::gnss::PosEpoch> truth = wns::gnss::epochs_with_quality(ref, 1);
+    if (truth.empty()) {
+      std::cerr << "wns-fuse: " << opt->reference_path << ": no Q = 1 epoch to score against\n";
+      return wns::service::kExitInput;
+    }
+    const FuseScore s = score_fuse(r, truth);
     std::printf("horizontal RMS against Q = 1: WNS/GPS %.2f m (median %.2f, max %.2f, %d epochs); "
                 "single point, same corrections: %.2f m (%d epochs)\n",
                 s.all.horizontal_rms_m, s.all.horizontal_median_m, s.all.horizontal_max_m, s.all.epochs,

@@ -13,13 +13,26 @@ bool to_double(const std::string& s, double& v) {
 }  // namespace
 
 std::string usage() {
-  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE | --android LOG NAV) [--mode spp|filter] [--systems G,E]\n"
-         "                [--elevation-mask DEG] --out SOLUTION.pos [--truth LAT_DEG LON_DEG H_M | --truth header]\n"
-         "                [--reference REF.pos] [--keep-failed-chi2]\n"
-         "  --mode: spp, single point per epoch with fault exclusion (default); filter, the GNSS-only\n"
-         "          filter (constant velocity and receiver clock), a position on every epoch after its start\n"
-         "  --android: Android GnssLogger text log (Raw records, GPS L1) with a RINEX navigation file\n"
-         "  --reference: horizontal statistics against the Q = 1 epochs of an RTKLIB .pos file\n";
+  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE | --android LOG NAV) --out SOLUTION.pos [options]\n"
+         "inputs:\n"
+         "  --rinex OBS NAV       RINEX 2.10-3.05 observation and navigation files\n"
+         "  --ubx FILE            u-blox log (RXM-RAWX, RXM-SFRBX: the ephemerides come from the log)\n"
+         "  --android LOG NAV     Android GnssLogger text log (Raw records, GPS L1) with a RINEX navigation file\n"
+         "  --out FILE            solutions in RTKLIB .pos form (required)\n"
+         "options:\n"
+         "  --mode spp|filter     spp: single point per epoch with fault exclusion (default); filter: the\n"
+         "                        GNSS-only filter (constant velocity, receiver clocks), a position on every\n"
+         "                        epoch after its start\n"
+         "  --systems LIST        constellations, e.g. G,E (default G,E,C,J: every one with broadcast orbits:\n"
+         "                        G GPS, E Galileo, C BeiDou, J QZSS)\n"
+         "  --frequencies N|all   bands per satellite in each system's preference order (default all;\n"
+         "                        1: single frequency with the broadcast ionosphere model)\n"
+         "  --elevation-mask DEG  elevation mask (default 10)\n"
+         "  --keep-failed-chi2    keep single point solutions whose chi-square test fails after exclusions\n"
+         "  --truth LAT_DEG LON_DEG H_M | --truth header\n"
+         "                        accuracy statistics against a fixed position (header: APPROX POSITION XYZ)\n"
+         "  --reference REF.pos   horizontal statistics against the Q = 1 epochs of an RTKLIB .pos file\n"
+         "  --help                this text\n";
 }
 
 std::optional<Options> parse_options(int argc, char** argv, std::string& error) {
@@ -67,6 +80,18 @@ std::optional<Options> parse_options(int argc, char** argv, std::string& error) 
       }
       if (o.systems.empty()) {
         error = "--systems: empty";
+        return std::nullopt;
+      }
+    } else if (a == "--frequencies") {
+      if (!need(i, 1, a)) return std::nullopt;
+      const std::string v = argv[++i];
+      double n = 0.0;
+      if (v == "all") {
+        o.max_frequencies = 0;
+      } else if (to_double(v, n) && n >= 1.0 && n <= 5.0 && n == static_cast<int>(n)) {
+        o.max_frequencies = static_cast<int>(n);
+      } else {
+        error = "--frequencies: 1 to 5 or 'all' (got '" + v + "')";
         return std::nullopt;
       }
     } else if (a == "--out") {

@@ -10,6 +10,7 @@
 #include <wns/gnss/pos_writer.hpp>
 #include <wns/gnss/spp_run.hpp>
 #include <wns/nav/geodesy.hpp>
+#include <wns/service/shutdown.hpp>
 
 #include <cstdio>
 #include <fstream>
@@ -83,14 +84,18 @@ class Solver {
  private:
   SppRunOptions spp_options() const {
     SppRunOptions run;
+    run.measurements = every_signal();
     run.measurements.systems = opt_.systems;
+    run.measurements.max_frequencies = opt_.max_frequencies;
     run.solver.elevation_mask_rad = opt_.elevation_mask_deg * wns::nav::kDegToRad;
     run.keep_failed_chi2 = opt_.keep_failed_chi2;
     return run;
   }
   GnssFilterRunOptions filter_options() const {
     GnssFilterRunOptions run;
+    run.measurements = every_signal();
     run.measurements.systems = opt_.systems;
+    run.measurements.max_frequencies = opt_.max_frequencies;
     run.start.elevation_mask_rad = opt_.elevation_mask_deg * wns::nav::kDegToRad;
     run.epoch.elevation_mask_rad = run.start.elevation_mask_rad;
     run.filter.systems = opt_.systems;
@@ -124,18 +129,18 @@ int main(int argc, char** argv) {
   if (!opt->ubx_path.empty() || !opt->android_path.empty()) {
     const bool ok = !opt->ubx_path.empty() ? cli::load_ubx(opt->ubx_path, obs, nav)
                                            : cli::load_android(opt->android_path, opt->nav_path, obs, nav);
-    if (!ok) return 1;
+    if (!ok) return wns::service::kExitInput;
     for (const ObsEpoch& epoch : obs.epochs) solver.add(obs.header, epoch);
     inputs = !opt->ubx_path.empty() ? std::vector<std::string>{opt->ubx_path}
                                     : std::vector<std::string>{opt->android_path, opt->nav_path};
   } else {
-    if (!cli::load_rinex_nav(opt->nav_path, nav)) return 1;
+    if (!cli::load_rinex_nav(opt->nav_path, nav)) return wns::service::kExitInput;
     // Epochs are solved as they are read: the file is never held whole.
     obs = stream_rinex_obs(opt->obs_path, [&](const ObsHeader& h, ObsEpoch&& epoch) { solver.add(h, epoch); });
     cli::report_errors(obs.errors);
     if (!solver.any_epoch()) {
       std::cerr << "wns-gnss: no observation epochs in " << opt->obs_path << "\n";
-      return 1;
+      return wns::service::kExitInput;
     }
     inputs = {opt->obs_path, opt->nav_path};
   }
@@ -173,8 +178,8 @@ int main(int argc, char** argv) {
   Eigen::Vector3d truth = Eigen::Vector3d::Zero();
   if (opt->truth_from_header) {
     if (!obs.header.has_approx_position) {
-      std::cerr << "wns-gnss: --truth header: the observation header has no APPROX POSITION XYZ\n";
-      return 1;
+      std::cerr << "wns-gnss: --truth header: the header of " << opt->obs_path << " has no APPROX POSITION XYZ\n";
+      return wns::service::kExitInput;
     }
     truth = obs.header.approx_position_ecef_m;
     has_truth = true;
@@ -182,6 +187,10 @@ int main(int argc, char** argv) {
     truth = wns::nav::ecef_from_geodetic(wns::nav::Geodetic{opt->truth_lat_deg * wns::nav::kDegToRad,
                                                              opt->truth_lon_deg * wns::nav::kDegToRad,
                                                              opt->truth_height_m});
+  }
+  if (solver.records().empty()) {
+    std::cerr << "wns-gnss: no epoch of " << inputs.front() << " gave a solution\n";
+    return wns::service::kExitInput;
   }
   if (has_truth) {
     const AccuracyStats st = accuracy_against(positions, truth);

@@ -9,6 +9,7 @@
 // are reported on stderr as FILE:LINE: message; processing continues.
 #include "run_front_end.hpp"
 #include "wns/pdr/io/network_json.hpp"
+#include "wns/service/shutdown.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
     std::string error;
     if (!io::read_network_json(model_path, w, error)) {
       std::cerr << "wns-pdr: " << error << "\n";
-      return 1;
+      return wns::service::kExitInput;
     }
     model = std::make_unique<NeuralStepLength>(w);
   }
@@ -65,7 +66,11 @@ int main(int argc, char** argv) {
   std::string error;
   if (!io::read_imu_file(input, format, log, error)) {
     std::cerr << "wns-pdr: " << error << "\n";
-    return 1;
+    return wns::service::kExitInput;
+  }
+  if (log.samples.empty()) {
+    std::cerr << "wns-pdr: " << input << ": no valid IMU sample (" << log.issues.size() << " lines rejected)\n";
+    return wns::service::kExitInput;
   }
   const service::RunResult r = service::run_front_end(input, log, FrontEndOptions{}, *model, std::cerr);
 

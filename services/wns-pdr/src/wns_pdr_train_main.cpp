@@ -10,6 +10,7 @@
 #include "run_front_end.hpp"
 #include "wns/pdr/io/network_json.hpp"
 #include "wns/pdr/step_length_training.hpp"
+#include "wns/service/shutdown.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
     std::string error;
     if (!io::read_imu_file(s.path, s.format, log, error)) {
       std::cerr << "wns-pdr-train: " << error << "\n";
-      return 1;
+      return wns::service::kExitInput;
     }
     const service::RunResult r = service::run_front_end(s.path, log, FrontEndOptions{}, fallback, std::cerr);
     TrainingWalk w;
@@ -85,13 +86,18 @@ int main(int argc, char** argv) {
       w.mean_step_length_m = log.true_mean_step_length_m;
     } else {
       std::cerr << "wns-pdr-train: " << s.path << ": no known step length (use --walk)\n";
-      return 1;
+      return wns::service::kExitInput;
     }
     if (w.inputs.empty()) {
       std::cerr << "wns-pdr-train: " << s.path << ": no steps detected, walk skipped\n";
       continue;
     }
     walks.push_back(w);
+  }
+  if (walks.size() < 2) {
+    std::cerr << "wns-pdr-train: " << walks.size() << " of " << specs.size()
+              << " walks have steps; training needs two\n";
+    return wns::service::kExitInput;
   }
 
   const TrainingResult all = train_network(walks, options);

@@ -1,5 +1,5 @@
 // GPS time to UTC. GPS time has no leap seconds; UTC = GPST - (leap seconds
-// in force at that instant), from the table of utc.cpp (every leap second
+// in force at that instant), from the table of common/gnss gnss_time.cpp (every leap second
 // from 1981 to the one at the end of 2016, which made GPST - UTC = 18 s;
 // later instants take 18 s until a new entry is added there). The inserted
 // second itself (23:59:60 UTC) has no reading of its own here: it reads as

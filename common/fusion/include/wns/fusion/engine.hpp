@@ -3,6 +3,7 @@
 // status per wearer on request, dead reckoning through GNSS gaps.
 #pragma once
 
+#include "wns/fusion/walk_start.hpp"
 #include "wns/nav/filter.hpp"
 #include "wns/nav/types.hpp"
 
@@ -25,14 +26,35 @@ struct StartPoint {
   double heading_rad = 0.0;
 };
 
+/// How a wearer begins when no start point is configured.
+enum class StartMethod {
+  /// At its first single-point fix (4 or more satellites), with the heading
+  /// unknown_start_heading_rad.
+  kFirstFix,
+  /// From the walk (walk_start.hpp), as wns-fuse starts: the wearer holds its
+  /// inputs until its fixes and steps give the start point and heading (a
+  /// course window after the first step), then runs them from its first fix
+  /// on: epochs from that fix, steps after it. Held inputs get their poses
+  /// then. A walk that gives no start (it did not move far enough) drops the
+  /// inputs up to its first step and tries again from the next.
+  kWalk,
+};
+
 struct EngineOptions {
   nav::FilterOptions filter;
   /// The start point and heading every wearer starts from; without one a
-  /// wearer initialises from its first single-point fix (4 or more satellites)
-  /// with the heading below.
+  /// wearer starts as unknown_start says.
   std::optional<StartPoint> start;
-  double unknown_start_heading_rad = 0.0;
-  double reorder_window_s = 0.0;   ///< inputs are held until this much newer data has arrived
+  StartMethod unknown_start = StartMethod::kFirstFix;
+  double unknown_start_heading_rad = 0.0;  ///< kFirstFix
+  WalkStartOptions walk_start;             ///< kWalk
+  /// Inputs are held until this much newer data has arrived, or (when it is
+  /// > 0) until both of the wearer's streams, steps and epochs, have passed
+  /// them: each stream comes in its own time order, so nothing older can
+  /// come and the filter gets every input in time order across the two
+  /// however they interleave on the way, as long as neither lags the other
+  /// by more than the window.
+  double reorder_window_s = 0.0;
   std::size_t reorder_capacity = 512;  ///< per wearer; beyond it the oldest input is released
   double dead_reckoning_after_s = 3.0;  ///< without an applied epoch for this long: dead reckoning mode
   std::size_t max_wearers = 100000;
@@ -70,6 +92,8 @@ struct Status {
   double gnss_gap_s = 0.0;
   std::uint64_t steps_rejected = 0;
   std::uint64_t epochs_rejected = 0;
+  std::uint64_t updates = 0;   ///< epochs that changed the state (a measurement used)
+  std::uint64_t warnings = 0;  ///< the filter's warnings on epochs
   std::string last_warning;
 };
 
@@ -101,6 +125,11 @@ struct Checkpoint {
 /// One message per inconsistency; empty when a wearer can go on from it.
 std::vector<std::string> validate(const Checkpoint& c);
 
+/// Called after the filter took an epoch (applied or held for the next
+/// step), with its report and the filter then: for a track per epoch (wns-fuse).
+using EpochObserver =
+    std::function<void(const nav::GnssEpoch& epoch, const nav::UpdateReport& report, const nav::WnsGpsFilter& filter)>;
+
 /// One wearer.
 class Wearer {
  public:
@@ -123,6 +152,9 @@ class Wearer {
 
   bool initialized() const { return filter_ != nullptr; }
   const nav::WnsGpsFilter* filter() const { return filter_.get(); }
+  void set_epoch_observer(EpochObserver observer) { observer_ = std::move(observer); }
+  /// The start estimated from the walk (StartMethod::kWalk), once there is one.
+  const std::optional<WalkStart>& walk_start() const { return walk_start_; }
 
   /// The checkpoint after the latest step (none before the first), and whether
   /// it is newer than the last one taken.
@@ -134,8 +166,16 @@ class Wearer {
  private:
   void queue(Input input);
   std::vector<Pose> release(bool all);
+  /// Both streams have passed the input: nothing older can come from either.
+  bool passed_by_both(const Input& input) const;
   void process(const Input& input, std::vector<Pose>& out);
   void try_initialize(const nav::GnssEpoch& epoch);
+  bool waits_for_walk_start() const;
+  /// StartMethod::kWalk: holds the input, and starts the filter once the walk gives the start.
+  void hold_for_start(const Input& input, std::vector<Pose>& out);
+  void start_from_walk(std::vector<Pose>& out);
+  /// Drops the held inputs (with their fixes and steps) up to and including t_s.
+  void drop_held_through(double t_s);
   void account(const nav::UpdateReport& r);
   void make_checkpoint(std::uint64_t step_index);
   Mode mode() const;
@@ -159,6 +199,17 @@ class Wearer {
   std::vector<Input> since_checkpoint_;  ///< inputs processed after the checkpoint's step
   std::string missing_steps_;   ///< why steps are missing, until the next one
   std::string missing_epochs_;  ///< why epochs are missing, until the next one
+  double newest_step_t_s_ = -1e300;
+  double newest_epoch_t_s_ = -1e300;
+  EpochObserver observer_;
+  /// StartMethod::kWalk, before the start: the inputs in time order, the fixes of the epochs and the steps.
+  struct StartHold {
+    std::deque<Input> inputs;
+    std::vector<Fix> fixes;
+    std::vector<nav::StepEvent> steps;
+  };
+  StartHold start_hold_;
+  std::optional<WalkStart> walk_start_;
 };
 
 /// Which wearers this instance runs (the others it keeps on standby).

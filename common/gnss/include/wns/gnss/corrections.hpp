@@ -13,6 +13,21 @@ namespace wns::gnss {
 double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic& user, double azimuth_rad,
                          double elevation_rad, double gps_tow_s);
 
+/// The thin-shell obliquity factor of the Klobuchar model (IS-GPS-200 Figure
+/// 20-4), slant over vertical delay at an elevation.
+double klobuchar_obliquity(double elevation_rad);
+
+/// The Earth-centred angle between the user and the ionospheric pierce point
+/// of the Klobuchar model (IS-GPS-200 Figure 20-4), semicircles.
+double klobuchar_earth_angle_sc(double elevation_rad);
+
+/// Where the Klobuchar model's pierce point lies from the user, on the ground, km.
+struct PiercePointOffset {
+  double north_km = 0.0;
+  double east_km = 0.0;
+};
+PiercePointOffset klobuchar_pierce_offset(double azimuth_rad, double elevation_rad);
+
 /// Standard atmosphere at a height (Berg 1948, as used with Saastamoinen).
 struct Atmosphere {
   double pressure_hpa = 1013.25;

@@ -25,6 +25,11 @@ struct FilterEpochResult {
   int without_ionosphere = 0;  ///< kept, but no ionosphere model or estimate was available
 };
 
+/// A candidate's first band as the filters take it: code, Doppler as a
+/// pseudorange rate, C/N0, satellite state and clock, with the elevation and
+/// the modelled delays given.
+wns::nav::SatelliteMeasurement satellite_measurement(const Candidate& c, double elevation_rad, double extra_delay_m);
+
 FilterEpochResult filter_epoch(const CandidateSet& candidates, const wns::nav::Geodetic& user_approx,
                                const KlobucharParameters& klobuchar, const DualFrequencyIonosphere* dual_frequency,
                                const FilterEpochOptions& options);

@@ -1,8 +1,13 @@
 // The GNSS-only filter (wns::nav::GnssOnlyFilter) over receiver epochs, for
 // receivers without a wearable: started, and restarted after a gap or a
 // receiver clock jump, from a single point solution with fault detection;
-// corrected each epoch with every satellite above the mask (ionosphere,
-// troposphere and satellite clocks as single point uses them). It gives a
+// corrected each epoch with every code of every satellite above the mask in
+// the single point's measurement model (spp_fde.hpp, point_solver.hpp
+// (S1)-(S4): the same troposphere, ionosphere parameters and prior, satellite
+// clocks and group delays, code sigmas), the receiver band biases and the
+// ionosphere parameters as filter states. An epoch whose satellites all have
+// one band keeps the broadcast-model path (filter_epoch.hpp, the filter's
+// own code sigma). It gives a
 // position on every epoch after the start, with fewer than four satellites
 // too.
 #pragma once
@@ -61,6 +66,8 @@ class GnssFilterRunner {
  private:
   bool start(const ObsEpoch& epoch, const CandidateSet& cs);
   void record(const GpsTime& t, int used, bool started_here);
+  wns::nav::MultiFrequencyEpoch multi_frequency_epoch(const CandidateSet& cs) const;
+  wns::nav::GnssOnlyReport single_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs);
 
   const NavFile& nav_;
   GnssFilterRunOptions options_;

@@ -1,6 +1,8 @@
 // GPS time as week number and time of week. Galileo system time is kept in
 // the same week count (RINEX 3 aligns the GAL week with the GPS week);
 // BeiDou time is converted on input: GPST = BDT + 14 s, GPS week = BDT week + 1356.
+// UTC enters through the leap second table of gnss_time.cpp (the project's
+// only one): GPST - UTC, 18 s since 2017-01-01.
 #pragma once
 
 namespace wns::gnss {
@@ -31,6 +33,22 @@ bool is_valid_calendar(const CalendarTime& c);
 /// Calendar date and time in the GPS time scale (no leap seconds) to week and time of week.
 GpsTime gps_time_from_calendar(const CalendarTime& c);
 CalendarTime calendar_from_gps_time(const GpsTime& t);
+
+/// GPST - UTC in seconds at the GPS instant t: the leap seconds in force then
+/// (0 before 1981-07-01; 18 from 2017-01-01 until a new entry is added to the
+/// table). The inserted second itself has no reading of its own in UTC.
+int gps_utc_leap_seconds(const GpsTime& t);
+
+constexpr double kUnixAtGpsEpoch_s = 315964800.0;  ///< 1980-01-06 00:00:00 UTC as Unix time
+
+/// Unix times gps_time_from_unix takes: finite, from the GPS epoch
+/// (1980-01-06 00:00:00 UTC) to the end of the year 9999.
+bool is_valid_unix_time(double unix_s);
+
+/// Unix time (UTC seconds since 1970-01-01, no leap seconds counted) to GPS
+/// week and time of week, adding the leap seconds in force at that UTC
+/// instant. unix_s must pass is_valid_unix_time.
+GpsTime gps_time_from_unix(double unix_s);
 
 /// a - b in seconds.
 double seconds_between(const GpsTime& a, const GpsTime& b);

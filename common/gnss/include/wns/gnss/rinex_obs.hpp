@@ -71,8 +71,16 @@ struct ObsHeader {
   std::vector<std::string> comments;
 };
 
+/// What the reader rejected, by kind (each also in ObsFile::errors with its line).
+struct ObsDecodeCounters {
+  int unknown_codes = 0;   ///< header observation codes that are no code of their system (kept, never used)
+  int bad_lli = 0;         ///< loss-of-lock indicators other than blank or 0-7 (the value is dropped)
+  int bad_ssi = 0;         ///< signal strength indicators other than blank or 0-9 (the value is dropped)
+};
+
 struct ObsFile {
   ObsHeader header;
+  ObsDecodeCounters counters;
   std::vector<ObsEpoch> epochs;
   std::vector<ObsEvent> events;
   std::vector<ParseError> errors;

@@ -1,6 +1,7 @@
 // Single point over a whole observation file.
 #pragma once
 
+#include "wns/gnss/iono_levelling.hpp"
 #include "wns/gnss/rinex_nav.hpp"
 #include "wns/gnss/rinex_obs.hpp"
 #include "wns/gnss/spp_fde.hpp"
@@ -13,6 +14,8 @@ struct SppRunOptions {
   MeasurementOptions measurements;
   SppFdeOptions solver;
   bool keep_failed_chi2 = false;  ///< keep solutions whose chi-square test fails after exclusions
+  bool carrier_levelling = true;  ///< the carrier-levelled ionosphere of satellites with two bands and carrier
+  LevellingOptions levelling;
 };
 
 struct EpochSolution {
@@ -36,7 +39,7 @@ SppRunSummary run_spp(const ObsFile& obs, const NavFile& nav, const SppRunOption
 class SppRunner {
  public:
   SppRunner(const NavFile& nav, const SppRunOptions& options, const Eigen::Vector3d& first_guess_ecef_m)
-      : nav_(nav), options_(options), guess_(first_guess_ecef_m) {}
+      : nav_(nav), options_(options), guess_(first_guess_ecef_m), levelling_(options.levelling) {}
 
   void add(const ObsEpoch& epoch);
   const SppRunSummary& summary() const { return summary_; }
@@ -47,6 +50,7 @@ class SppRunner {
   SppRunOptions options_;
   Eigen::Vector3d guess_;
   SppRunSummary summary_;
+  IonosphereLevelling levelling_;
 };
 
 }  // namespace wns::gnss

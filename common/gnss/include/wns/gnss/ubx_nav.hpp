@@ -64,6 +64,7 @@ struct NavDecodeCounters {
   int ephemerides_rejected = 0;   ///< completed sets whose orbit was implausible (broadcast_record_problem)
   int other_messages = 0;       ///< navigation data of signals not decoded (SBAS, GLONASS, E6, B-CNAV2 ...)
   int rejected_frames = 0;      ///< RAWX / NAV-PVT / SFRBX payloads that did not decode
+  int rawx_unknown_signals = 0; ///< RAWX measurements of an undefined gnssId / sigId (not used)
 
   /// SFRBX messages accounted for: each is accepted, rejected or other exactly once.
   int sfrbx_messages() const {
@@ -112,6 +113,7 @@ class UbxNavDecoder {
   /// Appends a completed record, or counts and reports its rejection.
   void emit(std::optional<Ephemeris> eph, const std::string& rejection, long offset, UbxLog& log, int& counter);
 
+  void count_unknown_signals(const RawxEpoch& e, long offset, UbxLog& log) const;
   std::string name_;
   LnavAssembler gps_;
   InavAssembler gal_;

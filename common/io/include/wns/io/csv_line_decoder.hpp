@@ -1,8 +1,10 @@
 // Streaming decoder of IMU text lines (one sample per line, formats of
 // wns_pdr's readers) into frames of batch_size samples. A line that does not
 // parse, holds a non-finite value or goes back in time is rejected and
-// counted; the next line goes on. finish() delivers the last partial batch
-// and reports an unterminated last line as truncated.
+// counted; the next line goes on. Formats with absolute times (longmont-imu)
+// give each frame its GPS week, a frame never spanning two. finish()
+// delivers the last partial batch and reports an unterminated last line as
+// truncated.
 #pragma once
 
 #include "wns/io/options.hpp"
@@ -35,7 +37,8 @@ class CsvLineDecoder {
   std::uint64_t line_number_ = 0;
   ImuFrame batch_;
   bool has_last_ = false;
-  double last_t_s_ = 0.0;
+  double last_s_ = 0.0;    ///< continuous across weeks for the absolute formats
+  double last_t_s_ = 0.0;  ///< as read
 };
 
 }  // namespace wns::io

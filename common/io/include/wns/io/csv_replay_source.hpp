@@ -5,6 +5,8 @@
 // replay clock since start(); fast pace delivers one batch per io_context
 // turn. Lines that do not parse, non-finite values and samples that go back
 // in time are rejected and counted when the file is read at start().
+// Formats with absolute times (longmont-imu) give each frame its GPS week,
+// a frame never spanning two.
 // on_end is called after the last batch.
 #pragma once
 
@@ -38,7 +40,8 @@ class CsvReplaySource final : public ImuSource {
   void load();
   void schedule();
   void deliver();
-  ReplayClock::Duration due(const ImuFrame& batch) const;
+  /// When batch number `batch` falls due on the replay clock.
+  ReplayClock::Duration due(std::size_t batch) const;
 
   boost::asio::io_context& io_;
   CsvReplayOptions options_;
@@ -47,8 +50,10 @@ class CsvReplaySource final : public ImuSource {
   std::unique_ptr<ReplayClock> own_clock_;
   ReplayClock* clock_;
   std::vector<ImuFrame> batches_;
+  std::vector<double> batch_last_s_;  ///< time of each batch's last sample, continuous across weeks
   std::size_t next_ = 0;
-  double first_t_s_ = 0.0;
+  double first_s_ = 0.0;  ///< of the first sample, continuous across weeks
+  double last_s_ = 0.0;   ///< of the last sample taken
   ReplayClock::Duration start_ = ReplayClock::Duration::zero();
   bool running_ = false;
   bool started_ = false;

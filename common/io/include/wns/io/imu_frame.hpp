@@ -27,6 +27,10 @@ struct ImuFrame {
   std::uint64_t sequence = 0;  ///< per device, +1 per batch
   std::vector<wns::pdr::ImuSample> samples;
   TimeBase time_base = TimeBase::kGpsTimeOfWeek;
+  /// GPS week of the samples when the source knows it (a file or line
+  /// format with absolute times, longmont-imu); -1 when it does not, and the
+  /// gateway stamps its configured week. A frame never spans two weeks.
+  int gps_week = -1;
 };
 
 }  // namespace wns::io

@@ -22,6 +22,7 @@ struct CsvLineOptions {
   std::size_t batch_size = 10;      ///< samples per frame, 1..10000
   std::size_t max_line_bytes = 1024;
   TimeBase time_base = TimeBase::kDeviceMonotonic;  ///< clock of the line times
+  wns::pdr::io::ImuTimeOptions time;                ///< offset added on GPS time (see imu_readers.hpp)
   std::vector<std::string> validate(const std::string& prefix) const;
 };
 
@@ -75,6 +76,7 @@ struct CsvReplayOptions {
   double rate_multiplier = 1.0;  ///< recorded pace x this; > 0
   std::size_t batch_size = 10;   ///< samples per frame, 1..10000
   TimeBase time_base = TimeBase::kDeviceMonotonic;  ///< clock of the file's times
+  wns::pdr::io::ImuTimeOptions time;                ///< offset added on GPS time (see imu_readers.hpp)
   std::vector<std::string> validate(const std::string& prefix = "csv_replay") const;
 };
 

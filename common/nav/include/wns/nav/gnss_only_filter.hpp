@@ -6,13 +6,27 @@
 // Systems", 2nd ed., 9.4.2.2-9.4.2.4). Updated by pseudoranges and, when the
 // receiver gives them, pseudorange rates; every measurement passes its own
 // 1-dof chi-square gate first, as in the WNS/GPS filter.
+//
+// Multi-frequency epochs (on_epoch with a MultiFrequencyEpoch) take the
+// point solver's measurement model (point_solver.hpp (S1)-(S4)): every code
+// of every band, a receiver band bias state per (system, band) other than
+// the system's rank-0 band (random walk of band_bias_psd_m2ps from
+// band_bias_init_sigma_m, added when the band first appears), and the
+// epoch-wide ionosphere parameters q as three random-walk states (from
+// iono_init_sigma, PSD iono_psd). Each satellite's residual r_i and common
+// error eps_i enter its codes as the block covariance (S2), white from
+// epoch to epoch as the code noise is; the block is whitened by chol(C_i),
+// gated as a whole (chi-square with one degree of freedom per code) and
+// applied row by row.
 #pragma once
 
+#include "wns/nav/point_solver.hpp"
 #include "wns/nav/state_index.hpp"
 #include "wns/nav/types.hpp"
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,7 +46,25 @@ struct GnssOnlyOptions {
   double gate_alpha = 1.0e-3;                ///< false-alarm probability of each measurement's gate
   double init_velocity_sigma_mps = 3.0;
   double init_clock_drift_sigma_mps = 100.0;
-  double max_gap_s = 30.0;                   ///< a longer gap between epochs asks for a new start
+  double max_gap_s = 61.0;                   ///< a longer gap between epochs asks for a new start (two epochs of a 30 s file, their time tags off by ms)
+  // Multi-frequency epochs:
+  double band_bias_init_sigma_m = 30.0;      ///< a receiver band bias is metres to tens of metres
+  double band_bias_psd_m2ps = 1.0e-6;        ///< receiver hardware delays drift by millimetres over an hour
+  /// Initial sigma of q (point_solver.hpp (S4)) in its units; 0: that component not estimated.
+  IonoVector iono_init_sigma = IonoVector::Zero();
+  /// PSD of q's random walk: by default each component may change by its initial sigma in an hour
+  /// (the ionosphere's diurnal change), set by the caller with iono_init_sigma.
+  IonoVector iono_psd = IonoVector::Zero();
+};
+
+/// One multi-frequency epoch: the satellites as the point solver takes them,
+/// their models seen from the filter's predicted position (PathModel:
+/// troposphere, broadcast ionosphere and its shape g_i, sigmas; usable false
+/// below the mask), and the pseudorange rates (first band) of those that have them.
+struct MultiFrequencyEpoch {
+  std::vector<PointSatellite> satellites;
+  std::vector<PathModel> models;
+  std::vector<SatelliteMeasurement> rates;
 };
 
 /// Empty when the options are usable, else what is wrong, naming the field.
@@ -73,6 +105,8 @@ class GnssOnlyFilter {
 
   /// Predicts to t_s and applies the epoch's measurements.
   GnssOnlyReport on_epoch(double t_s, const GnssEpoch& epoch);
+  /// The same with every band of every satellite (see the header).
+  GnssOnlyReport on_epoch(double t_s, const MultiFrequencyEpoch& epoch);
 
   bool started() const { return started_; }
   Vec3 position_ecef_m() const { return x_.segment<3>(kRx); }
@@ -94,6 +128,17 @@ class GnssOnlyFilter {
   static Row rate_row(const Eigen::VectorXd& x, const SatelliteMeasurement& m);
   /// Index of a system's clock bias in the state, -1 when it has none.
   int bias_index(char system) const;
+  /// Index of the first ionosphere parameter q_0 (q_N, q_E follow), -1 when none is estimated.
+  int iono_index() const { return iono_index_; }
+  /// Index of the receiver bias of a system's band, -1 when it has none (yet).
+  int band_bias_index(char system, int band) const;
+  /// The rows of one satellite's codes at state x, (S1) with (S4): predicted
+  /// values and H (position, the system's clock, the band's bias, q).
+  struct Block {
+    Eigen::VectorXd predicted;
+    Eigen::MatrixXd h;
+  };
+  Block code_block(const Eigen::VectorXd& x, const PointSatellite& s, const PathModel& m) const;
 
   /// The transition and process noise over dt (exposed for the tests).
   Eigen::MatrixXd transition(double dt_s) const;
@@ -106,8 +151,18 @@ class GnssOnlyFilter {
   /// their gates, their median is taken into every clock bias, with its own
   /// size as the added uncertainty.
   void absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& rep);
+  /// The jump test on pre-fit residuals v with innovation variances s.
+  void absorb_clock_jump(std::vector<double> v, const std::vector<double>& s, GnssOnlyReport& rep);
+  void add_band_biases(const MultiFrequencyEpoch& epoch);
+  /// The whitened block update with its chi-square gate; false when rejected.
+  bool update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
+  double block_gate(int dof) const;
+  void apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
+  bool check_start(double t_s, GnssOnlyReport& rep);
   /// Scalar update with the 1-dof gate; false when rejected.
   bool update(const Eigen::RowVectorXd& h, double innovation, double variance);
+  /// Scalar update without a gate; returns the normalised squared innovation.
+  double apply(const Eigen::RowVectorXd& h, double innovation, double variance);
   double pseudorange_sigma_m(const SatelliteMeasurement& m) const;
   double rate_sigma_mps(const SatelliteMeasurement& m) const;
 
@@ -117,6 +172,15 @@ class GnssOnlyFilter {
   double t_s_ = 0.0;
   Eigen::VectorXd x_;
   Eigen::MatrixXd p_;
+  int iono_index_ = -1;
+  std::string band_systems_;    ///< the system of each band bias state, in state order
+  std::vector<int> band_ids_;   ///< the band of each
+  int first_band_state_ = 0;
+  std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
+  Eigen::VectorXd ph_;  ///< workspace of apply()
+  Eigen::VectorXd k_;
+  Eigen::VectorXd saved_x_;  ///< the state before a block, restored when the block is rejected
+  Eigen::MatrixXd saved_p_;
 };
 
 }  // namespace wns::nav

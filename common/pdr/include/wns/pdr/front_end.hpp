@@ -29,6 +29,12 @@ namespace wns::pdr {
 ///   length_bias_sigma       = l * bias_fraction
 /// The (1 - quality) term reads the detector's confidence as the chance that the
 /// interval does not hold exactly one step: a step missed or split errs by about l.
+/// A step filled by the detector's weaker path (inferred from the cadence, no peak
+/// of its own, DetectedStep::filled) has quality = DetectorOptions::filled_quality
+/// (0.5), so its length sigma is about l / 2 against l * white_fraction for a
+/// regular detected step; its heading increment splits the gyro's integral over
+/// the interval in proportion to time (the sum over the interval stays exact) and
+/// keeps the same gyro-noise sigma.
 /// The fractions come from the step-length model's residuals on a walk with a known
 /// length (white: half the mean square of step-to-step differences; bias: the rest).
 struct StepUncertaintyModel {
@@ -50,6 +56,7 @@ struct StepRecord {
   nav::StepEvent event;
   StepFeatures features;
   double heading_rad = 0.0;  ///< integrated heading at the step (bias not removed)
+  bool filled = false;       ///< released by the detector's weaker path (DetectedStep::filled)
 };
 
 class FrontEnd {

@@ -9,10 +9,15 @@
 //   oxford        "t_ns,ax,ay,az,steps_algo,steps_truth,steps_hw" (m/s^2);
 //                 the true count is the last steps_truth value.
 //   longmont-imu  "unix_s,ax,ay,az,gx,gy,gz,..." accel in g, gyro in rad/s;
-//                 t_s becomes GPS time of week (GPS = Unix - 315964800 + 18).
+//                 Unix time (UTC) becomes GPS week and time of week with the
+//                 leap seconds in force (common/gnss gnss_time's table); a
+//                 time that is not a Unix time from 1980-01-06 on is reported.
 //   generic       "t_s,ax,ay,az[,gx,gy,gz]" in s, m/s^2, rad/s; lines
 //                 starting with '#' and a header line starting with "t_s"
-//                 are skipped. Separators: comma, semicolon, space or tab.
+//                 are skipped.
+// Fields are separated by one comma or semicolon (spaces around it allowed)
+// or by spaces and tabs; an empty field is reported, never skipped (it would
+// shift the columns).
 #pragma once
 
 #include "wns/pdr/imu_sample.hpp"
@@ -34,9 +39,30 @@ struct LineIssue {
   std::string message;
 };
 
+/// Formats whose times are absolute (longmont-imu: Unix time): the reader
+/// gives each sample its GPS week. The others hold a time of week or a
+/// device clock, and their week has to come from elsewhere (configuration).
+bool has_absolute_time(ImuFormat format);
+
+/// How the reader puts a file's times on GPS time.
+struct ImuTimeOptions {
+  /// Seconds added to every sample time once it is on GPS time (absolute
+  /// formats: before the week is split off, so the week follows).
+  double offset_s = 0.0;
+};
+
+/// The offset a format's files take unless the user gives one: -18 s for
+/// longmont-imu, 0 for the others. The published imu_1730_sf.csv of the
+/// Longmont walk writes GPS time as if it were Unix time: converted as UTC
+/// (+18 s) its heading lags the RTK track's course by 18.5 s, so the
+/// conversion's leap seconds are taken off again. wns-fuse and the sensor
+/// gateway both start from this default.
+double default_time_offset_s(ImuFormat format);
+
 struct ImuLog {
   std::vector<ImuSample> samples;
   std::vector<std::size_t> lines;  ///< source line of each sample
+  std::vector<int> gps_weeks;      ///< GPS week of each sample (formats with absolute time; empty otherwise)
   std::vector<LineIssue> issues;
   bool has_true_steps = false;
   double true_steps = 0.0;
@@ -44,14 +70,12 @@ struct ImuLog {
   double true_mean_step_length_m = 0.0;
 };
 
-ImuLog read_imu_log(std::istream& in, ImuFormat format);
+ImuLog read_imu_log(std::istream& in, ImuFormat format, const ImuTimeOptions& time = ImuTimeOptions());
 /// Returns false (and sets error) only if the file cannot be opened.
-bool read_imu_file(const std::string& path, ImuFormat format, ImuLog& log, std::string& error);
+bool read_imu_file(const std::string& path, ImuFormat format, ImuLog& log, std::string& error,
+                   const ImuTimeOptions& time = ImuTimeOptions());
 
-constexpr double kUnixToGpsOffset_s = 315964800.0;
-constexpr double kGpsUtcLeapSeconds_s = 18.0;
-constexpr double kSecondsPerWeek_s = 604800.0;
-/// GPS time of week from Unix time (leap seconds as of 2017 onward).
+/// GPS time of week of a Unix time (UTC), leap seconds from common/gnss's table.
 double unix_to_gps_tow_s(double unix_s);
 
 }  // namespace wns::pdr::io
