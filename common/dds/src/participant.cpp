@@ -6,6 +6,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutErrConsumer.hpp>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +53,39 @@ bool is_default_profiles_file(const std::string& path) {
   return std::filesystem::equivalent(std::filesystem::path(env), std::filesystem::path(path), error);
 }
 
+bool uses_shared_memory(const fdds::DomainParticipantQos& qos) {
+  for (const auto& t : qos.transport().user_transports) {
+    if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t)) return true;
+  }
+  return qos.transport().use_builtin_transports;
+}
+
+// A participant id whose shared-memory ports no process holds or has held
+// since its last clean exit. Fast DDS 2.9 names a participant's listening
+// ports fastrtps_port<N> in /dev/shm, N its metatraffic and user unicast port
+// numbers, with a lock file <name>_el; a clean exit removes them, a crash
+// leaves them. When a new participant takes a crashed one's id, Fast DDS
+// finds the port's listener dead, removes the segment and creates a new one,
+// while the other participants keep writing into the removed segment they
+// still map (fixed in later Fast DDS releases): the restarted daemon may
+// never hear their discovery. Seen as a fusion restarted after SIGKILL that
+// discovered no gateway in 50 s (system.fault_fusion_restart). A fresh id
+// avoids it; -1 (Fast DDS chooses) when the profile has no shared memory or
+// sets an id, or no id below 120 is fresh.
+int fresh_participant_id(const fdds::DomainParticipantQos& qos, std::uint32_t domain_id) {
+  if (qos.wire_protocol().participant_id >= 0 || !uses_shared_memory(qos)) return -1;
+  const auto& port = qos.wire_protocol().port;
+  const auto held = [](std::uint32_t n) {
+    std::error_code error;
+    return std::filesystem::exists("/dev/shm/fastrtps_port" + std::to_string(n) + "_el", error);
+  };
+  for (std::uint32_t id = 0; id < 120; ++id) {
+    const std::uint32_t base = port.portBase + port.domainIDGain * domain_id + port.participantIDGain * id;
+    if (!held(base + port.offsetd1) && !held(base + port.offsetd3)) return static_cast<int>(id);
+  }
+  return -1;
+}
+
 }  // namespace
 
 Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListener* listener) {
@@ -68,8 +102,12 @@ Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListe
   }
   // The listener hears discovery and authentication only (no status mask):
   // entity statuses stay with the entities' own conditions and listeners.
-  participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile, listener,
-                                                          fdds::StatusMask::none());
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("no DDS participant profile '" + options.participant_profile + "' in the loaded profile files");
+  }
+  if (const int id = fresh_participant_id(qos, options.domain_id); id >= 0) qos.wire_protocol().participant_id = id;
+  participant_ = factory->create_participant(options.domain_id, qos, listener, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant from the profile '" + options.participant_profile +
                    "' (is it in the loaded profile files?)");
