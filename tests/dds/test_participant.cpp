@@ -28,18 +28,40 @@ std::string lock_file(int id, int offset) {
   return "/dev/shm/fastrtps_port" + std::to_string(7400 + 250 * kDomain + offset + 2 * id) + "_el";
 }
 
+bool held(int id) { return std::ifstream(lock_file(id, 10)).good() || std::ifstream(lock_file(id, 11)).good(); }
+
+// What a participant killed with SIGKILL leaves behind: its ports' lock
+// files, removed again at the end of the test.
+struct CrashLeftovers {
+  explicit CrashLeftovers(int id) : id_(id) {
+    for (int offset : {10, 11}) std::ofstream(lock_file(id_, offset)).put('\n');
+  }
+  ~CrashLeftovers() { clear(); }
+  void clear() {
+    for (int offset : {10, 11}) std::remove(lock_file(id_, offset).c_str());
+  }
+  int id_;
+};
+
+// Ids are relative to what this host's /dev/shm already holds for the domain
+// (an earlier run that crashed leaves its ports too).
 TEST(ParticipantId, ACrashedParticipantsPortsAreNotTakenAgain) {
   Participant first(loopback());
-  EXPECT_EQ(id_of(first), 0);
-  // What a participant killed with SIGKILL leaves behind: its ports' lock files.
-  for (int offset : {10, 11}) std::ofstream(lock_file(1, offset)).put('\n');
+  const int f = id_of(first);
+  ASSERT_GE(f, 0);
+  EXPECT_TRUE(held(f));
+  int crashed = f + 1;
+  while (held(crashed)) ++crashed;
+  CrashLeftovers leftovers(crashed);
   {
     Participant second(loopback());
-    EXPECT_EQ(id_of(second), 2);  // 0 is held, 1 was left by a crash
+    EXPECT_NE(id_of(second), f);
+    EXPECT_NE(id_of(second), crashed);  // Fast DDS alone would reclaim the crashed id
+    EXPECT_GT(id_of(second), crashed);
   }
-  for (int offset : {10, 11}) std::remove(lock_file(1, offset).c_str());
+  leftovers.clear();
   Participant third(loopback());
-  EXPECT_EQ(id_of(third), 1);  // the second's clean exit freed 2, and 1 is free again
+  EXPECT_EQ(id_of(third), crashed);  // free again once its ports are gone
 }
 
 }  // namespace

@@ -112,4 +112,24 @@ TEST(DualFrequencyIonosphere, CnavRecordsUseTheirInterSignalCorrections) {
   EXPECT_NEAR(l1_delay_from_l1ca_l2c_m(q1, q2, lnav), i1_m, 1e-6);
 }
 
+// Galileo E1 - E5a ionosphere: the E1 and E5a codes carry the satellite's
+// group delays BGD(E1, E5a) and gamma BGD(E1, E5a) (OS SIS ICD 5.1.5: the
+// E1 and E5a clocks are dt_sv - BGD and dt_sv - gamma BGD), so
+// P5a - P1 = (gamma - 1) (I1 + c BGD). A synthetic pair with a 3 m delay and
+// a BGD of 2.3 ns (0.69 m) gives the delay back; without the BGD term the
+// estimate is c BGD off.
+TEST(DualFrequencyIonosphere, GalileoE1E5aTakesTheBroadcastGroupDelay) {
+  const double gamma = (1575.42 / 1176.45) * (1575.42 / 1176.45);
+  Ephemeris gal;
+  gal.system = 'E';
+  gal.tgd_s = 2.3e-9;  // BGD(E1, E5a)
+  const double i1_m = 3.0, common_m = 2.4e7;
+  const double p1 = common_m + kC * gal.tgd_s + i1_m;
+  const double p5a = common_m + gamma * (kC * gal.tgd_s + i1_m);
+  EXPECT_NEAR(e1_delay_from_e1_e5a_m(p1, p5a, gal), i1_m, 1e-6);
+  Ephemeris no_bgd = gal;
+  no_bgd.tgd_s = 0.0;
+  EXPECT_NEAR(e1_delay_from_e1_e5a_m(p1, p5a, no_bgd) - i1_m, kC * gal.tgd_s, 1e-6);
+}
+
 }  // namespace wns::gnss

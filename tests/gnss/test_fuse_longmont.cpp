@@ -67,12 +67,12 @@ TEST(FuseLongmont, GalileoFromTheLogsOwnInavPagesTakesTheWalkClearlyUnderRtklibs
               g.consistency.hpl_bound_fraction);
   EXPECT_EQ(r.track.size(), 536u);
   EXPECT_GT(s.all.epochs, 300);
-  // Measured 6.28 m with G,E (GPS only 9.26 m; RTKLIB single point GPS L1 8.5 m; 6.79 m and
-  // 8.14 m with the fixed-floor step detector). Galileo
-  // pseudoranges carry no ionosphere correction here (the dual-frequency estimate is GPS
-  // L1 C/A - L2C only and the log has no Klobuchar parameters); Galileo has its own clock
-  // state. This bound guards the measured figure.
-  EXPECT_LE(s.all.horizontal_rms_m, 6.4);
+  // Measured 5.42 m with G,E (GPS only 9.26 m; RTKLIB single point GPS L1 8.5 m; 6.28 m
+  // before the Galileo E1 - E5a ionosphere, 6.79 m also with the fixed-floor step detector).
+  // Both systems' ionosphere comes from their code pairs (GPS L1 C/A - L2C, Galileo E1 -
+  // E5a; the log has no Klobuchar parameters); Galileo has its own clock state. This bound
+  // guards the measured figure.
+  EXPECT_LE(s.all.horizontal_rms_m, 5.6);
   EXPECT_LT(s.all.horizontal_rms_m, g.all.horizontal_rms_m - 1.0);
 }
 
@@ -85,15 +85,15 @@ TEST(FuseLongmont, TheCovarianceAndTheProtectionLevelCoverTheRtkTrack) {
   ASSERT_GT(s.consistency.epochs, 300);
   // Targets: at most 4.0 m RMS, at least 90% of epochs inside the 95% ellipse, 2-D NEES at
   // most 3, the protection level bounding at least 99% of epochs. Measured with G,E: RMS
-  // 6.28 m, 4.9% inside, NEES 8.28: NOT met (with the fixed-floor step detector 6.79 m,
-  // 20.2%, 9.95: the error is a steady offset of about 6 m against a sigma of about 2.3 m,
-  // so the fraction inside is a threshold effect of that offset) (single point alone is 7.64 m off: the
+  // 5.42 m, 46.4% inside, NEES 6.23: NOT met (without the Galileo E1 - E5a ionosphere 6.28 m,
+  // 4.9%, 8.28; the error is a steady offset of metres against a sigma of about 2.3 m, so
+  // the fraction inside is a threshold effect of that offset) (single point alone is 7.64 m off: the
   // whole GNSS solution carries a steady error of metres that the four GPS and six
   // Galileo satellites cannot reveal). The protection level bounds every epoch (median
   // 10.4 m): met. Guards on the measured figures.
-  EXPECT_LE(s.all.horizontal_rms_m, 6.4);
-  EXPECT_GE(s.consistency.coverage_95, 0.04);
-  EXPECT_LE(s.consistency.nees_mean, 9.5);
+  EXPECT_LE(s.all.horizontal_rms_m, 5.6);
+  EXPECT_GE(s.consistency.coverage_95, 0.44);
+  EXPECT_LE(s.consistency.nees_mean, 6.5);
   EXPECT_GE(s.consistency.hpl_bound_fraction, 0.99);
 }
 

@@ -7,6 +7,8 @@ constexpr double kC_mps = 299792458.0;
 constexpr double kL1_hz = 1575.42e6;
 constexpr double kL2_hz = 1227.60e6;
 constexpr double kGamma = (kL1_hz / kL2_hz) * (kL1_hz / kL2_hz);
+constexpr double kE5a_hz = 1176.45e6;
+constexpr double kGammaE5a = (kL1_hz / kE5a_hz) * (kL1_hz / kE5a_hz);
 }  // namespace
 
 double l1_delay_from_l1ca_l2c_m(double p_l1ca_m, double p_l2c_m, const Ephemeris& eph) {
@@ -17,18 +19,26 @@ double l1_delay_from_l1ca_l2c_m(double p_l1ca_m, double p_l2c_m, const Ephemeris
   return (p_l2c_m - p_l1ca_m) / (kGamma - 1.0) - kC_mps * eph.tgd_s;
 }
 
+double e1_delay_from_e1_e5a_m(double p_e1_m, double p_e5a_m, const Ephemeris& eph) {
+  // I1 = (P_E5a - P_E1) / (gamma_E5a - 1) - c BGD(E1, E5a), Galileo OS SIS ICD 5.1.5.
+  return (p_e5a_m - p_e1_m) / (kGammaE5a - 1.0) - kC_mps * eph.tgd_s;
+}
+
 DualFrequencyIonosphere::DualFrequencyIonosphere(const ObsFile& obs, const std::vector<Ephemeris>& ephemerides,
                                                  const DualFrequencyOptions& options)
     : options_(options) {
   for (const ObsEpoch& e : obs.epochs) {
     for (const ObsSatellite& s : e.satellites) {
-      if (s.system != 'G') continue;
-      const ObsValue* p1 = select_observation(s, {"C1C"});
-      const ObsValue* p2 = select_observation(s, {"C2L", "C2S", "C2X"});
+      if (s.system != 'G' && !(s.system == 'E' && options_.galileo_e5a)) continue;
+      const bool gps = s.system == 'G';
+      const ObsValue* p1 = gps ? select_observation(s, {"C1C"}) : select_observation(s, {"C1C", "C1X", "C1B"});
+      const ObsValue* p2 =
+          gps ? select_observation(s, {"C2L", "C2S", "C2X"}) : select_observation(s, {"C5Q", "C5X", "C5I"});
       if (!p1 || !p2 || p1->value <= 0.0 || p2->value <= 0.0) continue;
       const Ephemeris* eph = select_ephemeris(ephemerides, s.system, s.prn, e.time);
       if (!eph) continue;
-      const double i1_m = l1_delay_from_l1ca_l2c_m(p1->value, p2->value, *eph);
+      const double i1_m = gps ? l1_delay_from_l1ca_l2c_m(p1->value, p2->value, *eph)
+                              : e1_delay_from_e1_e5a_m(p1->value, p2->value, *eph);
       if (i1_m < options_.min_delay_m || i1_m > options_.max_delay_m) {
         ++rejected_;
         continue;

@@ -41,7 +41,8 @@ void note_sources(const UbxLog& log, const NavFile& nav, const DualFrequencyIono
                           " satellites are not used");
   }
   if (out.dual_frequency_ionosphere) {
-    out.notes.push_back("ionosphere: L1 delay from the L1 C/A - L2C code difference (" + std::to_string(dfi.samples()) +
+    out.notes.push_back("ionosphere: L1 delay from the code pairs GPS L1 C/A - L2C and Galileo E1 - E5a (" +
+                        std::to_string(dfi.samples()) +
                         " samples, 60 s mean)" +
                         (nav.klobuchar_gps.valid ? "" : "; the log has no Klobuchar parameters"));
   } else if (nav.klobuchar_gps.valid) {

@@ -11,7 +11,10 @@
 // (the receiver's inter-frequency bias is common to all satellites and goes
 // into the receiver clock), smoothed by a centred mean over a window
 // because the code noise is amplified by 1 / (gamma - 1) and the delay
-// changes slowly. GPS L1 C/A with L2C (C2L, C2S) only.
+// changes slowly. GPS L1 C/A with L2C (C2L, C2S, C2X); Galileo E1 (C1C,
+// C1X, C1B) with E5a (C5Q, C5X, C5I), whose BGD(E1, E5a) is the record's
+// tgd_s, in the same form as LNAV's TGD (Galileo OS SIS ICD 5.1.5):
+//   I1 = (P_E5a - P_E1) / (gamma_E5a - 1) - c BGD(E1, E5a),  gamma_E5a = (f_E1 / f_E5a)^2.
 #pragma once
 
 #include "wns/gnss/ephemeris.hpp"
@@ -29,11 +32,15 @@ struct DualFrequencyOptions {
   int min_samples = 20;         ///< fewer samples in the window: no estimate
   double min_delay_m = -5.0;    ///< samples outside [min, max] are rejected and counted
   double max_delay_m = 60.0;
+  bool galileo_e5a = true;      ///< Galileo E1 - E5a samples too (false: GPS only)
 };
 
 /// One L1 C/A - L2C sample of the L1 delay in m (the formulas above, by the
 /// record's message: CNAV with its ISCs, otherwise LNAV's TGD).
 double l1_delay_from_l1ca_l2c_m(double p_l1ca_m, double p_l2c_m, const Ephemeris& eph);
+
+/// One Galileo E1 - E5a sample of the E1 delay in m (the formula above).
+double e1_delay_from_e1_e5a_m(double p_e1_m, double p_e5a_m, const Ephemeris& eph);
 
 class DualFrequencyIonosphere {
  public:
