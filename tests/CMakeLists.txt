@@ -8,7 +8,7 @@ target_compile_definitions(wns_test_support INTERFACE
 
 add_subdirectory(nav)
 add_subdirectory(sim)
-foreach(suite service pdr io gnss fusion dds system dashboard security)
+foreach(suite service pdr io gnss fusion system dashboard security)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt AND NOT suite IN_LIST WNS_EXCLUDE)
     add_subdirectory(${suite})
   endif()

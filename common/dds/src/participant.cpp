@@ -6,20 +6,12 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutErrConsumer.hpp>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
-#include <cerrno>
-#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 #include <system_error>
-
-#include <fcntl.h>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace wns::dds {
 
@@ -60,68 +52,6 @@ bool is_default_profiles_file(const std::string& path) {
   return std::filesystem::equivalent(std::filesystem::path(env), std::filesystem::path(path), error);
 }
 
-bool uses_shared_memory(const fdds::DomainParticipantQos& qos) {
-  for (const auto& t : qos.transport().user_transports) {
-    if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t)) return true;
-  }
-  return qos.transport().use_builtin_transports;
-}
-
-// Fast DDS 2.9 names a participant's listening shared-memory ports
-// fastrtps_port<N> in /dev/shm (N its metatraffic and user unicast port
-// numbers), each with a lock file <name>_el that the owner holds with flock.
-// A clean exit removes them; a crash leaves them, no longer locked. A new
-// participant that takes a crashed one's id finds the port's listener dead,
-// removes the segment and creates a new one, while the other participants
-// keep writing into the removed segment they still map (fixed in later
-// Fast DDS releases): the restarted daemon may never hear their discovery
-// (a fusion restarted after SIGKILL heard no gateway in 50 s in
-// system.fault_fusion_restart). So when the lowest id that no live
-// participant holds is such a leftover, the participant takes the lowest id
-// with no port files at all; otherwise Fast DDS chooses, as it always did.
-enum class PortState { kFree, kHeld, kLeftOver };
-
-// A lock file younger than a second may belong to a participant that is
-// starting and has not taken its lock yet: it counts as held, and its lock
-// is not tried (trying it could make that participant think its port busy).
-PortState port_state(std::uint32_t port) {
-  const std::string path = "/dev/shm/fastrtps_port" + std::to_string(port) + "_el";
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return errno == ENOENT ? PortState::kFree : PortState::kHeld;
-  struct stat st {};
-  const bool old_enough = ::fstat(fd, &st) == 0 && std::time(nullptr) - st.st_mtime >= 2;
-  if (!old_enough) {
-    ::close(fd);
-    return PortState::kHeld;
-  }
-  const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
-  if (!locked) ::flock(fd, LOCK_UN);
-  ::close(fd);
-  return locked ? PortState::kHeld : PortState::kLeftOver;
-}
-
-PortState id_state(const fdds::DomainParticipantQos& qos, std::uint32_t domain_id, std::uint32_t id) {
-  const auto& port = qos.wire_protocol().port;
-  const std::uint32_t base = port.portBase + port.domainIDGain * domain_id + port.participantIDGain * id;
-  const PortState meta = port_state(base + port.offsetd1);
-  const PortState user = port_state(base + port.offsetd3);
-  if (meta == PortState::kHeld || user == PortState::kHeld) return PortState::kHeld;
-  if (meta == PortState::kLeftOver || user == PortState::kLeftOver) return PortState::kLeftOver;
-  return PortState::kFree;
-}
-
-/// The participant id to set, or -1 to let Fast DDS choose (see above).
-int participant_id_past_crashes(const fdds::DomainParticipantQos& qos, int domain_id) {
-  if (qos.wire_protocol().participant_id >= 0 || !uses_shared_memory(qos) || domain_id < 0) return -1;
-  const auto domain = static_cast<std::uint32_t>(domain_id);
-  constexpr std::uint32_t kMaxId = 120;
-  std::uint32_t id = 0;
-  while (id < kMaxId && id_state(qos, domain, id) == PortState::kHeld) ++id;
-  if (id == kMaxId || id_state(qos, domain, id) == PortState::kFree) return -1;
-  while (id < kMaxId && id_state(qos, domain, id) != PortState::kFree) ++id;
-  return id < kMaxId ? static_cast<int>(id) : -1;
-}
-
 }  // namespace
 
 Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListener* listener) {
@@ -138,14 +68,8 @@ Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListe
   }
   // The listener hears discovery and authentication only (no status mask):
   // entity statuses stay with the entities' own conditions and listeners.
-  fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw DdsError("no DDS participant profile '" + options.participant_profile + "' in the loaded profile files");
-  }
-  if (const int id = participant_id_past_crashes(qos, options.domain_id); id >= 0) {
-    qos.wire_protocol().participant_id = id;
-  }
-  participant_ = factory->create_participant(options.domain_id, qos, listener, fdds::StatusMask::none());
+  participant_ = factory->create_participant_with_profile(options.domain_id, options.participant_profile, listener,
+                                                          fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant from the profile '" + options.participant_profile +
                    "' (is it in the loaded profile files?)");
