@@ -10,5 +10,8 @@ foreach(name intruder_sees_nothing no_foreign_epochs dashboard_reads_poses_only 
   add_test(NAME security.${name}
     COMMAND ${CMAKE_SOURCE_DIR}/tests/system/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh
             ${CMAKE_BINARY_DIR}/bin)
-  set_tests_properties(security.${name} PROPERTIES TIMEOUT 180 LABELS security)
+  # Each test runs seven participants' PKI-DH handshakes on this 2-core machine;
+  # two such tests side by side left one handshake incomplete in 3 of 5
+  # fresh-clone runs, so each takes both processors.
+  set_tests_properties(security.${name} PROPERTIES TIMEOUT 180 LABELS security PROCESSORS 2)
 endforeach()

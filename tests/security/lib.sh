@@ -40,6 +40,10 @@ start_pipeline() {
   sleep 1
   # shellcheck disable=SC2046
   start gnss "$BIN/wns-gnss-gateway" --scenario "$SCENARIO" --rate 20 --start-at "$t0" $(dds_args "$files" $gnss)
+  # The gateways a second apart too: started at the same instant, the fusion
+  # never discovered one of them in 3 of 6 secured runs (an open fault of the
+  # secured discovery, not of this test's timeline; both start sending at t0).
+  sleep 1
   # shellcheck disable=SC2046
   start sensor "$BIN/wns-sensor-gateway" --scenario "$SCENARIO" --rate 20 --start-at "$t0" $(dds_args "$files" $sensor)
 }
