@@ -55,7 +55,7 @@ double beidou_group_delay_s(const Ephemeris& eph, Band band, char attribute) {
     case Band::kBdsB1I: return eph.tgd_s;
     case Band::kBdsB2I: return eph.tgd2_s;
     case Band::kBdsB1C: return cnav1 && attribute == 'D' ? eph.tgd_s - eph.isc_s[kIscL1Ca] : eph.tgd_s;
-    case Band::kBdsB2a: return eph.tgd2_s;
+    case Band::kBdsB2a:
     case Band::kBdsB2ab: return eph.tgd2_s;
     default: return 0.0;  // B3I: the clock's own signal
   }
