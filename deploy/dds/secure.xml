@@ -1,10 +1,15 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
   Secured loopback participant profiles (Fast DDS 2.9, DDS Security), one per
-  service: the transport set-up of loopback.xml (UDPv4 restricted to 127.0.0.1
-  plus shared memory, no builtin transports, unicast discovery to 127.0.0.1)
-  with the builtin PKI-DH authentication, Access-Permissions access control
-  and AES-GCM-GMAC cryptography.
+  service: UDPv4 restricted to 127.0.0.1, no builtin transports, unicast
+  discovery to 127.0.0.1, with the builtin PKI-DH authentication,
+  Access-Permissions access control and AES-GCM-GMAC cryptography.
+
+  No shared memory, unlike loopback.xml: with the SHM transport beside UDP,
+  Fast DDS 2.9.1's PKI-DH handshakes between local participants stall for
+  good in some pairs (ten secured participants started together: see
+  docs/security.md for the counts, security.all_pairs_authenticate for the
+  check). Over UDP alone every pair completes.
 
   A template: deploy/security/make-pki.sh OUTDIR writes OUTDIR/secure-profiles.xml
   with @PKI_DIR@ replaced by OUTDIR's absolute path: Fast DDS 2.9 reads
@@ -13,8 +18,6 @@
   with the QoS file, through the service keys
     dds.profiles=deploy/dds/wns-qos.xml,OUTDIR/secure-profiles.xml
     dds.participant_profile=secure_fusion (or secure_sensor_gateway, ...)
-  Shared memory carries the same protected RTPS messages as UDP: the crypto
-  plugin encodes a message before it is handed to any transport.
 
   secure_test_intruder is for the tests only: an identity, governance and
   permissions of another authority, which the other profiles do not trust.
@@ -33,16 +36,11 @@
              than four secured participants on a host, some never matched. -->
         <maxInitialPeersRange>16</maxInitialPeersRange>
       </transport_descriptor>
-      <transport_descriptor>
-        <transport_id>shm_secure</transport_id>
-        <type>SHM</type>
-      </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="secure_sensor_gateway">
       <rtps>
         <userTransports>
           <transport_id>udp_loopback_secure</transport_id>
-          <transport_id>shm_secure</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
@@ -69,7 +67,6 @@
       <rtps>
         <userTransports>
           <transport_id>udp_loopback_secure</transport_id>
-          <transport_id>shm_secure</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
@@ -96,7 +93,6 @@
       <rtps>
         <userTransports>
           <transport_id>udp_loopback_secure</transport_id>
-          <transport_id>shm_secure</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
@@ -123,7 +119,6 @@
       <rtps>
         <userTransports>
           <transport_id>udp_loopback_secure</transport_id>
-          <transport_id>shm_secure</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
@@ -150,7 +145,6 @@
       <rtps>
         <userTransports>
           <transport_id>udp_loopback_secure</transport_id>
-          <transport_id>shm_secure</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
@@ -177,7 +171,6 @@
       <rtps>
         <userTransports>
           <transport_id>udp_loopback_secure</transport_id>
-          <transport_id>shm_secure</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>

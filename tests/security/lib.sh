@@ -28,9 +28,8 @@ start_pipeline() {
     sensor=${kind#plain:} gnss=$sensor fusion=$sensor dash=$sensor
   fi
   t0=$(start_at "$delay")
-  # One second apart, so that the handshakes of a new participant do not all
-  # coincide with the next one's (on two busy cores, with ten participants
-  # started at once, a dashboard once never matched the fusion).
+  # One second apart, so that a new participant's handshakes do not all
+  # coincide with the next one's on the two cores.
   sleep 1
   # shellcheck disable=SC2046
   start fusion "$BIN/wns-fusion" --scenario "$SCENARIO" --exit-after-idle 3 $(dds_args "$files" $fusion)
@@ -40,9 +39,7 @@ start_pipeline() {
   sleep 1
   # shellcheck disable=SC2046
   start gnss "$BIN/wns-gnss-gateway" --scenario "$SCENARIO" --rate 20 --start-at "$t0" $(dds_args "$files" $gnss)
-  # The gateways a second apart too: started at the same instant, the fusion
-  # never discovered one of them in 3 of 6 secured runs (an open fault of the
-  # secured discovery, not of this test's timeline; both start sending at t0).
+  # The gateways a second apart too (both start sending at t0).
   sleep 1
   # shellcheck disable=SC2046
   start sensor "$BIN/wns-sensor-gateway" --scenario "$SCENARIO" --rate 20 --start-at "$t0" $(dds_args "$files" $sensor)

@@ -1,10 +1,13 @@
-# Data over shared memory is protected too: the crypto plugin encodes each
-# RTPS message before any transport takes it. The pipeline runs on the
-# default profiles (UDP and SHM) with a private /dev/shm (its own mount
-# namespace, so no other test's segments are searched); halfway through the
-# walk the Fast DDS segments are searched for the device id. The unsecured
-# control run must show it there, the secured run must not, and both
-# dashboards must get the poses (lib.sh, check_poses).
+# Nothing of a secured walk is in shared memory. The secured profiles leave
+# the SHM transport out (deploy/dds/secure.xml says why), so the secured run
+# must create no Fast DDS transport segment in /dev/shm and leave the device
+# id in none of its files; the unsecured control run, on the default
+# loopback profile (UDP and SHM), must show segments carrying RTPS messages
+# and the device id, so that the search is shown to find what is there. The
+# secured run goes first, in an empty private /dev/shm (its own mount
+# namespace, so no other test's segments are searched); halfway through each
+# walk /dev/shm is searched. Both dashboards must get the poses (lib.sh,
+# check_poses).
 if [ "${WNS_PRIVATE_SHM:-0}" != 1 ]; then
   exec env WNS_PRIVATE_SHM=1 unshare -m --propagation private \
     bash -c 'mount -t tmpfs -o mode=1777 tmpfs /dev/shm && exec bash "$0"' "$0"
@@ -20,15 +23,17 @@ look() {  # look NAME FILES KIND: one run; the segments holding the device id ha
   wait_pipeline
   mv "$WORK/echo.out" "$WORK/echo-$1.out"
 }
-look plain "$PLAIN_FILES" plain:loopback
 look secure "$SECURE_FILES" secure
-for run in plain secure; do
+look plain "$PLAIN_FILES" plain:loopback
+for run in secure plain; do
   check_poses "$WORK/echo-$run.out" "$run run"
-  grep -q '^fastrtps_' "$WORK/$run.segments" || fail "$run run: no Fast DDS segment in /dev/shm (SHM not in use)"
-  [ -s "$WORK/$run.rtps" ] || fail "$run run: no RTPS message in the segments (SHM not carrying traffic)"
 done
+grep -q '^fastrtps_' "$WORK/plain.segments" || fail "control: no Fast DDS segment in /dev/shm (SHM not in use)"
+[ -s "$WORK/plain.rtps" ] || fail "control: no RTPS message in the segments (SHM not carrying traffic)"
 [ -s "$WORK/plain.shm" ] || fail "control: the device id is in no segment of the unsecured run"
-[ ! -s "$WORK/secure.shm" ] || fail "the device id is in plaintext in SHM segments: $(tr '\n' ' ' < "$WORK/secure.shm")"
-echo "PASS: poses $(poses "$WORK/echo-plain.out")/$(poses "$WORK/echo-secure.out") (unsecured/secured);" \
-  "segments with RTPS messages $(wc -l < "$WORK/plain.rtps")/$(wc -l < "$WORK/secure.rtps"), with the device id" \
-  "$(wc -l < "$WORK/plain.shm")/0 (of $(wc -l < "$WORK/plain.segments")/$(wc -l < "$WORK/secure.segments"))"
+! grep -q '^fastrtps_' "$WORK/secure.segments" \
+  || fail "the secured run created shared-memory segments: $(tr '\n' ' ' < "$WORK/secure.segments")"
+[ ! -s "$WORK/secure.shm" ] || fail "the device id is in plaintext in /dev/shm: $(tr '\n' ' ' < "$WORK/secure.shm")"
+echo "PASS: poses $(poses "$WORK/echo-secure.out")/$(poses "$WORK/echo-plain.out") (secured/unsecured);" \
+  "files in /dev/shm $(wc -l < "$WORK/secure.segments")/$(wc -l < "$WORK/plain.segments"), with RTPS messages" \
+  "$(wc -l < "$WORK/secure.rtps")/$(wc -l < "$WORK/plain.rtps"), with the device id 0/$(wc -l < "$WORK/plain.shm")"

@@ -1,21 +1,20 @@
-# What crosses loopback: the pipeline is run twice with shared memory off
-# (every RTPS message then goes over UDP on lo, where tcpdump sees it; with
-# shared memory on, data between local processes would bypass lo and the
-# capture would prove nothing), once unsecured as the control and once
-# secured, each captured with tcpdump -i lo. The control capture must carry
-# the plaintext markers (the device id in every sample, the pose type name
-# and the topic name in discovery); the secured one must carry none (the
-# topic name only inside the handshakes' permissions documents, below). Both
-# dashboards must get the poses (lib.sh, check_poses). no_plaintext_in_shm.sh
-# covers SHM.
+# What crosses loopback: the pipeline is run twice, each captured with
+# tcpdump -i lo: once unsecured as the control, with shared memory off (every
+# RTPS message then goes over UDP on lo, where tcpdump sees it; with shared
+# memory on, data between local processes would bypass lo and the capture
+# would prove nothing), and once secured, on the secured profiles as deployed
+# (UDP only). The control capture must carry the plaintext markers (the
+# device id in every sample, the pose type name and the topic name in
+# discovery); the secured one must carry none (the topic name only inside the
+# handshakes' permissions documents, below). Both dashboards must get the
+# poses (lib.sh, check_poses). no_plaintext_in_shm.sh covers shared memory.
 source "$(dirname "$0")/lib.sh"
 command -v tcpdump > /dev/null || fail "tcpdump is missing (deploy/install-deps.sh installs it)"
-# The profiles without shared memory: the SHM transport left out of every userTransports list.
-udp_only() { sed '/<userTransports>/,/<\/userTransports>/{/<transport_id>shm/d}' "$1" > "$2"; }
-udp_only "$REPO/deploy/dds/loopback.xml" "$WORK/loopback-udp.xml"
-udp_only "$PKI/secure-profiles.xml" "$WORK/secure-udp.xml"
-grep -q shm_secure "$WORK/secure-udp.xml" && ! sed -n '/<userTransports>/,/<\/userTransports>/p' "$WORK/secure-udp.xml" | grep -c shm > /dev/null \
-  || fail "the UDP-only variant still lists shared memory"
+# The unsecured profile without shared memory: the SHM transport left out of its userTransports list.
+sed '/<userTransports>/,/<\/userTransports>/{/<transport_id>shm/d}' "$REPO/deploy/dds/loopback.xml" > "$WORK/loopback-udp.xml"
+grep -q '<transport_id>shm' "$WORK/loopback-udp.xml" \
+  && ! sed -n '/<userTransports>/,/<\/userTransports>/p' "$WORK/loopback-udp.xml" | grep -q shm \
+  || fail "the UDP-only variant of loopback.xml still lists shared memory"
 markers=(wearer-000 'wns::msg::NavPose')
 count() { { grep -a -o -F -- "$1" "$2" || true; } | wc -l; }  # count TEXT FILE: occurrences
 capture() {  # capture NAME FILES KIND: one pipeline run under tcpdump, capture in $WORK/NAME.pcap
@@ -30,7 +29,7 @@ capture() {  # capture NAME FILES KIND: one pipeline run under tcpdump, capture 
   mv "$WORK/echo.out" "$WORK/echo-$1.out"
 }
 capture plain "$QOS,$WORK/loopback-udp.xml" plain:loopback
-capture secure "$QOS,$WORK/secure-udp.xml" secure
+capture secure "$SECURE_FILES" secure
 for run in plain secure; do
   check_poses "$WORK/echo-$run.out" "$run run"
 done

@@ -11,7 +11,8 @@
 // Output lines (TOPIC first on the endpoint lines):
 //   TOPIC endpoint created | TOPIC endpoint refused (why)   local access control
 //   authorized GUID | unauthorized GUID                     remote participants, PKI-DH
-//   participant GUID                                        remote participants announced
+//   participant GUID at T | participant left GUID at T       remote participants announced, gone
+// (T: wall-clock seconds, also on the authorized lines)
 //   TOPIC matched N                                         remote endpoints matched, at the end
 //   TOPIC written N | TOPIC received N                      samples
 //   TOPIC device ID                                         each device id received
@@ -57,16 +58,27 @@ void say(const std::string& line) {
   std::fflush(stdout);
 }
 
+// " at SECONDS": the wall-clock time of an event, in the services' log form,
+// so that a failed run's discovery can be read beside their logs.
+std::string at_now() {
+  const double t = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  char text[32];
+  std::snprintf(text, sizeof text, " at %.3f", t);
+  return text;
+}
+
 class Listener : public fdds::DomainParticipantListener {
  public:
   void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
     if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
-      say("participant " + guid_text(info.info.m_guid));
+      say("participant " + guid_text(info.info.m_guid) + at_now());
+    } else if (info.status != rtps::ParticipantDiscoveryInfo::CHANGED_QOS_PARTICIPANT) {
+      say("participant left " + guid_text(info.info.m_guid) + at_now());
     }
   }
   void onParticipantAuthentication(fdds::DomainParticipant*, rtps::ParticipantAuthenticationInfo&& info) override {
     const bool ok = info.status == rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT;
-    say(std::string(ok ? "authorized " : "unauthorized ") + guid_text(info.guid));
+    say(std::string(ok ? "authorized " : "unauthorized ") + guid_text(info.guid) + at_now());
   }
 };
 

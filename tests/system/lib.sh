@@ -18,6 +18,12 @@ fail() {
   echo "FAIL: $*" >&2
   cat "$WORK/pids.txt" >&2
   for f in "$WORK"/*.log; do echo "--- $f" >&2; tail -n 15 "$f" >&2; done
+  # What the tools printed (probes' facts, poses), the ends only.
+  for f in "$WORK"/*.out; do
+    [ -s "$f" ] || continue
+    echo "--- $f (last lines)" >&2
+    tail -n 6 "$f" | cut -c1-240 >&2
+  done
   exit 1
 }
 start() {  # start NAME COMMAND...: runs in the background, logs to $WORK/NAME.log
