@@ -36,10 +36,9 @@ SimSetup load_sim(const service::Config& c) {
     throw ConfigError(std::string("sim.scenario: ") + e.what());
   }
   const long long seed = c.get_int("sim.seed");
-  out.wearers = sim::simulated_wearers(out.scenario, static_cast<int>(c.get_int("sim.wearers")),
-                                       static_cast<int>(c.get_int("sim.first_run")),
-                                       seed < 0 ? out.scenario.seed : static_cast<std::uint64_t>(seed),
-                                       c.get_string("sim.device_prefix"));
+  out.wearers = sim::simulated_wearers(
+      out.scenario, static_cast<int>(c.get_int("sim.wearers")), static_cast<int>(c.get_int("sim.first_run")),
+      seed < 0 ? out.scenario.seed : static_cast<std::uint64_t>(seed), c.get_string("sim.device_prefix"));
   load_timing(c, out);
   return out;
 }
@@ -65,11 +64,13 @@ std::vector<Scheduled> merge(const std::vector<sim::SimulatedWearer>& wearers, G
 }  // namespace
 
 std::vector<Scheduled> schedule_steps(const std::vector<sim::SimulatedWearer>& wearers) {
-  return merge(wearers, [](const sim::SimulatedWearer& w) -> const auto& { return w.data.steps; });
+  return merge(
+      wearers, [](const sim::SimulatedWearer& w) -> const auto& { return w.data.steps; });
 }
 
 std::vector<Scheduled> schedule_epochs(const std::vector<sim::SimulatedWearer>& wearers) {
-  return merge(wearers, [](const sim::SimulatedWearer& w) -> const auto& { return w.data.epochs; });
+  return merge(
+      wearers, [](const sim::SimulatedWearer& w) -> const auto& { return w.data.epochs; });
 }
 
 PublishCounts publish_paced(const std::vector<Scheduled>& schedule, const SimSetup& setup, service::Pacer& pacer,
@@ -109,8 +110,8 @@ int run_gateway(const service::Config& config, const SimSetup& setup, const std:
     service::log_error(e.what());
     return service::kExitDds;
   }
-  const std::string summary =
-      "wearers: " + std::to_string(setup.wearers.size()) + ", " + what + " " + std::to_string(schedule.size());
+  const std::string summary = "wearers: " + std::to_string(setup.wearers.size()) + ", " + what + " " +
+                              std::to_string(schedule.size());
   service::log_info(summary);
   // Ready: the input (scenario or file) is loaded and the writer exists.
   notifier.ready("publishing " + summary);

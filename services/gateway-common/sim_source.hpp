@@ -5,8 +5,8 @@
 #include "wns/service/config.hpp"
 #include "wns/service/pacer.hpp"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
 #include "wns/sim/wearers.hpp"
+#include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include <functional>
 #include <string>

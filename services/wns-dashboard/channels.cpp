@@ -12,7 +12,8 @@ std::vector<Channel> dashboard_channels(bool with_steps, bool with_gnss_epochs) 
       {kLocationFixChannel, kLocationFixTopic, "json", "foxglove.LocationFix", location_fix_schema(), "jsonschema"},
       {kStatusChannel, wns::dds::topic::kStatus, "json", "wns.msg.FusionStatus", status_schema(), "jsonschema"},
   };
-  if (with_steps) c.push_back({kStepChannel, wns::dds::topic::kSteps, "json", "wns.msg.StepEvent", step_schema(), "jsonschema"});
+  if (with_steps)
+    c.push_back({kStepChannel, wns::dds::topic::kSteps, "json", "wns.msg.StepEvent", step_schema(), "jsonschema"});
   if (with_gnss_epochs) {
     c.push_back({kGnssChannel, wns::dds::topic::kGnss, "json", "wns.dashboard.GnssEpochSummary", gnss_epoch_schema(),
                  "jsonschema"});

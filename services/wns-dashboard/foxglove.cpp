@@ -68,8 +68,7 @@ std::string status_json(StatusLevel level, const std::string& message) {
   return json{{"op", "status"}, {"level", static_cast<int>(level)}, {"message", message}}.dump();
 }
 
-std::string message_data_frame(std::uint32_t subscription_id, std::uint64_t receive_time_ns,
-                               std::string_view payload) {
+std::string message_data_frame(std::uint32_t subscription_id, std::uint64_t receive_time_ns, std::string_view payload) {
   std::string out;
   out.reserve(kMessageDataHeaderBytes + payload.size());
   out.push_back(static_cast<char>(kMessageDataOpcode));
@@ -79,7 +78,8 @@ std::string message_data_frame(std::uint32_t subscription_id, std::uint64_t rece
   return out;
 }
 
-ClientSubscriptions::ClientSubscriptions(std::vector<std::uint32_t> channel_ids) : channel_ids_(std::move(channel_ids)) {}
+ClientSubscriptions::ClientSubscriptions(std::vector<std::uint32_t> channel_ids)
+    : channel_ids_(std::move(channel_ids)) {}
 
 ClientSubscriptions::Outcome ClientSubscriptions::handle_text(std::string_view text) {
   Outcome out;

@@ -24,9 +24,9 @@ enum class StatusLevel : int { kInfo = 0, kWarning = 1, kError = 2 };
 struct Channel {
   std::uint32_t id = 0;
   std::string topic;
-  std::string encoding;      ///< "json"
-  std::string schema_name;   ///< e.g. "foxglove.LocationFix"
-  std::string schema;        ///< the JSON Schema text
+  std::string encoding;     ///< "json"
+  std::string schema_name;  ///< e.g. "foxglove.LocationFix"
+  std::string schema;       ///< the JSON Schema text
   std::string schema_encoding = "jsonschema";
 };
 
@@ -46,10 +46,10 @@ class ClientSubscriptions {
   explicit ClientSubscriptions(std::vector<std::uint32_t> channel_ids);
 
   struct Outcome {
-    std::vector<std::string> replies;                                  ///< status ops for the client
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> subscribed;   ///< (subscription id, channel id)
-    std::vector<std::uint32_t> unsubscribed;                           ///< subscription ids
-    unsigned errors = 0;                                               ///< bad requests in the message
+    std::vector<std::string> replies;                                 ///< status ops for the client
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> subscribed;  ///< (subscription id, channel id)
+    std::vector<std::uint32_t> unsubscribed;                          ///< subscription ids
+    unsigned errors = 0;                                              ///< bad requests in the message
   };
 
   /// A text message: subscribe, unsubscribe; anything else (malformed JSON,

@@ -30,9 +30,7 @@ json number_array(std::size_t n) {
   return json{{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", n}, {"maxItems", n}};
 }
 
-json mode_enum() {
-  return json{{"type", "string"}, {"enum", {"initializing", "tightly_coupled", "dead_reckoning"}}};
-}
+json mode_enum() { return json{{"type", "string"}, {"enum", {"initializing", "tightly_coupled", "dead_reckoning"}}}; }
 
 }  // namespace
 
@@ -48,14 +46,12 @@ const char* mode_name(wns::msg::NavMode mode) {
 std::array<double, 9> covariance_ne_to_enu(const std::array<double, 4>& ne_m2, double up_variance_m2) {
   // ENU index 0 = East, 1 = North, 2 = Up; NE index 0 = North, 1 = East.
   const double nn = ne_m2[0], ne = ne_m2[1], en = ne_m2[2], ee = ne_m2[3];
-  return {ee, en, 0.0,   //
-          ne, nn, 0.0,   //
+  return {ee,  en,  0.0,  //
+          ne,  nn,  0.0,  //
           0.0, 0.0, up_variance_m2};
 }
 
-int covariance_type(const std::array<double, 4>& ne_m2) {
-  return ne_m2[1] == 0.0 && ne_m2[2] == 0.0 ? 2 : 3;
-}
+int covariance_type(const std::array<double, 4>& ne_m2) { return ne_m2[1] == 0.0 && ne_m2[2] == 0.0 ? 2 : 3; }
 
 UnixTime gps_to_unix(unsigned gps_week, double t_s, int leap_seconds) {
   const double whole = std::floor(t_s);
@@ -149,17 +145,28 @@ json gnss_epoch_to_json(const wns::msg::GnssEpoch& e) {
 }
 
 const std::string& pose_schema() {
-  static const std::string s =
-      object_schema("wns.msg.NavPose",
-                    {{"device_id", "string"},         {"gps_week", "integer"},           {"t_s", "number"},
-                     {"step_index", "integer"},       {"latitude_deg", "number"},        {"longitude_deg", "number"},
-                     {"height_m", "number"},          {"moved_north_m", "number"},       {"moved_east_m", "number"},
-                     {"velocity_north_mps", "number"}, {"velocity_east_mps", "number"},  {"heading_rad", "number"},
-                     {"step_length_m", "number"},     {"gyro_bias_radps", "number"},     {"clock_bias_m", "number"},
-                     {"clock_drift_mps", "number"},   {"position_covariance_m2", number_array(4)},
-                     {"heading_sigma_rad", "number"}, {"satellites_used", "integer"},    {"satellites_rejected", "integer"},
-                     {"mode", mode_enum()}})
-          .dump();
+  static const std::string s = object_schema("wns.msg.NavPose", {{"device_id", "string"},
+                                                                 {"gps_week", "integer"},
+                                                                 {"t_s", "number"},
+                                                                 {"step_index", "integer"},
+                                                                 {"latitude_deg", "number"},
+                                                                 {"longitude_deg", "number"},
+                                                                 {"height_m", "number"},
+                                                                 {"moved_north_m", "number"},
+                                                                 {"moved_east_m", "number"},
+                                                                 {"velocity_north_mps", "number"},
+                                                                 {"velocity_east_mps", "number"},
+                                                                 {"heading_rad", "number"},
+                                                                 {"step_length_m", "number"},
+                                                                 {"gyro_bias_radps", "number"},
+                                                                 {"clock_bias_m", "number"},
+                                                                 {"clock_drift_mps", "number"},
+                                                                 {"position_covariance_m2", number_array(4)},
+                                                                 {"heading_sigma_rad", "number"},
+                                                                 {"satellites_used", "integer"},
+                                                                 {"satellites_rejected", "integer"},
+                                                                 {"mode", mode_enum()}})
+                                   .dump();
   return s;
 }
 
@@ -179,31 +186,34 @@ const std::string& location_fix_schema() {
 }
 
 const std::string& status_schema() {
-  static const std::string s =
-      object_schema("wns.msg.FusionStatus",
-                    {{"device_id", "string"},          {"t_s", "number"},
-                     {"mode", mode_enum()},            {"steps", "integer"},
-                     {"epochs", "integer"},            {"measurements_used", "integer"},
-                     {"measurements_rejected", "integer"}, {"nis_mean_per_dof", "number"},
-                     {"last_gnss_t_s", "number"},      {"gnss_gap_s", "number"},
-                     {"steps_rejected", "integer"},    {"epochs_rejected", "integer"},
-                     {"last_warning", "string"}})
-          .dump();
+  static const std::string s = object_schema("wns.msg.FusionStatus", {{"device_id", "string"},
+                                                                      {"t_s", "number"},
+                                                                      {"mode", mode_enum()},
+                                                                      {"steps", "integer"},
+                                                                      {"epochs", "integer"},
+                                                                      {"measurements_used", "integer"},
+                                                                      {"measurements_rejected", "integer"},
+                                                                      {"nis_mean_per_dof", "number"},
+                                                                      {"last_gnss_t_s", "number"},
+                                                                      {"gnss_gap_s", "number"},
+                                                                      {"steps_rejected", "integer"},
+                                                                      {"epochs_rejected", "integer"},
+                                                                      {"last_warning", "string"}})
+                                   .dump();
   return s;
 }
 
 const std::string& step_schema() {
-  static const std::string s =
-      object_schema("wns.msg.StepEvent", {{"device_id", "string"},
-                                          {"gps_week", "integer"},
-                                          {"t_s", "number"},
-                                          {"index", "integer"},
-                                          {"frequency_hz", "number"},
-                                          {"length_m", "number"},
-                                          {"heading_increment_rad", "number"},
-                                          {"duration_s", "number"},
-                                          {"quality", "number"}})
-          .dump();
+  static const std::string s = object_schema("wns.msg.StepEvent", {{"device_id", "string"},
+                                                                   {"gps_week", "integer"},
+                                                                   {"t_s", "number"},
+                                                                   {"index", "integer"},
+                                                                   {"frequency_hz", "number"},
+                                                                   {"length_m", "number"},
+                                                                   {"heading_increment_rad", "number"},
+                                                                   {"duration_s", "number"},
+                                                                   {"quality", "number"}})
+                                   .dump();
   return s;
 }
 
@@ -214,12 +224,11 @@ const std::string& gnss_epoch_schema() {
                      {"gps_week", "integer"},
                      {"t_s", "number"},
                      {"epoch_number", "integer"},
-                     {"satellites",
-                      json{{"type", "array"},
-                           {"items", object_schema("satellite", {{"id", "string"},
-                                                                 {"cn0_dbhz", "number"},
-                                                                 {"elevation_rad", "number"},
-                                                                 {"has_doppler", "boolean"}})}}}})
+                     {"satellites", json{{"type", "array"},
+                                         {"items", object_schema("satellite", {{"id", "string"},
+                                                                               {"cn0_dbhz", "number"},
+                                                                               {"elevation_rad", "number"},
+                                                                               {"has_doppler", "boolean"}})}}}})
           .dump();
   return s;
 }

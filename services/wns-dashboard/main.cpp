@@ -147,7 +147,8 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   const service::Notifier& notifier = service::systemd_notifier();
   service::WatchdogPing watchdog(notifier);
-  notifier.ready("serving http://" + config.get_string("dashboard.address") + ":" + std::to_string(server.port()) + "/");
+  notifier.ready("serving http://" + config.get_string("dashboard.address") + ":" + std::to_string(server.port()) +
+                 "/");
   bridge->run(watchdog);
   notifier.stopping();
   bridge.reset();

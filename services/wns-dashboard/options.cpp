@@ -4,7 +4,8 @@ namespace wns::dashboard {
 
 void add_keys(service::Config& c) {
   c.add_string("dashboard.address", "127.0.0.1", "address the HTTP and WebSocket server binds");
-  c.add_int("dashboard.port", 8765, 0, 65535, "", "TCP port of the page and the Foxglove WebSocket (0: ephemeral, printed)");
+  c.add_int("dashboard.port", 8765, 0, 65535, "",
+            "TCP port of the page and the Foxglove WebSocket (0: ephemeral, printed)");
   c.add_int("dashboard.client_queue_frames", 512, 1, 1000000, "frames",
             "data frames queued per client; a full queue drops its oldest frame (counted)");
   c.add_int("dashboard.leap_seconds", 18, 0, 100, "s", "GPS - UTC offset used for the LocationFix timestamps");

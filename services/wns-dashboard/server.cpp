@@ -58,9 +58,12 @@ bool offers_subprotocol(const http::request<http::string_body>& req) {
 }
 
 std::string stats_json(const ServerStats& s) {
-  return nlohmann::json{{"clients", s.clients},           {"clients_total", s.clients_total},
-                        {"published", s.published},       {"frames_sent", s.frames_sent},
-                        {"frames_dropped", s.frames_dropped}, {"bad_requests", s.bad_requests},
+  return nlohmann::json{{"clients", s.clients},
+                        {"clients_total", s.clients_total},
+                        {"published", s.published},
+                        {"frames_sent", s.frames_sent},
+                        {"frames_dropped", s.frames_dropped},
+                        {"bad_requests", s.bad_requests},
                         {"http_requests", s.http_requests}}
       .dump();
 }
@@ -68,7 +71,8 @@ std::string stats_json(const ServerStats& s) {
 /// One HTTP request: the page, the counters, or the WebSocket upgrade.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, std::shared_ptr<Server::Hub> hub) : stream_(std::move(socket)), hub_(std::move(hub)) {}
+  HttpSession(tcp::socket socket, std::shared_ptr<Server::Hub> hub)
+      : stream_(std::move(socket)), hub_(std::move(hub)) {}
 
   void run() {
     stream_.expires_after(std::chrono::seconds(30));

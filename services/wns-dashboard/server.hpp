@@ -16,18 +16,18 @@ namespace wns::dashboard {
 
 struct ServerOptions {
   std::string address = "127.0.0.1";
-  unsigned short port = 8765;          ///< 0: an ephemeral port (see Server::port())
+  unsigned short port = 8765;             ///< 0: an ephemeral port (see Server::port())
   std::size_t client_queue_frames = 512;  ///< data frames queued per client before dropping the oldest
   std::string name = "wns-dashboard";
 };
 
 struct ServerStats {
-  std::uint64_t clients = 0;          ///< WebSocket clients connected now
-  std::uint64_t clients_total = 0;    ///< since start
-  std::uint64_t published = 0;        ///< messages handed to publish()
-  std::uint64_t frames_sent = 0;      ///< WebSocket messages written (data and control)
-  std::uint64_t frames_dropped = 0;   ///< data frames dropped from full client queues
-  std::uint64_t bad_requests = 0;     ///< malformed or unsupported client messages and HTTP requests
+  std::uint64_t clients = 0;         ///< WebSocket clients connected now
+  std::uint64_t clients_total = 0;   ///< since start
+  std::uint64_t published = 0;       ///< messages handed to publish()
+  std::uint64_t frames_sent = 0;     ///< WebSocket messages written (data and control)
+  std::uint64_t frames_dropped = 0;  ///< data frames dropped from full client queues
+  std::uint64_t bad_requests = 0;    ///< malformed or unsupported client messages and HTTP requests
   std::uint64_t http_requests = 0;
 };
 

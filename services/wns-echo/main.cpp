@@ -38,8 +38,7 @@ std::string receipt(const fdds::SampleInfo& info) {
   for (int i = 0; i < 12; ++i) {
     std::snprintf(guid + 2 * i, 3, "%02x", static_cast<unsigned>(info.publication_handle.value[i]));
   }
-  const double now_s =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double now_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   char out[96];
   std::snprintf(out, sizeof out, ", \"writer\": \"%s\", \"received_unix_s\": %.3f", guid, now_s);
   return out;
@@ -49,16 +48,15 @@ void print_pose(const wns::msg::NavPose& p, bool json, const fdds::SampleInfo* i
   const double sigma_n = std::sqrt(std::max(p.position_covariance_m2()[0], 0.0));
   const double sigma_e = std::sqrt(std::max(p.position_covariance_m2()[3], 0.0));
   if (json) {
-    std::printf(
-        "{\"device_id\": \"%s\", \"gps_week\": %u, \"t_s\": %.3f, \"step\": %llu, \"lat_deg\": %.9f, "
-        "\"lon_deg\": %.9f, \"height_m\": %.3f, \"north_m\": %.4f, \"east_m\": %.4f, \"heading_deg\": %.4f, "
-        "\"step_length_m\": %.4f, \"gyro_bias_dps\": %.6f, \"sigma_north_m\": %.4f, \"sigma_east_m\": %.4f, "
-        "\"satellites_used\": %u, \"satellites_rejected\": %u, \"mode\": \"%s\"%s}\n",
-        p.device_id().c_str(), p.gps_week(), p.t_s(), static_cast<unsigned long long>(p.step_index()),
-        p.latitude_deg(), p.longitude_deg(), p.height_m(), p.moved_north_m(), p.moved_east_m(),
-        p.heading_rad() * 180.0 / 3.14159265358979323846, p.step_length_m(),
-        p.gyro_bias_radps() * 180.0 / 3.14159265358979323846, sigma_n, sigma_e, p.satellites_used(),
-        p.satellites_rejected(), mode_text(p.mode()), info ? receipt(*info).c_str() : "");
+    std::printf("{\"device_id\": \"%s\", \"gps_week\": %u, \"t_s\": %.3f, \"step\": %llu, \"lat_deg\": %.9f, "
+                "\"lon_deg\": %.9f, \"height_m\": %.3f, \"north_m\": %.4f, \"east_m\": %.4f, \"heading_deg\": %.4f, "
+                "\"step_length_m\": %.4f, \"gyro_bias_dps\": %.6f, \"sigma_north_m\": %.4f, \"sigma_east_m\": %.4f, "
+                "\"satellites_used\": %u, \"satellites_rejected\": %u, \"mode\": \"%s\"%s}\n",
+                p.device_id().c_str(), p.gps_week(), p.t_s(), static_cast<unsigned long long>(p.step_index()),
+                p.latitude_deg(), p.longitude_deg(), p.height_m(), p.moved_north_m(), p.moved_east_m(),
+                p.heading_rad() * 180.0 / 3.14159265358979323846, p.step_length_m(),
+                p.gyro_bias_radps() * 180.0 / 3.14159265358979323846, sigma_n, sigma_e, p.satellites_used(),
+                p.satellites_rejected(), mode_text(p.mode()), info ? receipt(*info).c_str() : "");
   } else {
     std::printf("%s step %5llu t %.2f  lat %.7f lon %.7f  N %8.2f E %8.2f m  hdg %6.1f deg  +-%.2f m  sats %u/%u  %s\n",
                 p.device_id().c_str(), static_cast<unsigned long long>(p.step_index()), p.t_s(), p.latitude_deg(),
@@ -114,11 +112,13 @@ int main(int argc, char** argv) {
   config.add_bool("echo.status", false, "print the fusion status too");
   config.add_bool("echo.receipt", false,
                   "JSON poses also name their writer (the publishing participant) and the wall time they came");
-  config.add_bool("echo.latest", false, "keep only each wearer's latest pose (a dashboard's view) instead of every one");
+  config.add_bool("echo.latest", false,
+                  "keep only each wearer's latest pose (a dashboard's view) instead of every one");
   config.add_int("echo.samples", 0, 0, 1000000000, "", "leave after this many poses (0: no limit)");
   config.add_double("echo.timeout_s", 0.0, 0.0, 86400.0, "s",
                     "leave after this long without a pose once one came, or without any at all (0: never)");
-  const wns::service::CliSpec spec{"wns-echo", "Prints the poses (and status) every wearer's fusion publishes.",
+  const wns::service::CliSpec spec{"wns-echo",
+                                   "Prints the poses (and status) every wearer's fusion publishes.",
                                    {{"--format", "echo.format"},
                                     {"--status", "echo.status"},
                                     {"--latest", "echo.latest"},

@@ -13,19 +13,19 @@
 namespace wns::exporter {
 
 struct ExportOptions {
-  std::string input;                ///< an MCAP recording; empty with live
-  bool live = false;                ///< subscribe to wns_nav_pose instead
+  std::string input;  ///< an MCAP recording; empty with live
+  bool live = false;  ///< subscribe to wns_nav_pose instead
   LiveOptions live_options;
   exports::Format format = exports::Format::kGpx;
-  std::string out;                  ///< the output file (NMEA with several devices: one per device, see nmea_paths)
-  std::set<std::string> devices;    ///< empty: every device
+  std::string out;                ///< the output file (NMEA with several devices: one per device, see nmea_paths)
+  std::set<std::string> devices;  ///< empty: every device
 };
 
 struct ExportReport {
   InputReport input;
   std::uint64_t points_written = 0;
   std::uint64_t tracks = 0;
-  std::vector<std::string> files;   ///< written, in order
+  std::vector<std::string> files;  ///< written, in order
 };
 
 /// The NMEA output files for these device ids: out itself for one device;

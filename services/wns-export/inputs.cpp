@@ -71,8 +71,8 @@ void read_recording(const std::string& path, const std::set<std::string>& device
         if (it == is_pose.end()) {
           bool pose = ch.topic == pose_topic;
           const auto schema = reader.schemas().find(ch.schema_id);
-          if (pose && (schema == reader.schemas().end() || schema->second.name != pose_type ||
-                       ch.message_encoding != "cdr")) {
+          if (pose &&
+              (schema == reader.schemas().end() || schema->second.name != pose_type || ch.message_encoding != "cdr")) {
             warn(report, path + ": channel " + std::to_string(ch.id) + " (" + ch.topic + ") does not hold cdr " +
                              pose_type + ": skipped");
             pose = false;
@@ -83,8 +83,8 @@ void read_recording(const std::string& path, const std::set<std::string>& device
           ++report.other;
           return;
         }
-        const std::string where =
-            path + ": message " + std::to_string(index) + " (log time " + std::to_string(m.log_time_ns) + " ns)";
+        const std::string where = path + ": message " + std::to_string(index) + " (log time " +
+                                  std::to_string(m.log_time_ns) + " ns)";
         msg::NavPose pose;
         if (!decode_pose(m.data, m.size, pose)) {
           ++report.bad;

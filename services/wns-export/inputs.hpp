@@ -15,12 +15,12 @@
 namespace wns::exporter {
 
 struct InputReport {
-  std::uint64_t poses = 0;          ///< added to the track set
-  std::uint64_t filtered = 0;       ///< poses of devices not asked for
-  std::uint64_t bad = 0;            ///< did not decode, or failed check_point
-  std::uint64_t other = 0;          ///< messages of other topics (recordings)
-  std::uint64_t lost_hint = 0;      ///< messages in the damaged chunk of a recording, when it told
-  std::string problem;              ///< the recording's damage (file, byte offset, record), "" when whole
+  std::uint64_t poses = 0;            ///< added to the track set
+  std::uint64_t filtered = 0;         ///< poses of devices not asked for
+  std::uint64_t bad = 0;              ///< did not decode, or failed check_point
+  std::uint64_t other = 0;            ///< messages of other topics (recordings)
+  std::uint64_t lost_hint = 0;        ///< messages in the damaged chunk of a recording, when it told
+  std::string problem;                ///< the recording's damage (file, byte offset, record), "" when whole
   std::vector<std::string> warnings;  ///< one per bad message or skipped channel (the first 20)
 };
 
@@ -30,8 +30,8 @@ void read_recording(const std::string& path, const std::set<std::string>& device
 
 struct LiveOptions {
   dds::DdsOptions dds;
-  double timeout_s = 0.0;      ///< leave after this long without a pose (0: only on stop)
-  std::uint64_t samples = 0;   ///< leave after this many poses (0: no limit)
+  double timeout_s = 0.0;     ///< leave after this long without a pose (0: only on stop)
+  std::uint64_t samples = 0;  ///< leave after this many poses (0: no limit)
 };
 
 /// Takes poses until timeout, samples or stop (set from a signal handler).

@@ -70,12 +70,14 @@ int main(int argc, char** argv) {
                     [](const std::string& v) {
                       wns::exports::Format f;
                       return v.empty() || wns::exports::parse_format(v, f) ? ""
-                                                                          : "must be gpx, kml, geojson, csv or nmea";
+                                                                           : "must be gpx, kml, geojson, csv or nmea";
                     });
-  config.add_string("export.out", "", "the output file; NMEA with several wearers: one file per wearer, "
-                                      "NAME_<device>.nmea");
-  config.add_string("export.devices", "", "device ids to export, comma-separated (--device may be repeated; "
-                                          "empty: all)");
+  config.add_string("export.out", "",
+                    "the output file; NMEA with several wearers: one file per wearer, "
+                    "NAME_<device>.nmea");
+  config.add_string("export.devices", "",
+                    "device ids to export, comma-separated (--device may be repeated; "
+                    "empty: all)");
   config.add_double("export.timeout_s", 10.0, 0.0, 86400.0, "s",
                     "--live: leave after this long without a pose (0: only on SIGINT or SIGTERM)");
   config.add_int("export.samples", 0, 0, 1000000000, "", "--live: leave after this many poses (0: no limit)");
@@ -94,8 +96,8 @@ int main(int argc, char** argv) {
        {"--samples", "export.samples"}}};
   std::vector<std::string> joined = join_devices(argc, argv);
   std::vector<char*> joined_argv = wns::raw::as_argv(joined);
-  std::vector<std::string> normalized = wns::raw::normalize_args(static_cast<int>(joined.size()), joined_argv.data(),
-                                                                 {"--live"}, {"--input"});
+  std::vector<std::string> normalized =
+      wns::raw::normalize_args(static_cast<int>(joined.size()), joined_argv.data(), {"--live"}, {"--input"});
   std::vector<char*> v = wns::raw::as_argv(normalized);
   const int parsed = svc::parse_command_line(static_cast<int>(normalized.size()), v.data(), spec, config);
   if (parsed >= 0) return parsed;
@@ -142,8 +144,8 @@ int main(int argc, char** argv) {
   for (const std::string& w : r.input.warnings) svc::log_warn(w);
   std::string files;
   for (const std::string& f : r.files) files += (files.empty() ? "" : ", ") + f;
-  std::cout << "wns-export: " << r.points_written << " points in " << r.tracks << " tracks written to " << files
-            << " (" << wns::exports::format_name(o.format) << "); " << r.input.bad << " bad messages";
+  std::cout << "wns-export: " << r.points_written << " points in " << r.tracks << " tracks written to " << files << " ("
+            << wns::exports::format_name(o.format) << "); " << r.input.bad << " bad messages";
   if (r.input.filtered > 0) std::cout << ", " << r.input.filtered << " poses of other devices left out";
   std::cout << "\n";
   if (!r.input.problem.empty()) {

@@ -9,8 +9,8 @@
 #include "options.hpp"
 
 #include "wns/dds/convert.hpp"
-#include "wns/fusion/membership.hpp"
 #include "wns/dds/participant.hpp"
+#include "wns/fusion/membership.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
 #include "wns/service/notify.hpp"
@@ -64,8 +64,7 @@ class FusionNode {
       membership_.emplace(share_.instance_id, share_.member_timeout_s);
       members_in_ = participant_.reader(wns::dds::topic::kMembers, wns::dds::member_type(), "share_reader");
       members_out_ = participant_.writer(wns::dds::topic::kMembers, wns::dds::member_type(), "share_writer");
-      checkpoints_in_ =
-          participant_.reader(wns::dds::topic::kCheckpoints, wns::dds::checkpoint_type(), "share_reader");
+      checkpoints_in_ = participant_.reader(wns::dds::topic::kCheckpoints, wns::dds::checkpoint_type(), "share_reader");
       checkpoints_out_ =
           participant_.writer(wns::dds::topic::kCheckpoints, wns::dds::checkpoint_type(), "share_writer");
       for (fdds::DataReader* r : {members_in_, checkpoints_in_}) {
@@ -146,8 +145,8 @@ class FusionNode {
     std::string s = "steps " + std::to_string(counters_.steps) + ", epochs " + std::to_string(counters_.epochs) +
                     ", rejected samples " + std::to_string(counters_.rejected) + ", poses " +
                     std::to_string(counters_.poses) + ", wearers " + std::to_string(engine_.wearers());
-    if (counters_.week_mismatches > 0) s += ", steps of another week than their epochs " +
-                                            std::to_string(counters_.week_mismatches);
+    if (counters_.week_mismatches > 0)
+      s += ", steps of another week than their epochs " + std::to_string(counters_.week_mismatches);
     if (membership_) {
       s += ", on standby " + std::to_string(engine_.standby_wearers()) + ", taken over " +
            std::to_string(counters_.taken_over) + ", checkpoints sent " + std::to_string(counters_.checkpoints_sent) +
@@ -205,9 +204,9 @@ class FusionNode {
     // would run every wearer on a held-back burst before hearing the others.
     const double dropped_s = membership_->dropped_heard_s();
     const double after_s = dropped_s + 2.0 * share_.heartbeat_period_s;
-    const bool proof = dropped_s == -std::numeric_limits<double>::infinity() ||
-                       (last_input_s_ > after_s &&
-                        (input_resumed_s_ <= after_s || now - input_resumed_s_ >= share_.member_timeout_s));
+    const bool proof =
+        dropped_s == -std::numeric_limits<double>::infinity() ||
+        (last_input_s_ > after_s && (input_resumed_s_ <= after_s || now - input_resumed_s_ >= share_.member_timeout_s));
     if (reassign_pending_ && !proof && !deferral_logged_) {
       log_warn("no input since an instance went silent: its wearers are taken over once input comes");
       deferral_logged_ = true;
@@ -322,8 +321,10 @@ class FusionNode {
     for (const auto& [reader, name] : readers) {
       fdds::LivelinessChangedStatus st;
       reader->get_liveliness_changed_status(st);
-      if (st.not_alive_count_change > 0) log_warn(std::string(name) + " gateway lost (alive writers: " + std::to_string(st.alive_count) + ")");
-      if (st.alive_count_change > 0) log_info(std::string(name) + " gateway alive (alive writers: " + std::to_string(st.alive_count) + ")");
+      if (st.not_alive_count_change > 0)
+        log_warn(std::string(name) + " gateway lost (alive writers: " + std::to_string(st.alive_count) + ")");
+      if (st.alive_count_change > 0)
+        log_info(std::string(name) + " gateway alive (alive writers: " + std::to_string(st.alive_count) + ")");
     }
     check_deadline(steps_, "step");
     check_deadline(gnss_, "GNSS epoch");
@@ -387,7 +388,7 @@ class FusionNode {
   bool settled_ = false;
   bool reassign_pending_ = false;
   bool deferral_logged_ = false;
-  double last_input_s_ = -1e300;  ///< now_s() of the latest step or epoch taken
+  double last_input_s_ = -1e300;     ///< now_s() of the latest step or epoch taken
   double input_resumed_s_ = -1e300;  ///< now_s() when input came after a pause
   static constexpr std::size_t kSlices = 10;
   std::size_t slice_ = 0;

@@ -60,7 +60,8 @@ void add_keys(Config& c) {
                "streams interleave (0: at once; epochs up to one step late are still used exactly; a replay of "
                "real files through both gateways wants more than the lag between their starts times the replay "
                "rate, e.g. 30)");
-  c.add_double("fusion.dead_reckoning_after_s", 3.0, 0.1, 3600.0, "s", "no applied epoch for this long: dead reckoning mode");
+  c.add_double("fusion.dead_reckoning_after_s", 3.0, 0.1, 3600.0, "s",
+               "no applied epoch for this long: dead reckoning mode");
   c.add_double("fusion.status_period_s", 1.0, 0.05, 3600.0, "s", "FusionStatus period");
   c.add_int("fusion.max_wearers", 100000, 1, 10000000, "", "wearers one process serves");
   c.add_string("fusion.instance_id", "",
@@ -91,7 +92,7 @@ void scenario_options(const Config& c, fusion::EngineOptions& o) {
     throw ConfigError(std::string("scenario: ") + e.what());
   }
   const std::string& variant = c.get_string("filter.variant");
-  const std::string name = variant == "paper" ? "tightly_coupled"
+  const std::string name = variant == "paper"   ? "tightly_coupled"
                            : variant == "exact" ? "tightly_coupled_exact"
                                                 : "tightly_coupled_multipath";
   for (const sim::FilterSetup& f : sim::default_filters(s)) {
@@ -128,11 +129,11 @@ nav::FilterOptions filter_keys(const Config& c) {
 
 // filter.tuning handheld: wns-fuse's options; a filter.* key set beside it would be ignored, so it is refused.
 nav::FilterOptions handheld_keys(const Config& c) {
-  for (const char* key : {"filter.init_heading_sigma_deg", "filter.pseudorange_sigma_m", "filter.multipath_sigma_m",
-                          "filter.multipath_correlation_s", "filter.gyro_arw_dps_rthz", "filter.gyro_bias_sigma_dps",
-                          "filter.step_length_bias_sigma_m", "filter.step_length_white_sigma_m",
-                          "filter.step_time_sigma_s", "filter.clock_bias_psd_m2_per_s",
-                          "filter.clock_drift_psd_m2_per_s3", "filter.gate_alpha"}) {
+  for (const char* key :
+       {"filter.init_heading_sigma_deg", "filter.pseudorange_sigma_m", "filter.multipath_sigma_m",
+        "filter.multipath_correlation_s", "filter.gyro_arw_dps_rthz", "filter.gyro_bias_sigma_dps",
+        "filter.step_length_bias_sigma_m", "filter.step_length_white_sigma_m", "filter.step_time_sigma_s",
+        "filter.clock_bias_psd_m2_per_s", "filter.clock_drift_psd_m2_per_s3", "filter.gate_alpha"}) {
     if (c.is_set(key)) throw ConfigError(std::string(key) + ": not used with filter.tuning=handheld; leave it unset");
   }
   if (c.get_string("filter.variant") != "multipath") {

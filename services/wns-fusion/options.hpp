@@ -8,9 +8,9 @@ namespace wns::fusion_service {
 
 /// Fusion instances sharing the wearers (README, "Scale-out").
 struct ShareOptions {
-  std::string instance_id;          ///< empty: this instance runs every wearer alone
+  std::string instance_id;  ///< empty: this instance runs every wearer alone
   double heartbeat_period_s = 0.2;
-  double member_timeout_s = 1.0;    ///< an instance not heard for longer is gone and its wearers are taken over
+  double member_timeout_s = 1.0;  ///< an instance not heard for longer is gone and its wearers are taken over
   bool enabled() const { return !instance_id.empty(); }
 };
 

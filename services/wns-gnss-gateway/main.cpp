@@ -5,8 +5,8 @@
 // RINEX files or a UBX log replayed at recorded pace, or a u-blox receiver
 // live over TCP or a serial port.
 #include "rinex_input.hpp"
-#include "ubx_input.hpp"
 #include "sim_source.hpp"
+#include "ubx_input.hpp"
 
 #include "wns/dds/convert.hpp"
 #include "wns/dds/participant.hpp"
@@ -87,19 +87,20 @@ int main(int argc, char** argv) {
   gnss_gateway::add_rinex_keys(config);
   gnss_gateway::add_ubx_keys(config);
   config.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last epoch, wait this long before leaving");
-  const service::CliSpec spec{"wns-gnss-gateway",
-                              "Publishes GNSS epochs (raw pseudoranges, Doppler, C/N0 and satellite states) per wearer.",
-                              {{"--input", "input.kind"},
-                               {"--obs", "rinex.obs"},
-                               {"--nav", "rinex.nav"},
-                               {"--device-id", "rinex.device_id"},
-                               {"--ubx", "ubx.file"},
-                               {"--ubx-tcp", "ubx.tcp"},
-                               {"--ubx-serial", "ubx.serial"},
-                               {"--scenario", "sim.scenario"},
-                               {"--wearers", "sim.wearers"},
-                               {"--rate", "sim.rate"},
-                               {"--start-at", "sim.start_unix_s"}}};
+  const service::CliSpec spec{
+      "wns-gnss-gateway",
+      "Publishes GNSS epochs (raw pseudoranges, Doppler, C/N0 and satellite states) per wearer.",
+      {{"--input", "input.kind"},
+       {"--obs", "rinex.obs"},
+       {"--nav", "rinex.nav"},
+       {"--device-id", "rinex.device_id"},
+       {"--ubx", "ubx.file"},
+       {"--ubx-tcp", "ubx.tcp"},
+       {"--ubx-serial", "ubx.serial"},
+       {"--scenario", "sim.scenario"},
+       {"--wearers", "sim.wearers"},
+       {"--rate", "sim.rate"},
+       {"--start-at", "sim.start_unix_s"}}};
   const int parsed = service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
 

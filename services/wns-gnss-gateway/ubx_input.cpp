@@ -4,8 +4,8 @@
 #include "wns/gnss/log_epochs.hpp"
 #include "wns/gnss/spp_fde.hpp"
 #include "wns/nav/geodesy.hpp"
-#include "wns/service/log.hpp"
 #include "wns/service/io_watchdog.hpp"
+#include "wns/service/log.hpp"
 #include "wns/service/notify.hpp"
 
 #include <boost/asio/connect.hpp>
@@ -31,14 +31,13 @@ void add_ubx_keys(service::Config& c) {
   c.add_string("ubx.systems", "GE", "systems to use, e.g. G or GE");
   c.add_string("ubx.device_id", "device-000", "the wearer the receiver belongs to");
   c.add_double("ubx.elevation_mask_deg", 10.0, 0.0, 60.0, "deg", "satellites below are left out");
-  c.add_string("ubx.navigation", "received",
-               "input ubx: received (each epoch with the ephemerides decoded before it and no ionosphere "
-               "estimate, as the receiver gave them live) or whole-log (the log post-processed as wns-fuse reads "
-               "it: every ephemeris in it, the GPS L1-L2C ionosphere's centred mean, single point fixes for the "
-               "approximate position; the same epochs as wns-fuse)",
-               [](const std::string& v) {
-                 return v == "received" || v == "whole-log" ? "" : "must be received or whole-log";
-               });
+  c.add_string(
+      "ubx.navigation", "received",
+      "input ubx: received (each epoch with the ephemerides decoded before it and no ionosphere "
+      "estimate, as the receiver gave them live) or whole-log (the log post-processed as wns-fuse reads "
+      "it: every ephemeris in it, the GPS L1-L2C ionosphere's centred mean, single point fixes for the "
+      "approximate position; the same epochs as wns-fuse)",
+      [](const std::string& v) { return v == "received" || v == "whole-log" ? "" : "must be received or whole-log"; });
 }
 
 UbxEpochs::UbxEpochs(const service::Config& c)
@@ -69,8 +68,8 @@ void UbxEpochs::take_epochs(std::vector<Epoch>& out) {
   // The receiver's own fix is the approximate position for elevations and atmosphere.
   for (const gnss::NavPvt& p : log_.pvt) {
     if (!p.gnss_fix_ok) continue;
-    approx_ecef_m_ = nav::ecef_from_geodetic(nav::Geodetic{p.lat_deg * nav::kDegToRad, p.lon_deg * nav::kDegToRad,
-                                                           p.height_m});
+    approx_ecef_m_ =
+        nav::ecef_from_geodetic(nav::Geodetic{p.lat_deg * nav::kDegToRad, p.lon_deg * nav::kDegToRad, p.height_m});
     has_position_ = true;
   }
   log_.pvt.clear();
@@ -175,8 +174,14 @@ class StreamReader {
  public:
   StreamReader(boost::asio::io_context& io, const service::Config& c,
                const std::function<void(const UbxEpochs::Epoch&)>& on_epoch)
-      : io_(io), tcp_(c.get_string("ubx.tcp")), serial_(c.get_string("ubx.serial")),
-        baud_(static_cast<unsigned>(c.get_int("ubx.baud"))), socket_(io), port_(io), timer_(io), decoder_(c),
+      : io_(io),
+        tcp_(c.get_string("ubx.tcp")),
+        serial_(c.get_string("ubx.serial")),
+        baud_(static_cast<unsigned>(c.get_int("ubx.baud"))),
+        socket_(io),
+        port_(io),
+        timer_(io),
+        decoder_(c),
         on_epoch_(on_epoch) {}
 
   void open() {
@@ -242,8 +247,8 @@ class StreamReader {
 int run_ubx_stream(const service::Config& c, const std::function<void(const UbxEpochs::Epoch&)>& on_epoch,
                    std::function<void(std::function<void()>)> set_stopper) {
   const std::string tcp = c.get_string("ubx.tcp");
-  if (c.get_string("ubx.serial").empty() && (tcp.empty() || tcp.rfind(':') == std::string::npos ||
-                                             tcp.rfind(':') == 0 || tcp.rfind(':') + 1 == tcp.size())) {
+  if (c.get_string("ubx.serial").empty() &&
+      (tcp.empty() || tcp.rfind(':') == std::string::npos || tcp.rfind(':') == 0 || tcp.rfind(':') + 1 == tcp.size())) {
     throw ConfigError(tcp.empty() ? "ubx.tcp or ubx.serial: one is needed for a live UBX input"
                                   : "ubx.tcp: '" + tcp + "' is not HOST:PORT");
   }
@@ -258,7 +263,8 @@ int run_ubx_stream(const service::Config& c, const std::function<void(const UbxE
   const service::Notifier& notifier = service::systemd_notifier();
   service::WatchdogPing watchdog(notifier);
   const service::IoWatchdog pings(io, watchdog);
-  notifier.ready("reading UBX from " + (c.get_string("ubx.serial").empty() ? "tcp " + tcp : c.get_string("ubx.serial")));
+  notifier.ready("reading UBX from " +
+                 (c.get_string("ubx.serial").empty() ? "tcp " + tcp : c.get_string("ubx.serial")));
   io.run();
   notifier.stopping();
   const UbxEpochs::Counters k = reader.decoder().counters();

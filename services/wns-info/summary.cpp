@@ -24,7 +24,8 @@ void print_summary(std::ostream& out, const std::string& path, std::uint64_t fil
   const double duration_s =
       scan.messages > 0 ? static_cast<double>(scan.message_end_time_ns - scan.message_start_time_ns) * 1e-9 : 0.0;
   std::string compression;
-  for (const std::string& c : scan.compressions) compression += (compression.empty() ? "" : ", ") + (c.empty() ? "none" : c);
+  for (const std::string& c : scan.compressions)
+    compression += (compression.empty() ? "" : ", ") + (c.empty() ? "none" : c);
   char line[512];
   out << "file:        " << path << " (" << file_bytes << " bytes)\n";
   out << "profile:     " << (reader.profile().empty() ? "(none)" : reader.profile()) << ", written by "

@@ -37,7 +37,8 @@ struct Taken {
 
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
 void add_keys(wns::service::Config& c) {
@@ -221,13 +222,12 @@ int main(int argc, char** argv) {
                   seconds(retry_period_s) + " s)");
         notifier.status("not recording: " + files->error() + "; " + std::to_string(files->dropped()) +
                         " samples dropped");
-      } else if (files->suspended() &&
-                 std::chrono::duration<double>(now - last_retry).count() >= retry_period_s) {
+      } else if (files->suspended() && std::chrono::duration<double>(now - last_retry).count() >= retry_period_s) {
         last_retry = now;
         if (files->try_resume()) {
           const double out_s = std::chrono::duration<double>(now - suspended_at).count();
-          log_info("writing again, to " + files->current_file() + ", after " + seconds(out_s) + " s: " +
-                   std::to_string(files->dropped() - dropped_before) + " samples dropped meanwhile, " +
+          log_info("writing again, to " + files->current_file() + ", after " + seconds(out_s) +
+                   " s: " + std::to_string(files->dropped() - dropped_before) + " samples dropped meanwhile, " +
                    std::to_string(files->dropped()) + " in all");
           notifier.status("recording to " + files->current_file() + ": " + std::to_string(files->messages()) +
                           " samples, " + std::to_string(files->dropped()) + " dropped");
@@ -264,8 +264,8 @@ int main(int argc, char** argv) {
   }
   log_info("recorded " + std::to_string(files->messages()) + " samples (" + counts + "), " +
            std::to_string(files->bytes()) + " bytes in " + std::to_string(files->files().size()) + " file(s), " +
-           std::to_string(rejected) + " rejected, " + std::to_string(files->dropped()) +
-           " dropped on write errors (" + dropped + ")");
+           std::to_string(rejected) + " rejected, " + std::to_string(files->dropped()) + " dropped on write errors (" +
+           dropped + ")");
   // Samples lost to write errors make the run a failed one, for scripts and for systemd.
   if (files->dropped() > 0 && status == wns::service::kExitOk) status = wns::service::kExitRuntimeError;
   for (const std::string& f : files->files()) std::cout << f << "\n";

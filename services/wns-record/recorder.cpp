@@ -85,8 +85,8 @@ void RecordingFiles::write(std::size_t topic_index, std::uint64_t log_time_ns, s
   ++messages_;
   ++written_[topic_index];
   try {
-    writer_->write(channel_ids_[topic_index], sequences_[topic_index]++, log_time_ns, publish_time_ns,
-                   bytes.data(), bytes.size());
+    writer_->write(channel_ids_[topic_index], sequences_[topic_index]++, log_time_ns, publish_time_ns, bytes.data(),
+                   bytes.size());
   } catch (const mcap::McapError& e) {
     if (e.kind() != mcap::ErrorKind::kIo) throw;
     suspend(e);
@@ -112,8 +112,8 @@ void RecordingFiles::suspend(const mcap::McapError& e) {
   }
   // The open chunk did not reach the file: its samples are dropped.
   for (const auto& [channel, n] : writer_->discard_chunk()) {
-    const auto topic = static_cast<std::size_t>(
-        std::find(channel_ids_.begin(), channel_ids_.end(), channel) - channel_ids_.begin());
+    const auto topic =
+        static_cast<std::size_t>(std::find(channel_ids_.begin(), channel_ids_.end(), channel) - channel_ids_.begin());
     written_[topic] -= n;
     dropped_[topic] += n;
     messages_ -= n;

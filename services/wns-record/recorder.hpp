@@ -20,7 +20,7 @@
 namespace wns::record {
 
 struct RecordOptions {
-  std::string output;                  ///< path of the recording; with rotation NAME.mcap gives NAME_000.mcap, ...
+  std::string output;  ///< path of the recording; with rotation NAME.mcap gives NAME_000.mcap, ...
   mcap::WriterOptions writer;
   std::uint64_t split_size_bytes = 0;  ///< 0: no rotation by size
   double split_duration_s = 0.0;       ///< 0: no rotation by duration (of log time)

@@ -29,7 +29,8 @@ struct Player::Impl {
 
   bool sleep_s(double s) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
-    while (!stopped && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    while (!stopped && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     return !stopped;
   }
 

@@ -12,15 +12,15 @@
 namespace wns::replay {
 
 struct PlayOptions {
-  double rate = 1.0;               ///< 1: the recorded pace; 10: ten times faster; 0: as fast as possible
+  double rate = 1.0;  ///< 1: the recorded pace; 10: ten times faster; 0: as fast as possible
   bool loop = false;
-  double wait_for_readers_s = 5.0; ///< before the first sample, wait this long for every writer to match a reader
-  double settle_s = 0.5;           ///< and then this long, for the readers to match back
+  double wait_for_readers_s = 5.0;  ///< before the first sample, wait this long for every writer to match a reader
+  double settle_s = 0.5;            ///< and then this long, for the readers to match back
 };
 
 struct PlayReport {
   std::uint64_t published = 0;
-  std::uint64_t failed = 0;        ///< writes DDS refused
+  std::uint64_t failed = 0;  ///< writes DDS refused
   int loops = 0;
 };
 

@@ -41,7 +41,8 @@ Recording load_recording(const std::string& paths, const LoadOptions& options) {
       all.push_back({it->second, m.log_time_ns, m.publish_time_ns, std::vector<std::uint8_t>(m.data, m.data + m.size)});
     });
   }
-  std::stable_sort(all.begin(), all.end(), [](const Entry& a, const Entry& b) { return a.log_time_ns < b.log_time_ns; });
+  std::stable_sort(all.begin(), all.end(),
+                   [](const Entry& a, const Entry& b) { return a.log_time_ns < b.log_time_ns; });
   if (all.empty()) return rec;
   rec.first_log_time_ns = all.front().log_time_ns;
   const auto from_ns = rec.first_log_time_ns + static_cast<std::uint64_t>(options.start_s * 1e9);

@@ -18,7 +18,7 @@ struct Entry {
 };
 
 struct LoadOptions {
-  std::string allow;     ///< topic names or patterns, comma-separated (empty: all)
+  std::string allow;  ///< topic names or patterns, comma-separated (empty: all)
   std::string deny;
   double start_s = 0.0;  ///< offsets from the first message of the recording
   double end_s = 0.0;    ///< 0: to the end

@@ -8,8 +8,8 @@
 #include "wns/pdr/front_end.hpp"
 #include "wns/pdr/io/network_json.hpp"
 #include "wns/pdr/neural_step_length.hpp"
-#include "wns/service/log.hpp"
 #include "wns/service/io_watchdog.hpp"
+#include "wns/service/log.hpp"
 #include "wns/service/notify.hpp"
 #include "wns/service/shutdown.hpp"
 
@@ -68,8 +68,8 @@ void must_validate(const Options& o, const std::string& prefix) {
 /// The csv.time_offset_s key, or the format's own offset when it is not set.
 pdr::io::ImuTimeOptions time_options(const service::Config& c, pdr::io::ImuFormat format) {
   pdr::io::ImuTimeOptions t;
-  t.offset_s =
-      c.is_set("csv.time_offset_s") ? c.get_double("csv.time_offset_s") : pdr::io::default_time_offset_s(format);
+  t.offset_s = c.is_set("csv.time_offset_s") ? c.get_double("csv.time_offset_s")
+                                             : pdr::io::default_time_offset_s(format);
   return t;
 }
 
@@ -86,12 +86,15 @@ io::SerialOptions serial_options(const service::Config& c) {
   o.device_path = c.get_string("serial.device");
   o.baud_rate = static_cast<unsigned>(c.get_int("serial.baud_rate"));
   o.character_size = static_cast<unsigned>(c.get_int("serial.character_size"));
-  if (!io::parse_parity(c.get_string("serial.parity"), o.parity)) throw ConfigError("serial.parity: must be none, odd or even");
-  if (!io::parse_stop_bits(c.get_string("serial.stop_bits"), o.stop_bits)) throw ConfigError("serial.stop_bits: must be 1, 1.5 or 2");
+  if (!io::parse_parity(c.get_string("serial.parity"), o.parity))
+    throw ConfigError("serial.parity: must be none, odd or even");
+  if (!io::parse_stop_bits(c.get_string("serial.stop_bits"), o.stop_bits))
+    throw ConfigError("serial.stop_bits: must be 1, 1.5 or 2");
   if (!io::parse_flow_control(c.get_string("serial.flow_control"), o.flow_control)) {
     throw ConfigError("serial.flow_control: must be none, software or hardware");
   }
-  if (!io::parse_serial_payload(c.get_string("serial.payload"), o.payload)) throw ConfigError("serial.payload: must be protobuf or csv");
+  if (!io::parse_serial_payload(c.get_string("serial.payload"), o.payload))
+    throw ConfigError("serial.payload: must be protobuf or csv");
   if (!pdr::io::parse_format(c.get_string("csv.format"), o.csv.format)) throw ConfigError("csv.format: unknown format");
   o.csv.device_id = c.get_string("csv.device_id");
   o.csv.batch_size = static_cast<std::size_t>(c.get_int("imu.batch_size"));

@@ -14,8 +14,8 @@
 #include "wns/service/pacer.hpp"
 #include "wns/service/shutdown.hpp"
 
-#include <iostream>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -87,12 +87,11 @@ int main(int argc, char** argv) {
     std::cerr << "wns-sensor-gateway: " << e.what() << "\n";
     return service::kExitConfig;
   }
-  return gateway::run_gateway(config, setup, wns::dds::topic::kSteps, wns::dds::step_type(),
-                              gateway::schedule_steps(setup.wearers), "steps",
-                              [&](eprosima::fastdds::dds::DataWriter* writer, const gateway::Scheduled& item) {
-                                const sim::SimulatedWearer& w = setup.wearers[item.wearer];
-                                msg::StepEvent m =
-                                    wns::dds::to_msg(w.device_id, setup.scenario.gps_week, w.data.steps[item.index]);
-                                return static_cast<bool>(writer->write(&m));
-                              });
+  return gateway::run_gateway(
+      config, setup, wns::dds::topic::kSteps, wns::dds::step_type(), gateway::schedule_steps(setup.wearers), "steps",
+      [&](eprosima::fastdds::dds::DataWriter* writer, const gateway::Scheduled& item) {
+        const sim::SimulatedWearer& w = setup.wearers[item.wearer];
+        msg::StepEvent m = wns::dds::to_msg(w.device_id, setup.scenario.gps_week, w.data.steps[item.index]);
+        return static_cast<bool>(writer->write(&m));
+      });
 }

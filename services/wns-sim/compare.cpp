@@ -1,8 +1,8 @@
 #include "compare.hpp"
 
+#include "wns/service/shutdown.hpp"
 #include "wns/sim/runner.hpp"
 #include "wns/sim/wearers.hpp"
-#include "wns/service/shutdown.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -2,11 +2,11 @@
 // tightly coupled filter, its baselines and variants.
 #include "compare.hpp"
 #include "plot.hpp"
+#include "wns/service/shutdown.hpp"
 #include "wns/sim/raw_imu.hpp"
 #include "wns/sim/report.hpp"
 #include "wns/sim/runner.hpp"
 #include "wns/sim/scenario.hpp"
-#include "wns/service/shutdown.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -161,7 +161,8 @@ int main(int argc, char** argv) {
   }
   const int runs = args->runs.value_or(scenario.runs);
   const std::uint64_t seed = args->seed.value_or(scenario.seed);
-  const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = args->threads > 0 ? args->threads
+                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   const auto t_start = std::chrono::steady_clock::now();
   double last_shown = -1.0;
@@ -186,8 +187,8 @@ int main(int argc, char** argv) {
       return wns::sim::with_front_end_steps(scenario, run, r, raw);
     };
   }
-  const wns::sim::MonteCarloResult result = wns::sim::run_monte_carlo(
-      scenario, wns::sim::default_filters(scenario), runs, seed, threads, progress, transform);
+  const wns::sim::MonteCarloResult result = wns::sim::run_monte_carlo(scenario, wns::sim::default_filters(scenario),
+                                                                      runs, seed, threads, progress, transform);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
   std::cout << wns::sim::summary_table(result);

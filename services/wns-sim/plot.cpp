@@ -45,12 +45,14 @@ std::string plot_report(const MonteCarloResult& r, const std::string& png_path) 
     std::ofstream g(script);
     g << "set terminal pngcairo size 1200,1400 font 'DejaVu Sans,11'\n"
       << "set output " << quote(png_path) << "\n"
-      << "set multiplot layout 3,1 title " << quote("wns-sim: " + r.scenario + ", " + std::to_string(r.runs) + " runs") << "\n"
+      << "set multiplot layout 3,1 title " << quote("wns-sim: " + r.scenario + ", " + std::to_string(r.runs) + " runs")
+      << "\n"
       << "set termoption noenhanced\nset grid\nset key outside right top\nset xlabel 'step'\n"
       << "set y2tics\nset y2range [0:13]\nset y2label 'visible satellites'\n"
       << "set logscale y\nset ylabel 'mean horizontal error (m)'\n"
       << "set title 'Horizontal position error (paper Fig. 6-8)'\n";
-    g << "plot " << quote(data.string()) << " using 1:2 axes x1y2 with steps lc rgb '#999999' dt 2 title 'visible satellites'";
+    g << "plot " << quote(data.string())
+      << " using 1:2 axes x1y2 with steps lc rgb '#999999' dt 2 title 'visible satellites'";
     for (std::size_t i = 0; i < r.filters.size(); ++i) {
       g << ", '' using 1:" << (3 + 3 * i) << " with lines lw 2 lt " << (i + 1) << " title " << quote(r.filters[i].name);
     }
@@ -58,8 +60,8 @@ std::string plot_report(const MonteCarloResult& r, const std::string& png_path) 
       << "set ylabel 'mean |heading error| (deg)'\nset title 'Heading error'\nset yrange [0:*]\n";
     g << "plot ";
     for (std::size_t i = 0; i < r.filters.size(); ++i) {
-      g << (i ? ", " : "") << quote(data.string()) << " using 1:" << (4 + 3 * i) << " with lines lw 2 lt " << (i + 1) << " title "
-        << quote(r.filters[i].name);
+      g << (i ? ", " : "") << quote(data.string()) << " using 1:" << (4 + 3 * i) << " with lines lw 2 lt " << (i + 1)
+        << " title " << quote(r.filters[i].name);
     }
     g << "\nset yrange [*:*]\nset ylabel 'gyro bias (deg/s)'\nset title 'Gyro bias estimate against truth (run 0)'\n";
     g << "plot " << r.example_gyro_bias_true_dps << " with lines lw 3 lc rgb 'black' dt 2 title 'true bias'";

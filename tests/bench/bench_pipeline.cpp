@@ -120,9 +120,11 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
   const auto walkers = wns::sim::simulated_wearers(s, wearers, 0, s.seed, "bench");
   const bool fusion = target == "fusion";
   wns::dds::Participant p(dds_options());
-  fdds::DataWriter* steps = p.writer(fusion ? wns::dds::topic::kSteps : "bench_ping", wns::dds::step_type(), "event_writer");
+  fdds::DataWriter* steps =
+      p.writer(fusion ? wns::dds::topic::kSteps : "bench_ping", wns::dds::step_type(), "event_writer");
   fdds::DataWriter* gnss = fusion ? p.writer(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer") : nullptr;
-  fdds::DataReader* poses = p.reader(fusion ? wns::dds::topic::kPose : "bench_pong", wns::dds::pose_type(), "pose_reader");
+  fdds::DataReader* poses =
+      p.reader(fusion ? wns::dds::topic::kPose : "bench_pong", wns::dds::pose_type(), "pose_reader");
   std::this_thread::sleep_for(std::chrono::seconds(3));  // discovery
 
   std::mutex mutex;
@@ -162,9 +164,11 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
   for (int k = 0; k < wearers; ++k) {
     const double offset = 0.5 * k / wearers;
     const auto& d = walkers[static_cast<std::size_t>(k)].data;
-    for (std::size_t i = 0; i < d.steps.size(); ++i) items.push_back({d.steps[i].t_s - s.gps_tow_s + offset, k, true, i});
+    for (std::size_t i = 0; i < d.steps.size(); ++i)
+      items.push_back({d.steps[i].t_s - s.gps_tow_s + offset, k, true, i});
     if (fusion) {
-      for (std::size_t i = 0; i < d.epochs.size(); ++i) items.push_back({d.epochs[i].t_s - s.gps_tow_s + offset, k, false, i});
+      for (std::size_t i = 0; i < d.epochs.size(); ++i)
+        items.push_back({d.epochs[i].t_s - s.gps_tow_s + offset, k, false, i});
     }
   }
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.wall_s < b.wall_s; });
@@ -183,7 +187,8 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
   std::size_t steps_sent = 0;
   for (const Item& it : items) {
     if (it.wall_s > seconds) break;
-    std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(it.wall_s)));
+    std::this_thread::sleep_until(
+        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(it.wall_s)));
     const auto& w = walkers[static_cast<std::size_t>(it.wearer)];
     if (it.step) {
       wns::msg::StepEvent m = wns::dds::to_msg(w.device_id, s.gps_week, w.data.steps[it.index]);
@@ -210,20 +215,27 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
   for (const auto& [t, r] : rss_series) {
     series += (series.empty() ? "" : ",") + std::to_string(static_cast<int>(t)) + ":" + std::to_string(r).substr(0, 6);
     if (t < 0.2 * seconds) continue;
-    n += 1; st += t; sr += r; stt += t * t; str += t * r;
+    n += 1;
+    st += t;
+    sr += r;
+    stt += t * t;
+    str += t * r;
   }
-  const double slope_mb_per_min = n >= 2 && (n * stt - st * st) > 0 ? 60.0 * (n * str - st * sr) / (n * stt - st * st) : 0.0;
+  const double slope_mb_per_min = n >= 2 && (n * stt - st * st) > 0 ? 60.0 * (n * str - st * sr) / (n * stt - st * st)
+                                                                    : 0.0;
   std::sort(latency_ms.begin(), latency_ms.end());
   const auto q = [&](double f) {
-    return latency_ms.empty() ? -1.0 : latency_ms[std::min(latency_ms.size() - 1, static_cast<std::size_t>(f * latency_ms.size()))];
+    return latency_ms.empty()
+               ? -1.0
+               : latency_ms[std::min(latency_ms.size() - 1, static_cast<std::size_t>(f * latency_ms.size()))];
   };
-  std::printf(
-      "{\"target\": \"%s\", \"wearers\": %d, \"seconds\": %.1f, \"steps_sent\": %zu, \"poses_received\": %zu, "
-      "\"lost\": %zu, \"latency_ms_p50\": %.3f, \"latency_ms_p90\": %.3f, \"latency_ms_p99\": %.3f, "
-      "\"fusion_cpu_fraction\": %.3f, \"fusion_rss_mb\": %.1f, \"rss_growth_mb_per_min_after_warmup\": %.3f, "
-      "\"rss_mb_series\": \"%s\"}\n",
-      target.c_str(), wearers, elapsed, steps_sent, latency_ms.size(), sent.size(), q(0.5), q(0.9), q(0.99),
-      fusion_pid > 0 ? (after.cpu_s - before.cpu_s) / elapsed : 0.0, after.rss_mb, slope_mb_per_min, series.c_str());
+  std::printf("{\"target\": \"%s\", \"wearers\": %d, \"seconds\": %.1f, \"steps_sent\": %zu, \"poses_received\": %zu, "
+              "\"lost\": %zu, \"latency_ms_p50\": %.3f, \"latency_ms_p90\": %.3f, \"latency_ms_p99\": %.3f, "
+              "\"fusion_cpu_fraction\": %.3f, \"fusion_rss_mb\": %.1f, \"rss_growth_mb_per_min_after_warmup\": %.3f, "
+              "\"rss_mb_series\": \"%s\"}\n",
+              target.c_str(), wearers, elapsed, steps_sent, latency_ms.size(), sent.size(), q(0.5), q(0.9), q(0.99),
+              fusion_pid > 0 ? (after.cpu_s - before.cpu_s) / elapsed : 0.0, after.rss_mb, slope_mb_per_min,
+              series.c_str());
   return 0;
 }
 
@@ -234,12 +246,14 @@ int main(int argc, char** argv) {
   if (argc >= 2 && std::string(argv[1]) == "measure") {
     std::map<std::string, std::string> a;
     for (int i = 2; i + 1 < argc; i += 2) a[argv[i]] = argv[i + 1];
-    return measure(a.count("--target") ? a["--target"] : "fusion", a.count("--wearers") ? std::atoi(a["--wearers"].c_str()) : 1,
+    return measure(a.count("--target") ? a["--target"] : "fusion",
+                   a.count("--wearers") ? std::atoi(a["--wearers"].c_str()) : 1,
                    a.count("--seconds") ? std::atof(a["--seconds"].c_str()) : 10.0,
                    a.count("--fusion-pid") ? std::atoi(a["--fusion-pid"].c_str()) : 0,
                    a.count("--rss-every") ? std::atof(a["--rss-every"].c_str()) : 0.0);
   }
-  std::fprintf(stderr, "usage: bench_pipeline relay | measure --target relay|fusion --wearers N --seconds S [--fusion-pid P] "
-                       "[--rss-every S]\n");
+  std::fprintf(stderr,
+               "usage: bench_pipeline relay | measure --target relay|fusion --wearers N --seconds S [--fusion-pid P] "
+               "[--rss-every S]\n");
   return 2;
 }

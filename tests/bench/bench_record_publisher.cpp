@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
         b.samples()[s].has_gyro(true);
         b.samples()[s].gyro_radps({0.001, -0.002, 0.01 * w});
       }
-      if (imu->write(&b)) ++sent_imu; else ++failed;
+      if (imu->write(&b)) ++sent_imu;
+      else ++failed;
       if (k % 5 == 0) {
         wns::msg::StepEvent st;
         st.device_id(ids[w]);
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
         st.index(static_cast<unsigned long long>(k / 5 + 1));
         st.frequency_hz(2.0);
         st.length_m(0.7);
-        if (steps->write(&st)) ++sent_steps; else ++failed;
+        if (steps->write(&st)) ++sent_steps;
+        else ++failed;
         wns::msg::NavPose ps;
         ps.device_id(ids[w]);
         ps.gps_week(2100);
@@ -77,7 +79,8 @@ int main(int argc, char** argv) {
         ps.step_index(static_cast<unsigned long long>(k / 5 + 1));
         ps.latitude_deg(37.6 + 1e-6 * k);
         ps.longitude_deg(127.0 + 1e-4 * w);
-        if (poses->write(&ps)) ++sent_poses; else ++failed;
+        if (poses->write(&ps)) ++sent_poses;
+        else ++failed;
       }
       if (k % 10 == 0) {
         wns::msg::GnssEpoch e;
@@ -92,7 +95,8 @@ int main(int argc, char** argv) {
           e.satellites()[s].pseudorange_m(2.2e7 + 1000.0 * s);
           e.satellites()[s].sat_position_ecef_m({1.5e7, 1.0e7 * s, 2.0e7});
         }
-        if (gnss->write(&e)) ++sent_epochs; else ++failed;
+        if (gnss->write(&e)) ++sent_epochs;
+        else ++failed;
       }
     }
   }

@@ -33,7 +33,8 @@ void check(bool ok, const std::string& what) {
 
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
 json next_text(FoxgloveClient& c) {
@@ -61,8 +62,10 @@ int run(unsigned short port, std::size_t devices, int min_poses, double timeout_
   for (const json& ch : adv.at("channels")) {
     if (ch.at("topic") == "wns_nav_pose" && ch.at("schemaName") == "wns.msg.NavPose") pose_channel = ch.at("id");
     if (ch.at("schemaName") == "foxglove.LocationFix") fix_channel = ch.at("id");
-    check(ch.at("encoding") == "json" && ch.at("schemaEncoding") == "jsonschema", "channel " + ch.dump(-1).substr(0, 80));
-    check(json::parse(ch.at("schema").get<std::string>()).is_object(), "schema of " + ch.at("topic").get<std::string>());
+    check(ch.at("encoding") == "json" && ch.at("schemaEncoding") == "jsonschema",
+          "channel " + ch.dump(-1).substr(0, 80));
+    check(json::parse(ch.at("schema").get<std::string>()).is_object(),
+          "schema of " + ch.at("topic").get<std::string>());
   }
   check(pose_channel >= 0, "no wns_nav_pose channel advertised");
   check(fix_channel >= 0, "no foxglove.LocationFix channel advertised");
@@ -75,7 +78,8 @@ int run(unsigned short port, std::size_t devices, int min_poses, double timeout_
 
   const std::uint32_t kPoseSub = 10, kFixSub = 11;
   c.send_text(json{{"op", "subscribe"},
-                   {"subscriptions", {{{"id", kPoseSub}, {"channelId", pose_channel}}, {{"id", kFixSub}, {"channelId", fix_channel}}}}}
+                   {"subscriptions",
+                    {{{"id", kPoseSub}, {"channelId", pose_channel}}, {{"id", kFixSub}, {"channelId", fix_channel}}}}}
                   .dump());
   std::map<std::string, int> poses;
   std::map<std::string, std::uint64_t> last_step;
@@ -92,7 +96,8 @@ int run(unsigned short port, std::size_t devices, int min_poses, double timeout_
   };
   while (!done()) {
     const double left = timeout_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    check(left > 0, "timed out with " + std::to_string(poses.size()) + " devices and " + std::to_string(frames) + " frames");
+    check(left > 0,
+          "timed out with " + std::to_string(poses.size()) + " devices and " + std::to_string(frames) + " frames");
     auto m = c.read(left);
     if (!m) continue;
     if (!m->binary) continue;  // status texts are allowed
@@ -108,7 +113,8 @@ int run(unsigned short port, std::size_t devices, int min_poses, double timeout_
     if (f->subscription_id == kPoseSub) {
       const std::string d = p.at("device_id");
       const std::uint64_t step = p.at("step_index");
-      check(last_step.count(d) == 0 || step > last_step[d], d + ": step " + std::to_string(step) + " after " + std::to_string(last_step[d]));
+      check(last_step.count(d) == 0 || step > last_step[d],
+            d + ": step " + std::to_string(step) + " after " + std::to_string(last_step[d]));
       last_step[d] = step;
       ++poses[d];
       const std::string mode = p.at("mode");
@@ -118,14 +124,16 @@ int run(unsigned short port, std::size_t devices, int min_poses, double timeout_
       check(p.at("position_covariance").size() == 9, "LocationFix covariance size");
       const int type = p.at("position_covariance_type");
       check(type == 2 || type == 3, "LocationFix covariance type " + std::to_string(type));
-      check(std::fabs(p.at("latitude").get<double>()) <= 90.0 && p.at("timestamp").at("sec").get<std::int64_t>() > 0, "LocationFix fields");
+      check(std::fabs(p.at("latitude").get<double>()) <= 90.0 && p.at("timestamp").at("sec").get<std::int64_t>() > 0,
+            "LocationFix fields");
       ++fixes[d];
     } else {
       throw Failure("frame for subscription " + std::to_string(f->subscription_id));
     }
   }
   const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  check(poses.size() == devices, "expected " + std::to_string(devices) + " devices, got " + std::to_string(poses.size()));
+  check(poses.size() == devices,
+        "expected " + std::to_string(devices) + " devices, got " + std::to_string(poses.size()));
 
   // Unsubscribe; the marker's error status is processed after it, so no
   // frame of either subscription may follow the marker.

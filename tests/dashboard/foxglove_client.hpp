@@ -31,8 +31,10 @@ struct DataFrame {
 inline std::optional<DataFrame> parse_data_frame(const std::string& bytes) {
   if (bytes.size() < 13 || static_cast<unsigned char>(bytes[0]) != 0x01) return std::nullopt;
   DataFrame f;
-  for (int i = 0; i < 4; ++i) f.subscription_id |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[1 + i])) << (8 * i);
-  for (int i = 0; i < 8; ++i) f.receive_time_ns |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[5 + i])) << (8 * i);
+  for (int i = 0; i < 4; ++i)
+    f.subscription_id |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[1 + i])) << (8 * i);
+  for (int i = 0; i < 8; ++i)
+    f.receive_time_ns |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[5 + i])) << (8 * i);
   f.payload = bytes.substr(13);
   return f;
 }
@@ -43,10 +45,10 @@ class FoxgloveClient {
   FoxgloveClient(const std::string& host, unsigned short port, bool offer_subprotocol = true) : ws_(ioc_) {
     boost::asio::ip::tcp::resolver resolver(ioc_);
     boost::asio::connect(ws_.next_layer(), resolver.resolve(host, std::to_string(port)));
-    ws_.set_option(boost::beast::websocket::stream_base::decorator([offer_subprotocol](
-                                                                       boost::beast::websocket::request_type& req) {
-      if (offer_subprotocol) req.set(boost::beast::http::field::sec_websocket_protocol, "foxglove.websocket.v1");
-    }));
+    ws_.set_option(boost::beast::websocket::stream_base::decorator(
+        [offer_subprotocol](boost::beast::websocket::request_type& req) {
+          if (offer_subprotocol) req.set(boost::beast::http::field::sec_websocket_protocol, "foxglove.websocket.v1");
+        }));
     boost::beast::websocket::response_type response;
     ws_.handshake(response, host + ":" + std::to_string(port), "/");
     subprotocol_ = std::string(response[boost::beast::http::field::sec_websocket_protocol]);
@@ -67,8 +69,9 @@ class FoxgloveClient {
         buffer_.consume(buffer_.size());
       });
     }
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
+    const auto deadline =
+        std::chrono::steady_clock::now() +
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
     while (!ready_ && !error_ && std::chrono::steady_clock::now() < deadline) {
       ioc_.restart();
       ioc_.run_one_until(deadline);

@@ -37,7 +37,8 @@ TEST(FoxgloveProtocol, ServerInfoAndAdvertiseCarryTheSpecFields) {
   EXPECT_EQ(info.at("name"), "wns-dashboard");
   EXPECT_TRUE(info.at("capabilities").is_array());
   EXPECT_EQ(info.at("sessionId"), "123");
-  const json adv = json::parse(wd::advertise_json({{7, "wns_location_fix", "json", "foxglove.LocationFix", "{}", "jsonschema"}}));
+  const json adv =
+      json::parse(wd::advertise_json({{7, "wns_location_fix", "json", "foxglove.LocationFix", "{}", "jsonschema"}}));
   EXPECT_EQ(adv.at("op"), "advertise");
   ASSERT_EQ(adv.at("channels").size(), 1u);
   const json& c = adv.at("channels")[0];
@@ -51,7 +52,8 @@ TEST(FoxgloveProtocol, ServerInfoAndAdvertiseCarryTheSpecFields) {
 
 TEST(FoxgloveProtocol, SubscribeThenUnsubscribeMapsSubscriptionIdsToChannels) {
   wd::ClientSubscriptions subs({1, 2, 3});
-  auto out = subs.handle_text(R"({"op":"subscribe","subscriptions":[{"id":10,"channelId":1},{"id":11,"channelId":3}]})");
+  auto out =
+      subs.handle_text(R"({"op":"subscribe","subscriptions":[{"id":10,"channelId":1},{"id":11,"channelId":3}]})");
   EXPECT_EQ(out.errors, 0u);
   EXPECT_TRUE(out.replies.empty());
   ASSERT_EQ(out.subscribed.size(), 2u);
@@ -67,7 +69,8 @@ TEST(FoxgloveProtocol, SubscribeThenUnsubscribeMapsSubscriptionIdsToChannels) {
 
 TEST(FoxgloveProtocol, UnknownChannelGetsAnErrorStatusNamingIt) {
   wd::ClientSubscriptions subs({1, 2});
-  const auto out = subs.handle_text(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":99},{"id":2,"channelId":2}]})");
+  const auto out =
+      subs.handle_text(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":99},{"id":2,"channelId":2}]})");
   const json j = only_error(out);
   EXPECT_NE(j.at("message").get<std::string>().find("unknown channel id 99"), std::string::npos);
   ASSERT_EQ(out.subscribed.size(), 1u);  // the good subscription still applies

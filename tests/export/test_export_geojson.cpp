@@ -61,7 +61,8 @@ TEST(GeoJsonRfc7946, IsAFeatureCollectionOfLineStringsInLonLatOrder) {
     EXPECT_EQ(p.at("modes").at("tightly_coupled"), m.tightly_coupled);
     EXPECT_EQ(p.at("modes").at("dead_reckoning"), m.dead_reckoning);
     EXPECT_EQ(p.at("modes").at("initializing"), m.initializing);
-    for (const char* parallel : {"times", "steps", "point_modes", "sigma_north_m", "sigma_east_m", "cov_north_east_m2"}) {
+    for (const char* parallel :
+         {"times", "steps", "point_modes", "sigma_north_m", "sigma_east_m", "cov_north_east_m2"}) {
       ASSERT_EQ(p.at(parallel).size(), c.size()) << parallel;
     }
     for (std::size_t i = 0; i < c.size(); ++i) {

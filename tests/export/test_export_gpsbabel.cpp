@@ -138,20 +138,32 @@ class Gpsbabel : public ::testing::Test {
 
 TEST_F(Gpsbabel, ReadsOurGpxWithTheSamePointsAndTimes) {
   const fs::path f = dir_ / "out.gpx";
-  std::ofstream(f) << [&] { std::ostringstream s; write_gpx(s, tracks_); return s.str(); }();
+  std::ofstream(f) << [&] {
+    std::ostringstream s;
+    write_gpx(s, tracks_);
+    return s.str();
+  }();
   compare(babel("gpx", f), all_points(), kGpxKmlTolerance_deg, true, "gpx");
 }
 
 TEST_F(Gpsbabel, ReadsOurKmlLineStringsWithTheSamePoints) {
   const fs::path f = dir_ / "out.kml";
-  std::ofstream(f) << [&] { std::ostringstream s; write_kml(s, tracks_); return s.str(); }();
+  std::ofstream(f) << [&] {
+    std::ostringstream s;
+    write_kml(s, tracks_);
+    return s.str();
+  }();
   compare(babel("kml", f), all_points(), kGpxKmlTolerance_deg, false, "kml");
 }
 
 TEST_F(Gpsbabel, ReadsOurNmeaWithTheSamePointsAndTimes) {
   for (const Track& t : tracks_) {
     const fs::path f = dir_ / (t.device_id + ".nmea");
-    std::ofstream(f, std::ios::binary) << [&] { std::ostringstream s; write_nmea(s, t); return s.str(); }();
+    std::ofstream(f, std::ios::binary) << [&] {
+      std::ostringstream s;
+      write_nmea(s, t);
+      return s.str();
+    }();
     compare(babel("nmea", f), t.points, kNmeaTolerance_deg, true, "nmea " + t.device_id);
   }
 }

@@ -38,7 +38,7 @@ TEST(GpsToUtc, RoundingCarriesIntoMinutesHoursAndTheDate) {
 }
 
 TEST(GpsToUtc, LeapSecondsFollowTheIersTable) {
-  EXPECT_EQ(gps_utc_leap_seconds(0, 0.0), 0);         // 1980-01-06
+  EXPECT_EQ(gps_utc_leap_seconds(0, 0.0), 0);           // 1980-01-06
   EXPECT_EQ(gps_utc_leap_seconds(1325, 259200.0), 13);  // 2005-06-01
   EXPECT_EQ(gps_utc_leap_seconds(1564, 432000.0), 15);  // 2010-01-01
   EXPECT_EQ(gps_utc_leap_seconds(1721, 172800.0), 16);  // 2013-01-01
@@ -78,11 +78,10 @@ TEST(NmeaWriter, WritesGgaThenRmcPerPoseWithTheKnownText) {
   // speed hypot(1.2, 0.5) = 1.3 m/s = 2.527 kn; course atan2(0.5, 1.2) = 22.62 deg.
   // Second: 33.45 S = 33 deg 27', 70.666666667 W = 70 deg 40.000000' (0.00000002' rounds away);
   // at rest, so the course is the heading, 1 rad = 57.30 deg; dead reckoning: quality 6, RMC mode E.
-  EXPECT_EQ(out.str(),
-            "$GPGGA,000122.50,3630.000000,N,12715.000000,E,1,05,,52.000,M,,M,,*6C\r\n"
-            "$GPRMC,000122.50,A,3630.000000,N,12715.000000,E,2.527,22.62,060322,,,A*5F\r\n"
-            "$GPGGA,000123.25,3327.000000,S,07040.000000,W,6,03,,52.125,M,,M,,*67\r\n"
-            "$GPRMC,000123.25,A,3327.000000,S,07040.000000,W,0.000,57.30,060322,,,E*50\r\n");
+  EXPECT_EQ(out.str(), "$GPGGA,000122.50,3630.000000,N,12715.000000,E,1,05,,52.000,M,,M,,*6C\r\n"
+                       "$GPRMC,000122.50,A,3630.000000,N,12715.000000,E,2.527,22.62,060322,,,A*5F\r\n"
+                       "$GPGGA,000123.25,3327.000000,S,07040.000000,W,6,03,,52.125,M,,M,,*67\r\n"
+                       "$GPRMC,000123.25,A,3327.000000,S,07040.000000,W,0.000,57.30,060322,,,E*50\r\n");
 }
 
 TEST(NmeaWriter, EverySentenceFitsTheEightyTwoCharacterLimit) {
@@ -114,7 +113,7 @@ TEST(NmeaWriter, AnInitializingPoseIsMarkedInvalid) {
   p.mode = Mode::kInitializing;
   std::ostringstream out;
   write_nmea(out, Track{"x", {p}});
-  EXPECT_NE(out.str().find(",E,0,05,"), std::string::npos) << out.str();   // GGA quality 0
+  EXPECT_NE(out.str().find(",E,0,05,"), std::string::npos) << out.str();  // GGA quality 0
   EXPECT_NE(out.str().find("GPRMC,000122.50,V,"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find(",060322,,,N*"), std::string::npos) << out.str();
 }

@@ -24,8 +24,8 @@ Walk paper_b(double window_s = 0.0) {
     if (f.name == "tightly_coupled_multipath") w.options.filter = f.options;
   }
   fusion::StartPoint start;
-  start.position = nav::Geodetic{w.scenario.lat_deg * nav::kDegToRad, w.scenario.lon_deg * nav::kDegToRad,
-                                 w.scenario.height_m};
+  start.position =
+      nav::Geodetic{w.scenario.lat_deg * nav::kDegToRad, w.scenario.lon_deg * nav::kDegToRad, w.scenario.height_m};
   start.heading_rad = (w.scenario.legs[0].heading_deg + w.scenario.errors.initial_heading_error_deg) * nav::kDegToRad;
   w.options.start = start;
   w.options.reorder_window_s = window_s;

@@ -187,8 +187,8 @@ TEST(WalkStart, AWearerStartsFromTheEstimateOfItsOwnFixesAndStepsAndPosesEverySt
 
   // Against the scenario's truth (measured: 0.2 m and -9.9 deg): the first fix alone (the walk
   // starts 0.7 s in), and the course from the fixes, 1 m pseudoranges, over 6 s of walking.
-  const nav::LocalFrame truth(nav::Geodetic{w.scenario.lat_deg * nav::kDegToRad, w.scenario.lon_deg * nav::kDegToRad,
-                                            w.scenario.height_m});
+  const nav::LocalFrame truth(
+      nav::Geodetic{w.scenario.lat_deg * nav::kDegToRad, w.scenario.lon_deg * nav::kDegToRad, w.scenario.height_m});
   EXPECT_LT(truth.moved_from_geodetic(got.p0).norm(), 5.0);
   EXPECT_NEAR(std::remainder(got.heading_rad - w.data.true_start_heading_rad, 2 * nav::kPi) * nav::kRadToDeg, 0.0,
               15.0);

@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <string>
 
-#define WNS_FUZZ_CHECK(cond)                                                             \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
+#define WNS_FUZZ_CHECK(cond)                                                                 \
+  do {                                                                                       \
+    if (!(cond)) {                                                                           \
       std::fprintf(stderr, "%s:%d: fuzz invariant failed: %s\n", __FILE__, __LINE__, #cond); \
-      __builtin_trap();                                                                  \
-    }                                                                                    \
+      __builtin_trap();                                                                      \
+    }                                                                                        \
   } while (false)
 
 namespace wns::fuzz {

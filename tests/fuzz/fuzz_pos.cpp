@@ -30,8 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (k > 0) WNS_FUZZ_CHECK(wns::gnss::seconds_between(epochs[k].time, epochs[k - 1].time) >= 0.0);
     }
     if (epochs.size() >= 2) {
-      const wns::gnss::GpsTime mid = wns::gnss::add_seconds(
-          epochs[0].time, 0.5 * wns::gnss::seconds_between(epochs[1].time, epochs[0].time));
+      const wns::gnss::GpsTime mid =
+          wns::gnss::add_seconds(epochs[0].time, 0.5 * wns::gnss::seconds_between(epochs[1].time, epochs[0].time));
       if (const auto p = wns::gnss::interpolate_pos(epochs, mid, 1e9)) {
         WNS_FUZZ_CHECK(std::isfinite(p->lat_rad) && std::isfinite(p->lon_rad) && std::isfinite(p->height_m));
       }

@@ -9,10 +9,32 @@
 namespace {
 
 bool all_finite(const wns::gnss::Ephemeris& e) {
-  const double values[] = {e.toe_sow_s, e.af0_s, e.af1_sps, e.af2_sps2, e.iode, e.crs_m, e.delta_n_radps, e.m0_rad,
-                           e.cuc_rad, e.e, e.cus_rad, e.sqrt_a_sqrtm, e.cic_rad, e.omega0_rad, e.cis_rad, e.i0_rad,
-                           e.crc_m, e.omega_rad, e.omega_dot_radps, e.idot_radps, e.accuracy_m, e.tgd_s, e.tgd2_s,
-                           e.iodc, e.transmission_sow_s, e.fit_interval_h};
+  const double values[] = {e.toe_sow_s,
+                           e.af0_s,
+                           e.af1_sps,
+                           e.af2_sps2,
+                           e.iode,
+                           e.crs_m,
+                           e.delta_n_radps,
+                           e.m0_rad,
+                           e.cuc_rad,
+                           e.e,
+                           e.cus_rad,
+                           e.sqrt_a_sqrtm,
+                           e.cic_rad,
+                           e.omega0_rad,
+                           e.cis_rad,
+                           e.i0_rad,
+                           e.crc_m,
+                           e.omega_rad,
+                           e.omega_dot_radps,
+                           e.idot_radps,
+                           e.accuracy_m,
+                           e.tgd_s,
+                           e.tgd2_s,
+                           e.iodc,
+                           e.transmission_sow_s,
+                           e.fit_interval_h};
   for (double v : values) {
     if (!std::isfinite(v)) return false;
   }

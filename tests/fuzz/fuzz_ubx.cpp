@@ -8,8 +8,8 @@
 // the multi-signal RAWX conversion keeps only the signals of the table, each
 // under its own system, and counts every other one.
 #include "fuzz_check.hpp"
-#include "wns/gnss/ubx.hpp"
 #include "wns/gnss/signals.hpp"
+#include "wns/gnss/ubx.hpp"
 #include "wns/gnss/ubx_nav.hpp"
 
 #include <cstring>
@@ -55,8 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                  rawx_frames + pvt_frames + sfrbx_frames);
   WNS_FUZZ_CHECK(static_cast<int>(log.rawx.size()) <= rawx_frames && static_cast<int>(log.pvt.size()) <= pvt_frames);
   WNS_FUZZ_CHECK(static_cast<int>(log.ephemerides.size()) <= c.gps_lnav_subframes + c.gps_cnav_messages +
-                                                                c.gal_inav_words + c.gal_fnav_pages + c.bds_subframes +
-                                                                c.bds_cnav1_subframes);
+                                                                 c.gal_inav_words + c.gal_fnav_pages + c.bds_subframes +
+                                                                 c.bds_cnav1_subframes);
   WNS_FUZZ_CHECK(c.gps_iode_mismatches <= c.gps_lnav_subframes);
   WNS_FUZZ_CHECK(log.bytes_outside_frames == stream.bytes_outside_frames);
   WNS_FUZZ_CHECK(log.errors.size() >= stream.errors.size());

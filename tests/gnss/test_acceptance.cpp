@@ -48,7 +48,8 @@ Eigen::Vector3d nagoya_truth() {
 
 /// Satellites of the epoch with a valid measurement and an ephemeris
 /// (build_candidates) whose elevation seen from r_ecef_m is at or above the mask.
-int usable_satellites(const ObsEpoch& epoch, const NavFile& nav, const SppRunOptions& o, const Eigen::Vector3d& r_ecef_m) {
+int usable_satellites(const ObsEpoch& epoch, const NavFile& nav, const SppRunOptions& o,
+                      const Eigen::Vector3d& r_ecef_m) {
   const wns::nav::Geodetic g = wns::nav::geodetic_from_ecef(r_ecef_m);
   const Eigen::Vector3d up = -wns::nav::down_unit_ecef(g.lat_rad, g.lon_rad);
   int n = 0;
@@ -80,8 +81,9 @@ TEST(Acceptance, GeonetSinglePointIsWithinTheTarget) {
 TEST(Acceptance, NagoyaGpsSinglePointDoesNotRegress) {
   const Eigen::Vector3d truth = nagoya_truth();
   const AccuracyStats st = run(test::kNagoyaObs, test::kNagoyaNav, "G", &truth);
-  std::printf("Nagoya GPS L1: horizontal RMS %.3f m, vertical RMS %.3f m, %d epochs (RTKLIB 3.219 / 2.595 m; target 3.2)\n",
-              st.horizontal_rms_m, st.vertical_rms_m, st.epochs);
+  std::printf(
+      "Nagoya GPS L1: horizontal RMS %.3f m, vertical RMS %.3f m, %d epochs (RTKLIB 3.219 / 2.595 m; target 3.2)\n",
+      st.horizontal_rms_m, st.vertical_rms_m, st.epochs);
   EXPECT_EQ(st.epochs, 301);
   EXPECT_LE(st.horizontal_rms_m, 3.245);
 }
@@ -91,8 +93,9 @@ TEST(Acceptance, NagoyaWithGalileoIsBetterThanGpsAlone) {
   const Eigen::Vector3d truth = nagoya_truth();
   const AccuracyStats gps = run(test::kNagoyaObs, test::kNagoyaNav, "G", &truth);
   const AccuracyStats ge = run(test::kNagoyaObs, test::kNagoyaNav, "GE", &truth);
-  std::printf("Nagoya GPS + Galileo: horizontal RMS %.3f m, vertical RMS %.3f m (GPS alone %.3f m; RTKLIB G+E 2.719 m)\n",
-              ge.horizontal_rms_m, ge.vertical_rms_m, gps.horizontal_rms_m);
+  std::printf(
+      "Nagoya GPS + Galileo: horizontal RMS %.3f m, vertical RMS %.3f m (GPS alone %.3f m; RTKLIB G+E 2.719 m)\n",
+      ge.horizontal_rms_m, ge.vertical_rms_m, gps.horizontal_rms_m);
   EXPECT_EQ(ge.epochs, 301);
   EXPECT_LT(ge.horizontal_rms_m, gps.horizontal_rms_m);
   EXPECT_LE(ge.horizontal_rms_m, 2.76);  // measured 2.752 m
@@ -130,12 +133,10 @@ TEST(Acceptance, NagoyaWithTheDefaultsIsWithinOneMetre) {
 }
 
 // Target <= 0.52 m. NOT MET: measured 0.903 m (L1 alone, --frequencies 1:
-// 0.487 m; with DO-229's 0.2 K residual instead of 0.5 K, 0.827 m). The Trimble 5700's C1/P2 code measures the ionosphere less well
-// than the broadcast model's published error budget says the model knows it
-// (the dual-frequency estimate of the gradients and of each satellite's
-// residual is noisier than the model's own error here), and the estimator
-// has no way to learn that from one epoch's code. The bound guards the
-// measured figure.
+// 0.487 m; with DO-229's 0.2 K residual instead of 0.5 K, 0.827 m). The Trimble 5700's C1/P2 code measures the
+// ionosphere less well than the broadcast model's published error budget says the model knows it (the dual-frequency
+// estimate of the gradients and of each satellite's residual is noisier than the model's own error here), and the
+// estimator has no way to learn that from one epoch's code. The bound guards the measured figure.
 TEST(Acceptance, GeonetWithTheDefaultsDoesNotRegress) {
   const AccuracyStats st = with_defaults("GEONET 0759", test::kGeonetObs, test::kGeonetNav, nullptr, 1.08);
   EXPECT_EQ(st.epochs, 120);
@@ -213,7 +214,7 @@ TEST(Acceptance, AndroidStaticSolvesEveryEpochWithFourUsableSatellites) {
               s.epochs, with_four, s.solved, s.failed, s.rejected_chi2, s.exclusions, st.horizontal_median_m,
               st.horizontal_rms_m, st.vertical_rms_m);
   EXPECT_GT(with_four, 0);
-  EXPECT_EQ(s.solved, with_four);  // measured: 223 of 223, none rejected by the chi-square test after FDE
+  EXPECT_EQ(s.solved, with_four);          // measured: 223 of 223, none rejected by the chi-square test after FDE
   EXPECT_LE(st.horizontal_median_m, 9.5);  // measured 9.386 m (RMS 13.589 m); phone-grade duty-cycled L1 code
 }
 

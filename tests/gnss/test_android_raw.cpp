@@ -173,12 +173,12 @@ TEST(AndroidRaw, DemoLogDecodesWithItsKnownCounts) {
 }
 
 TEST(AndroidRaw, MalformedLinesAreReportedWithFileAndLineAndDecodingGoesOn) {
-  const std::string text = std::string(kHeader14) + "\n" +                          // line 1
-                           raw_line({}) + "\n" +                                     // 2 good
-                           raw_line({}) + ",extra\n" +                               // 3 30 fields
-                           raw_line({{"TimeNanos", "72077939x00000"}}) + "\n" +      // 4 non-numeric
-                           raw_line({{"ReceivedSvTimeNanos", ""}}) + "\n" +          // 5 required field empty
-                           raw_line_at(1, {}) + "\n";                                // 6 good, next epoch
+  const std::string text = std::string(kHeader14) + "\n" +                       // line 1
+                           raw_line({}) + "\n" +                                 // 2 good
+                           raw_line({}) + ",extra\n" +                           // 3 30 fields
+                           raw_line({{"TimeNanos", "72077939x00000"}}) + "\n" +  // 4 non-numeric
+                           raw_line({{"ReceivedSvTimeNanos", ""}}) + "\n" +      // 5 required field empty
+                           raw_line_at(1, {}) + "\n";                            // 6 good, next epoch
   const AndroidLog log = parse(text);
   EXPECT_EQ(log.counters.malformed_lines, 3);
   ASSERT_EQ(log.errors.size(), 3u);
@@ -215,8 +215,8 @@ TEST(AndroidRaw, ColumnsAreMappedByTheHeaderNames) {
 TEST(AndroidRaw, HeaderWithoutARequiredColumnDropsItsRecordsUntilTheNextHeader) {
   std::vector<std::string> h = split(kHeader14);
   h[col("ReceivedSvTimeNanos")] = "SvTime";  // unknown name
-  const std::string text = join(h) + "\n" + raw_line({}) + "\n" + raw_line_at(1, {}) + "\n" +
-                           kHeader14 + "\n" + raw_line_at(2, {}) + "\n";
+  const std::string text = join(h) + "\n" + raw_line({}) + "\n" + raw_line_at(1, {}) + "\n" + kHeader14 + "\n" +
+                           raw_line_at(2, {}) + "\n";
   const AndroidLog log = parse(text);
   ASSERT_EQ(log.errors.size(), 1u);
   EXPECT_EQ(log.errors[0].line, 1);
@@ -227,18 +227,17 @@ TEST(AndroidRaw, HeaderWithoutARequiredColumnDropsItsRecordsUntilTheNextHeader) 
 }
 
 TEST(AndroidRaw, MeasurementsFailingTheValidityChecksAreDroppedAndCountedPerReason) {
-  const std::string text = std::string(kHeader14) + "\n" + raw_line({}) + "\n" +    // good G02
-                           raw_line({{"Svid", "3"}, {"State", "7"}}) + "\n" +        // TOW not decoded
-                           raw_line({{"Svid", "4"}, {"State", "14"}}) + "\n" +       // no code lock
-                           raw_line({{"Svid", "5"}, {"ReceivedSvTimeUncertaintyNanos", "667"}}) + "\n" +
-                           raw_line({{"Svid", "6"}, {"Cn0DbHz", ""}}) + "\n" +
-                           raw_line({{"Svid", "7"}, {"FullBiasNanos", ""}}) + "\n" +
-                           raw_line({{"Svid", "8"}, {"ConstellationType", "6"}}) + "\n" +     // Galileo
-                           raw_line({{"Svid", "9"}, {"CarrierFrequencyHz", "1176450000"}}) + "\n" +  // L5
-                           raw_line({{"Svid", "10"}, {"FullBiasNanos", "-1151285108458178047"}}) + "\n" +
-                           raw_line({}) + "\n" +                                       // G02 again
-                           raw_line({{"Svid", "12"}, {"ReceivedSvTimeNanos", "422785397178048"}}) + "\n" +  // 0 range
-                           raw_line({{"Svid", "17"}}) + "\n";                          // good G17
+  const std::string text =
+      std::string(kHeader14) + "\n" + raw_line({}) + "\n" +  // good G02
+      raw_line({{"Svid", "3"}, {"State", "7"}}) + "\n" +     // TOW not decoded
+      raw_line({{"Svid", "4"}, {"State", "14"}}) + "\n" +    // no code lock
+      raw_line({{"Svid", "5"}, {"ReceivedSvTimeUncertaintyNanos", "667"}}) + "\n" +
+      raw_line({{"Svid", "6"}, {"Cn0DbHz", ""}}) + "\n" + raw_line({{"Svid", "7"}, {"FullBiasNanos", ""}}) + "\n" +
+      raw_line({{"Svid", "8"}, {"ConstellationType", "6"}}) + "\n" +                                        // Galileo
+      raw_line({{"Svid", "9"}, {"CarrierFrequencyHz", "1176450000"}}) + "\n" +                              // L5
+      raw_line({{"Svid", "10"}, {"FullBiasNanos", "-1151285108458178047"}}) + "\n" + raw_line({}) + "\n" +  // G02 again
+      raw_line({{"Svid", "12"}, {"ReceivedSvTimeNanos", "422785397178048"}}) + "\n" +                       // 0 range
+      raw_line({{"Svid", "17"}}) + "\n";                                                                    // good G17
   const AndroidLog log = parse(text);
   EXPECT_TRUE(log.errors.empty());
   const AndroidDecodeCounters& c = log.counters;
@@ -273,10 +272,9 @@ TEST(AndroidRaw, OtherRecordTypesAreSkippedAndCountedByName) {
 
 TEST(AndroidRaw, EpochsFollowTimeNanosAndOutOfOrderRecordsAreDropped) {
   const std::string text = std::string(kHeader14) + "\n" + raw_line({}) + "\n" +
-                           raw_line_at(1, {{"HardwareClockDiscontinuityCount", "189"}}) +
-                           "\n" + raw_line({{"Svid", "3"}}) + "\n" +  // TimeNanos of the first epoch again
-                           raw_line_at(2, {{"HardwareClockDiscontinuityCount", "189"}}) +
-                           "\n";
+                           raw_line_at(1, {{"HardwareClockDiscontinuityCount", "189"}}) + "\n" +
+                           raw_line({{"Svid", "3"}}) + "\n" +  // TimeNanos of the first epoch again
+                           raw_line_at(2, {{"HardwareClockDiscontinuityCount", "189"}}) + "\n";
   const AndroidLog log = parse(text);
   EXPECT_EQ(log.counters.dropped_epoch_out_of_order, 1);
   ASSERT_EQ(log.errors.size(), 1u);

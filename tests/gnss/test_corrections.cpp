@@ -85,7 +85,6 @@ TEST(Klobuchar, PiercePointOffsetsFollowTheEarthCentredAngle) {
   EXPECT_NEAR(klobuchar_obliquity(90.0 * deg), 1.0 + 16.0 * std::pow(0.03, 3.0), 1e-12);
 }
 
-
 // L1 C/A - L2C ionosphere from a CNAV record: the signals' own group delays
 // (IS-GPS-200 30.3.3.3.1.1.1) with G23's Longmont values (TGD -8.382 ns,
 // ISC_L1C/A -0.204 ns, ISC_L2C 5.617 ns). The LNAV formula (- c TGD, the

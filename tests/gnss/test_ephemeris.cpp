@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 namespace wns::gnss {
 

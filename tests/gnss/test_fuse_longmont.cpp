@@ -61,10 +61,10 @@ TEST(FuseLongmont, GalileoFromTheLogsOwnInavPagesTakesTheWalkClearlyUnderRtklibs
   const FuseScore g = score_fuse(run_fuse(longmont()), reference());
   std::printf("  WNS/GPS horizontal RMS G,E %.2f m (max %.2f) over %d epochs, GPS only %.2f m; RTKLIB 8.5 m\n",
               s.all.horizontal_rms_m, s.all.horizontal_max_m, s.all.epochs, g.all.horizontal_rms_m);
-  std::printf("  G,E: inside the 95%% ellipse %.3f, 2-D NEES %.2f, within the HPL %.3f (median %.2f m); GPS only %.3f, %.2f, %.3f\n",
-              s.consistency.coverage_95, s.consistency.nees_mean, s.consistency.hpl_bound_fraction,
-              s.consistency.hpl_median_m, g.consistency.coverage_95, g.consistency.nees_mean,
-              g.consistency.hpl_bound_fraction);
+  std::printf(
+      "  G,E: inside the 95%% ellipse %.3f, 2-D NEES %.2f, within the HPL %.3f (median %.2f m); GPS only %.3f, %.2f, %.3f\n",
+      s.consistency.coverage_95, s.consistency.nees_mean, s.consistency.hpl_bound_fraction, s.consistency.hpl_median_m,
+      g.consistency.coverage_95, g.consistency.nees_mean, g.consistency.hpl_bound_fraction);
   EXPECT_EQ(r.track.size(), 536u);
   EXPECT_GT(s.all.epochs, 300);
   // Measured 5.42 m with G,E (GPS only 9.26 m; RTKLIB single point GPS L1 8.5 m; 6.28 m
@@ -115,8 +115,8 @@ TEST(FuseLongmont, ThirtySecondsWithTwoSatellitesStayBounded) {
   // has no solution with 2 satellites.
   EXPECT_LE(s.outage.horizontal_max_m, 13.0);
   EXPECT_LE(s.all.horizontal_rms_m, 9.3);
-  // Covered: measured 0% inside the 95% ellipse (NEES 11.65; 10.5 with the fixed-floor detector) but every epoch within the
-  // protection level; targets: covered as the whole walk (90%, NEES 3): NOT met, guards.
+  // Covered: measured 0% inside the 95% ellipse (NEES 11.65; 10.5 with the fixed-floor detector) but every epoch within
+  // the protection level; targets: covered as the whole walk (90%, NEES 3): NOT met, guards.
   EXPECT_GE(s.outage_consistency.hpl_bound_fraction, 0.99);
   EXPECT_LE(s.outage_consistency.nees_mean, 12.0);
 }

@@ -70,7 +70,7 @@ TEST(Inav, TheE29WordType1PageOfTheLongmontLogDecodesToItsFields) {
   const auto w = check_inav_page(m.prn, m.signal_id, m.words, err);
   ASSERT_TRUE(w) << err;
   EXPECT_EQ(w->word_type, 1);
-  EXPECT_EQ(inav_bits(*w, 6, 10), 40u);         // IODnav (convbin: 40)
+  EXPECT_EQ(inav_bits(*w, 6, 10), 40u);            // IODnav (convbin: 40)
   EXPECT_EQ(inav_bits(*w, 16, 14) * 60, 405000u);  // toe, s of the GST week (convbin: 405000, 16:30)
   // sqrt(A) 32 bits at 2^-19: convbin .544060551453D+04.
   EXPECT_NEAR(inav_bits(*w, 94, 32) * std::ldexp(1.0, -19), 5440.60551453, 1e-8);

@@ -76,7 +76,7 @@ TEST(Lnav, TheLongmontLogGivesTheFourStatedEphemeridesWithMatchingIssues) {
   for (const Ephemeris& e : log.ephemerides) {
     if (e.message != NavMessage::kGpsLnav) continue;  // Galileo I/NAV: test_inav.cpp; CNAV: test_nav_messages.cpp
     prns.insert(e.prn);
-    EXPECT_EQ(e.toe.week, 2381);  // 2025-08-28
+    EXPECT_EQ(e.toe.week, 2381);              // 2025-08-28
     EXPECT_DOUBLE_EQ(e.toe_sow_s, 410400.0);  // Thursday 18:00, within 2 h of the 17:30 log
     EXPECT_EQ(static_cast<int>(e.iodc) & 0xFF, static_cast<int>(e.iode));
     EXPECT_EQ(e.health, 0);

@@ -99,8 +99,7 @@ struct Difference {
 Difference difference(const Ephemeris& a, const Ephemeris& b, const GpsTime& t) {
   const SatelliteState sa = satellite_state(a, t);
   const SatelliteState sb = satellite_state(b, t);
-  return {(sa.r_ecef_m - sb.r_ecef_m).norm(),
-          (sa.clock_s - l1_group_delay_s(a)) - (sb.clock_s - l1_group_delay_s(b))};
+  return {(sa.r_ecef_m - sb.r_ecef_m).norm(), (sa.clock_s - l1_group_delay_s(a)) - (sb.clock_s - l1_group_delay_s(b))};
 }
 
 const GpsTime kLogMiddle{2381, 408700.0};  // 17:31:40 GPST, within the log
@@ -110,10 +109,10 @@ const GpsTime kLogMiddle{2381, 408700.0};  // 17:31:40 GPST, within the log
 TEST(NavBits, FieldsAreReadFirstBitFirstAndSignExtended) {
   const std::vector<std::uint32_t> w = {0x8B000000u, 0x80000001u};
   EXPECT_EQ(nav_field(w.data(), w.size(), 0, 8), 0x8Bu);
-  EXPECT_EQ(nav_field(w.data(), w.size(), 31, 2), 0x1u);  // bit 31 of word 0 (0) and bit 0 of word 1 (1)
+  EXPECT_EQ(nav_field(w.data(), w.size(), 31, 2), 0x1u);      // bit 31 of word 0 (0) and bit 0 of word 1 (1)
   EXPECT_EQ(nav_signed_field(w.data(), w.size(), 0, 4), -8);  // 1000b
-  EXPECT_EQ(nav_signed(w, 32, 1, 3), -8.0);                    // 1b as a 1-bit signed field, times 2^3
-  EXPECT_EQ(nav_field(w.data(), w.size(), 60, 8), 0u);         // past the end: 0, never read
+  EXPECT_EQ(nav_signed(w, 32, 1, 3), -8.0);                   // 1b as a 1-bit signed field, times 2^3
+  EXPECT_EQ(nav_field(w.data(), w.size(), 60, 8), 0u);        // past the end: 0, never read
   EXPECT_EQ(nav_sign_extend(0x3FFFFu, 18), -1);
 }
 
@@ -151,14 +150,26 @@ TEST(BeidouNav, TheLongmontD1EphemeridesMatchConvbinsRecordsFieldByField) {
     // URAI 0: BDS-SIS-ICD-B1I-3.0 5.2.4.5 gives URA <= 2.4 m (the LNAV table); convbin writes 2.0 by its own.
     EXPECT_EQ(r.accuracy_m, 2.0) << who;
     EXPECT_EQ(e->accuracy_m, 2.4) << who;
-    const double pairs[][2] = {{e->af0_s, r.af0_s}, {e->af1_sps, r.af1_sps}, {e->af2_sps2, r.af2_sps2},
-                               {e->crs_m, r.crs_m}, {e->delta_n_radps, r.delta_n_radps}, {e->m0_rad, r.m0_rad},
-                               {e->cuc_rad, r.cuc_rad}, {e->e, r.e}, {e->cus_rad, r.cus_rad},
-                               {e->sqrt_a_sqrtm, r.sqrt_a_sqrtm}, {e->cic_rad, r.cic_rad},
-                               {e->omega0_rad, r.omega0_rad}, {e->cis_rad, r.cis_rad}, {e->i0_rad, r.i0_rad},
-                               {e->crc_m, r.crc_m}, {e->omega_rad, r.omega_rad},
-                               {e->omega_dot_radps, r.omega_dot_radps}, {e->idot_radps, r.idot_radps},
-                               {e->tgd_s, r.tgd_s}, {e->tgd2_s, r.tgd2_s}};
+    const double pairs[][2] = {{e->af0_s, r.af0_s},
+                               {e->af1_sps, r.af1_sps},
+                               {e->af2_sps2, r.af2_sps2},
+                               {e->crs_m, r.crs_m},
+                               {e->delta_n_radps, r.delta_n_radps},
+                               {e->m0_rad, r.m0_rad},
+                               {e->cuc_rad, r.cuc_rad},
+                               {e->e, r.e},
+                               {e->cus_rad, r.cus_rad},
+                               {e->sqrt_a_sqrtm, r.sqrt_a_sqrtm},
+                               {e->cic_rad, r.cic_rad},
+                               {e->omega0_rad, r.omega0_rad},
+                               {e->cis_rad, r.cis_rad},
+                               {e->i0_rad, r.i0_rad},
+                               {e->crc_m, r.crc_m},
+                               {e->omega_rad, r.omega_rad},
+                               {e->omega_dot_radps, r.omega_dot_radps},
+                               {e->idot_radps, r.idot_radps},
+                               {e->tgd_s, r.tgd_s},
+                               {e->tgd2_s, r.tgd2_s}};
     for (std::size_t k = 0; k < std::size(pairs); ++k)
       EXPECT_NEAR(pairs[k][0], pairs[k][1], 1e-11 * std::abs(pairs[k][1]) + 1e-20) << who << " field " << k;
     EXPECT_LT(difference(*e, r, kLogMiddle).position_m, 1e-3) << who;
@@ -290,9 +301,9 @@ TEST(NavMessages, EveryMessageGivesTheColdStartMoreSatellitesSooner) {
     const Coverage b = coverage(log, r.system, r.before);
     const Coverage a = coverage(log, r.system, r.after);
     std::printf("[ figures  ] %c before: %zu (%s)%s%.1f s; after: %zu (%s), first at %.1f s\n", r.system,
-                b.satellites.size(), names(r.system, b.satellites).c_str(),
-                b.satellites.empty() ? "" : ", first at ", b.satellites.empty() ? 0.0 : seconds_between(b.first, start),
-                a.satellites.size(), names(r.system, a.satellites).c_str(), seconds_between(a.first, start));
+                b.satellites.size(), names(r.system, b.satellites).c_str(), b.satellites.empty() ? "" : ", first at ",
+                b.satellites.empty() ? 0.0 : seconds_between(b.first, start), a.satellites.size(),
+                names(r.system, a.satellites).c_str(), seconds_between(a.first, start));
     counts[r.system] = {b.satellites.size(), a.satellites.size()};
     EXPECT_TRUE(std::includes(a.satellites.begin(), a.satellites.end(), b.satellites.begin(), b.satellites.end()));
     if (!b.satellites.empty()) {
@@ -306,7 +317,8 @@ TEST(NavMessages, EveryMessageGivesTheColdStartMoreSatellitesSooner) {
   EXPECT_EQ(counts['G'], std::make_pair(std::size_t{4}, std::size_t{7}));
   // F/NAV completes no satellite I/NAV does not (E19 sent page types 4 and 5 only; E14 is unhealthy on both).
   EXPECT_EQ(counts['E'], std::make_pair(std::size_t{6}, std::size_t{6}));
-  EXPECT_EQ(counts['C'], std::make_pair(std::size_t{0}, std::size_t{7}));  // C50: SatH1 = 1; C36: its subframe 2 was bad
+  EXPECT_EQ(counts['C'],
+            std::make_pair(std::size_t{0}, std::size_t{7}));  // C50: SatH1 = 1; C36: its subframe 2 was bad
   EXPECT_EQ(b1c.satellites.size(), 8u);
 }
 
@@ -337,8 +349,9 @@ TEST(NavMessages, CnavEphemeridesLetGpsAloneSolveFromTheFirstEpochs) {
   const GpsTime start = obs.epochs.front().time;
   const double first_before_s = seconds_between(before.solutions.front().time, start);
   const double first_after_s = seconds_between(after.solutions.front().time, start);
-  std::printf("[ figures  ] GPS-only single point: LNAV %d epochs solved, first at %.1f s; LNAV+CNAV %d, first at %.1f s\n",
-              before.solved, first_before_s, after.solved, first_after_s);
+  std::printf(
+      "[ figures  ] GPS-only single point: LNAV %d epochs solved, first at %.1f s; LNAV+CNAV %d, first at %.1f s\n",
+      before.solved, first_before_s, after.solved, first_after_s);
   EXPECT_GE(after.solved, before.solved);
   EXPECT_EQ(after.solved, static_cast<int>(obs.epochs.size()));
   EXPECT_LE(first_after_s, first_before_s);

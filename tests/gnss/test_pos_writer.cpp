@@ -11,8 +11,8 @@ namespace wns::gnss {
 TEST(PosWriter, RecordsFollowRtklibColumns) {
   PosRecord r;
   r.time = gps_time_from_calendar({2005, 4, 2, 0, 0, 30.0});
-  r.r_ecef_m = wns::nav::ecef_from_geodetic(
-      wns::nav::Geodetic{35.5 * wns::nav::kDegToRad, 139.25 * wns::nav::kDegToRad, 70.5});
+  r.r_ecef_m =
+      wns::nav::ecef_from_geodetic(wns::nav::Geodetic{35.5 * wns::nav::kDegToRad, 139.25 * wns::nav::kDegToRad, 70.5});
   r.covariance_ned_m2 << 4.0, 1.0, 0.0, 1.0, 9.0, -0.25, 0.0, -0.25, 16.0;
   r.satellites = 8;
   std::ostringstream out;

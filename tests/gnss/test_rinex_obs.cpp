@@ -217,10 +217,9 @@ TEST(RinexObs3, EventRecordsAreReturnedAndDoNotBecomeEpochs) {
   std::vector<std::string> lines = split_lines(file_text(real_data(test::kNagoyaObs)));
   const ObsFile full = parse_text(join_lines(lines, lines.size()));
   const std::size_t at = static_cast<std::size_t>(full.epochs[1].line - 1);
-  const std::vector<std::string> inserted = {
-      "> 2024 06 24 08 20  0.5000000  5  0",
-      ">                              4  1",
-      "power cycle of the recorder                                 COMMENT"};
+  const std::vector<std::string> inserted = {"> 2024 06 24 08 20  0.5000000  5  0",
+                                             ">                              4  1",
+                                             "power cycle of the recorder                                 COMMENT"};
   lines.insert(lines.begin() + static_cast<long>(at), inserted.begin(), inserted.end());
   const ObsFile f = parse_text(join_lines(lines, lines.size()));
   EXPECT_TRUE(f.errors.empty());
@@ -273,13 +272,11 @@ TEST(RinexObs3, StreamedEpochsAreTheEpochsOfTheWholeFileRead) {
 TEST(RinexObs3, NonFiniteAndDoublySignedValuesAreNotNumbers) {
   // One satellite line whose first value is "nan", second "+-1.5": both are
   // reported and dropped; the others are kept (including "+21.5" as 21.5).
-  const std::string header =
-      "     3.04           OBSERVATION DATA    G                   RINEX VERSION / TYPE\n"
-      "G    3 C1C S1C D1C                                          SYS / # / OBS TYPES \n"
-      "                                                            END OF HEADER\n";
-  const std::string body =
-      "> 2024 06 24 08 20  0.0000000  0  1\n"
-      "G05           nan          +-1.5           +21.5  \n";
+  const std::string header = "     3.04           OBSERVATION DATA    G                   RINEX VERSION / TYPE\n"
+                             "G    3 C1C S1C D1C                                          SYS / # / OBS TYPES \n"
+                             "                                                            END OF HEADER\n";
+  const std::string body = "> 2024 06 24 08 20  0.0000000  0  1\n"
+                           "G05           nan          +-1.5           +21.5  \n";
   const ObsFile f = parse_text(header + body);
   ASSERT_EQ(f.epochs.size(), 1u);
   ASSERT_EQ(f.epochs[0].satellites.size(), 1u);

@@ -72,7 +72,7 @@ TEST(GroupDelay, GalileoE5aWithTheInavClockCarriesBothBgds) {
 TEST(GroupDelay, OnlySignalsWithTheirOwnBroadcastDelayAreMarkedBroadcast) {
   Ephemeris gps;
   gps.system = 'G';
-  EXPECT_TRUE(group_delay_broadcast(gps, Band::kGpsL1, 'W'));   // P(Y): TGD is its delay
+  EXPECT_TRUE(group_delay_broadcast(gps, Band::kGpsL1, 'W'));  // P(Y): TGD is its delay
   EXPECT_TRUE(group_delay_broadcast(gps, Band::kGpsL2, 'W'));
   EXPECT_FALSE(group_delay_broadcast(gps, Band::kGpsL1, 'C'));  // C/A: P1-C1 not in LNAV
   EXPECT_FALSE(group_delay_broadcast(gps, Band::kGpsL5, 'Q'));

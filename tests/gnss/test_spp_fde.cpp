@@ -15,7 +15,9 @@ struct GeonetEpoch {
   CandidateSet candidates = build_candidates(obs.epochs.at(0), nav.ephemerides, MeasurementOptions());
 };
 
-double error_m(const SppFdeResult& r, const ObsFile& obs) { return (r.r_ecef_m - obs.header.approx_position_ecef_m).norm(); }
+double error_m(const SppFdeResult& r, const ObsFile& obs) {
+  return (r.r_ecef_m - obs.header.approx_position_ecef_m).norm();
+}
 
 }  // namespace
 

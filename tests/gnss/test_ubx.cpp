@@ -214,11 +214,11 @@ TEST(UbxNav, RawxMeasurementsOfUndefinedSignalsAreCountedAndNamedWithTheirOffset
     std::uint8_t* m = f.payload.data() + 16 + 32 * k;
     const double pr_m = 2.2e7 + k;
     std::memcpy(m, &pr_m, sizeof pr_m);
-    m[20] = 0;                    // GPS
-    m[21] = 5;                    // svId
-    m[22] = k == 0 ? 0 : 9;       // L1 C/A; sigId 9 is not a GPS signal of the F9 description
+    m[20] = 0;               // GPS
+    m[21] = 5;               // svId
+    m[22] = k == 0 ? 0 : 9;  // L1 C/A; sigId 9 is not a GPS signal of the F9 description
     m[26] = 40;
-    m[30] = 0x01;                 // pseudorange valid
+    m[30] = 0x01;  // pseudorange valid
   }
   UbxLog log;
   UbxNavDecoder d("test.ubx", week);

@@ -22,7 +22,8 @@ using test::drain;
 class TempFile {
  public:
   explicit TempFile(const std::string& text) {
-    path_ = ::testing::TempDir() + "wns_io_replay_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) + ".csv";
+    path_ = ::testing::TempDir() + "wns_io_replay_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) +
+            ".csv";
     std::ofstream(path_) << text;
   }
   ~TempFile() { std::remove(path_.c_str()); }

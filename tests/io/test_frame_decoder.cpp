@@ -29,12 +29,11 @@ TEST(Varint, WritesSevenBitGroupsLeastSignificantFirst) {
 }
 
 // device "a", sequence 1, GPS time of week, one sample t 1.0 s, accel x 1.0.
-const std::string kOneSampleFrame =
-    bytes({0x17,                                                   // length 23
-           0x0A, 0x01, 'a', 0x10, 0x01, 0x18, 0x01,                // id, sequence, time base
-           0x2A, 0x0E,                                             // sample, 14 bytes
-           0x09, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xF0, 0x3F,   // t_s 1.0 (double)
-           0x15, 0x00, 0x00, 0x80, 0x3F});                         // accel x 1.0 (float)
+const std::string kOneSampleFrame = bytes({0x17,                                      // length 23
+                                           0x0A, 0x01, 'a',  0x10, 0x01, 0x18, 0x01,  // id, sequence, time base
+                                           0x2A, 0x0E,                                // sample, 14 bytes
+                                           0x09, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xF0, 0x3F,  // t_s 1.0 (double)
+                                           0x15, 0x00, 0x00, 0x80, 0x3F});                        // accel x 1.0 (float)
 
 TEST(FrameEncoder, WritesTheHandCheckedBytesOfAOneSampleFrame) {
   ImuFrame f;

@@ -116,7 +116,8 @@ TEST(TcpSource, ClientReconnectsAfterTheServerGoesAwayAndComesBack) {
 
   // The server goes away: the client sees the close and fails to reconnect.
   device.reset();
-  ASSERT_TRUE(run_until(io, [&] { return source.open_connections() == 0 && source.counters().count(ErrorKind::kTransport) >= 2; }));
+  ASSERT_TRUE(run_until(
+      io, [&] { return source.open_connections() == 0 && source.counters().count(ErrorKind::kTransport) >= 2; }));
   io.run_for(std::chrono::milliseconds(100));  // several refused attempts
   const std::uint64_t transport_errors = source.counters().count(ErrorKind::kTransport);
   EXPECT_EQ(transport_errors, 2u) << "one 'closed' and one 'connect' report per outage";

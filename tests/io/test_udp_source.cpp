@@ -45,8 +45,8 @@ TEST(UdpSource, DeliversEveryFrameOfEveryDatagramAndCountsTheBadOnes) {
   EXPECT_EQ(n.count(ErrorKind::kTruncated), 1u);
   EXPECT_EQ(n.count(ErrorKind::kNonFinite), 1u);
   ASSERT_GE(c.errors.size(), 1u);
-  EXPECT_EQ(c.errors[0].place.rfind("udp 127.0.0.1:" + std::to_string(target.port()) + " datagram 2 from 127.0.0.1:", 0),
-            0u)
+  EXPECT_EQ(
+      c.errors[0].place.rfind("udp 127.0.0.1:" + std::to_string(target.port()) + " datagram 2 from 127.0.0.1:", 0), 0u)
       << c.errors[0].text();
 }
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -91,8 +91,8 @@ inline std::vector<SampleMessage> read_all(Reader& r, ScanResult* result = nullp
   std::vector<SampleMessage> out;
   ScanResult s = r.scan(
       [&out](const Channel& ch, const MessageView& m) {
-        out.push_back({ch.id, m.sequence, m.log_time_ns, m.publish_time_ns,
-                       std::vector<std::uint8_t>(m.data, m.data + m.size)});
+        out.push_back(
+            {ch.id, m.sequence, m.log_time_ns, m.publish_time_ns, std::vector<std::uint8_t>(m.data, m.data + m.size)});
       },
       o);
   if (result != nullptr) *result = s;

@@ -31,8 +31,7 @@ std::vector<std::uint8_t> navpose_bytes(int i) {
   return std::vector<std::uint8_t>(payload.data, payload.data + payload.length);
 }
 
-void write_set(const std::string& output, wns::mcap::Compression c, std::uint64_t split_size_bytes, int n,
-               bool close) {
+void write_set(const std::string& output, wns::mcap::Compression c, std::uint64_t split_size_bytes, int n, bool close) {
   wns::record::RecordOptions o;
   o.output = output;
   o.writer.compression = c;

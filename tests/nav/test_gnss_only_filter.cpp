@@ -39,7 +39,7 @@ SatelliteMeasurement satellite_at(double az_deg, double el_deg, int prn, char sy
 }
 
 std::vector<SatelliteMeasurement> six_satellites() {
-  return {satellite_at(0, 75, 1), satellite_at(60, 40, 2), satellite_at(130, 25, 3),
+  return {satellite_at(0, 75, 1),   satellite_at(60, 40, 2),  satellite_at(130, 25, 3),
           satellite_at(200, 55, 4), satellite_at(260, 15, 5), satellite_at(320, 35, 6)};
 }
 
@@ -189,8 +189,8 @@ TEST(GnssOnlyFilter, TwoSatellitesForThirtySecondsKeepAPositionOnEveryEpochWithi
   GnssOnlyOptions o;
   Simulation sim{o, Eigen::VectorXd(), std::mt19937_64(7)};
   F f(o);
-  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity() * 9.0, "G",
-          Eigen::VectorXd::Constant(1, 0.0), 3.0);
+  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity() * 9.0, "G", Eigen::VectorXd::Constant(1, 0.0),
+          3.0);
   sim.truth = f.state();
   sim.truth.segment<3>(F::kVx) = LocalFrame::ned_from_ecef_rotation(kSite).transpose() * Vec3(1.2, 0.5, 0.0);
   const std::vector<SatelliteMeasurement> all = six_satellites();
@@ -222,8 +222,8 @@ TEST(GnssOnlyFilter, AReceiverClockJumpIsTakenIntoTheClockNotRejected) {
   GnssOnlyOptions o;
   Simulation sim{o, Eigen::VectorXd(), std::mt19937_64(11)};
   F f(o);
-  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity() * 9.0, "G",
-          Eigen::VectorXd::Constant(1, 0.0), 3.0);
+  f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity() * 9.0, "G", Eigen::VectorXd::Constant(1, 0.0),
+          3.0);
   sim.truth = f.state();
   for (int k = 1; k <= 40; ++k) {
     sim.truth = f.transition(1.0) * sim.truth;
@@ -342,7 +342,8 @@ TEST(GnssOnlyFilter, MultiFrequencyCodeBlockIsTheDerivativeOfThePredictedCodes) 
   for (std::size_t i = 0; i < e.satellites.size(); ++i) {
     const auto fn = [&](const Eigen::VectorXd& xx) { return f.code_block(xx, e.satellites[i], e.models[i]).predicted; };
     Eigen::VectorXd h = Eigen::VectorXd::Constant(x.size(), 1e-3);
-    h.segment<kMaxIonoParameters>(f.iono_index()) = IonoVector(1e-2, 1e-3, 1e-3);  // linear in q: wide steps, little rounding
+    h.segment<kMaxIonoParameters>(f.iono_index()) =
+        IonoVector(1e-2, 1e-3, 1e-3);  // linear in q: wide steps, little rounding
     const Eigen::MatrixXd numeric = test::numerical_jacobian(fn, x, h);
     Eigen::MatrixXd analytic = f.code_block(x, e.satellites[i], e.models[i]).h;
     // The velocity and drift do not enter a pseudorange.

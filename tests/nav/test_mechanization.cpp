@@ -103,7 +103,8 @@ TEST(Mechanization, PaperVelocityErrorDynamicsMatchNumericalPerturbationOfEquati
     const double f = f0 + f1 * t;
     const double psi = psi0 + w * t;
     const double pp = psi + dpsi + eps * t;
-    return Vec2((l + dl) * f * std::cos(pp) - l * f * std::cos(psi), (l + dl) * f * std::sin(pp) - l * f * std::sin(psi));
+    return Vec2((l + dl) * f * std::cos(pp) - l * f * std::cos(psi),
+                (l + dl) * f * std::sin(pp) - l * f * std::sin(psi));
   };
   const double ht = 1e-4;
   const auto rate_of_error = [&](const Eigen::VectorXd& p) -> Eigen::VectorXd {

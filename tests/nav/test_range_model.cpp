@@ -50,8 +50,9 @@ TEST(RangeModel, SagnacCorrectionMatchesTheFirstOrderFormula) {
   const Vec3 r_user = kFrame.origin_ecef_m();
   const Vec3 r_sat = sky_point();
   const RangeGeometry g = range_geometry(r_sat, r_user);
-  const double first_order = (r_sat - r_user).norm() +
-                             kEarthRotation_radps * (r_sat.x() * r_user.y() - r_sat.y() * r_user.x()) / kSpeedOfLight_mps;
+  const double first_order = (r_sat - r_user).norm() + kEarthRotation_radps *
+                                                           (r_sat.x() * r_user.y() - r_sat.y() * r_user.x()) /
+                                                           kSpeedOfLight_mps;
   EXPECT_NEAR(g.range_m, first_order, 1e-3);
   EXPECT_GT(std::abs(g.range_m - (r_sat - r_user).norm()), 1.0);  // the effect is tens of metres here
   EXPECT_NEAR(g.los_sat_to_user.norm(), 1.0, 1e-12);

@@ -10,10 +10,10 @@
 namespace wns::pdr::test {
 
 struct ReferenceEpoch {
-  double t_s = 0.0;   ///< GPS time of week
-  double n_m = 0.0;   ///< north of the first epoch
-  double e_m = 0.0;   ///< east of the first epoch
-  int q = 0;          ///< RTKLIB quality: 1 fixed, 2 float
+  double t_s = 0.0;  ///< GPS time of week
+  double n_m = 0.0;  ///< north of the first epoch
+  double e_m = 0.0;  ///< east of the first epoch
+  int q = 0;         ///< RTKLIB quality: 1 fixed, 2 float
 };
 
 /// Reads the epochs of a .pos file (GPST time, lat, lon in degrees).
@@ -27,9 +27,9 @@ double path_length_m(const std::vector<ReferenceEpoch>& ref, double t0_s, double
 bool position_at(const std::vector<ReferenceEpoch>& ref, double t_s, double& n_m, double& e_m);
 
 struct Alignment {
-  double time_offset_s = 0.0;     ///< imu clock minus reference clock
+  double time_offset_s = 0.0;       ///< imu clock minus reference clock
   double heading_offset_rad = 0.0;  ///< reference course minus integrated heading
-  double concentration = 0.0;     ///< |mean of exp(i (course - heading))|, 1 = perfect
+  double concentration = 0.0;       ///< |mean of exp(i (course - heading))|, 1 = perfect
 };
 
 /// Finds the clock offset in [-max_lag_s, max_lag_s] and the heading offset

@@ -79,9 +79,8 @@ TEST(ImuReaders, OnlyLongmontTimesAreAbsoluteAndTakeAnOffsetOfTheirOwn) {
 }
 
 TEST(ImuReaders, ALongmontTimeThatIsNotAUnixTimeIsReportedWithItsLine) {
-  const ImuLog log =
-      read("1756402240.961,0,0,1,0,0,0\n12.5,0,0,1,0,0,0\nnan,0,0,1,0,0,0\n1756402241.0,0,0,1,0,0,0\n",
-           ImuFormat::kLongmontImu);
+  const ImuLog log = read("1756402240.961,0,0,1,0,0,0\n12.5,0,0,1,0,0,0\nnan,0,0,1,0,0,0\n1756402241.0,0,0,1,0,0,0\n",
+                          ImuFormat::kLongmontImu);
   ASSERT_EQ(log.samples.size(), 2u);
   EXPECT_EQ(log.gps_weeks.size(), 2u);
   ASSERT_EQ(log.issues.size(), 2u);
@@ -92,12 +91,11 @@ TEST(ImuReaders, ALongmontTimeThatIsNotAUnixTimeIsReportedWithItsLine) {
 
 TEST(ImuReaders, AMissingFieldIsReportedNotSkipped) {
   // Skipping the empty first field would read the x acceleration as the time.
-  const ImuLog log = read(
-      ",-0.017,-0.007,1.0,0.001,-0.002,0.003,0,0,0,0\n"
-      "1756402240.961,,-0.007,1.0,0.001,-0.002,0.003,0\n"
-      "1756402240.97,-0.017,-0.007,1.0,0.001,-0.002,0.003,\n"
-      "1756402240.98 , -0.017 ,-0.007,1,0,0,0\n",
-      ImuFormat::kLongmontImu);
+  const ImuLog log = read(",-0.017,-0.007,1.0,0.001,-0.002,0.003,0,0,0,0\n"
+                          "1756402240.961,,-0.007,1.0,0.001,-0.002,0.003,0\n"
+                          "1756402240.97,-0.017,-0.007,1.0,0.001,-0.002,0.003,\n"
+                          "1756402240.98 , -0.017 ,-0.007,1,0,0,0\n",
+                          ImuFormat::kLongmontImu);
   ASSERT_EQ(log.issues.size(), 3u);
   EXPECT_EQ(log.issues[0].line, 1u);
   EXPECT_EQ(log.issues[0].message, "field 1 is empty");
@@ -108,8 +106,9 @@ TEST(ImuReaders, AMissingFieldIsReportedNotSkipped) {
 }
 
 TEST(ImuReaders, GenericSkipsCommentsAndHeaderAndReportsBadLines) {
-  const ImuLog log = read("# comment\nt_s,ax,ay,az\n0.0,0,0,9.8\n0.01;0;x;9.8\n0.02 0 0 9.8 0 0\n0.03\t0\t0\t9.8\t0\t0\t0.1\n",
-                          ImuFormat::kGeneric);
+  const ImuLog log =
+      read("# comment\nt_s,ax,ay,az\n0.0,0,0,9.8\n0.01;0;x;9.8\n0.02 0 0 9.8 0 0\n0.03\t0\t0\t9.8\t0\t0\t0.1\n",
+           ImuFormat::kGeneric);
   ASSERT_EQ(log.samples.size(), 2u);
   EXPECT_FALSE(log.samples[0].has_gyro);
   EXPECT_TRUE(log.samples[1].has_gyro);

@@ -85,7 +85,6 @@ TEST(ImuSynthesis, FrontEndRecoversStepsFrequencyAndHeadingOfPaperA) {
   EXPECT_NEAR(out[150].heading_rad, kPi / 2 + drift, 0.03);
 }
 
-
 /// A phone held and looked at, tilted, turned, tapped, without a step: the
 /// attitude and the hand's acceleration are random and broadband (white noise
 /// through a 2 Hz low-pass, as a hand moves; no rhythm), attitude about 0.3 rad

@@ -44,9 +44,7 @@ double steady_state_gain(double signal_hz, double cutoff_hz) {
   return peak;
 }
 
-TEST(SecondOrderLowPass, HalvesTheAmplitudeAtTheCutoff) {
-  EXPECT_NEAR(steady_state_gain(3.0, 3.0), 0.5, 0.01);
-}
+TEST(SecondOrderLowPass, HalvesTheAmplitudeAtTheCutoff) { EXPECT_NEAR(steady_state_gain(3.0, 3.0), 0.5, 0.01); }
 
 TEST(SecondOrderLowPass, PassesWalkingAndStopsVibration) {
   EXPECT_GT(steady_state_gain(1.0, 3.0), 0.85);

@@ -210,12 +210,14 @@ TEST(RealData, LongmontDeadReckoningCalibratedOnTheFirstThirtySecondsTravelsTheR
   ASSERT_GT(ref_steps.size(), 150u);
   std::size_t n_ref = 0, n_dr = 0;
   for (double t : ref_steps) n_ref += (t - al.time_offset_s >= t0 && t - al.time_offset_s <= t1) ? 1 : 0;
-  for (const StepRecord& s : w.steps) n_dr += (s.event.t_s - al.time_offset_s >= t0 && s.event.t_s - al.time_offset_s <= t1) ? 1 : 0;
+  for (const StepRecord& s : w.steps)
+    n_dr += (s.event.t_s - al.time_offset_s >= t0 && s.event.t_s - al.time_offset_s <= t1) ? 1 : 0;
   std::size_t filled = 0;
   for (const StepRecord& s : w.steps) filled += s.filled ? 1 : 0;
   const double count_err = 100.0 * (static_cast<double>(w.steps.size()) - ref_steps.size()) / ref_steps.size();
-  std::printf("  steps: %zu of %zu reference steps over the walk (%+.2f %%, %zu filled); %zu of %zu over the fixed span\n",
-              w.steps.size(), ref_steps.size(), count_err, filled, n_dr, n_ref);
+  std::printf(
+      "  steps: %zu of %zu reference steps over the walk (%+.2f %%, %zu filled); %zu of %zu over the fixed span\n",
+      w.steps.size(), ref_steps.size(), count_err, filled, n_dr, n_ref);
   // No target stated. Measured -8.7 % (179 of 196, 8 of them filled; 149, -24 %, before): the
   // misses are at the start of the walk and in stretches where both steps of a
   // stride stay under half the signal's RMS. Guards the measured figure.

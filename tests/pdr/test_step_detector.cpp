@@ -59,14 +59,14 @@ TEST(StepDetector, CountsNothingWhileStandingStill) {
 
 TEST(StepDetector, CountsNothingWhenShuffling) {
   // Small irregular weight shifts well below a step's acceleration.
-  EXPECT_TRUE(run([](double t) { return 0.2 * std::sin(2 * kPi * 1.7 * t) * std::sin(2 * kPi * 0.3 * t); }, 30.0)
-                  .empty());
+  EXPECT_TRUE(
+      run([](double t) { return 0.2 * std::sin(2 * kPi * 1.7 * t) * std::sin(2 * kPi * 0.3 * t); }, 30.0).empty());
 }
 
 TEST(StepDetector, CountsNothingWhenTheDeviceIsSetDown) {
   // One hard knock and its ringing, then rest.
-  const auto steps = run([](double t) { return t > 1.0 ? 8.0 * std::exp(-(t - 1.0) * 6.0) * std::cos(2 * kPi * 4 * t) : 0.0; },
-                         10.0);
+  const auto steps =
+      run([](double t) { return t > 1.0 ? 8.0 * std::exp(-(t - 1.0) * 6.0) * std::cos(2 * kPi * 4 * t) : 0.0; }, 10.0);
   EXPECT_TRUE(steps.empty());
 }
 
@@ -75,8 +75,8 @@ TEST(StepDetector, IgnoresVibrationFasterThanWalking) {
 }
 
 TEST(StepDetector, RecoversAfterAPause) {
-  const auto steps = run([](double t) { return (t < 10.0 || t > 15.0) ? 2.0 * std::cos(2 * kPi * 2.0 * t) : 0.0; },
-                         25.0);
+  const auto steps =
+      run([](double t) { return (t < 10.0 || t > 15.0) ? 2.0 * std::cos(2 * kPi * 2.0 * t) : 0.0; }, 25.0);
   EXPECT_NEAR(static_cast<double>(steps.size()), 40.0, 2.0);
   int bouts = 0;
   for (const DetectedStep& s : steps) bouts += s.first_of_bout ? 1 : 0;
@@ -90,7 +90,6 @@ TEST(StepDetector, CarriesTheHeadingOfThePeak) {
   ASSERT_FALSE(out.empty());
   for (const DetectedStep& s : out) EXPECT_NEAR(s.heading_rad, s.t_s * 0.1, 1e-9);
 }
-
 
 TEST(StepDetector, ValidationNamesTheBadField) {
   EXPECT_TRUE(validate(DetectorOptions{}).empty());
@@ -145,9 +144,7 @@ TEST(StepDetector, FillsAStepMissedInsideAWalkAndMarksIt) {
 TEST(StepDetector, DoesNotFillAStandstillInsideAWalk) {
   // Two periods of standing between two steps: the interval has three periods
   // but only a third of a step's energy.
-  const auto walk = [](double t) {
-    return (t > 10.25 && t < 11.25) ? 0.0 : std::cos(2 * kPi * 2.0 * t);
-  };
+  const auto walk = [](double t) { return (t > 10.25 && t < 11.25) ? 0.0 : std::cos(2 * kPi * 2.0 * t); };
   StepDetector d;
   std::vector<DetectedStep> out;
   for (int i = 0; i * 0.01 < 20.0; ++i) d.update(i * 0.01, walk(i * 0.01), 0.0, out);

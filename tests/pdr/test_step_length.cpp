@@ -16,8 +16,7 @@ NetworkWeights hand_network() {
   w.input_mean = Eigen::Vector3d(2.0, 1.0, 1.0);
   w.input_scale = Eigen::Vector3d(0.5, 1.0, 2.0);
   w.w1.resize(2, 3);
-  w.w1 << 1.0, 0.0, 0.0,
-          0.0, 1.0, -1.0;
+  w.w1 << 1.0, 0.0, 0.0, 0.0, 1.0, -1.0;
   w.b1 = Eigen::Vector2d(0.0, 0.5);
   w.w2 = Eigen::Vector2d(0.2, -0.1);
   w.b2 = 0.7;

@@ -67,9 +67,7 @@ class Listener {
   int fd_ = -1;
 };
 
-std::string unique_name(const std::string& tag) {
-  return "wns-notify-test-" + tag + "-" + std::to_string(getpid());
-}
+std::string unique_name(const std::string& tag) { return "wns-notify-test-" + tag + "-" + std::to_string(getpid()); }
 
 class NotifyEnvironment : public ::testing::Test {
  protected:

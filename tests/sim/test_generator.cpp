@@ -1,5 +1,5 @@
-#include "wns/sim/generator.hpp"
 #include "wns/nav/range_model.hpp"
+#include "wns/sim/generator.hpp"
 
 #include "scenario_text.hpp"
 
@@ -53,7 +53,8 @@ TEST(Generator, TheGyroCarriesTheTurnsAndTheBias) {
     heading += e.heading_increment_rad;
     duration += e.duration_s;
   }
-  // Net turn 0 over the walk; what remains is bias times time plus angle random walk (0.05 deg/rt-s, ~0.8 deg over 280 s).
+  // Net turn 0 over the walk; what remains is bias times time plus angle random walk (0.05 deg/rt-s, ~0.8 deg over 280
+  // s).
   const double residual = heading - d.true_start_heading_rad - d.gyro_bias_radps * duration;
   EXPECT_LT(std::abs(residual) * nav::kRadToDeg, 4.0);
   EXPECT_GT(std::abs(d.gyro_bias_radps), 0.0);

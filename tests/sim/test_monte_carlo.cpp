@@ -191,7 +191,8 @@ sim::FilterSummary from_raw_imu(char which, const std::string& name) {
 }  // namespace
 
 TEST(MonteCarlo, TheDefaultVariantsCovarianceAndProtectionLevelCoverTheTruth) {
-  for (char which : {'a', 'b'}) expect_default_variant_consistent(filter(which, "tightly_coupled_multipath"), which, "");
+  for (char which : {'a', 'b'})
+    expect_default_variant_consistent(filter(which, "tightly_coupled_multipath"), which, "");
 }
 
 TEST(MonteCarlo, TheDefaultVariantStaysConsistentFromRawImuThroughTheFrontEnd) {

@@ -34,8 +34,8 @@ inline Eigen::MatrixXd numerical_jacobian(const std::function<Eigen::VectorXd(co
 /// Passes when every element of a and b differs by at most tol.
 inline ::testing::AssertionResult matrix_near(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) {
-    return ::testing::AssertionFailure() << "sizes differ: " << a.rows() << "x" << a.cols() << " vs " << b.rows()
-                                         << "x" << b.cols();
+    return ::testing::AssertionFailure() << "sizes differ: " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x"
+                                         << b.cols();
   }
   const double worst = (a - b).cwiseAbs().maxCoeff();
   if (worst <= tol) return ::testing::AssertionSuccess();

@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
   const double rate = std::atof(argv[3]);
   namespace ip = boost::asio::ip;
   boost::asio::io_context io;
-  ip::tcp::acceptor acceptor(io, ip::tcp::endpoint(ip::make_address("127.0.0.1"),
-                                                   static_cast<unsigned short>(std::atoi(argv[2]))));
+  ip::tcp::acceptor acceptor(
+      io, ip::tcp::endpoint(ip::make_address("127.0.0.1"), static_cast<unsigned short>(std::atoi(argv[2]))));
   ip::tcp::socket socket = acceptor.accept();
   std::size_t sent = 0;
   std::size_t piece = 1;

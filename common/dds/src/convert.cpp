@@ -116,7 +116,8 @@ std::string from_msg(const msg::StepEvent& m, nav::StepEvent& out) {
   out.duration_s = m.duration_s();
   out.quality = m.quality();
   for (const double v : {m.length_sigma_m(), m.length_bias_sigma_m(), m.heading_increment_sigma_rad()}) {
-    if (!(v >= 0.0) || !std::isfinite(v)) return "length_sigma_m, length_bias_sigma_m and heading_increment_sigma_rad must be finite and >= 0";
+    if (!(v >= 0.0) || !std::isfinite(v))
+      return "length_sigma_m, length_bias_sigma_m and heading_increment_sigma_rad must be finite and >= 0";
   }
   out.length_sigma_m = m.length_sigma_m();
   out.length_bias_sigma_m = m.length_bias_sigma_m();
@@ -135,14 +136,17 @@ std::string from_msg(const msg::GnssEpoch& m, nav::GnssEpoch& out) {
     s.system = o.system();
     s.prn = o.prn();
     s.pseudorange_m = o.pseudorange_m();
-    if (!std::isfinite(s.pseudorange_m) || s.pseudorange_m <= 0.0) return where + "pseudorange_m must be finite and > 0";
+    if (!std::isfinite(s.pseudorange_m) || s.pseudorange_m <= 0.0)
+      return where + "pseudorange_m must be finite and > 0";
     s.has_doppler = o.has_doppler();
     s.pseudorange_rate_mps = o.pseudorange_rate_mps();
     if (s.has_doppler && !std::isfinite(s.pseudorange_rate_mps)) return where + "pseudorange_rate_mps is not finite";
     s.cn0_dbhz = o.cn0_dbhz();
     s.r_sat_ecef_m = nav::Vec3(o.sat_position_ecef_m()[0], o.sat_position_ecef_m()[1], o.sat_position_ecef_m()[2]);
-    if (!s.r_sat_ecef_m.allFinite() || s.r_sat_ecef_m.norm() < 1.0e7) return where + "sat_position_ecef_m is not a satellite position";
-    s.v_sat_ecef_mps = nav::Vec3(o.sat_velocity_ecef_mps()[0], o.sat_velocity_ecef_mps()[1], o.sat_velocity_ecef_mps()[2]);
+    if (!s.r_sat_ecef_m.allFinite() || s.r_sat_ecef_m.norm() < 1.0e7)
+      return where + "sat_position_ecef_m is not a satellite position";
+    s.v_sat_ecef_mps =
+        nav::Vec3(o.sat_velocity_ecef_mps()[0], o.sat_velocity_ecef_mps()[1], o.sat_velocity_ecef_mps()[2]);
     s.sat_clock_m = o.sat_clock_m();
     s.elevation_rad = o.elevation_rad();
     s.extra_delay_m = o.atmosphere_delay_m();

@@ -129,8 +129,8 @@ fdds::DataWriter* Participant::writer(const std::string& topic_name, const std::
 
 fdds::DataReader* Participant::reader(const std::string& topic_name, const std::string& type_name,
                                       const std::string& qos_profile, fdds::DataReaderListener* listener) {
-  fdds::DataReader* r = subscriber_->create_datareader_with_profile(topic(topic_name, type_name), qos_profile,
-                                                                     listener);
+  fdds::DataReader* r =
+      subscriber_->create_datareader_with_profile(topic(topic_name, type_name), qos_profile, listener);
   if (r == nullptr) throw DdsError("cannot create a reader on " + topic_name + " with the QoS profile " + qos_profile);
   return r;
 }

@@ -26,8 +26,8 @@ void write_csv(std::ostream& out, const std::vector<Track>& tracks) {
   for (const Track& t : tracks) {
     const std::string id = csv_field(t.device_id);
     for (const TrackPoint& p : t.points) {
-      out << id << ',' << p.gps_week << text::format(",%.3f,", p.tow_s)
-          << iso8601(gps_to_utc(p.gps_week, p.tow_s, 3)) << ',' << p.step_index << ',' << mode_name(p.mode)
+      out << id << ',' << p.gps_week << text::format(",%.3f,", p.tow_s) << iso8601(gps_to_utc(p.gps_week, p.tow_s, 3))
+          << ',' << p.step_index << ',' << mode_name(p.mode)
           << text::format(",%.9f,%.9f,%.3f", p.latitude_deg, p.longitude_deg, p.height_m)
           << text::format(",%.4f,%.4f,%.4f,%.4f", p.north_m, p.east_m, p.velocity_north_mps, p.velocity_east_mps)
           << text::format(",%.4f,%.4f", p.heading_rad * kRadToDeg, p.step_length_m)

@@ -40,8 +40,7 @@ void write_geojson(std::ostream& out, const std::vector<Track>& tracks) {
     }
     const ModeCounts m = count_modes(t);
     const auto utc = [](const TrackPoint& p) { return "\"" + iso8601(gps_to_utc(p.gps_week, p.tow_s, 3)) + "\""; };
-    out << ", \"properties\": {\"device_id\": " << text::json_string(t.device_id)
-        << ", \"poses\": " << t.points.size()
+    out << ", \"properties\": {\"device_id\": " << text::json_string(t.device_id) << ", \"poses\": " << t.points.size()
         << ", \"modes\": {\"initializing\": " << m.initializing << ", \"tightly_coupled\": " << m.tightly_coupled
         << ", \"dead_reckoning\": " << m.dead_reckoning << "}"
         << ", \"start_time\": " << utc(t.points.front()) << ", \"end_time\": " << utc(t.points.back())

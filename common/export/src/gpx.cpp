@@ -23,12 +23,11 @@ void write_gpx(std::ostream& out, const std::vector<Track>& tracks) {
     out << "  <trk>\n    <name>" << text::xml_escape(t.device_id) << "</name>\n    <trkseg>\n";
     for (const TrackPoint& p : t.points) {
       out << text::format("      <trkpt lat=\"%.9f\" lon=\"%.9f\">\n", p.latitude_deg, p.longitude_deg)
-          << text::format("        <ele>%.3f</ele>\n", p.height_m)
-          << "        <time>" << iso8601(gps_to_utc(p.gps_week, p.tow_s, 3)) << "</time>\n"
-          << text::format("        <sat>%u</sat>\n", p.satellites_used)
-          << "        <extensions>\n          <wns:pose>"
-          << text::format("<wns:step>%llu</wns:step>", static_cast<unsigned long long>(p.step_index))
-          << "<wns:mode>" << mode_name(p.mode) << "</wns:mode>"
+          << text::format("        <ele>%.3f</ele>\n", p.height_m) << "        <time>"
+          << iso8601(gps_to_utc(p.gps_week, p.tow_s, 3)) << "</time>\n"
+          << text::format("        <sat>%u</sat>\n", p.satellites_used) << "        <extensions>\n          <wns:pose>"
+          << text::format("<wns:step>%llu</wns:step>", static_cast<unsigned long long>(p.step_index)) << "<wns:mode>"
+          << mode_name(p.mode) << "</wns:mode>"
           << text::format("<wns:sigma_north_m>%.4f</wns:sigma_north_m>", p.sigma_north_m())
           << text::format("<wns:sigma_east_m>%.4f</wns:sigma_east_m>", p.sigma_east_m())
           << text::format("<wns:cov_north_east_m2>%.6f</wns:cov_north_east_m2>", p.cov_ne_m2)

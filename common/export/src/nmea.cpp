@@ -40,8 +40,8 @@ std::string nmea_sentence(const std::string& body) { return "$" + body + text::f
 void write_nmea(std::ostream& out, const Track& track) {
   for (const TrackPoint& p : track.points) {
     const UtcTime u = gps_to_utc(p.gps_week, p.tow_s, 2);
-    const std::string hms = text::format("%02d%02d%02d.%02lld", u.hour, u.minute, u.second,
-                                         static_cast<long long>(u.fraction));
+    const std::string hms =
+        text::format("%02d%02d%02d.%02lld", u.hour, u.minute, u.second, static_cast<long long>(u.fraction));
     const std::string lat = angle(p.latitude_deg, 2, 'N', 'S');
     const std::string lon = angle(p.longitude_deg, 3, 'E', 'W');
     const int quality = p.mode == Mode::kTightlyCoupled ? 1 : p.mode == Mode::kDeadReckoning ? 6 : 0;
@@ -57,9 +57,9 @@ void write_nmea(std::ostream& out, const Track& track) {
     if (course_deg >= 359.995) course_deg = 0.0;  // would print as 360.00
     const char status = p.mode == Mode::kInitializing ? 'V' : 'A';
     const char mode = p.mode == Mode::kTightlyCoupled ? 'A' : p.mode == Mode::kDeadReckoning ? 'E' : 'N';
-    out << nmea_sentence(text::format("GPRMC,%s,%c,%s,%s,%.3f,%.2f,%02d%02d%02d,,,%c", hms.c_str(), status,
-                                      lat.c_str(), lon.c_str(), speed_mps * kMpsToKnots, course_deg, u.day, u.month,
-                                      u.year % 100, mode))
+    out << nmea_sentence(text::format("GPRMC,%s,%c,%s,%s,%.3f,%.2f,%02d%02d%02d,,,%c", hms.c_str(), status, lat.c_str(),
+                                      lon.c_str(), speed_mps * kMpsToKnots, course_deg, u.day, u.month, u.year % 100,
+                                      mode))
         << "\r\n";
   }
 }

@@ -11,7 +11,8 @@ namespace wns::exports::text {
 #if defined(__GNUC__)
 __attribute__((format(printf, 1, 2)))
 #endif
-inline std::string format(const char* fmt, ...) {
+inline std::string
+format(const char* fmt, ...) {
   char buf[256];
   va_list args;
   va_start(args, fmt);

@@ -17,7 +17,8 @@ const char* mode_name(Mode m) {
 
 std::vector<std::string> validate(const EngineOptions& o) {
   std::vector<std::string> errors = nav::validate(o.filter);
-  if (!(o.reorder_window_s >= 0.0 && o.reorder_window_s <= 60.0)) errors.push_back("reorder_window_s must lie in [0, 60]");
+  if (!(o.reorder_window_s >= 0.0 && o.reorder_window_s <= 60.0))
+    errors.push_back("reorder_window_s must lie in [0, 60]");
   if (o.reorder_capacity < 2) errors.push_back("reorder_capacity must be at least 2");
   if (!(o.dead_reckoning_after_s > 0.0)) errors.push_back("dead_reckoning_after_s must be > 0");
   if (o.max_wearers < 1) errors.push_back("max_wearers must be at least 1");
@@ -86,9 +87,7 @@ std::vector<Input> Wearer::inputs_after_checkpoint() const {
   return out;
 }
 
-void Wearer::warn_missing(bool steps, const std::string& why) {
-  (steps ? missing_steps_ : missing_epochs_) = why;
-}
+void Wearer::warn_missing(bool steps, const std::string& why) { (steps ? missing_steps_ : missing_epochs_) = why; }
 
 std::vector<Pose> Wearer::add_step(const nav::StepEvent& step) {
   missing_steps_.clear();
@@ -231,8 +230,8 @@ void Wearer::hold_for_start(const Input& in, std::vector<Pose>& out) {
     const nav::SppResult fix = nav::solve_spp(in.epoch, guess, clock_guess_m, spp);
     if (fix.ok) {
       const Fix f{in.t_s, fix.r_ecef_m, fix.clock_bias_m};
-      const auto at = std::upper_bound(h.fixes.begin(), h.fixes.end(), f,
-                                       [](const Fix& a, const Fix& b) { return a.t_s < b.t_s; });
+      const auto at =
+          std::upper_bound(h.fixes.begin(), h.fixes.end(), f, [](const Fix& a, const Fix& b) { return a.t_s < b.t_s; });
       h.fixes.insert(at, f);
     }
   }

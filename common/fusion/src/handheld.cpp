@@ -10,12 +10,12 @@ nav::FilterOptions handheld_filter_options() {
   o.discretization = nav::Discretization::kExactStep;
   o.epoch_timing = nav::EpochTiming::kInterpolateNextStep;
   o.multipath_states = true;
-  o.init_position_sigma_m = 3.0;                // the start point is a mean of single point fixes
+  o.init_position_sigma_m = 3.0;  // the start point is a mean of single point fixes
   o.init_velocity_sigma_mps = 0.1;
   o.init_heading_sigma_rad = 20.0 * kDegToRad;  // course from a few seconds of single point fixes
   o.init_step_length_sigma_m = 0.3;             // the Weinberg constant is not calibrated for the wearer
   o.init_gyro_bias_sigma_radps = 0.5 * kDegToRad;
-  o.init_clock_bias_sigma_m = 30.0;             // from the first fix
+  o.init_clock_bias_sigma_m = 30.0;  // from the first fix
   o.init_clock_drift_sigma_mps = 1.0;
   o.noise.heading_psd_rad2_per_s = std::pow(0.3 * kDegToRad, 2);  // body sway through the gyro, per s
   o.noise.gyro_bias_psd_rad2_per_s3 = std::pow(0.002 * kDegToRad, 2);

@@ -73,14 +73,18 @@ Columns map_columns(const std::vector<std::string>& names, std::string& missing)
   c.prr = find("PseudorangeRateMetersPerSecond");
   c.carrier_freq = find("CarrierFrequencyHz");  // optional: absent in v1.4 logs of this era
   c.constellation = find("ConstellationType");
-  const std::pair<const char*, int> required[] = {
-      {"TimeNanos", c.time_nanos},     {"TimeOffsetNanos", c.time_offset},
-      {"FullBiasNanos", c.full_bias},  {"BiasNanos", c.bias},
-      {"HardwareClockDiscontinuityCount", c.discontinuity},
-      {"Svid", c.svid},                {"State", c.state},
-      {"ReceivedSvTimeNanos", c.sv_time}, {"ReceivedSvTimeUncertaintyNanos", c.sv_time_unc},
-      {"Cn0DbHz", c.cn0},              {"PseudorangeRateMetersPerSecond", c.prr},
-      {"ConstellationType", c.constellation}};
+  const std::pair<const char*, int> required[] = {{"TimeNanos", c.time_nanos},
+                                                  {"TimeOffsetNanos", c.time_offset},
+                                                  {"FullBiasNanos", c.full_bias},
+                                                  {"BiasNanos", c.bias},
+                                                  {"HardwareClockDiscontinuityCount", c.discontinuity},
+                                                  {"Svid", c.svid},
+                                                  {"State", c.state},
+                                                  {"ReceivedSvTimeNanos", c.sv_time},
+                                                  {"ReceivedSvTimeUncertaintyNanos", c.sv_time_unc},
+                                                  {"Cn0DbHz", c.cn0},
+                                                  {"PseudorangeRateMetersPerSecond", c.prr},
+                                                  {"ConstellationType", c.constellation}};
   missing.clear();
   for (const auto& r : required) {
     if (r.second < 0) missing += (missing.empty() ? "" : ", ") + std::string(r.first);
@@ -174,14 +178,35 @@ struct OpenEpoch {
 
 const std::vector<std::string>& android_raw_v14_columns() {
   // GnssLogger 1.4 (the "# Raw," header of the 2016 demo logs of gps-measurement-tools).
-  static const std::vector<std::string> k = {
-      "Raw", "ElapsedRealtimeMillis", "TimeNanos", "LeapSecond", "TimeUncertaintyNanos", "FullBiasNanos", "BiasNanos",
-      "BiasUncertaintyNanos", "DriftNanosPerSecond", "DriftUncertaintyNanosPerSecond",
-      "HardwareClockDiscontinuityCount", "Svid", "TimeOffsetNanos", "State", "ReceivedSvTimeNanos",
-      "ReceivedSvTimeUncertaintyNanos", "Cn0DbHz", "PseudorangeRateMetersPerSecond",
-      "PseudorangeRateUncertaintyMetersPerSecond", "AccumulatedDeltaRangeState", "AccumulatedDeltaRangeMeters",
-      "AccumulatedDeltaRangeUncertaintyMeters", "CarrierFrequencyHz", "CarrierCycles", "CarrierPhase",
-      "CarrierPhaseUncertainty", "MultipathIndicator", "SnrInDb", "ConstellationType"};
+  static const std::vector<std::string> k = {"Raw",
+                                             "ElapsedRealtimeMillis",
+                                             "TimeNanos",
+                                             "LeapSecond",
+                                             "TimeUncertaintyNanos",
+                                             "FullBiasNanos",
+                                             "BiasNanos",
+                                             "BiasUncertaintyNanos",
+                                             "DriftNanosPerSecond",
+                                             "DriftUncertaintyNanosPerSecond",
+                                             "HardwareClockDiscontinuityCount",
+                                             "Svid",
+                                             "TimeOffsetNanos",
+                                             "State",
+                                             "ReceivedSvTimeNanos",
+                                             "ReceivedSvTimeUncertaintyNanos",
+                                             "Cn0DbHz",
+                                             "PseudorangeRateMetersPerSecond",
+                                             "PseudorangeRateUncertaintyMetersPerSecond",
+                                             "AccumulatedDeltaRangeState",
+                                             "AccumulatedDeltaRangeMeters",
+                                             "AccumulatedDeltaRangeUncertaintyMeters",
+                                             "CarrierFrequencyHz",
+                                             "CarrierCycles",
+                                             "CarrierPhase",
+                                             "CarrierPhaseUncertainty",
+                                             "MultipathIndicator",
+                                             "SnrInDb",
+                                             "ConstellationType"};
   return k;
 }
 
@@ -222,8 +247,8 @@ AndroidLog parse_android_log(std::istream& in, const std::string& name, const An
 
   auto error = [&](long line, const std::string& msg) { log.errors.push_back(ParseError{name, line, msg}); };
 
-  bool have_header = false;   // a "# Raw," header has been read
-  bool header_ok = false;     // ... and it has every required column
+  bool have_header = false;  // a "# Raw," header has been read
+  bool header_ok = false;    // ... and it has every required column
   Columns cols;
   std::string missing;
   OpenEpoch cur;

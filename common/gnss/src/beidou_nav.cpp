@@ -9,19 +9,21 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kPi = 3.1415926535898;  // BDS-SIS-ICD-B1I-3.0 5.2.4.10: semicircles to rad
+constexpr double kPi = 3.1415926535898;     // BDS-SIS-ICD-B1I-3.0 5.2.4.10: semicircles to rad
 constexpr std::uint32_t kPreamble = 0x712;  // 11100010010 (5.2.3)
 constexpr std::uint32_t kGenerator = 0x13;  // g(X) = X^4 + X + 1 (5.1.3)
 constexpr std::size_t kWords = 10;
-constexpr int kBdtWeekModulus = 8192;       // 13-bit WN
-constexpr double kD1SubframeStep_s = 6.0;   // 5.2.2: one D1 subframe every 6 s
-constexpr double kD2FrameStep_s = 3.0;      // 5.3.1: one D2 frame (one page of subframe 1) every 3 s
+constexpr int kBdtWeekModulus = 8192;      // 13-bit WN
+constexpr double kD1SubframeStep_s = 6.0;  // 5.2.2: one D1 subframe every 6 s
+constexpr double kD2FrameStep_s = 3.0;     // 5.3.1: one D2 frame (one page of subframe 1) every 3 s
 
 std::string sat_name(int prn) { return "BeiDou C" + std::string(prn < 10 ? "0" : "") + std::to_string(prn); }
 
 // Field of a subframe's information bits, and a field split over two
 // subframes or pages (hi_n MSBs, then lo_n LSBs).
-std::uint64_t field(const BdsSubframe& sf, int first, int n) { return nav_field(sf.info.data(), sf.info.size(), first, n); }
+std::uint64_t field(const BdsSubframe& sf, int first, int n) {
+  return nav_field(sf.info.data(), sf.info.size(), first, n);
+}
 double sfield(const BdsSubframe& sf, int first, int n, int scale_exp) {
   return std::ldexp(static_cast<double>(nav_sign_extend(field(sf, first, n), n)), scale_exp);
 }
@@ -46,8 +48,8 @@ void append_bits(BdsSubframe& sf, int& at, std::uint32_t v, int n) {
 }  // namespace
 
 void place_bdt_times(Ephemeris& e, int bdt_week_broadcast, double sow_s, double toc_s, int reference_week) {
-  const int bdt_week = resolve_week(bdt_week_broadcast, kBdtWeekModulus,
-                                    reference_week > 0 ? reference_week - kBdtWeekOffset : 0);
+  const int bdt_week =
+      resolve_week(bdt_week_broadcast, kBdtWeekModulus, reference_week > 0 ? reference_week - kBdtWeekOffset : 0);
   const GpsTime tx_bdt{bdt_week, sow_s};
   const GpsTime toe_bdt = within_half_week_of(GpsTime{bdt_week, e.toe_sow_s}, tx_bdt);
   const GpsTime toc_bdt = within_half_week_of(GpsTime{bdt_week, toc_s}, tx_bdt);
@@ -256,7 +258,8 @@ std::optional<Ephemeris> bcnav1_ephemeris(int prn, const std::vector<std::uint32
   e.crc_m = nav_signed(w, 398, 24, -8);
   e.cus_rad = nav_signed(w, 422, 21, -30);
   e.cuc_rad = nav_signed(w, 443, 21, -30);
-  // Clock: toc 11 (300 s), a0 25 (2^-34 s), a1 22 (2^-50), a2 11 (2^-66); TGD_B2ap, ISC_B1Cd, TGD_B1Cp 12 bits, 2^-34 s.
+  // Clock: toc 11 (300 s), a0 25 (2^-34 s), a1 22 (2^-50), a2 11 (2^-66); TGD_B2ap, ISC_B1Cd, TGD_B1Cp 12 bits, 2^-34
+  // s.
   const double toc_s = static_cast<double>(raw(464, 11)) * 300.0;
   e.af0_s = nav_signed(w, 475, 25, -34);
   e.af1_sps = nav_signed(w, 500, 22, -50);
@@ -276,7 +279,8 @@ std::optional<Ephemeris> BdsAssembler::add(const BdsSubframe& sf, std::string& e
   if (!sf.d2 && sf.frame_id == 1) {
     // 5.2.4.7: Klobuchar alpha 2^-30, 2^-27, 2^-24, 2^-24 s/semicircle^n; beta 2^11, 2^14, 2^16, 2^16 s/semicircle^n.
     klobuchar_.valid = true;
-    klobuchar_.alpha = {sfield(sf, 98, 8, -30), sfield(sf, 106, 8, -27), sfield(sf, 114, 8, -24), sfield(sf, 122, 8, -24)};
+    klobuchar_.alpha = {sfield(sf, 98, 8, -30), sfield(sf, 106, 8, -27), sfield(sf, 114, 8, -24),
+                        sfield(sf, 122, 8, -24)};
     klobuchar_.beta = {sfield(sf, 130, 8, 11), sfield(sf, 138, 8, 14), sfield(sf, 146, 8, 16), sfield(sf, 154, 8, 16)};
   }
   Pending& p = pending_[sf.prn];

@@ -8,9 +8,9 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kPi = 3.1415926535898;        // IS-GPS-200 30.3.3.1.3: semicircles to rad
+constexpr double kPi = 3.1415926535898;  // IS-GPS-200 30.3.3.1.3: semicircles to rad
 constexpr std::size_t kWords = 10;
-constexpr int kCrcCoveredBits = 276;           // 30.3.5: bits 1-276, parity 277-300
+constexpr int kCrcCoveredBits = 276;  // 30.3.5: bits 1-276, parity 277-300
 constexpr std::uint64_t kPreamble = 0x8B;
 constexpr double kAref_m = 26559710.0;         // 30.3.3.1.3
 constexpr double kOmegaDotRef_scps = -2.6e-9;  // semicircles/s, 30.3.3.1.3
@@ -20,8 +20,12 @@ constexpr std::int64_t kNotAvailable = -4096;  // 13-bit TGD/ISC 1000000000000b:
 std::string sat_name(int prn) { return "GPS CNAV G" + std::string(prn < 10 ? "0" : "") + std::to_string(prn); }
 
 // ICD bit numbers (1-based) to offsets in the message.
-double u(const CnavMessage& m, int icd_bit, int n, int scale_exp) { return nav_unsigned(m.bits, icd_bit - 1, n, scale_exp); }
-double s(const CnavMessage& m, int icd_bit, int n, int scale_exp) { return nav_signed(m.bits, icd_bit - 1, n, scale_exp); }
+double u(const CnavMessage& m, int icd_bit, int n, int scale_exp) {
+  return nav_unsigned(m.bits, icd_bit - 1, n, scale_exp);
+}
+double s(const CnavMessage& m, int icd_bit, int n, int scale_exp) {
+  return nav_signed(m.bits, icd_bit - 1, n, scale_exp);
+}
 std::uint64_t raw(const CnavMessage& m, int icd_bit, int n) {
   return nav_field(m.bits.data(), m.bits.size(), icd_bit - 1, n);
 }

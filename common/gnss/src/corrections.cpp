@@ -34,12 +34,12 @@ double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic&
   const double phi_u = user.lat_rad / kPi;
   const double lambda_u = user.lon_rad / kPi;
   const double psi = klobuchar_earth_angle_sc(elevation_rad);  // Earth-centred angle
-  double phi_i = phi_u + psi * std::cos(azimuth_rad);  // sub-ionospheric latitude
+  double phi_i = phi_u + psi * std::cos(azimuth_rad);          // sub-ionospheric latitude
   if (phi_i > 0.416) phi_i = 0.416;
   if (phi_i < -0.416) phi_i = -0.416;
   const double lambda_i = lambda_u + psi * std::sin(azimuth_rad) / std::cos(phi_i * kPi);
   const double phi_m = phi_i + 0.064 * std::cos((lambda_i - 1.617) * kPi);  // geomagnetic latitude
-  double t = 4.32e4 * lambda_i + gps_tow_s;  // local time
+  double t = 4.32e4 * lambda_i + gps_tow_s;                                 // local time
   t = std::fmod(t, 86400.0);
   if (t < 0.0) t += 86400.0;
   const double f = klobuchar_obliquity(elevation_rad);
@@ -52,8 +52,7 @@ double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic&
   if (amp < 0.0) amp = 0.0;
   if (per < 72000.0) per = 72000.0;
   const double x = 2.0 * kPi * (t - 50400.0) / per;  // phase, rad
-  const double t_iono =
-      std::abs(x) < 1.57 ? f * (5e-9 + amp * (1.0 - x * x / 2.0 + x * x * x * x / 24.0)) : f * 5e-9;
+  const double t_iono = std::abs(x) < 1.57 ? f * (5e-9 + amp * (1.0 - x * x / 2.0 + x * x * x * x / 24.0)) : f * 5e-9;
   return kC_mps * t_iono;
 }
 
@@ -87,12 +86,13 @@ double troposphere_delay_m(const wns::nav::Geodetic& user, double elevation_rad)
   return (z.hydrostatic_m + z.wet_m) * tropo_mapping(elevation_rad);
 }
 
-double pseudorange_variance_m2(const WeightModel& w, char system, double elevation_rad, double cn0_dbhz,
-                               double ura_m, double iono_m, double tropo_mapping_value) {
+double pseudorange_variance_m2(const WeightModel& w, char system, double elevation_rad, double cn0_dbhz, double ura_m,
+                               double iono_m, double tropo_mapping_value) {
   const double s = std::sin(elevation_rad);
   const double a2 = w.code_sigma_zenith_m * w.code_sigma_zenith_m;
   double var = a2 + a2 / (s * s);
-  if (cn0_dbhz > 0.0 && cn0_dbhz < w.cn0_reference_dbhz) var *= std::pow(10.0, (w.cn0_reference_dbhz - cn0_dbhz) / 10.0);
+  if (cn0_dbhz > 0.0 && cn0_dbhz < w.cn0_reference_dbhz)
+    var *= std::pow(10.0, (w.cn0_reference_dbhz - cn0_dbhz) / 10.0);
   const double f = system == 'E' ? w.system_factor_gal : system == 'C' ? w.system_factor_bds : 1.0;
   var *= f * f;
   var += ura_m * ura_m;

@@ -18,7 +18,7 @@ SystemConstants constants_of(char system) {
   switch (system) {
     case 'E': return {3.986004418e14, 7.2921151467e-5, -4.442807309e-10};  // Galileo OS SIS ICD 5.1.1
     case 'C': return {3.986004418e14, 7.2921150e-5, -4.442807309e-10};     // BeiDou ICD (CGCS2000)
-    default: return {3.986005e14, 7.2921151467e-5, -4.442807633e-10};       // IS-GPS-200 20.3.3.4.3
+    default: return {3.986005e14, 7.2921151467e-5, -4.442807633e-10};      // IS-GPS-200 20.3.3.4.3
   }
 }
 
@@ -46,21 +46,21 @@ struct OrbitPoint {
 // Table 7-11) add A_k = A0 + Adot tk and n_A = n0 + Delta n0 + 1/2 Delta n0 dot tk.
 OrbitPoint orbit_position(const Ephemeris& eph, const GpsTime& t) {
   const SystemConstants k = constants_of(eph.system);
-  const double a0 = eph.sqrt_a_sqrtm * eph.sqrt_a_sqrtm;              // semi-major axis at toe
-  const double n0 = std::sqrt(k.mu_m3ps2 / (a0 * a0 * a0));           // computed mean motion
-  const double tk = seconds_between(t, eph.toe);                      // time from ephemeris epoch
-  const double a = a0 + eph.a_dot_mps * tk;                           // semi-major axis at t
+  const double a0 = eph.sqrt_a_sqrtm * eph.sqrt_a_sqrtm;                        // semi-major axis at toe
+  const double n0 = std::sqrt(k.mu_m3ps2 / (a0 * a0 * a0));                     // computed mean motion
+  const double tk = seconds_between(t, eph.toe);                                // time from ephemeris epoch
+  const double a = a0 + eph.a_dot_mps * tk;                                     // semi-major axis at t
   const double n = n0 + eph.delta_n_radps + 0.5 * eph.delta_n_dot_radps2 * tk;  // corrected mean motion
-  const double mk = eph.m0_rad + n * tk;                              // mean anomaly
+  const double mk = eph.m0_rad + n * tk;                                        // mean anomaly
   const double ek = eccentric_anomaly(mk, eph.e);
   const double vk = std::atan2(std::sqrt(1.0 - eph.e * eph.e) * std::sin(ek), std::cos(ek) - eph.e);  // true anomaly
-  const double phik = vk + eph.omega_rad;                             // argument of latitude
+  const double phik = vk + eph.omega_rad;  // argument of latitude
   const double s2 = std::sin(2.0 * phik);
   const double c2 = std::cos(2.0 * phik);
-  const double uk = phik + eph.cus_rad * s2 + eph.cuc_rad * c2;       // corrected argument of latitude
-  const double rk = a * (1.0 - eph.e * std::cos(ek)) + eph.crs_m * s2 + eph.crc_m * c2;  // corrected radius
+  const double uk = phik + eph.cus_rad * s2 + eph.cuc_rad * c2;  // corrected argument of latitude
+  const double rk = a * (1.0 - eph.e * std::cos(ek)) + eph.crs_m * s2 + eph.crc_m * c2;      // corrected radius
   const double ik = eph.i0_rad + eph.idot_radps * tk + eph.cis_rad * s2 + eph.cic_rad * c2;  // corrected inclination
-  const double xp = rk * std::cos(uk);                                // position in the orbital plane
+  const double xp = rk * std::cos(uk);  // position in the orbital plane
   const double yp = rk * std::sin(uk);
   const double toe_s = eph.toe_sow_s;
   OrbitPoint out;
@@ -120,14 +120,15 @@ SatelliteState state_at_transmission(const Ephemeris& eph, const GpsTime& t_rx, 
 }
 
 const char* broadcast_record_problem(const Ephemeris& eph) {
-  const double values[] = {eph.af0_s, eph.af1_sps, eph.af2_sps2, eph.crs_m, eph.delta_n_radps, eph.m0_rad,
-                           eph.cuc_rad, eph.cus_rad, eph.cic_rad, eph.omega0_rad, eph.cis_rad, eph.i0_rad,
-                           eph.crc_m, eph.omega_rad, eph.omega_dot_radps, eph.idot_radps, eph.tgd_s, eph.tgd2_s,
-                           eph.a_dot_mps, eph.delta_n_dot_radps2};
+  const double values[] = {eph.af0_s,      eph.af1_sps, eph.af2_sps2, eph.crs_m,     eph.delta_n_radps,
+                           eph.m0_rad,     eph.cuc_rad, eph.cus_rad,  eph.cic_rad,   eph.omega0_rad,
+                           eph.cis_rad,    eph.i0_rad,  eph.crc_m,    eph.omega_rad, eph.omega_dot_radps,
+                           eph.idot_radps, eph.tgd_s,   eph.tgd2_s,   eph.a_dot_mps, eph.delta_n_dot_radps2};
   for (double v : values) {
     if (!std::isfinite(v)) return "a value is not finite";
   }
-  if (!(eph.sqrt_a_sqrtm >= 4000.0 && eph.sqrt_a_sqrtm <= 7000.0)) return "sqrt(A) is not that of a navigation satellite";
+  if (!(eph.sqrt_a_sqrtm >= 4000.0 && eph.sqrt_a_sqrtm <= 7000.0))
+    return "sqrt(A) is not that of a navigation satellite";
   if (!(eph.e >= 0.0 && eph.e < 0.5)) return "eccentricity is not that of a navigation satellite";
   if (!(eph.toe_sow_s >= 0.0 && eph.toe_sow_s < kSecondsPerWeek_s)) return "toe is not a time of week";
   if (!(eph.transmission_sow_s >= 0.0 && eph.transmission_sow_s < kSecondsPerWeek_s))
@@ -162,8 +163,9 @@ bool message_taken(const Ephemeris& e, const EphemerisSelection& options, bool p
 
 const Ephemeris* nearest_toe(const std::vector<Ephemeris>& ephemerides, char system, int prn, const GpsTime& t,
                              const EphemerisSelection& options, bool preferred_pass) {
-  const double max_age = system == 'E' ? options.max_age_gal_s : system == 'C' ? options.max_age_bds_s
-                                                                                  : options.max_age_gps_s;
+  const double max_age = system == 'E'   ? options.max_age_gal_s
+                         : system == 'C' ? options.max_age_bds_s
+                                         : options.max_age_gps_s;
   const Ephemeris* best = nullptr;
   double best_age = 0.0;
   for (const Ephemeris& e : ephemerides) {
@@ -184,7 +186,8 @@ const Ephemeris* nearest_toe(const std::vector<Ephemeris>& ephemerides, char sys
 const Ephemeris* select_ephemeris(const std::vector<Ephemeris>& ephemerides, char system, int prn, const GpsTime& t,
                                   const EphemerisSelection& options) {
   const Ephemeris* best = nearest_toe(ephemerides, system, prn, t, options, true);
-  if (!best && system == 'E' && options.galileo_other_message) best = nearest_toe(ephemerides, system, prn, t, options, false);
+  if (!best && system == 'E' && options.galileo_other_message)
+    best = nearest_toe(ephemerides, system, prn, t, options, false);
   return best;
 }
 

@@ -10,9 +10,9 @@ namespace {
 
 constexpr double kPi = 3.1415926535898;  // OS SIS ICD 5.1.1: semicircles to rad
 constexpr std::size_t kWords = 8;
-constexpr int kCrcCoveredBits = 214;     // page type 6 + data 208 (4.2.2.1)
-constexpr int kGstWeekOffset = 1024;     // GST week 0 = GPS week 1024 (5.1.2)
-constexpr int kGstWeekModulus = 4096;    // 12-bit WN
+constexpr int kCrcCoveredBits = 214;   // page type 6 + data 208 (4.2.2.1)
+constexpr int kGstWeekOffset = 1024;   // GST week 0 = GPS week 1024 (5.1.2)
+constexpr int kGstWeekModulus = 4096;  // 12-bit WN
 
 std::string sat_name(int prn) { return "Galileo F/NAV E" + std::string(prn < 10 ? "0" : "") + std::to_string(prn); }
 
@@ -76,7 +76,8 @@ Ephemeris fnav_ephemeris(const FnavPage& p1, const FnavPage& p2, const FnavPage&
   e.transmission_sow_s = raw(p1, 167, 20);
   const int e5a_dvs = raw(p1, 187, 1);
   e.health = (e5a_dvs << 3) | (e5a_hs << 4);  // RINEX 3.04 Table A8
-  // Page type 2: IODnav 10 (6), M0 32 (16), Omega dot 24 (48), e 32 (72), sqrt(A) 32 (104), Omega0 32 (136), IDOT 14 (168).
+  // Page type 2: IODnav 10 (6), M0 32 (16), Omega dot 24 (48), e 32 (72), sqrt(A) 32 (104), Omega0 32 (136), IDOT 14
+  // (168).
   e.m0_rad = s(p2, 16, 32, -31) * kPi;
   e.omega_dot_radps = s(p2, 48, 24, -43) * kPi;
   e.e = u(p2, 72, 32, -33);

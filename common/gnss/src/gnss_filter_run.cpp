@@ -45,8 +45,8 @@ bool GnssFilterRunner::start(const ObsEpoch& epoch, const CandidateSet& cs) {
   if (!r.ok || (!r.chi2_passed && r.chi2_threshold > 0.0)) return false;
   // The single point covariance of the clocks is the sigma of the first one.
   const double bias_sigma = std::sqrt(std::max(r.covariance(3, 3), 1.0));
-  filter_.start(continuous_s(epoch.time), r.r_ecef_m, r.covariance.block<3, 3>(0, 0), r.clock_systems,
-                r.clock_bias_m, bias_sigma);
+  filter_.start(continuous_s(epoch.time), r.r_ecef_m, r.covariance.block<3, 3>(0, 0), r.clock_systems, r.clock_bias_m,
+                bias_sigma);
   guess_ = r.r_ecef_m;
   ++summary_.starts;
   record(epoch.time, r.satellites_used, true);
@@ -58,8 +58,7 @@ void GnssFilterRunner::record(const GpsTime& t, int used, bool started_here) {
   s.time = t;
   s.r_ecef_m = filter_.position_ecef_m();
   s.v_ecef_mps = filter_.velocity_ecef_mps();
-  const Eigen::Matrix3d ned =
-      wns::nav::LocalFrame::ned_from_ecef_rotation(wns::nav::geodetic_from_ecef(s.r_ecef_m));
+  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(wns::nav::geodetic_from_ecef(s.r_ecef_m));
   s.covariance_ned_m2 = ned * filter_.position_covariance_ecef_m2() * ned.transpose();
   s.satellites_used = used;
   s.started_here = started_here;
@@ -116,8 +115,9 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
     if (!start(epoch, cs)) ++summary_.no_solution;
     return;
   }
-  const wns::nav::GnssOnlyReport rep = single_frequency(cs) ? single_frequency_update(epoch, cs)
-                                                              : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs));
+  const wns::nav::GnssOnlyReport rep = single_frequency(cs)
+                                           ? single_frequency_update(epoch, cs)
+                                           : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs));
   summary_.pseudoranges_rejected += rep.pseudoranges_rejected;
   summary_.rates_used += rep.rates_used;
   if (rep.clock_jump) ++summary_.clock_jumps;

@@ -36,9 +36,9 @@ const long kGpsEpochDays = days_from_civil(1980, 1, 6);
 struct LeapDate {
   int year, month;
 };
-constexpr LeapDate kLeapDates[] = {
-    {1981, 7}, {1982, 7}, {1983, 7}, {1985, 7}, {1988, 1}, {1990, 1}, {1991, 1}, {1992, 7}, {1993, 7},
-    {1994, 7}, {1996, 1}, {1997, 7}, {1999, 1}, {2006, 1}, {2009, 1}, {2012, 7}, {2015, 7}, {2017, 1}};
+constexpr LeapDate kLeapDates[] = {{1981, 7}, {1982, 7}, {1983, 7}, {1985, 7}, {1988, 1}, {1990, 1},
+                                   {1991, 1}, {1992, 7}, {1993, 7}, {1994, 7}, {1996, 1}, {1997, 7},
+                                   {1999, 1}, {2006, 1}, {2009, 1}, {2012, 7}, {2015, 7}, {2017, 1}};
 
 // Unix time of 00:00:00 UTC on the first day of the leap date's month.
 double unix_at(const LeapDate& d) { return static_cast<double>(days_from_civil(d.year, d.month, 1)) * 86400.0; }

@@ -27,9 +27,7 @@ double gps_group_delay_s(const Ephemeris& eph, Band band, char attribute, Band l
   return is_l1 ? eph.tgd_s : gamma_of(l1, band) * eph.tgd_s;
 }
 
-bool galileo_fnav_clock(const Ephemeris& eph) {
-  return (eph.data_sources & 0x2) != 0 && (eph.data_sources & 0x5) == 0;
-}
+bool galileo_fnav_clock(const Ephemeris& eph) { return (eph.data_sources & 0x2) != 0 && (eph.data_sources & 0x5) == 0; }
 
 double galileo_group_delay_s(const Ephemeris& eph, Band band) {
   const bool fnav = galileo_fnav_clock(eph);

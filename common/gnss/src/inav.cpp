@@ -6,14 +6,14 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kPi = 3.1415926535898;    // OS SIS ICD 5.1.1: pi as the ICD gives it (semicircles to rad)
-constexpr int kGstWeekOffset = 1024;       // GST week 0 starts at GPS week 1024 (22 Aug 1999), OS SIS ICD 5.1.2
-constexpr int kGstWeekModulus = 4096;      // 12-bit GST WN
-constexpr std::size_t kPageWords = 8;      // u-blox RXM-SFRBX for Galileo I/NAV (F9 interface description)
-constexpr int kPartBits = 128;             // one page part: 120 bits + 8 bits of padding
-constexpr int kEvenCrcBits = 114;          // even part bits covered by the CRC (even/odd, page type, 112 data)
-constexpr int kOddCrcBits = 82;            // odd part bits covered by the CRC (even/odd, page type, 16 data, 64 reserved 1)
-constexpr int kOddCrcStart = 82;           // CRC position in the odd part (4.3.2.1: after reserved 1)
+constexpr double kPi = 3.1415926535898;  // OS SIS ICD 5.1.1: pi as the ICD gives it (semicircles to rad)
+constexpr int kGstWeekOffset = 1024;     // GST week 0 starts at GPS week 1024 (22 Aug 1999), OS SIS ICD 5.1.2
+constexpr int kGstWeekModulus = 4096;    // 12-bit GST WN
+constexpr std::size_t kPageWords = 8;    // u-blox RXM-SFRBX for Galileo I/NAV (F9 interface description)
+constexpr int kPartBits = 128;           // one page part: 120 bits + 8 bits of padding
+constexpr int kEvenCrcBits = 114;        // even part bits covered by the CRC (even/odd, page type, 112 data)
+constexpr int kOddCrcBits = 82;   // odd part bits covered by the CRC (even/odd, page type, 16 data, 64 reserved 1)
+constexpr int kOddCrcStart = 82;  // CRC position in the odd part (4.3.2.1: after reserved 1)
 
 // Bit k (0-based, MSB of word 0 first) of the 256-bit page.
 int page_bit(const std::vector<std::uint32_t>& w, int k) {

@@ -32,8 +32,8 @@ DualFrequencyIonosphere::DualFrequencyIonosphere(const ObsFile& obs, const std::
       if (s.system != 'G' && !(s.system == 'E' && options_.galileo_e5a)) continue;
       const bool gps = s.system == 'G';
       const ObsValue* p1 = gps ? select_observation(s, {"C1C"}) : select_observation(s, {"C1C", "C1X", "C1B"});
-      const ObsValue* p2 =
-          gps ? select_observation(s, {"C2L", "C2S", "C2X"}) : select_observation(s, {"C5Q", "C5X", "C5I"});
+      const ObsValue* p2 = gps ? select_observation(s, {"C2L", "C2S", "C2X"})
+                               : select_observation(s, {"C5Q", "C5X", "C5I"});
       if (!p1 || !p2 || p1->value <= 0.0 || p2->value <= 0.0) continue;
       const Ephemeris* eph = select_ephemeris(ephemerides, s.system, s.prn, e.time);
       if (!eph) continue;

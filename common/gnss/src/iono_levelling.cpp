@@ -32,7 +32,7 @@ void IonosphereLevelling::apply(CandidateSet& cs) {
     const SignalMeasurement& b = c.other_signals.front();
     const double dk = k_of(b.frequency_hz) - k_of(a.frequency_hz);
     const double gp = (b.pseudorange_m + b.sat_clock_m) - (a.pseudorange_m + a.sat_clock_m);  // (L1)
-    const double gl = a.phase_m - b.phase_m;                                                   // (L2)
+    const double gl = a.phase_m - b.phase_m;                                                  // (L2)
     auto it = arcs_.find(key);
     if (it != arcs_.end()) {
       const Arc& arc = it->second;

@@ -19,12 +19,12 @@ constexpr std::uint32_t mask_of(std::initializer_list<int> bits) {
 
 // IS-GPS-200 Table 20-XIV: the data bits of each parity equation.
 constexpr std::uint32_t kParityMasks[6] = {
-    mask_of({1, 2, 3, 5, 6, 10, 11, 12, 13, 14, 17, 18, 20, 23}),          // D25 (with D29*)
-    mask_of({2, 3, 4, 6, 7, 11, 12, 13, 14, 15, 18, 19, 21, 24}),          // D26 (with D30*)
-    mask_of({1, 3, 4, 5, 7, 8, 12, 13, 14, 15, 16, 19, 20, 22}),           // D27 (with D29*)
-    mask_of({2, 4, 5, 6, 8, 9, 13, 14, 15, 16, 17, 20, 21, 23}),           // D28 (with D30*)
-    mask_of({1, 3, 5, 6, 7, 9, 10, 14, 15, 16, 17, 18, 21, 22, 24}),       // D29 (with D30*)
-    mask_of({3, 5, 6, 8, 9, 10, 11, 13, 15, 19, 22, 23, 24}),              // D30 (with D29*)
+    mask_of({1, 2, 3, 5, 6, 10, 11, 12, 13, 14, 17, 18, 20, 23}),     // D25 (with D29*)
+    mask_of({2, 3, 4, 6, 7, 11, 12, 13, 14, 15, 18, 19, 21, 24}),     // D26 (with D30*)
+    mask_of({1, 3, 4, 5, 7, 8, 12, 13, 14, 15, 16, 19, 20, 22}),      // D27 (with D29*)
+    mask_of({2, 4, 5, 6, 8, 9, 13, 14, 15, 16, 17, 20, 21, 23}),      // D28 (with D30*)
+    mask_of({1, 3, 5, 6, 7, 9, 10, 14, 15, 16, 17, 18, 21, 22, 24}),  // D29 (with D30*)
+    mask_of({3, 5, 6, 8, 9, 10, 11, 13, 15, 19, 22, 23, 24}),         // D30 (with D29*)
 };
 constexpr bool kUsesD29Star[6] = {true, false, true, false, false, true};
 
@@ -101,7 +101,7 @@ std::optional<LnavSubframe> check_lnav_subframe(int prn, const std::array<std::u
 }
 
 double lnav_ura_m(int index) {
-  static const double kUra_m[16] = {2.4, 3.4, 4.85, 6.85, 9.65, 13.65, 24.0, 48.0,
+  static const double kUra_m[16] = {2.4,  3.4,   4.85,  6.85,  9.65,   13.65,  24.0,   48.0,
                                     96.0, 192.0, 384.0, 768.0, 1536.0, 3072.0, 6144.0, 6144.0};
   return (index >= 0 && index < 16) ? kUra_m[index] : 6144.0;
 }

@@ -31,8 +31,8 @@ CandidateSet corrected_for_spp(CandidateSet cs, const DualFrequencyIonosphere& d
   return cs;
 }
 
-void note_sources(const UbxLog& log, const NavFile& nav, const DualFrequencyIonosphere& dfi,
-                  const LogEpochOptions& o, LogEpochs& out) {
+void note_sources(const UbxLog& log, const NavFile& nav, const DualFrequencyIonosphere& dfi, const LogEpochOptions& o,
+                  LogEpochs& out) {
   std::set<char> with_eph;
   for (const Ephemeris& e : log.ephemerides) with_eph.insert(e.system);
   for (char s : o.systems) {
@@ -42,8 +42,7 @@ void note_sources(const UbxLog& log, const NavFile& nav, const DualFrequencyIono
   }
   if (out.dual_frequency_ionosphere) {
     out.notes.push_back("ionosphere: L1 delay from the code pairs GPS L1 C/A - L2C and Galileo E1 - E5a (" +
-                        std::to_string(dfi.samples()) +
-                        " samples, 60 s mean)" +
+                        std::to_string(dfi.samples()) + " samples, 60 s mean)" +
                         (nav.klobuchar_gps.valid ? "" : "; the log has no Klobuchar parameters"));
   } else if (nav.klobuchar_gps.valid) {
     out.notes.push_back("ionosphere: broadcast Klobuchar");

@@ -40,7 +40,8 @@ std::vector<PickedCode> pick_codes(const ObsSatellite& sat, const MeasurementOpt
       *it = PickedCode{&b, c.attribute, &v, pref};
     }
   }
-  std::sort(picked.begin(), picked.end(), [](const PickedCode& a, const PickedCode& b) { return a.band->rank < b.band->rank; });
+  std::sort(picked.begin(), picked.end(),
+            [](const PickedCode& a, const PickedCode& b) { return a.band->rank < b.band->rank; });
   return picked;
 }
 
@@ -61,8 +62,7 @@ bool plausible(const ObsValue& v, const ObsSatellite& sat, CandidateSet& out) {
   return false;
 }
 
-SignalMeasurement measurement_of(const ObsSatellite& sat, const PickedCode& p, const Ephemeris& eph,
-                                 double clock_s) {
+SignalMeasurement measurement_of(const ObsSatellite& sat, const PickedCode& p, const Ephemeris& eph, double clock_s) {
   SignalMeasurement m;
   m.band = p.band->band;
   m.code = p.code->code;
@@ -128,7 +128,8 @@ CandidateSet build_candidates(const ObsEpoch& epoch, const std::vector<Ephemeris
         ++out.unhealthy_signals;
         continue;
       }
-      if (options.max_frequencies == 0 || static_cast<int>(usable.size()) < options.max_frequencies) usable.push_back(p);
+      if (options.max_frequencies == 0 || static_cast<int>(usable.size()) < options.max_frequencies)
+        usable.push_back(p);
     }
     if (usable.empty()) {
       ++out.no_code;

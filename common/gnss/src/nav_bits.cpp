@@ -37,7 +37,8 @@ double nav_signed(const std::vector<std::uint32_t>& words, int first, int n, int
 bool nav_crc24q_ok(const std::vector<std::uint32_t>& words, int covered_bits) {
   if (covered_bits < 0 || static_cast<std::size_t>(covered_bits + 24) > 32 * words.size()) return false;
   std::vector<std::uint8_t> bits(static_cast<std::size_t>(covered_bits));
-  for (int k = 0; k < covered_bits; ++k) bits[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(nav_field(words.data(), words.size(), k, 1));
+  for (int k = 0; k < covered_bits; ++k)
+    bits[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(nav_field(words.data(), words.size(), k, 1));
   return crc24q(bits) == nav_field(words.data(), words.size(), covered_bits, 24);
 }
 

@@ -45,8 +45,8 @@ void write_pos_record(std::ostream& out, const PosRecord& r) {
   const Eigen::Matrix3d& c = r.covariance_ned_m2;  // N, E, D; RTKLIB's up = -down
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s %14.9f %14.9f %10.4f %3d %3d %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %6.2f %6.1f\n",
-                time_text(r.time).c_str(), g.lat_rad * wns::nav::kRadToDeg, g.lon_rad * wns::nav::kRadToDeg,
-                g.height_m, r.quality, r.satellites, std::sqrt(c(0, 0)), std::sqrt(c(1, 1)), std::sqrt(c(2, 2)),
+                time_text(r.time).c_str(), g.lat_rad * wns::nav::kRadToDeg, g.lon_rad * wns::nav::kRadToDeg, g.height_m,
+                r.quality, r.satellites, std::sqrt(c(0, 0)), std::sqrt(c(1, 1)), std::sqrt(c(2, 2)),
                 signed_sqrt(c(0, 1)), signed_sqrt(-c(1, 2)), signed_sqrt(-c(2, 0)), 0.0, 0.0);
   out << buf;
 }

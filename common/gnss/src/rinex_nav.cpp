@@ -14,8 +14,13 @@ std::string label_of(const std::string& line) { return trim_right(column(line, 6
 
 int record_lines(char system) {
   switch (system) {
-    case 'G': case 'E': case 'C': case 'J': case 'I': return 8;
-    case 'R': case 'S': return 4;
+    case 'G':
+    case 'E':
+    case 'C':
+    case 'J':
+    case 'I': return 8;
+    case 'R':
+    case 'S': return 4;
     default: return 0;
   }
 }
@@ -187,8 +192,8 @@ class Parser {
     for (int row = 1; row < n_lines; ++row) {
       std::string l;
       if (!next(l)) {
-        error(start, sat + ": file ends inside the record (" + std::to_string(row) + " of " +
-                         std::to_string(n_lines) + " lines); record dropped");
+        error(start, sat + ": file ends inside the record (" + std::to_string(row) + " of " + std::to_string(n_lines) +
+                         " lines); record dropped");
         return;
       }
       if (!is_blank(column(l, 0, cont0))) {
@@ -204,8 +209,8 @@ class Parser {
         const auto x = parse_real(f);
         if (!x) {
           if (ok) {
-            error(line_no_, sat + ": orbit field " + std::to_string(row) + "." + std::to_string(col + 1) +
-                                " is " + (is_blank(f) ? "blank" : "not a number ('" + f + "')") + "; record dropped");
+            error(line_no_, sat + ": orbit field " + std::to_string(row) + "." + std::to_string(col + 1) + " is " +
+                                (is_blank(f) ? "blank" : "not a number ('" + f + "')") + "; record dropped");
           }
           ok = false;
         } else {

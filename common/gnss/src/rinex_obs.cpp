@@ -327,7 +327,8 @@ class Parser {
       std::string list_line = line;
       bool ok = true;
       while (true) {
-        for (int k = 0; k < 12 && static_cast<int>(ids.size()) < e->count; ++k) ids.push_back(column(list_line, 32 + 3 * k, 3));
+        for (int k = 0; k < 12 && static_cast<int>(ids.size()) < e->count; ++k)
+          ids.push_back(column(list_line, 32 + 3 * k, 3));
         if (static_cast<int>(ids.size()) >= e->count) break;
         if (!next(list_line)) {
           ok = false;
@@ -370,7 +371,8 @@ class Parser {
           }
           if (e->flag == 6) slips.records.push_back(ol);
           for (int k = 0; k < 5 && li * 5 + k < nt; ++k) {
-            if (id_ok) add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column_view(ol, 16 * k, 16), line_no_);
+            if (id_ok)
+              add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column_view(ol, 16 * k, 16), line_no_);
           }
         }
         if (!complete) break;
@@ -403,7 +405,7 @@ class Parser {
       if (!e) {
         if (!resyncing) {
           error(line_no, line.empty() || line[0] != '>' ? "not an epoch record; skipping to the next '>'"
-                                                          : "bad epoch record; skipping to the next '>'");
+                                                        : "bad epoch record; skipping to the next '>'");
         }
         resyncing = true;
         continue;
@@ -452,7 +454,8 @@ class Parser {
         }
         const std::vector<std::string>& types = it->second;
         sat.values.reserve(types.size());
-        for (std::size_t k = 0; k < types.size(); ++k) add_field(sat, types[k], column_view(ol, 3 + 16 * k, 16), line_no_);
+        for (std::size_t k = 0; k < types.size(); ++k)
+          add_field(sat, types[k], column_view(ol, 3 + 16 * k, 16), line_no_);
         ep.satellites.push_back(std::move(sat));
       }
       if (!complete) {
@@ -509,7 +512,8 @@ ObsFile stream_rinex_obs(const std::string& path, const ObsEpochSink& sink) {
 
 ObsFile parse_rinex_obs(std::istream& in, const std::string& file_name) {
   std::vector<ObsEpoch> epochs;
-  ObsFile out = stream_rinex_obs(in, file_name, [&epochs](const ObsHeader&, ObsEpoch&& e) { epochs.push_back(std::move(e)); });
+  ObsFile out =
+      stream_rinex_obs(in, file_name, [&epochs](const ObsHeader&, ObsEpoch&& e) { epochs.push_back(std::move(e)); });
   out.epochs = std::move(epochs);
   return out;
 }

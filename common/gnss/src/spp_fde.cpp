@@ -62,8 +62,8 @@ double code_sigma_m(const Candidate& c, const SignalMeasurement& m, double el, c
 }  // namespace
 
 wns::nav::PathModel point_path_model(const Candidate& c, const CandidateSet& cs, const KlobucharParameters& klob,
-                               const SppFdeOptions& o, const wns::nav::Geodetic& user,
-                               const wns::nav::LookAngle& look) {
+                                     const SppFdeOptions& o, const wns::nav::Geodetic& user,
+                                     const wns::nav::LookAngle& look) {
   wns::nav::PathModel p;
   const std::size_t n = 1 + c.other_signals.size() + (c.has_levelled_iono ? 1 : 0);
   if (!look.located) {
@@ -87,7 +87,8 @@ wns::nav::PathModel point_path_model(const Candidate& c, const CandidateSet& cs,
     const PiercePointOffset d = klobuchar_pierce_offset(look.azimuth_rad, el);
     if (klob.valid) p.iono_ref_m = klobuchar_delay_m(klob, user, look.azimuth_rad, el, cs.time.tow_s);
     p.iono_shape << (klob.valid ? p.iono_ref_m : f), f * d.north_km, f * d.east_km;
-    p.iono_sigma_m = klob.valid ? o.iono_residual_fraction * p.iono_ref_m : o.iono_vertical_residual_without_model_m * f;
+    p.iono_sigma_m = klob.valid ? o.iono_residual_fraction * p.iono_ref_m
+                                : o.iono_vertical_residual_without_model_m * f;
   }
   const double ura = c.ephemeris ? c.ephemeris->accuracy_m : 0.0;
   const double tropo_sigma = o.weights.tropo_sigma_zenith_m * mapping;
@@ -138,8 +139,7 @@ std::string validate(const SppFdeOptions& o) {
   if (!(o.iono_gradient_sigma_m_per_km >= 0.0)) return "iono_gradient_sigma_m_per_km: must be >= 0";
   if (o.min_dual_frequency_for_gradients < 4) return "min_dual_frequency_for_gradients: must be >= 4";
   if (!(o.iono_vertical_sigma_without_model_m > 0.0)) return "iono_vertical_sigma_without_model_m: must be > 0";
-  if (!(o.iono_vertical_residual_without_model_m >= 0.0))
-    return "iono_vertical_residual_without_model_m: must be >= 0";
+  if (!(o.iono_vertical_residual_without_model_m >= 0.0)) return "iono_vertical_residual_without_model_m: must be >= 0";
   return wns::nav::validate(point_options(o));
 }
 

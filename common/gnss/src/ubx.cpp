@@ -188,8 +188,8 @@ bool decode_nav_pvt(const UbxFrame& f, NavPvt& out, std::string& error) {
   }
   out = NavPvt();
   out.itow_ms = read_le<std::uint32_t>(p, 0);
-  out.utc = CalendarTime{read_le<std::uint16_t>(p, 4), p[6], p[7], p[8], p[9],
-                         p[10] + read_le<std::int32_t>(p, 16) * 1e-9};
+  out.utc =
+      CalendarTime{read_le<std::uint16_t>(p, 4), p[6], p[7], p[8], p[9], p[10] + read_le<std::int32_t>(p, 16) * 1e-9};
   out.fix_type = p[20];
   out.gnss_fix_ok = (p[21] & 0x01) != 0;
   out.satellites = p[23];
@@ -198,7 +198,8 @@ bool decode_nav_pvt(const UbxFrame& f, NavPvt& out, std::string& error) {
   out.height_m = read_le<std::int32_t>(p, 32) * 1e-3;
   out.h_acc_m = read_le<std::uint32_t>(p, 40) * 1e-3;
   out.v_acc_m = read_le<std::uint32_t>(p, 44) * 1e-3;
-  for (int k = 0; k < 3; ++k) out.vel_ned_mps[k] = read_le<std::int32_t>(p, 48 + 4 * static_cast<std::size_t>(k)) * 1e-3;
+  for (int k = 0; k < 3; ++k)
+    out.vel_ned_mps[k] = read_le<std::int32_t>(p, 48 + 4 * static_cast<std::size_t>(k)) * 1e-3;
   return true;
 }
 

@@ -71,8 +71,11 @@ void UbxNavDecoder::count_unknown_signals(const RawxEpoch& e, long offset, UbxLo
   }
   if (n == 0) return;
   log.counters.rawx_unknown_signals += n;
-  log.errors.push_back(ParseError{name_, offset, "RAWX: " + std::to_string(n) + " measurement(s) of a signal the "
-                                                 "interface description does not define (" + which + "); not used"});
+  log.errors.push_back(ParseError{name_, offset,
+                                  "RAWX: " + std::to_string(n) +
+                                      " measurement(s) of a signal the "
+                                      "interface description does not define (" +
+                                      which + "); not used"});
 }
 
 UbxNavDecoder::UbxNavDecoder(std::string name, int reference_week)

@@ -1,8 +1,8 @@
 // Between the generated ImuBatch message and ImuFrame (internal).
 #pragma once
 
-#include "wns/io/stream_error.hpp"
 #include "wearable_imu.pb.h"
+#include "wns/io/stream_error.hpp"
 
 #include <string>
 

@@ -32,7 +32,8 @@ void CsvLineDecoder::feed(const std::uint8_t* data, std::size_t size) {
     }
     partial_.push_back(c);
     if (partial_.size() > options_.max_line_bytes) {
-      reject(line_number_ + 1, ErrorKind::kBadCsvLine, "longer than " + std::to_string(options_.max_line_bytes) + " bytes");
+      reject(line_number_ + 1, ErrorKind::kBadCsvLine,
+             "longer than " + std::to_string(options_.max_line_bytes) + " bytes");
       outlet_.bytes_discarded(partial_.size());
       partial_.clear();
       overlong_ = true;
@@ -43,7 +44,8 @@ void CsvLineDecoder::feed(const std::uint8_t* data, std::size_t size) {
 void CsvLineDecoder::finish() {
   if (!partial_.empty()) {
     ++line_number_;
-    reject(line_number_, ErrorKind::kTruncated, "stream ended inside a line of " + std::to_string(partial_.size()) + " bytes");
+    reject(line_number_, ErrorKind::kTruncated,
+           "stream ended inside a line of " + std::to_string(partial_.size()) + " bytes");
     outlet_.bytes_discarded(partial_.size());
     partial_.clear();
   }

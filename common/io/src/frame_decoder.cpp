@@ -11,9 +11,7 @@ namespace {
 // First byte of a payload written in field order by any protobuf encoder:
 // the tag of one of ImuBatch's fields with its wire type. Used only while
 // searching, to avoid parsing every byte offset of a damaged region.
-bool is_plausible_first_tag(unsigned char b) {
-  return b == 0x0A || b == 0x10 || b == 0x18 || b == 0x21 || b == 0x2A;
-}
+bool is_plausible_first_tag(unsigned char b) { return b == 0x0A || b == 0x10 || b == 0x18 || b == 0x21 || b == 0x2A; }
 
 }  // namespace
 
@@ -121,8 +119,8 @@ void FrameDecoder::decode(bool at_end) {
       if (scan_origin_ != base_ + start_ + 1) start_scan(start_ + 1);
       const std::size_t found = find_decodable(false);
       if (found == kNone) break;
-      reject(ErrorKind::kMalformedLength, "claimed length overruns the valid frame " +
-                                              std::to_string(found - start_) + " bytes later");
+      reject(ErrorKind::kMalformedLength,
+             "claimed length overruns the valid frame " + std::to_string(found - start_) + " bytes later");
       ++frame_index_;
       discard_to(found);
       deliver_at(found);

@@ -14,8 +14,8 @@ constexpr std::size_t kMaxFrameBytesLimit = 64 * 1024 * 1024;
 
 bool is_standard_baud(unsigned baud) {
   static constexpr std::array<unsigned, 30> kRates = {
-      50,     75,     110,    134,    150,    200,    300,    600,     1200,    1800,
-      2400,   4800,   9600,   19200,  38400,  57600,  115200, 230400,  460800,  500000,
+      50,     75,     110,     134,     150,     200,     300,     600,     1200,    1800,
+      2400,   4800,   9600,    19200,   38400,   57600,   115200,  230400,  460800,  500000,
       576000, 921600, 1000000, 1152000, 1500000, 2000000, 2500000, 3000000, 3500000, 4000000};
   return std::find(kRates.begin(), kRates.end(), baud) != kRates.end();
 }
@@ -56,7 +56,8 @@ std::vector<std::string> CsvLineOptions::validate(const std::string& prefix) con
   if (!is_valid_device_id(device_id))
     out.push_back(prefix + ".device_id: '" + device_id + "' is not 1-64 of A-Z a-z 0-9 . _ : - (the lines carry none)");
   check_batch_size(batch_size, prefix + ".batch_size", out);
-  if (max_line_bytes < 16) out.push_back(prefix + ".max_line_bytes: " + std::to_string(max_line_bytes) + " is below 16");
+  if (max_line_bytes < 16)
+    out.push_back(prefix + ".max_line_bytes: " + std::to_string(max_line_bytes) + " is below 16");
   check_time_offset(time, prefix + ".time_offset_s", out);
   return out;
 }

@@ -11,8 +11,8 @@ ReplayClock::Duration SteadyReplayClock::now() const {
 }
 
 void SteadyReplayClock::wait_until(Duration deadline, WaitHandler done) {
-  timer_.expires_at(std::chrono::steady_clock::time_point(
-      std::chrono::duration_cast<std::chrono::steady_clock::duration>(deadline)));
+  timer_.expires_at(
+      std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(deadline)));
   timer_.async_wait([done = std::move(done)](const boost::system::error_code& ec) { done(!ec); });
 }
 

@@ -37,10 +37,7 @@ asio::serial_port_base::flow_control::type to_asio(FlowControl f) {
 }  // namespace
 
 SerialSource::SerialSource(asio::io_context& io, SerialOptions options, Handlers handlers)
-    : options_(std::move(options)),
-      place_("serial " + options_.device_path),
-      outlet_(std::move(handlers)),
-      port_(io) {}
+    : options_(std::move(options)), place_("serial " + options_.device_path), outlet_(std::move(handlers)), port_(io) {}
 
 SerialSource::~SerialSource() { stop(); }
 
@@ -68,8 +65,7 @@ void SerialSource::start() {
   }
   if (options_.payload == SerialPayload::kProtobuf)
     frames_ = std::make_unique<FrameDecoder>(place_, options_.max_frame_bytes, outlet_);
-  else
-    lines_ = std::make_unique<CsvLineDecoder>(place_, options_.csv, outlet_);
+  else lines_ = std::make_unique<CsvLineDecoder>(place_, options_.csv, outlet_);
   running_ = true;
   read();
 }
@@ -82,21 +78,21 @@ void SerialSource::stop() {
 }
 
 void SerialSource::read() {
-  port_.async_read_some(asio::buffer(buffer_), [this, alive = liveness_.token()](
-                                                   const boost::system::error_code& ec, std::size_t n) {
-    if (alive.expired() || !running_) return;
-    if (n > 0) {
-      outlet_.bytes_received(n);
-      if (frames_) frames_->feed(buffer_.data(), n);
-      if (lines_) lines_->feed(buffer_.data(), n);
-      if (!running_) return;  // a handler stopped the source
-    }
-    if (ec) {
-      close_stream(ec.message());
-      return;
-    }
-    read();
-  });
+  port_.async_read_some(asio::buffer(buffer_),
+                        [this, alive = liveness_.token()](const boost::system::error_code& ec, std::size_t n) {
+                          if (alive.expired() || !running_) return;
+                          if (n > 0) {
+                            outlet_.bytes_received(n);
+                            if (frames_) frames_->feed(buffer_.data(), n);
+                            if (lines_) lines_->feed(buffer_.data(), n);
+                            if (!running_) return;  // a handler stopped the source
+                          }
+                          if (ec) {
+                            close_stream(ec.message());
+                            return;
+                          }
+                          read();
+                        });
 }
 
 void SerialSource::close_stream(const std::string& why) {

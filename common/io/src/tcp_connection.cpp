@@ -20,22 +20,22 @@ void TcpConnection::close() {
 }
 
 void TcpConnection::read() {
-  socket_.async_read_some(boost::asio::buffer(buffer_), [self = shared_from_this()](
-                                                            const boost::system::error_code& ec, std::size_t n) {
-    if (self->alive_.expired() || !self->open_) return;
-    if (n > 0) {
-      self->outlet_.bytes_received(n);
-      self->decoder_.feed(self->buffer_.data(), n);
-      if (!self->open_) return;
-    }
-    if (ec) {
-      self->decoder_.finish();
-      self->close();
-      self->on_closed_(*self, ec.message());
-      return;
-    }
-    self->read();
-  });
+  socket_.async_read_some(boost::asio::buffer(buffer_),
+                          [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
+                            if (self->alive_.expired() || !self->open_) return;
+                            if (n > 0) {
+                              self->outlet_.bytes_received(n);
+                              self->decoder_.feed(self->buffer_.data(), n);
+                              if (!self->open_) return;
+                            }
+                            if (ec) {
+                              self->decoder_.finish();
+                              self->close();
+                              self->on_closed_(*self, ec.message());
+                              return;
+                            }
+                            self->read();
+                          });
 }
 
 }  // namespace wns::io

@@ -170,12 +170,12 @@ class Server final : public TcpSource::Mode {
       } else {
         outlet_.connection_made(false);
         const std::uint64_t id = next_id_++;
-        auto connection = std::make_shared<TcpConnection>(
-            std::move(peer), peer_place, options_.max_frame_bytes, outlet_, liveness_.token(),
-            [this, id](TcpConnection& c, const std::string& why) {
-              outlet_.error({ErrorKind::kTransport, c.place(), "closed: " + why});
-              connections_.erase(id);
-            });
+        auto connection =
+            std::make_shared<TcpConnection>(std::move(peer), peer_place, options_.max_frame_bytes, outlet_,
+                                            liveness_.token(), [this, id](TcpConnection& c, const std::string& why) {
+                                              outlet_.error({ErrorKind::kTransport, c.place(), "closed: " + why});
+                                              connections_.erase(id);
+                                            });
         connections_.emplace(id, connection);
         connection->start();
       }
@@ -193,10 +193,8 @@ class Server final : public TcpSource::Mode {
 }  // namespace
 
 TcpSource::TcpSource(asio::io_context& io, TcpOptions options, Handlers handlers) {
-  if (options.mode == TcpMode::kClient)
-    mode_ = std::make_unique<Client>(io, std::move(options), std::move(handlers));
-  else
-    mode_ = std::make_unique<Server>(io, std::move(options), std::move(handlers));
+  if (options.mode == TcpMode::kClient) mode_ = std::make_unique<Client>(io, std::move(options), std::move(handlers));
+  else mode_ = std::make_unique<Server>(io, std::move(options), std::move(handlers));
 }
 
 TcpSource::~TcpSource() = default;

@@ -35,14 +35,16 @@ std::vector<std::uint8_t> compress(Compression c, const std::uint8_t* data, std:
   if (c == Compression::kZstd) {
     out.resize(ZSTD_compressBound(size));
     const std::size_t n = ZSTD_compress(out.data(), out.size(), data, size, zstd_level);
-    if (ZSTD_isError(n)) throw McapError(ErrorKind::kIo, std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
+    if (ZSTD_isError(n))
+      throw McapError(ErrorKind::kIo, std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
     out.resize(n);
   } else if (c == Compression::kLz4) {
     LZ4F_preferences_t prefs{};
     prefs.frameInfo.contentSize = size;
     out.resize(LZ4F_compressFrameBound(size, &prefs));
     const std::size_t n = LZ4F_compressFrame(out.data(), out.size(), data, size, &prefs);
-    if (LZ4F_isError(n)) throw McapError(ErrorKind::kIo, std::string("lz4 compression failed: ") + LZ4F_getErrorName(n));
+    if (LZ4F_isError(n))
+      throw McapError(ErrorKind::kIo, std::string("lz4 compression failed: ") + LZ4F_getErrorName(n));
     out.resize(n);
   } else {
     out.assign(data, data + size);

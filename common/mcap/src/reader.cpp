@@ -12,10 +12,10 @@ namespace wns::mcap {
 using detail::Cursor;
 
 const char* opcode_name(std::uint8_t opcode) {
-  static const char* const names[] = {"unknown",   "Header",         "Footer",     "Schema",   "Channel",
-                                      "Message",   "Chunk",          "MessageIndex", "ChunkIndex", "Attachment",
-                                      "AttachmentIndex", "Statistics", "Metadata",  "MetadataIndex",
-                                      "SummaryOffset", "DataEnd"};
+  static const char* const names[] = {"unknown",    "Header",        "Footer",          "Schema",
+                                      "Channel",    "Message",       "Chunk",           "MessageIndex",
+                                      "ChunkIndex", "Attachment",    "AttachmentIndex", "Statistics",
+                                      "Metadata",   "MetadataIndex", "SummaryOffset",   "DataEnd"};
   return opcode < sizeof(names) / sizeof(names[0]) ? names[opcode] : "unknown";
 }
 
@@ -130,8 +130,8 @@ struct Reader::Scan {
     while (pos < records.size()) {
       const std::string inner = "record at byte " + std::to_string(pos) + " of the Chunk at byte " + std::to_string(at);
       if (records.size() - pos < kRecordPrefixSize) {
-        fail(ErrorKind::kBadLength, inner + ": only " + std::to_string(records.size() - pos) +
-                                        " bytes left, less than a record header");
+        fail(ErrorKind::kBadLength,
+             inner + ": only " + std::to_string(records.size() - pos) + " bytes left, less than a record header");
       }
       Cursor h(records.data() + pos, kRecordPrefixSize, pos, inner);
       const std::uint8_t op = h.u8("opcode");
@@ -209,8 +209,8 @@ struct Reader::Scan {
     c.u16("channel_id");
     Cursor entries = c.sub32("records");
     if (entries.left() % 16 != 0) {
-      fail(ErrorKind::kBadLength, c.what() + ": message index entries of " + std::to_string(entries.left()) +
-                                      " bytes, not a multiple of 16");
+      fail(ErrorKind::kBadLength,
+           c.what() + ": message index entries of " + std::to_string(entries.left()) + " bytes, not a multiple of 16");
     }
   }
 
@@ -280,7 +280,8 @@ ScanResult Reader::scan(const MessageCallback& on_message, const ScanOptions& op
   // A closed file ends with the footer and the magic.
   std::uint64_t end = size;  // records end here
   std::uint64_t summary_start = 0;
-  const std::uint64_t footer_at = size >= kMagicSize * 2 + kFooterRecordSize ? size - kMagicSize - kFooterRecordSize : 0;
+  const std::uint64_t footer_at = size >= kMagicSize * 2 + kFooterRecordSize ? size - kMagicSize - kFooterRecordSize
+                                                                             : 0;
   if (footer_at > 0 && !options.recover) {  // recover mode reads up to a Footer record, if any
     std::uint8_t tail[kFooterRecordSize + kMagicSize];
     source_->read(footer_at, sizeof(tail), tail);

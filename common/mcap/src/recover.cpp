@@ -9,7 +9,7 @@ namespace wns::mcap {
 RecoverReport recover(const std::string& in_path, const std::string& out_path, const WriterOptions& options) {
   Reader reader = Reader::open_file(in_path);
   Writer writer(out_path, options);
-  std::map<std::uint16_t, std::uint16_t> schema_ids;   // input -> output
+  std::map<std::uint16_t, std::uint16_t> schema_ids;  // input -> output
   std::map<std::uint16_t, std::uint16_t> channel_ids;
   auto on_message = [&](const Channel& ch, const MessageView& m) {
     auto c = channel_ids.find(ch.id);

@@ -32,8 +32,8 @@ void FileSource::read(std::uint64_t offset, std::size_t n, std::uint8_t* out) {
     const ssize_t got = ::pread(fd_, out + done, n - done, static_cast<off_t>(offset + done));
     if (got < 0 && errno == EINTR) continue;
     if (got <= 0) {
-      throw McapError(ErrorKind::kIo, "cannot read " + std::to_string(n) + " bytes at byte " +
-                                          std::to_string(offset) + " of " + path_ +
+      throw McapError(ErrorKind::kIo, "cannot read " + std::to_string(n) + " bytes at byte " + std::to_string(offset) +
+                                          " of " + path_ +
                                           (got < 0 ? std::string(": ") + std::strerror(errno) : ": file shrank"));
     }
     done += static_cast<std::size_t>(got);

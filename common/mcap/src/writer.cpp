@@ -241,8 +241,8 @@ void Writer::close() {
     const bool cut = ::ftruncate(fd_, static_cast<off_t>(data_end)) == 0;
     abandon();
     if (cut) throw;
-    throw McapError(e.kind(), std::string(e.what()) + " (and cannot cut off its partial summary: " +
-                                  std::strerror(errno) + ")");
+    throw McapError(e.kind(),
+                    std::string(e.what()) + " (and cannot cut off its partial summary: " + std::strerror(errno) + ")");
   }
   const int fd = fd_;
   fd_ = -1;

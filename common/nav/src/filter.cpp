@@ -114,9 +114,9 @@ std::vector<std::string> validate(const FilterSnapshot& s) {
     errors.push_back("multipath state sizes disagree with the " + std::to_string(k) + " satellite keys");
   }
   const WnsNominal& x = s.nominal;
-  for (double v : {s.origin.lat_rad, s.origin.lon_rad, s.origin.height_m, x.t_s, x.d_ne_m.x(), x.d_ne_m.y(), x.v_ne_mps.x(),
-                   x.v_ne_mps.y(), x.heading_rad, x.step_length_correction_m, x.gyro_bias_radps, x.clock_bias_m,
-                   x.clock_drift_mps, x.step_length_m, x.step_frequency_hz, x.step_duration_s}) {
+  for (double v : {s.origin.lat_rad, s.origin.lon_rad, s.origin.height_m, x.t_s, x.d_ne_m.x(), x.d_ne_m.y(),
+                   x.v_ne_mps.x(), x.v_ne_mps.y(), x.heading_rad, x.step_length_correction_m, x.gyro_bias_radps,
+                   x.clock_bias_m, x.clock_drift_mps, x.step_length_m, x.step_frequency_hz, x.step_duration_s}) {
     if (!std::isfinite(v)) {
       errors.push_back("a non-finite nominal state or origin");
       break;

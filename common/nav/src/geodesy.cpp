@@ -9,8 +9,8 @@ namespace wns::nav {
 
 Vec3 ecef_from_geodetic(const Geodetic& g) {
   Vec3 r;
-  GeographicLib::Geocentric::WGS84().Forward(g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.height_m, r.x(),
-                                             r.y(), r.z());
+  GeographicLib::Geocentric::WGS84().Forward(g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.height_m, r.x(), r.y(),
+                                             r.z());
   return r;
 }
 
@@ -53,8 +53,7 @@ LocalFrame::LocalFrame(const Geodetic& p0)
       rn0_m_((prime_vertical_radius_m(p0.lat_rad) + p0.height_m) * std::cos(p0.lat_rad)) {}
 
 Geodetic LocalFrame::geodetic_from_moved(const Vec2& d_ne_m, double height_offset_m) const {
-  return Geodetic{p0_.lat_rad + d_ne_m.x() / rm0_m_, p0_.lon_rad + d_ne_m.y() / rn0_m_,
-                  p0_.height_m + height_offset_m};
+  return Geodetic{p0_.lat_rad + d_ne_m.x() / rm0_m_, p0_.lon_rad + d_ne_m.y() / rn0_m_, p0_.height_m + height_offset_m};
 }
 
 Vec2 LocalFrame::moved_from_geodetic(const Geodetic& g) const {

@@ -354,14 +354,15 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
   Block b;
   b.predicted.resize(n);
   b.h = Eigen::MatrixXd::Zero(n, x.size());
-  const double iono_m = m.iono_ref_m + (iono_index_ >= 0 ? m.iono_shape.dot(x.segment<kMaxIonoParameters>(iono_index_)) : 0.0);
+  const double iono_m = m.iono_ref_m +
+                        (iono_index_ >= 0 ? m.iono_shape.dot(x.segment<kMaxIonoParameters>(iono_index_)) : 0.0);
   for (Eigen::Index j = 0; j < n; ++j) {
     const PointCode& c = s.codes[static_cast<std::size_t>(j)];
     const double k = std::pow(kIonoReference_hz / c.frequency_hz, 2.0);
     const int bias = band_bias_index(s.system, c.band);
     // (S1) with (S4): P = range + c_s + b_band - c (dt_sv - TGD_j) + T + k (I_model + g^T q).
-    b.predicted(j) = predicted_pseudorange_m(g, x(clock) + (bias >= 0 ? x(bias) : 0.0), c.sat_clock_m,
-                                             m.tropo_m + k * iono_m);
+    b.predicted(j) =
+        predicted_pseudorange_m(g, x(clock) + (bias >= 0 ? x(bias) : 0.0), c.sat_clock_m, m.tropo_m + k * iono_m);
     b.h.block<1, 3>(j, kRx) = g.los_sat_to_user.transpose();
     b.h(j, clock) = 1.0;
     if (bias >= 0) b.h(j, bias) = 1.0;

@@ -99,10 +99,10 @@ void paper_discrete_transition(const StepMotion& m, const ProcessNoise& q, Mat9&
   // random walk over the step.
   const double t = m.step_duration_s;
   const double sigma_f_hz = m.frequency_hz * m.frequency_hz * std::sqrt(2.0) * q.step_time_sigma_s;
-  const double q_v = q.velocity_psd_m2_per_s3 >= 0.0
-                         ? q.velocity_psd_m2_per_s3
-                         : (std::pow(m.frequency_hz * q.step_length_white_sigma_m, 2) +
-                            std::pow(m.length_m * sigma_f_hz, 2)) / t;
+  const double q_v =
+      q.velocity_psd_m2_per_s3 >= 0.0
+          ? q.velocity_psd_m2_per_s3
+          : (std::pow(m.frequency_hz * q.step_length_white_sigma_m, 2) + std::pow(m.length_m * sigma_f_hz, 2)) / t;
   Mat9 qc = Mat9::Zero();
   qc(kVn, kVn) = q_v;
   qc(kVe, kVe) = q_v;
@@ -181,13 +181,13 @@ void exact_step_transition(const StepMotion& m, const ProcessNoise& q, Mat9& phi
 
   // Noise n = [w_l, n_psi, w_f, n_lb, n_eps] and its input matrix g (9x5).
   Eigen::Matrix<double, kStateSize, 5> g = Eigen::Matrix<double, kStateSize, 5>::Zero();
-  g.block<2, 1>(kDn, 0) = u;             // white step length moves the step end along track
-  g.block<2, 1>(kDn, 1) = l * u_perp;    // heading noise rotates this step
+  g.block<2, 1>(kDn, 0) = u;           // white step length moves the step end along track
+  g.block<2, 1>(kDn, 1) = l * u_perp;  // heading noise rotates this step
   g.block<2, 1>(kVn, 0) = f * u;
   g.block<2, 1>(kVn, 1) = spd * u_perp;
-  g.block<2, 1>(kVn, 2) = l * u;         // frequency error scales the speed
+  g.block<2, 1>(kVn, 2) = l * u;  // frequency error scales the speed
   g(kPsi, 1) = 1.0;
-  g(kL, 3) = 1.0;                        // the step-length error's own noise moves this step too
+  g(kL, 3) = 1.0;  // the step-length error's own noise moves this step too
   g.block<2, 1>(kDn, 3) = u;
   g.block<2, 1>(kVn, 3) = f * u;
   g(kEps, 4) = 1.0;

@@ -39,12 +39,12 @@ struct SatRows {
   bool used = false;
   PathModel model;
   LookAngle look;
-  Eigen::MatrixXd a;   // design, codes x unknowns
-  Eigen::VectorXd y;   // P - (range - sat clock + T + k I_model)
-  Eigen::VectorXd k;   // (f_ref / f_j)^2
-  Eigen::VectorXd u;   // 1 for a code, 0 for an (S3) row
-  Eigen::MatrixXd c;   // (S2)
-  Eigen::MatrixXd l;   // chol(C)
+  Eigen::MatrixXd a;  // design, codes x unknowns
+  Eigen::VectorXd y;  // P - (range - sat clock + T + k I_model)
+  Eigen::VectorXd k;  // (f_ref / f_j)^2
+  Eigen::VectorXd u;  // 1 for a code, 0 for an (S3) row
+  Eigen::MatrixXd c;  // (S2)
+  Eigen::MatrixXd l;  // chol(C)
 };
 
 struct Step {
@@ -55,7 +55,7 @@ struct Step {
   Eigen::MatrixXd aw;  // whitened design
   Eigen::VectorXd yw;
   std::vector<std::size_t> row_sat;
-  Eigen::VectorXd x;     // [dr, clocks, biases]
+  Eigen::VectorXd x;  // [dr, clocks, biases]
   Eigen::MatrixXd n_inv;
 };
 
@@ -119,7 +119,8 @@ void fill_rows(const PointSatellite& sat, const Layout& l, const Vec3& r, SatRow
     if (b >= 0) rows.a(j, b) = 1.0;
     if (c.ionosphere_only) {
       // (S3): d L / d beta = 1, d L / d q = g (S4).
-      for (std::size_t q = 0; q < l.q_used.size(); ++q) rows.a(j, l.q() + static_cast<Eigen::Index>(q)) = m.iono_shape(l.q_used[q]);
+      for (std::size_t q = 0; q < l.q_used.size(); ++q)
+        rows.a(j, l.q() + static_cast<Eigen::Index>(q)) = m.iono_shape(l.q_used[q]);
       rows.k(j) = 1.0;
       rows.u(j) = 0.0;
       rows.y(j) = c.pseudorange_m - m.iono_ref_m;
@@ -156,7 +157,8 @@ Step step_at(const std::vector<PointSatellite>& sats, const std::vector<bool>& a
   }
   s.layout = layout_of(sats, s.sats, q_sigma);
   Eigen::Index n = static_cast<Eigen::Index>(s.layout.q_used.size());
-  for (std::size_t i = 0; i < sats.size(); ++i) n += s.sats[i].used ? static_cast<Eigen::Index>(sats[i].codes.size()) : 0;
+  for (std::size_t i = 0; i < sats.size(); ++i)
+    n += s.sats[i].used ? static_cast<Eigen::Index>(sats[i].codes.size()) : 0;
   const Eigen::Index m = s.layout.size();
   if (n < m) {
     s.error = "too few satellites (" + std::to_string(n) + " codes for " + std::to_string(m) + " unknowns)";
@@ -272,8 +274,8 @@ void fill_solution(const std::vector<PointSatellite>& sats, const std::vector<bo
     // Residuals at the solution; I_i = I_model + g q + sigma_I^2 k^T C^-1 v.
     const Eigen::VectorXd v = sr.y - sr.a * s.x;
     r.tropo_m = sr.model.tropo_m;
-    r.iono_ref_m = sr.model.iono_ref_m + sr.model.iono_shape.dot(out.iono_parameter) + sr.model.iono_sigma_m * sr.model.iono_sigma_m *
-                                             sr.k.dot(Eigen::LLT<Eigen::MatrixXd>(sr.c).solve(v));
+    r.iono_ref_m = sr.model.iono_ref_m + sr.model.iono_shape.dot(out.iono_parameter) +
+                   sr.model.iono_sigma_m * sr.model.iono_sigma_m * sr.k.dot(Eigen::LLT<Eigen::MatrixXd>(sr.c).solve(v));
     r.residual_m.assign(v.data(), v.data() + v.size());
     for (Eigen::Index j = 0; j < v.size(); ++j) r.sigma_m.push_back(std::sqrt(sr.c(j, j)));
     Eigen::RowVectorXd h = sr.a.row(0).head(3 + nc);

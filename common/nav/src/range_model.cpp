@@ -28,8 +28,7 @@ RangeGeometry range_geometry(const Vec3& r_sat_ecef_m, const Vec3& r_user_ecef_m
   return g;
 }
 
-double predicted_pseudorange_m(const RangeGeometry& g, double clock_bias_m, double sat_clock_m,
-                               double extra_delay_m) {
+double predicted_pseudorange_m(const RangeGeometry& g, double clock_bias_m, double sat_clock_m, double extra_delay_m) {
   return g.range_m + clock_bias_m - sat_clock_m + extra_delay_m;
 }
 

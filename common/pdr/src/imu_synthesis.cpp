@@ -50,8 +50,8 @@ std::vector<ImuSample> synthesize_imu(const std::vector<SynthesisStep>& steps, c
     sample.t_s = t;
     sample.accel_mps2 = o.sensor_from_body * (f_b + o.accel_noise_mps2 * accel_noise);
     sample.has_gyro = true;
-    sample.gyro_radps = o.sensor_from_body * (Eigen::Vector3d(0.0, 0.0, yaw_rate + o.gyro_bias_z_radps) +
-                                              o.gyro_noise_radps * gyro_noise);
+    sample.gyro_radps = o.sensor_from_body *
+                        (Eigen::Vector3d(0.0, 0.0, yaw_rate + o.gyro_bias_z_radps) + o.gyro_noise_radps * gyro_noise);
     out.push_back(sample);
   }
   return out;

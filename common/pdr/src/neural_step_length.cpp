@@ -7,8 +7,7 @@ namespace wns::pdr {
 bool NetworkWeights::valid() const {
   const int h = hidden();
   return h > 0 && w1.rows() == h && w1.cols() == kNetworkInputs && w2.size() == h &&
-         (input_scale.array() > 0.0).all() && w1.allFinite() && b1.allFinite() && w2.allFinite() &&
-         std::isfinite(b2);
+         (input_scale.array() > 0.0).all() && w1.allFinite() && b1.allFinite() && w2.allFinite() && std::isfinite(b2);
 }
 
 Eigen::Vector3d network_inputs(const StepFeatures& f) {

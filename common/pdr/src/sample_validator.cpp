@@ -30,8 +30,7 @@ std::size_t ValidationCounters::dropped() const {
 
 SampleVerdict SampleValidator::check(const ImuSample& s) {
   SampleVerdict verdict = SampleVerdict::kAccepted;
-  const bool finite = std::isfinite(s.t_s) && s.accel_mps2.allFinite() &&
-                      (!s.has_gyro || s.gyro_radps.allFinite());
+  const bool finite = std::isfinite(s.t_s) && s.accel_mps2.allFinite() && (!s.has_gyro || s.gyro_radps.allFinite());
   if (!finite) {
     verdict = SampleVerdict::kNonFinite;
   } else if (s.accel_mps2.cwiseAbs().maxCoeff() >= options_.accel_saturation_mps2 ||

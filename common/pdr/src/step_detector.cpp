@@ -54,7 +54,7 @@ void StepDetector::update(double t_s, double a, double heading_rad, std::vector<
     mean_square_m2ps4_ += dt / (options_.amplitude_tau_s + dt) * (a * a - mean_square_m2ps4_);
   }
   const double silence = has_last_ && last_interval_s_ > 0.0 ? options_.silence_ratio * last_interval_s_
-                                                              : options_.max_step_interval_s;
+                                                             : options_.max_step_interval_s;
   if (peak_mean_mps2_ > 0.0 && t_s - last_candidate_t_s_ > silence && t_s > last_update_t_s_)
     peak_mean_mps2_ *= std::exp(-(t_s - last_update_t_s_) / options_.peak_decay_s);
   last_update_t_s_ = t_s;
@@ -128,8 +128,8 @@ void StepDetector::on_candidate(const Candidate& c_in, std::vector<DetectedStep>
 void StepDetector::note_interval(double interval_s, double variance_m2ps4) {
   const double w = options_.cadence_weight;
   cadence_s_ = cadence_s_ == 0.0 ? interval_s : (1.0 - w) * cadence_s_ + w * interval_s;
-  step_variance_m2ps4_ =
-      step_variance_m2ps4_ == 0.0 ? variance_m2ps4 : (1.0 - w) * step_variance_m2ps4_ + w * variance_m2ps4;
+  step_variance_m2ps4_ = step_variance_m2ps4_ == 0.0 ? variance_m2ps4
+                                                     : (1.0 - w) * step_variance_m2ps4_ + w * variance_m2ps4;
 }
 
 void StepDetector::on_unconfirmed(const Candidate& c, double interval, std::vector<DetectedStep>& out) {

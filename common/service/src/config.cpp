@@ -30,8 +30,8 @@ std::string show(const ConfigValue& v) {
 void Config::add_bool(const std::string& key, bool fallback, const std::string& help) {
   entries_[key] = Entry{fallback, fallback, 0, 0, "", help, {}, false};
 }
-void Config::add_int(const std::string& key, long long fallback, long long min, long long max,
-                     const std::string& unit, const std::string& help) {
+void Config::add_int(const std::string& key, long long fallback, long long min, long long max, const std::string& unit,
+                     const std::string& help) {
   entries_[key] = Entry{fallback, fallback, static_cast<double>(min), static_cast<double>(max), unit, help, {}, false};
 }
 void Config::add_double(const std::string& key, double fallback, double min, double max, const std::string& unit,
@@ -133,9 +133,7 @@ const Config::Entry& Config::entry(const std::string& key) const {
 bool Config::get_bool(const std::string& key) const { return std::get<bool>(entry(key).value); }
 long long Config::get_int(const std::string& key) const { return std::get<long long>(entry(key).value); }
 double Config::get_double(const std::string& key) const { return std::get<double>(entry(key).value); }
-const std::string& Config::get_string(const std::string& key) const {
-  return std::get<std::string>(entry(key).value);
-}
+const std::string& Config::get_string(const std::string& key) const { return std::get<std::string>(entry(key).value); }
 bool Config::is_set(const std::string& key) const { return entry(key).set; }
 
 std::string Config::describe() const {

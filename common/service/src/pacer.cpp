@@ -21,8 +21,9 @@ bool Pacer::wait_deadline(std::unique_lock<std::mutex>& lock, std::chrono::syste
   for (;;) {
     if (tick_ && tick_period_.count() > 0) {
       // Wake at least once per tick period to run the tick, without the lock held.
-      const auto wake = std::min(deadline, std::chrono::system_clock::now() +
-                                               std::chrono::duration_cast<std::chrono::system_clock::duration>(tick_period_));
+      const auto wake =
+          std::min(deadline, std::chrono::system_clock::now() +
+                                 std::chrono::duration_cast<std::chrono::system_clock::duration>(tick_period_));
       cv_.wait_until(lock, wake, [this] { return stopped_; });
       if (stopped_) return false;
       if (std::chrono::system_clock::now() >= deadline) return true;
@@ -48,8 +49,9 @@ bool Pacer::wait_until(double t_data_s) {
 
 bool Pacer::sleep_for(double wall_s) {
   std::unique_lock<std::mutex> lock(mutex_);
-  const auto deadline = std::chrono::system_clock::now() + std::chrono::duration_cast<std::chrono::system_clock::duration>(
-                                                               std::chrono::duration<double>(std::max(wall_s, 0.0)));
+  const auto deadline = std::chrono::system_clock::now() +
+                        std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                            std::chrono::duration<double>(std::max(wall_s, 0.0)));
   return wait_deadline(lock, deadline);
 }
 

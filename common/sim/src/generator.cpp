@@ -119,7 +119,7 @@ RunData generate_run(const Scenario& s, const nav::LocalFrame& frame, int run, s
   const double dt_gyro = 1.0 / fs;
   const double sigma_gyro = e.gyro_white_noise_dps_rthz * kDegToRad * std::sqrt(fs);
   out.steps.resize(walk.size());
-  std::size_t turn_step = 0;  // step whose true interval contains the sample
+  std::size_t turn_step = 0;   // step whose true interval contains the sample
   std::size_t delivering = 0;  // step whose detected interval collects the sample
   double increment = 0.0;
   int samples_in_step = 0;
@@ -182,7 +182,8 @@ RunData generate_run(const Scenario& s, const nav::LocalFrame& frame, int run, s
     nav::ProcessNoise q;
     q.clock_bias_psd_m2_per_s = e.clock_bias_psd_m2_per_s;
     q.clock_drift_psd_m2_per_s3 = e.clock_drift_psd_m2_per_s3;
-    Eigen::Vector2d x(clock_rng.normal(e.clock_initial_bias_sigma_m), clock_rng.normal(e.clock_initial_drift_sigma_mps));
+    Eigen::Vector2d x(clock_rng.normal(e.clock_initial_bias_sigma_m),
+                      clock_rng.normal(e.clock_initial_drift_sigma_mps));
     double t_prev = t0;
     for (double t : times) {
       const double dt = t - t_prev;

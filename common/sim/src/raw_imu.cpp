@@ -10,8 +10,8 @@ namespace wns::sim {
 
 namespace {
 
-std::vector<pdr::StepRecord> detect(const Scenario& s, const RunData& run, int run_index, double k,
-                                    double accel_noise, const pdr::StepUncertaintyModel& uncertainty = {}) {
+std::vector<pdr::StepRecord> detect(const Scenario& s, const RunData& run, int run_index, double k, double accel_noise,
+                                    const pdr::StepUncertaintyModel& uncertainty = {}) {
   std::vector<pdr::SynthesisStep> steps;
   for (const TruthStep& t : run.truth) steps.push_back({t.t_s, t.frequency_hz, t.length_m, t.heading_rad});
   pdr::SynthesisOptions o;
@@ -83,7 +83,9 @@ RunData with_front_end_steps(const Scenario& s, const RunData& run, int run_inde
     out.steps.push_back(ev);
     out.truth.push_back(ts);
     const auto nearest_bias = [&] { return run.clock_bias_at_step_m[t < t_clock.front() ? 0 : t_clock.size() - 1]; };
-    const auto nearest_drift = [&] { return run.clock_drift_at_step_mps[t < t_clock.front() ? 0 : t_clock.size() - 1]; };
+    const auto nearest_drift = [&] {
+      return run.clock_drift_at_step_mps[t < t_clock.front() ? 0 : t_clock.size() - 1];
+    };
     out.clock_bias_at_step_m.push_back(interpolate(t_clock, run.clock_bias_at_step_m, t, nearest_bias));
     out.clock_drift_at_step_mps.push_back(interpolate(t_clock, run.clock_drift_at_step_mps, t, nearest_drift));
   }

@@ -21,9 +21,7 @@ using nav::kRadToDeg;
 
 double wrap_pi(double a) { return std::remainder(a, 2.0 * nav::kPi); }
 
-double chi2_quantile(double dof, double p) {
-  return boost::math::quantile(boost::math::chi_squared(dof), p);
-}
+double chi2_quantile(double dof, double p) { return boost::math::quantile(boost::math::chi_squared(dof), p); }
 
 }  // namespace
 
@@ -61,8 +59,8 @@ nav::FilterOptions paper_filter_options(const Scenario& s) {
   // variance that makes the mean of the tau / dt epochs of one correlation time as
   // uncertain as the multipath's own mean over tau, 2 e^-1 sigma^2:
   //   sigma_eq^2 = (tau / dt) 2 e^-1 sigma_mp^2.
-  const double mp_equivalent2 = std::max(e.multipath_correlation_s / s.epoch_interval_s, 1.0) * 2.0 *
-                                std::exp(-1.0) * e.multipath_sigma_m * e.multipath_sigma_m;
+  const double mp_equivalent2 = std::max(e.multipath_correlation_s / s.epoch_interval_s, 1.0) * 2.0 * std::exp(-1.0) *
+                                e.multipath_sigma_m * e.multipath_sigma_m;
   o.elevation_weighting = true;
   o.pseudorange_sigma_m = std::max(e.troposphere_residual_zenith_m, 0.01);
   o.pseudorange_floor_sigma_m =
@@ -82,10 +80,10 @@ std::vector<FilterSetup> default_filters(const Scenario& s) {
   nav::FilterOptions loose = paper;
   loose.elevation_weighting = false;
   loose.pseudorange_floor_sigma_m = 0.0;
-  loose.pseudorange_sigma_m = std::max(std::sqrt(e.pseudorange_white_sigma_m * e.pseudorange_white_sigma_m +
-                                                 e.multipath_sigma_m * e.multipath_sigma_m +
-                                                 e.troposphere_residual_zenith_m * e.troposphere_residual_zenith_m),
-                                       0.05);
+  loose.pseudorange_sigma_m = std::max(
+      std::sqrt(e.pseudorange_white_sigma_m * e.pseudorange_white_sigma_m + e.multipath_sigma_m * e.multipath_sigma_m +
+                e.troposphere_residual_zenith_m * e.troposphere_residual_zenith_m),
+      0.05);
   out.push_back({"loosely_coupled", Aiding::kPositionFixes, loose});
   out.push_back({"wns_only", Aiding::kNone, paper});
   // The variants keep the scenario's direct error model (not the paper's white equivalents).
@@ -161,8 +159,7 @@ RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::Loca
           continue;
         }
         const nav::WnsNominal& x = filter.nominal();
-        const nav::SppResult fix =
-            nav::solve_spp(epoch, frame.ecef_from_moved(x.d_ne_m), x.clock_bias_m, spp);
+        const nav::SppResult fix = nav::solve_spp(epoch, frame.ecef_from_moved(x.d_ne_m), x.clock_bias_m, spp);
         if (!fix.ok) {
           ++score.epochs_without_update;
           continue;

@@ -152,7 +152,8 @@ Scenario parse_scenario(const std::string& json_text) {
     if (!prns.insert(sat.prn).second) Fields::fail(where + ".prn", "repeats PRN " + std::to_string(sat.prn));
     sat.azimuth_deg = f.number("azimuth_deg");
     sat.elevation_deg = f.number("elevation_deg");
-    if (!(sat.elevation_deg > 0.0 && sat.elevation_deg <= 90.0)) Fields::fail(where + ".elevation_deg", "must lie in (0, 90]");
+    if (!(sat.elevation_deg > 0.0 && sat.elevation_deg <= 90.0))
+      Fields::fail(where + ".elevation_deg", "must lie in (0, 90]");
     sat.azimuth_rate_dps = f.number_or("azimuth_rate_dps", 0.0);
     sat.elevation_rate_dps = f.number_or("elevation_rate_dps", 0.0);
     f.finish();

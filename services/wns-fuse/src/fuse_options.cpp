@@ -52,8 +52,7 @@ std::optional<FuseOptions> parse_fuse_options(int argc, char** argv, std::string
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--ubx" || a == "--imu" || a == "--imu-format" || a == "--out" || a == "--reference" ||
-        a == "--poses") {
+    if (a == "--ubx" || a == "--imu" || a == "--imu-format" || a == "--out" || a == "--reference" || a == "--poses") {
       if (!need(i, 1, a)) return std::nullopt;
       const std::string v = argv[++i];
       if (a == "--poses") o.poses_path = v;

@@ -13,7 +13,7 @@ namespace wns::fuse {
 
 struct Outage {
   bool enabled = false;
-  double start_s = 0.0;     ///< seconds after the first RAWX epoch
+  double start_s = 0.0;  ///< seconds after the first RAWX epoch
   double duration_s = 0.0;
   int satellites_kept = 0;  ///< the highest ones at the start of the stretch are kept
 };
@@ -35,7 +35,7 @@ struct FuseOptions {
   double elevation_mask_deg = 10.0;
   wns::fusion::WalkStartOptions walk_start;  ///< the start from the data, as wns-fusion's wearers start
   double weinberg_k = 0.48;
-  wns::nav::FilterOptions filter;   ///< the best variant with the handheld tuning below
+  wns::nav::FilterOptions filter;  ///< the best variant with the handheld tuning below
 };
 
 /// The tuning used on real data (kExactStep, kInterpolateNextStep, multipath

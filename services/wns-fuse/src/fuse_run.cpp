@@ -112,8 +112,7 @@ FusePoint track_point(const GpsTime& t, const wns::nav::GnssEpoch& epoch, const 
 }
 
 /// The inputs through one wearer of the fusion engine: its poses and a track point per epoch.
-void run_wearer(const FuseOptions& o, const std::vector<wns::fusion::Input>& inputs, double t_first_s,
-                FuseResult& r) {
+void run_wearer(const FuseOptions& o, const std::vector<wns::fusion::Input>& inputs, double t_first_s, FuseResult& r) {
   wns::fusion::EngineOptions eo;
   eo.filter = o.filter;
   eo.unknown_start = wns::fusion::StartMethod::kWalk;
@@ -178,7 +177,8 @@ FuseResult run_fuse(const FuseOptions& o) {
   const std::vector<wns::nav::StepEvent> steps = steps_from_imu(o, r);
   if (!r.error.empty()) return r;
   r.counters.steps = static_cast<int>(steps.size());
-  for (const auto& s : steps) r.mean_model_step_m += s.length_m / std::max<double>(1.0, static_cast<double>(steps.size()));
+  for (const auto& s : steps)
+    r.mean_model_step_m += s.length_m / std::max<double>(1.0, static_cast<double>(steps.size()));
   const std::vector<std::string> bad = wns::nav::validate(o.filter);
   if (!bad.empty()) {
     r.error = "filter options: " + bad.front();

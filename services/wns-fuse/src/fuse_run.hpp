@@ -23,7 +23,7 @@ struct FusePoint {
   wns::nav::Geodetic position;
   Eigen::Matrix2d covariance_ne_m2 = Eigen::Matrix2d::Zero();
   double protection_level_m = 0.0;  ///< horizontal, at the filter's protection_level_risk
-  int satellites = 0;       ///< satellites given to the filter at this epoch
+  int satellites = 0;               ///< satellites given to the filter at this epoch
   bool in_outage = false;
 };
 
@@ -31,8 +31,8 @@ struct FuseCounters {
   int imu_lines_rejected = 0;
   int imu_samples_dropped = 0;
   int steps = 0;
-  int epochs = 0;                 ///< receiver epochs fed to the filter
-  int updates = 0;                ///< epochs that changed the state
+  int epochs = 0;   ///< receiver epochs fed to the filter
+  int updates = 0;  ///< epochs that changed the state
   int measurements_used = 0;
   int measurements_rejected = 0;  ///< by the filter's chi-square gate
   int spp_fixes = 0;
@@ -53,18 +53,18 @@ struct SppFix {
 struct FuseResult {
   bool ok = false;
   std::string error;
-  bool options_error = false;  ///< error is in the filter options, not in the input files
+  bool options_error = false;      ///< error is in the filter options, not in the input files
   std::vector<std::string> notes;  ///< what was decided and what was missing, for the user
   wns::gnss::UbxLog ubx;           ///< the decoded log (counters, errors)
   wns::fusion::WalkStart start;
   std::vector<FusePoint> track;
   std::vector<wns::fusion::Pose> poses;    ///< one per step the filter took
   std::vector<wns::fusion::Input> inputs;  ///< the steps and usable epochs the wearer was fed, in time order
-  int gps_week = 0;                ///< of the first receiver epoch (the filter runs on time of week)
-  std::vector<SppFix> spp;         ///< single point with the same corrections, for comparison
+  int gps_week = 0;                        ///< of the first receiver epoch (the filter runs on time of week)
+  std::vector<SppFix> spp;                 ///< single point with the same corrections, for comparison
   FuseCounters counters;
-  double mean_model_step_m = 0.0;        ///< mean step length of the uncorrected step model
-  double step_length_correction_m = 0.0; ///< the filter's final step-length correction (subtracted)
+  double mean_model_step_m = 0.0;         ///< mean step length of the uncorrected step model
+  double step_length_correction_m = 0.0;  ///< the filter's final step-length correction (subtracted)
   double gyro_bias_dps = 0.0;
 };
 

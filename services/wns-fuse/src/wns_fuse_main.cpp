@@ -18,8 +18,8 @@ void print_summary(const wns::fuse::FuseResult& r) {
   const auto& u = r.ubx.counters;
   std::printf("UBX: %zu RAWX epochs, %zu ephemerides; GPS LNAV subframes %d, parity rejected %d\n", r.ubx.rawx.size(),
               r.ubx.ephemerides.size(), u.gps_lnav_subframes, u.gps_parity_failures);
-  std::printf("UBX: Galileo I/NAV words %d, pages rejected %d, ephemerides %d\n", u.gal_inav_words,
-              u.gal_inav_rejected, u.gal_inav_ephemerides);
+  std::printf("UBX: Galileo I/NAV words %d, pages rejected %d, ephemerides %d\n", u.gal_inav_words, u.gal_inav_rejected,
+              u.gal_inav_ephemerides);
   std::printf("IMU: %d steps (mean model step %.2f m), %d lines rejected, %d samples dropped\n", c.steps,
               r.mean_model_step_m, c.imu_lines_rejected, c.imu_samples_dropped);
   std::printf("start: %d fixes averaged, heading %.1f deg (course over %.1f m); %zu poses\n", r.start.fixes_averaged,

@@ -15,7 +15,7 @@ struct Options {
   std::string android_path;  ///< GnssLogger text log (Raw records), with nav_path the RINEX navigation file
   std::string mode = "spp";
   std::string systems = "GECJ";  ///< every constellation with a broadcast orbit decoder
-  int max_frequencies = 0;        ///< bands per satellite; 0: every band
+  int max_frequencies = 0;       ///< bands per satellite; 0: every band
   std::string out_path;
   std::string reference_path;  ///< RTKLIB .pos whose Q = 1 epochs are the truth, empty when none
   bool truth_from_header = false;

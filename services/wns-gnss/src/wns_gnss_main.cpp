@@ -73,8 +73,8 @@ class Solver {
       }
       std::printf("epochs %d, solutions %d, no solution %d, starts %d, receiver clock jumps %d; pseudoranges used %d, "
                   "gated out %d; pseudorange rates used %d, gated out %d\n",
-                  s.epochs, s.solved, s.no_solution, s.starts, s.clock_jumps, s.pseudoranges_used, s.pseudoranges_rejected,
-                  s.rates_used, s.rates_rejected);
+                  s.epochs, s.solved, s.no_solution, s.starts, s.clock_jumps, s.pseudoranges_used,
+                  s.pseudoranges_rejected, s.rates_used, s.rates_rejected);
       for (std::size_t i = 0; i < s.warnings.size() && i < 20; ++i) std::printf("  %s\n", s.warnings[i].c_str());
       if (s.warnings.size() > 20) std::printf("  ... %zu more restarts\n", s.warnings.size() - 20);
     }
@@ -184,9 +184,8 @@ int main(int argc, char** argv) {
     truth = obs.header.approx_position_ecef_m;
     has_truth = true;
   } else if (has_truth) {
-    truth = wns::nav::ecef_from_geodetic(wns::nav::Geodetic{opt->truth_lat_deg * wns::nav::kDegToRad,
-                                                             opt->truth_lon_deg * wns::nav::kDegToRad,
-                                                             opt->truth_height_m});
+    truth = wns::nav::ecef_from_geodetic(wns::nav::Geodetic{
+        opt->truth_lat_deg * wns::nav::kDegToRad, opt->truth_lon_deg * wns::nav::kDegToRad, opt->truth_height_m});
   }
   if (solver.records().empty()) {
     std::cerr << "wns-gnss: no epoch of " << inputs.front() << " gave a solution\n";

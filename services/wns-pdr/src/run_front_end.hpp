@@ -14,10 +14,10 @@ namespace wns::pdr::service {
 
 struct RunResult {
   std::vector<StepRecord> steps;
-  std::size_t lines_rejected = 0;    ///< lines that did not parse
-  std::size_t samples_dropped = 0;   ///< samples the validator rejected
+  std::size_t lines_rejected = 0;   ///< lines that did not parse
+  std::size_t samples_dropped = 0;  ///< samples the validator rejected
   std::size_t gaps = 0;
-  double duration_s = 0.0;           ///< first to last accepted sample
+  double duration_s = 0.0;  ///< first to last accepted sample
 };
 
 RunResult run_front_end(const std::string& path, const io::ImuLog& log, const FrontEndOptions& options,

@@ -39,8 +39,11 @@ int main(int argc, char** argv) {
       out = argv[++i];
       return true;
     };
-    if (a == "--input" ? !value(input) : a == "--format" ? !value(format_name)
-        : a == "--track" ? !value(track) : a == "--model" ? !value(model_path) : false)
+    if (a == "--input"    ? !value(input)
+        : a == "--format" ? !value(format_name)
+        : a == "--track"  ? !value(track)
+        : a == "--model"  ? !value(model_path)
+                          : false)
       return usage(("missing value after " + a).c_str());
     if (a == "--json") json = true;
     else if (a == "--help" || a == "-h") return usage("help");

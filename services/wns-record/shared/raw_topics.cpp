@@ -80,11 +80,13 @@ const std::vector<TopicInfo>& known_topics() {
   static const std::vector<TopicInfo> topics = [] {
     std::vector<TopicInfo> v;
     v.push_back({t::kImu, wns::dds::imu_type(), "imu_reader", "imu_writer", &make<wns::msg::ImuBatchPubSubType>});
-    v.push_back({t::kSteps, wns::dds::step_type(), "event_reader", "event_writer", &make<wns::msg::StepEventPubSubType>});
-    v.push_back({t::kGnss, wns::dds::gnss_type(), "event_reader", "event_writer", &make<wns::msg::GnssEpochPubSubType>});
+    v.push_back(
+        {t::kSteps, wns::dds::step_type(), "event_reader", "event_writer", &make<wns::msg::StepEventPubSubType>});
+    v.push_back(
+        {t::kGnss, wns::dds::gnss_type(), "event_reader", "event_writer", &make<wns::msg::GnssEpochPubSubType>});
     v.push_back({t::kPose, wns::dds::pose_type(), "pose_reader", "pose_writer", &make<wns::msg::NavPosePubSubType>});
-    v.push_back({t::kStatus, wns::dds::status_type(), "pose_reader", "pose_writer",
-                 &make<wns::msg::FusionStatusPubSubType>});
+    v.push_back(
+        {t::kStatus, wns::dds::status_type(), "pose_reader", "pose_writer", &make<wns::msg::FusionStatusPubSubType>});
     return v;
   }();
   return topics;
@@ -162,14 +164,16 @@ fdds::Topic* RawParticipant::topic(const TopicInfo& t) {
 
 fdds::DataReader* RawParticipant::reader(const TopicInfo& t, fdds::DataReaderListener* listener) {
   fdds::DataReader* r = subscriber_->create_datareader_with_profile(topic(t), t.reader_profile, listener);
-  if (r == nullptr) throw wns::dds::DdsError("cannot create a reader on " + t.topic + " with the QoS profile " + t.reader_profile);
+  if (r == nullptr)
+    throw wns::dds::DdsError("cannot create a reader on " + t.topic + " with the QoS profile " + t.reader_profile);
   return r;
 }
 
 fdds::DataWriter* RawParticipant::writer(const TopicInfo& t, const std::string& qos_profile) {
   const std::string profile = qos_profile.empty() ? t.writer_profile : qos_profile;
   fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topic(t), profile);
-  if (w == nullptr) throw wns::dds::DdsError("cannot create a writer on " + t.topic + " with the QoS profile " + profile);
+  if (w == nullptr)
+    throw wns::dds::DdsError("cannot create a writer on " + t.topic + " with the QoS profile " + profile);
   return w;
 }
 

@@ -14,33 +14,33 @@ enum class Mode { kInitializing, kTightlyCoupled, kDeadReckoning };
 const char* mode_name(Mode m);
 
 struct TrackPoint {
-  int gps_week = 0;                 ///< continuous GPS week (no 1024 roll-over)
-  double tow_s = 0.0;               ///< GPS seconds of week, [0, 604800)
+  int gps_week = 0;    ///< continuous GPS week (no 1024 roll-over)
+  double tow_s = 0.0;  ///< GPS seconds of week, [0, 604800)
   std::uint64_t step_index = 0;
-  double latitude_deg = 0.0;        ///< WGS-84
+  double latitude_deg = 0.0;  ///< WGS-84
   double longitude_deg = 0.0;
-  double height_m = 0.0;            ///< WGS-84 ellipsoidal height
-  double north_m = 0.0;             ///< moved distance from the start point, frame n
+  double height_m = 0.0;  ///< WGS-84 ellipsoidal height
+  double north_m = 0.0;   ///< moved distance from the start point, frame n
   double east_m = 0.0;
   double velocity_north_mps = 0.0;
   double velocity_east_mps = 0.0;
-  double heading_rad = 0.0;         ///< from north toward east
+  double heading_rad = 0.0;  ///< from north toward east
   double step_length_m = 0.0;
-  double cov_nn_m2 = 0.0;           ///< horizontal position covariance, north-east
+  double cov_nn_m2 = 0.0;  ///< horizontal position covariance, north-east
   double cov_ne_m2 = 0.0;
   double cov_ee_m2 = 0.0;
   double heading_sigma_rad = 0.0;
-  unsigned satellites_used = 0;     ///< in the last GNSS update
-  unsigned satellites_rejected = 0; ///< by the innovation gate in the last update
+  unsigned satellites_used = 0;      ///< in the last GNSS update
+  unsigned satellites_rejected = 0;  ///< by the innovation gate in the last update
   Mode mode = Mode::kInitializing;
 
-  double sigma_north_m() const;     ///< sqrt(cov_nn_m2)
-  double sigma_east_m() const;      ///< sqrt(cov_ee_m2)
+  double sigma_north_m() const;  ///< sqrt(cov_nn_m2)
+  double sigma_east_m() const;   ///< sqrt(cov_ee_m2)
 };
 
 struct Track {
   std::string device_id;
-  std::vector<TrackPoint> points;   ///< in time order
+  std::vector<TrackPoint> points;  ///< in time order
 };
 
 /// "" when the writers can take the point, else what is wrong with it:

@@ -55,7 +55,7 @@ struct EngineOptions {
   /// however they interleave on the way, as long as neither lags the other
   /// by more than the window.
   double reorder_window_s = 0.0;
-  std::size_t reorder_capacity = 512;  ///< per wearer; beyond it the oldest input is released
+  std::size_t reorder_capacity = 512;   ///< per wearer; beyond it the oldest input is released
   double dead_reckoning_after_s = 3.0;  ///< without an applied epoch for this long: dead reckoning mode
   std::size_t max_wearers = 100000;
   /// Inputs held per wearer another instance owns, since its last checkpoint;
@@ -197,8 +197,8 @@ class Wearer {
   std::optional<Checkpoint> checkpoint_;
   bool checkpoint_new_ = false;
   std::vector<Input> since_checkpoint_;  ///< inputs processed after the checkpoint's step
-  std::string missing_steps_;   ///< why steps are missing, until the next one
-  std::string missing_epochs_;  ///< why epochs are missing, until the next one
+  std::string missing_steps_;            ///< why steps are missing, until the next one
+  std::string missing_epochs_;           ///< why epochs are missing, until the next one
   double newest_step_t_s_ = -1e300;
   double newest_epoch_t_s_ = -1e300;
   EpochObserver observer_;
@@ -217,9 +217,9 @@ using Ownership = std::function<bool(const std::string& device_id)>;
 
 /// What a change of ownership did.
 struct Reassignment {
-  std::vector<Pose> poses;             ///< of the steps the taken-over wearers had after their checkpoints
-  std::vector<std::string> taken;      ///< wearers this instance now runs
-  std::vector<std::string> released;   ///< wearers it handed to others
+  std::vector<Pose> poses;            ///< of the steps the taken-over wearers had after their checkpoints
+  std::vector<std::string> taken;     ///< wearers this instance now runs
+  std::vector<std::string> released;  ///< wearers it handed to others
 };
 
 /// Every wearer, created on first contact. Of the wearers other fusion

@@ -15,9 +15,9 @@
 namespace wns::fusion {
 
 struct WalkStartOptions {
-  double start_window_s = 10.0;   ///< fixes averaged for the start point, before the first step, s
-  double course_window_s = 6.0;   ///< the course is taken to the fixes this long after the first step, s
-  double min_course_m = 1.5;      ///< the fixes must have moved this far for a course, m
+  double start_window_s = 10.0;  ///< fixes averaged for the start point, before the first step, s
+  double course_window_s = 6.0;  ///< the course is taken to the fixes this long after the first step, s
+  double min_course_m = 1.5;     ///< the fixes must have moved this far for a course, m
   /// A wearer holds its inputs at most this long (data time) waiting for a
   /// start; older ones are dropped (a walk that never starts holds no more).
   double max_hold_s = 120.0;
@@ -34,8 +34,8 @@ struct Fix {
 
 struct WalkStart {
   bool ok = false;
-  std::string error;             ///< why not, when !ok
-  double t0_s = 0.0;             ///< time of the first fix: the filter starts here
+  std::string error;  ///< why not, when !ok
+  double t0_s = 0.0;  ///< time of the first fix: the filter starts here
   nav::Geodetic p0;
   double heading_rad = 0.0;
   double clock_bias_m = 0.0;

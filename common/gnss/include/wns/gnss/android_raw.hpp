@@ -89,42 +89,42 @@ struct AndroidRaw {
 /// FullBiasNanos is missing or not negative.
 struct AndroidPseudorange {
   bool ok = false;
-  GpsTime reception;            ///< GPS time of reception, (1)-(3) without TimeOffsetNanos (common to the epoch)
-  double pseudorange_m = 0.0;   ///< (4), with TimeOffsetNanos
-  bool week_rollover = false;   ///< (4) needed a +/- one week correction
+  GpsTime reception;           ///< GPS time of reception, (1)-(3) without TimeOffsetNanos (common to the epoch)
+  double pseudorange_m = 0.0;  ///< (4), with TimeOffsetNanos
+  bool week_rollover = false;  ///< (4) needed a +/- one week correction
 };
 AndroidPseudorange android_pseudorange(const AndroidRaw& raw);
 
 struct AndroidDecodeCounters {
   long lines = 0;
   long comment_lines = 0;
-  long raw_records = 0;                    ///< Raw lines that parsed
+  long raw_records = 0;                         ///< Raw lines that parsed
   std::map<std::string, long> skipped_records;  ///< other record types (Fix, Nav, Status ...) by name
-  long malformed_lines = 0;                ///< wrong field count, non-numeric or missing required field
-  long raw_without_header_columns = 0;     ///< Raw lines after a Raw header lacking a required column
-  long epochs = 0;                         ///< observation epochs output
-  long clock_discontinuities = 0;          ///< HardwareClockDiscontinuityCount changes between epochs
+  long malformed_lines = 0;                     ///< wrong field count, non-numeric or missing required field
+  long raw_without_header_columns = 0;          ///< Raw lines after a Raw header lacking a required column
+  long epochs = 0;                              ///< observation epochs output
+  long clock_discontinuities = 0;               ///< HardwareClockDiscontinuityCount changes between epochs
   // Measurements dropped, by reason (each measurement counted once, first reason in this order).
-  long skipped_constellation = 0;          ///< not GPS (ConstellationType != 1)
-  long skipped_not_l1 = 0;                 ///< CarrierFrequencyHz given and not GPS L1
-  long dropped_no_full_bias = 0;           ///< FullBiasNanos empty or not negative
-  long dropped_no_code_lock = 0;           ///< State bit 0 clear
-  long dropped_tow_not_decoded = 0;        ///< State bit 3 clear
-  long dropped_sv_time_uncertainty = 0;    ///< ReceivedSvTimeUncertaintyNanos above the limit
-  long dropped_no_cn0 = 0;                 ///< Cn0DbHz empty
-  long dropped_implausible_range = 0;      ///< travel time outside (0, max_travel_time_s)
-  long dropped_clock_mismatch = 0;         ///< clock fields differ from the first record of the same TimeNanos
-  long dropped_duplicate = 0;              ///< same satellite twice in one epoch (the first is kept)
-  long dropped_epoch_out_of_order = 0;     ///< TimeNanos not after the previous epoch's
-  long bias_nanos_missing = 0;             ///< BiasNanos empty: taken as 0 (the API's value when hasBiasNanos() is false)
-  long week_rollovers = 0;                 ///< pseudoranges corrected by one week at a TOW roll-over
-  long measurements_used = 0;              ///< pseudoranges written to the epochs
+  long skipped_constellation = 0;        ///< not GPS (ConstellationType != 1)
+  long skipped_not_l1 = 0;               ///< CarrierFrequencyHz given and not GPS L1
+  long dropped_no_full_bias = 0;         ///< FullBiasNanos empty or not negative
+  long dropped_no_code_lock = 0;         ///< State bit 0 clear
+  long dropped_tow_not_decoded = 0;      ///< State bit 3 clear
+  long dropped_sv_time_uncertainty = 0;  ///< ReceivedSvTimeUncertaintyNanos above the limit
+  long dropped_no_cn0 = 0;               ///< Cn0DbHz empty
+  long dropped_implausible_range = 0;    ///< travel time outside (0, max_travel_time_s)
+  long dropped_clock_mismatch = 0;       ///< clock fields differ from the first record of the same TimeNanos
+  long dropped_duplicate = 0;            ///< same satellite twice in one epoch (the first is kept)
+  long dropped_epoch_out_of_order = 0;   ///< TimeNanos not after the previous epoch's
+  long bias_nanos_missing = 0;           ///< BiasNanos empty: taken as 0 (the API's value when hasBiasNanos() is false)
+  long week_rollovers = 0;               ///< pseudoranges corrected by one week at a TOW roll-over
+  long measurements_used = 0;            ///< pseudoranges written to the epochs
 };
 
 struct AndroidLog {
-  ObsFile obs;                    ///< GPS L1 C/A: C1C (m), D1C (Hz), S1C (dB-Hz)
+  ObsFile obs;  ///< GPS L1 C/A: C1C (m), D1C (Hz), S1C (dB-Hz)
   AndroidDecodeCounters counters;
-  std::vector<ParseError> errors; ///< malformed lines and header problems, with line numbers
+  std::vector<ParseError> errors;  ///< malformed lines and header problems, with line numbers
 };
 
 /// The Raw column names of GnssLogger v1.4, used when the log has no "# Raw," header.

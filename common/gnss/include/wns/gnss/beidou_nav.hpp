@@ -74,10 +74,10 @@ bool is_bds_geo(int prn);
 struct BdsSubframe {
   int prn = 0;
   int signal_id = 0;
-  bool d2 = false;    ///< a GEO's D2 subframe
-  int frame_id = 0;   ///< FraID, 1-5
-  int page = 0;       ///< D2 subframe 1: page number 1-10; 0 otherwise
-  double sow_s = 0.0; ///< BDT seconds of week of the subframe's start
+  bool d2 = false;     ///< a GEO's D2 subframe
+  int frame_id = 0;    ///< FraID, 1-5
+  int page = 0;        ///< D2 subframe 1: page number 1-10; 0 otherwise
+  double sow_s = 0.0;  ///< BDT seconds of week of the subframe's start
   std::array<std::uint32_t, 7> info{};
 };
 
@@ -86,8 +86,7 @@ std::optional<BdsSubframe> check_bds_subframe(int prn, int signal_id, const std:
                                               std::string& error);
 
 /// Decodes D1 subframes 1-3 of one frame (exposed for tests); reference_week: a GPS week near the data.
-Ephemeris bds_d1_ephemeris(const BdsSubframe& sf1, const BdsSubframe& sf2, const BdsSubframe& sf3,
-                           int reference_week);
+Ephemeris bds_d1_ephemeris(const BdsSubframe& sf1, const BdsSubframe& sf2, const BdsSubframe& sf3, int reference_week);
 /// Decodes D2 subframe 1 pages 1-10 (page 2 unused; index k holds page k + 1).
 Ephemeris bds_d2_ephemeris(const std::array<BdsSubframe, 10>& pages, int reference_week);
 

@@ -53,10 +53,10 @@ double troposphere_delay_m(const wns::nav::Geodetic& user, double elevation_rad)
 
 /// Code measurement variance model.
 struct WeightModel {
-  double code_sigma_zenith_m = 0.3;  ///< a and b of sigma^2 = a^2 + b^2 / sin^2(el)
-  double cn0_reference_dbhz = 45.0;  ///< no C/N0 penalty at or above this
-  double iono_fraction = 0.5;        ///< sigma of the broadcast ionosphere model as a fraction of its delay
-  double tropo_sigma_zenith_m = 0.1; ///< times the mapping function
+  double code_sigma_zenith_m = 0.3;   ///< a and b of sigma^2 = a^2 + b^2 / sin^2(el)
+  double cn0_reference_dbhz = 45.0;   ///< no C/N0 penalty at or above this
+  double iono_fraction = 0.5;         ///< sigma of the broadcast ionosphere model as a fraction of its delay
+  double tropo_sigma_zenith_m = 0.1;  ///< times the mapping function
   double system_factor_gal = 1.0;
   double system_factor_bds = 1.0;
 };
@@ -64,7 +64,7 @@ struct WeightModel {
 /// sigma^2 of one pseudorange: elevation term, times 10^((cn0_ref - cn0)/10)
 /// when C/N0 is known and below the reference, plus ephemeris (URA) and
 /// atmosphere model variances.
-double pseudorange_variance_m2(const WeightModel& w, char system, double elevation_rad, double cn0_dbhz,
-                               double ura_m, double iono_m, double tropo_mapping_value);
+double pseudorange_variance_m2(const WeightModel& w, char system, double elevation_rad, double cn0_dbhz, double ura_m,
+                               double iono_m, double tropo_mapping_value);
 
 }  // namespace wns::gnss

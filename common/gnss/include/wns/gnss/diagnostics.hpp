@@ -8,9 +8,9 @@
 namespace wns::gnss {
 
 struct ParseError {
-  std::string file;      ///< file name as given to the decoder
-  long line = 0;         ///< 1-based line number (byte offset for binary streams)
-  std::string message;   ///< what was wrong and what was dropped
+  std::string file;     ///< file name as given to the decoder
+  long line = 0;        ///< 1-based line number (byte offset for binary streams)
+  std::string message;  ///< what was wrong and what was dropped
 };
 
 /// "file:line: message"

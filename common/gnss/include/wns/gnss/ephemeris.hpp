@@ -28,11 +28,11 @@ enum IscIndex { kIscL1Ca, kIscL2C, kIscL5I5, kIscL5Q5, kIscCount };
 struct Ephemeris {
   char system = 'G';  ///< G, E, C, J
   int prn = 0;
-  long line = 0;      ///< where the record starts in its file (decoded messages: byte offset of the completing frame)
+  long line = 0;  ///< where the record starts in its file (decoded messages: byte offset of the completing frame)
   NavMessage message = NavMessage::kRinex;
 
-  GpsTime toc;        ///< clock reference time, GPS time scale
-  GpsTime toe;        ///< ephemeris reference time, GPS time scale
+  GpsTime toc;             ///< clock reference time, GPS time scale
+  GpsTime toe;             ///< ephemeris reference time, GPS time scale
   double toe_sow_s = 0.0;  ///< toe as broadcast, seconds of the system's week
   int week = 0;            ///< week as broadcast (GPS continuous, GAL = GPS week, BDT week)
   double af0_s = 0.0;
@@ -76,9 +76,9 @@ struct Ephemeris {
 struct SatelliteState {
   Eigen::Vector3d r_ecef_m = Eigen::Vector3d::Zero();    ///< antenna phase centre, ECEF at time t
   Eigen::Vector3d v_ecef_mps = Eigen::Vector3d::Zero();  ///< ECEF velocity
-  double clock_s = 0.0;        ///< satellite clock offset incl. the relativistic term, no group delay
+  double clock_s = 0.0;  ///< satellite clock offset incl. the relativistic term, no group delay
   double clock_drift_sps = 0.0;
-  double relativistic_s = 0.0; ///< the relativistic part of clock_s
+  double relativistic_s = 0.0;  ///< the relativistic part of clock_s
 };
 
 /// Position, velocity (central difference over 1 ms) and clock at GPS time t.

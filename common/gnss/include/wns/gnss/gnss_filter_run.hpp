@@ -26,8 +26,8 @@ namespace wns::gnss {
 
 struct GnssFilterRunOptions {
   MeasurementOptions measurements;
-  SppFdeOptions start;          ///< the single point solutions that start the filter
-  FilterEpochOptions epoch;     ///< mask and atmosphere of the filter's measurements
+  SppFdeOptions start;       ///< the single point solutions that start the filter
+  FilterEpochOptions epoch;  ///< mask and atmosphere of the filter's measurements
   wns::nav::GnssOnlyOptions filter;
 };
 
@@ -36,16 +36,16 @@ struct GnssFilterSolution {
   Eigen::Vector3d r_ecef_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_ecef_mps = Eigen::Vector3d::Zero();
   Eigen::Matrix3d covariance_ned_m2 = Eigen::Matrix3d::Zero();
-  int satellites_used = 0;   ///< pseudoranges applied at this epoch (0: prediction only)
-  bool started_here = false; ///< the filter (re)started from single point at this epoch
+  int satellites_used = 0;    ///< pseudoranges applied at this epoch (0: prediction only)
+  bool started_here = false;  ///< the filter (re)started from single point at this epoch
 };
 
 struct GnssFilterSummary {
   int epochs = 0;
-  int solved = 0;            ///< epochs with a position
-  int no_solution = 0;       ///< before the first start, or a restart that found no single point
-  int starts = 0;            ///< first start and restarts
-  int clock_jumps = 0;       ///< receiver clock steps taken into the clock biases
+  int solved = 0;       ///< epochs with a position
+  int no_solution = 0;  ///< before the first start, or a restart that found no single point
+  int starts = 0;       ///< first start and restarts
+  int clock_jumps = 0;  ///< receiver clock steps taken into the clock biases
   int pseudoranges_used = 0;
   int pseudoranges_rejected = 0;
   int rates_used = 0;

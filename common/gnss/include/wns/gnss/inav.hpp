@@ -41,8 +41,8 @@ std::uint32_t crc24q(const std::vector<std::uint8_t>& bits);
 /// One I/NAV word (128 bits) of a page that passed the checks.
 struct InavWord {
   int prn = 0;
-  int signal_id = 0;                 ///< u-blox sigId: 1 E1-B, 5 E5b-I
-  int word_type = 0;                 ///< the first 6 bits of the word
+  int signal_id = 0;                    ///< u-blox sigId: 1 E1-B, 5 E5b-I
+  int word_type = 0;                    ///< the first 6 bits of the word
   std::array<std::uint32_t, 4> data{};  ///< the 128 bits, word bit 0 at bit 31 of data[0]
 };
 

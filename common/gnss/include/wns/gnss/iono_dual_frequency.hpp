@@ -28,11 +28,11 @@
 namespace wns::gnss {
 
 struct DualFrequencyOptions {
-  double window_s = 60.0;       ///< full width of the centred mean
-  int min_samples = 20;         ///< fewer samples in the window: no estimate
-  double min_delay_m = -5.0;    ///< samples outside [min, max] are rejected and counted
+  double window_s = 60.0;     ///< full width of the centred mean
+  int min_samples = 20;       ///< fewer samples in the window: no estimate
+  double min_delay_m = -5.0;  ///< samples outside [min, max] are rejected and counted
   double max_delay_m = 60.0;
-  bool galileo_e5a = true;      ///< Galileo E1 - E5a samples too (false: GPS only)
+  bool galileo_e5a = true;  ///< Galileo E1 - E5a samples too (false: GPS only)
 };
 
 /// One L1 C/A - L2C sample of the L1 delay in m (the formulas above, by the

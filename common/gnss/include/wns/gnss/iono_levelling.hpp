@@ -32,8 +32,8 @@ namespace wns::gnss {
 
 struct LevellingOptions {
   double max_gap_s = 60.0;
-  double slip_threshold_m = 0.5;   ///< largest G_L step between epochs taken as ionosphere
-  double code_gf_sigma_m = 1.0;    ///< sigma_GP of one epoch's G_P
+  double slip_threshold_m = 0.5;  ///< largest G_L step between epochs taken as ionosphere
+  double code_gf_sigma_m = 1.0;   ///< sigma_GP of one epoch's G_P
   double floor_m = 0.1;
 };
 

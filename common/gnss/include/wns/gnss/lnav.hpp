@@ -36,7 +36,7 @@ std::uint32_t lnav_source_data(std::uint32_t word_30, int d30_star);
 struct LnavSubframe {
   int prn = 0;
   std::array<std::uint32_t, 10> data{};
-  int subframe_id = 0;   ///< HOW bits 20-22
+  int subframe_id = 0;      ///< HOW bits 20-22
   double tow_next_s = 0.0;  ///< HOW TOW count * 6: GPS time of week of the start of the next subframe
 };
 
@@ -74,8 +74,7 @@ class LnavAssembler {
 };
 
 /// Decodes three subframes already known to match (exposed for tests).
-Ephemeris lnav_ephemeris(const LnavSubframe& sf1, const LnavSubframe& sf2, const LnavSubframe& sf3,
-                         int reference_week);
+Ephemeris lnav_ephemeris(const LnavSubframe& sf1, const LnavSubframe& sf2, const LnavSubframe& sf3, int reference_week);
 
 /// IS-GPS-200 20.3.3.3.1.3: nominal URA in m of a URA index (index 15: no accuracy prediction, 6144 m).
 double lnav_ura_m(int index);

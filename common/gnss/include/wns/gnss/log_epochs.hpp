@@ -28,7 +28,7 @@
 namespace wns::gnss {
 
 struct LogEpochOptions {
-  std::string systems = "G";        ///< system letters, e.g. "GE"
+  std::string systems = "G";  ///< system letters, e.g. "GE"
   double elevation_mask_deg = 10.0;
   /// One message per bad field, each naming it (prefix.systems, ...).
   std::vector<std::string> validate(const std::string& prefix) const;
@@ -45,15 +45,15 @@ struct LogEpoch {
   GpsTime time;
   bool has_fix = false;  ///< this epoch's own single point passed
   LogFix fix;
-  bool usable = false;   ///< a fix up to it and a satellite above the mask
+  bool usable = false;        ///< a fix up to it and a satellite above the mask
   wns::nav::GnssEpoch epoch;  ///< for the filter; t_s is the time of week
 };
 
 struct LogEpochCounters {
-  int spp_failures = 0;      ///< epochs whose single point failed or failed its chi-square test
-  int below_mask = 0;        ///< satellites, over the usable epochs
+  int spp_failures = 0;  ///< epochs whose single point failed or failed its chi-square test
+  int below_mask = 0;    ///< satellites, over the usable epochs
   int without_ionosphere = 0;
-  int ionosphere_samples = 0;           ///< dual-frequency samples
+  int ionosphere_samples = 0;  ///< dual-frequency samples
   int ionosphere_samples_rejected = 0;
 };
 

@@ -45,17 +45,17 @@ double signal_frequency_hz(char system);
 /// One band's code measurement of a satellite.
 struct SignalMeasurement {
   Band band = Band::kGpsL1;
-  std::string code;   ///< observation code as in the file ("C2W"; RINEX 2: "P2")
+  std::string code;  ///< observation code as in the file ("C2W"; RINEX 2: "P2")
   char attribute = 'C';
   double frequency_hz = 0.0;
   double pseudorange_m = 0.0;
   bool has_doppler = false;
   double doppler_hz = 0.0;
-  double cn0_dbhz = 0.0;  ///< 0 when the file has none
+  double cn0_dbhz = 0.0;     ///< 0 when the file has none
   double sat_clock_m = 0.0;  ///< c (dt_sv - group delay of this signal)
   bool has_phase = false;
-  double phase_m = 0.0;      ///< carrier phase of the same signal times its wavelength
-  int phase_lli = 0;         ///< its loss-of-lock indicator (bit 0: possible cycle slip)
+  double phase_m = 0.0;  ///< carrier phase of the same signal times its wavelength
+  int phase_lli = 0;     ///< its loss-of-lock indicator (bit 0: possible cycle slip)
 };
 
 struct Candidate {
@@ -70,10 +70,10 @@ struct Candidate {
   double cn0_dbhz = 0.0;  ///< 0 when the file has none
   double frequency_hz = 0.0;
   const Ephemeris* ephemeris = nullptr;
-  SatelliteState state;       ///< at transmission
-  double sat_clock_m = 0.0;   ///< c (dt_sv - group delay of the signal)
+  SatelliteState state;                          ///< at transmission
+  double sat_clock_m = 0.0;                      ///< c (dt_sv - group delay of the signal)
   std::vector<SignalMeasurement> other_signals;  ///< the further bands, in preference order
-  SignalMeasurement first;   ///< the first band as a signal (the fields above), with its phase
+  SignalMeasurement first;                       ///< the first band as a signal (the fields above), with its phase
   /// The carrier-levelled slant ionosphere of the first two bands (iono_levelling.hpp), on 1575.42 MHz,
   /// with the receiver's inter-frequency bias of the pair in it; set by IonosphereLevelling.
   bool has_levelled_iono = false;

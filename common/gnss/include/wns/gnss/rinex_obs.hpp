@@ -22,10 +22,10 @@
 namespace wns::gnss {
 
 struct ObsValue {
-  std::string code;   ///< observation code as in the header
-  double value = 0.0; ///< m for code, cycles for phase, Hz for Doppler, dB-Hz (or file unit) for strength
-  int lli = 0;        ///< loss-of-lock indicator, 0 when blank
-  int ssi = 0;        ///< signal strength indicator 1-9, 0 when blank
+  std::string code;    ///< observation code as in the header
+  double value = 0.0;  ///< m for code, cycles for phase, Hz for Doppler, dB-Hz (or file unit) for strength
+  int lli = 0;         ///< loss-of-lock indicator, 0 when blank
+  int ssi = 0;         ///< signal strength indicator 1-9, 0 when blank
 };
 
 struct ObsSatellite {
@@ -40,10 +40,10 @@ struct ObsSatellite {
 const ObsValue* select_observation(const ObsSatellite& sat, std::initializer_list<const char*> codes);
 
 struct ObsEpoch {
-  GpsTime time;                  ///< receiver time, GPS time scale
-  int flag = 0;                  ///< 0 OK, 1 power failure before this epoch
-  double receiver_clock_s = 0.0; ///< optional receiver clock offset field, 0 when blank
-  long line = 0;                 ///< line of the epoch record
+  GpsTime time;                   ///< receiver time, GPS time scale
+  int flag = 0;                   ///< 0 OK, 1 power failure before this epoch
+  double receiver_clock_s = 0.0;  ///< optional receiver clock offset field, 0 when blank
+  long line = 0;                  ///< line of the epoch record
   std::vector<ObsSatellite> satellites;
 };
 
@@ -66,16 +66,16 @@ struct ObsHeader {
   Eigen::Vector3d approx_position_ecef_m = Eigen::Vector3d::Zero();
   double interval_s = 0.0;
   std::string time_system = "GPS";
-  std::string signal_strength_unit;            ///< "DBHZ" when the file says so
+  std::string signal_strength_unit;                    ///< "DBHZ" when the file says so
   std::map<char, std::vector<std::string>> obs_types;  ///< per system letter (version 2: same list under every letter)
   std::vector<std::string> comments;
 };
 
 /// What the reader rejected, by kind (each also in ObsFile::errors with its line).
 struct ObsDecodeCounters {
-  int unknown_codes = 0;   ///< header observation codes that are no code of their system (kept, never used)
-  int bad_lli = 0;         ///< loss-of-lock indicators other than blank or 0-7 (the value is dropped)
-  int bad_ssi = 0;         ///< signal strength indicators other than blank or 0-9 (the value is dropped)
+  int unknown_codes = 0;  ///< header observation codes that are no code of their system (kept, never used)
+  int bad_lli = 0;        ///< loss-of-lock indicators other than blank or 0-7 (the value is dropped)
+  int bad_ssi = 0;        ///< signal strength indicators other than blank or 0-9 (the value is dropped)
 };
 
 struct ObsFile {

@@ -52,12 +52,12 @@ enum class Band {
 
 struct BandInfo {
   Band band;
-  char system;           ///< RINEX system letter
-  const char* name;      ///< "L1", "E5a", "B1I" ...
-  double frequency_hz;   ///< carrier frequency
-  char rinex_band;       ///< the band digit of RINEX 3 observation codes
+  char system;             ///< RINEX system letter
+  const char* name;        ///< "L1", "E5a", "B1I" ...
+  double frequency_hz;     ///< carrier frequency
+  char rinex_band;         ///< the band digit of RINEX 3 observation codes
   const char* attributes;  ///< RINEX attribute letters of its codes, in preference order
-  int rank;              ///< the band's place in its system's preference (0 = reference band)
+  int rank;                ///< the band's place in its system's preference (0 = reference band)
 };
 
 struct SignalInfo {
@@ -83,7 +83,8 @@ std::vector<const BandInfo*> bands_of(char system);
 struct ObsCode {
   enum class Kind {
     kSignal,   ///< an observation of a signal of the table
-    kOther,    ///< valid RINEX, not a signal positioning uses: channel numbers (X), ionosphere (I), bands outside the table
+    kOther,    ///< valid RINEX, not a signal positioning uses: channel numbers (X), ionosphere (I), bands outside the
+               ///< table
     kInvalid,  ///< not an observation code of this system
   };
   Kind kind = Kind::kInvalid;

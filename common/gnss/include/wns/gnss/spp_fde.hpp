@@ -63,12 +63,12 @@ namespace wns::gnss {
 
 struct SppFdeOptions {
   double elevation_mask_rad = 10.0 * 3.14159265358979323846 / 180.0;
-  bool ionosphere = true;    ///< Klobuchar from the navigation file
-  bool troposphere = true;   ///< Saastamoinen, standard atmosphere
+  bool ionosphere = true;   ///< Klobuchar from the navigation file
+  bool troposphere = true;  ///< Saastamoinen, standard atmosphere
   WeightModel weights;
   double inter_signal_bias_sigma_m = 0.28;
-  double iono_scale_sigma = 0.5;         ///< sigma_q of the model's scale error (see above)
-  double iono_residual_fraction = 0.5;   ///< sigma_r / K_i (see above)
+  double iono_scale_sigma = 0.5;        ///< sigma_q of the model's scale error (see above)
+  double iono_residual_fraction = 0.5;  ///< sigma_r / K_i (see above)
   double iono_gradient_sigma_m_per_km = 0.004;
   int min_dual_frequency_for_gradients = 4;
   double iono_vertical_sigma_without_model_m = 15.0;
@@ -76,7 +76,7 @@ struct SppFdeOptions {
   /// (S3) rows of the carrier-levelled ionosphere in the solution (off by default: see
   /// tests/gnss/test_acceptance.cpp for their measured effect).
   bool levelled_rows = false;
-  double false_alarm = 1e-3; ///< significance of the chi-square test of the weighted residuals
+  double false_alarm = 1e-3;  ///< significance of the chi-square test of the weighted residuals
   int max_exclusions = 3;
   int max_iterations = 10;
   double convergence_m = 1e-4;
@@ -91,34 +91,34 @@ struct SatelliteResidual {
   int prn = 0;
   double elevation_rad = 0.0;
   double azimuth_rad = 0.0;
-  double iono_m = 0.0;      ///< slant ionosphere on the first band: the estimate, (S4)
+  double iono_m = 0.0;  ///< slant ionosphere on the first band: the estimate, (S4)
   double tropo_m = 0.0;
   double residual_m = 0.0;  ///< first band: measured minus predicted at the solution (model ionosphere)
   double sigma_m = 0.0;     ///< first band
   int codes = 0;            ///< bands used
   bool used = false;
-  std::string status;       ///< "used", "below mask", "excluded by FDE"
+  std::string status;  ///< "used", "below mask", "excluded by FDE"
 };
 
 struct SppFdeResult {
   bool ok = false;
   std::string error;
   Eigen::Vector3d r_ecef_m = Eigen::Vector3d::Zero();
-  std::string clock_systems;          ///< the system of each clock parameter, in order
-  Eigen::VectorXd clock_bias_m;       ///< receiver clock per system, m
-  Eigen::MatrixXd covariance;         ///< of [x, y, z, clocks...], m^2
+  std::string clock_systems;     ///< the system of each clock parameter, in order
+  Eigen::VectorXd clock_bias_m;  ///< receiver clock per system, m
+  Eigen::MatrixXd covariance;    ///< of [x, y, z, clocks...], m^2
   Eigen::Matrix3d covariance_ned_m2 = Eigen::Matrix3d::Zero();
   std::vector<wns::nav::BandBias> band_biases;  ///< receiver bias of each further band (band: the Band enumerator)
   int satellites_used = 0;
   int codes_used = 0;
   double gdop = 0.0;
-  double chi2 = 0.0;             ///< weighted sum of squared residuals
-  double chi2_threshold = 0.0;   ///< at 1 - false_alarm with n - m degrees of freedom (0 when n = m)
-  bool chi2_passed = false;      ///< false also when there is no redundancy to test
+  double chi2 = 0.0;            ///< weighted sum of squared residuals
+  double chi2_threshold = 0.0;  ///< at 1 - false_alarm with n - m degrees of freedom (0 when n = m)
+  bool chi2_passed = false;     ///< false also when there is no redundancy to test
   wns::nav::IonoVector iono_parameter = wns::nav::IonoVector::Zero();  ///< the estimate of q (see the header)
   wns::nav::IonoVector iono_parameter_sigma = wns::nav::IonoVector::Zero();
   std::vector<SatelliteResidual> residuals;  ///< one per candidate, in order
-  wns::nav::GnssEpoch epoch;     ///< the used satellites with atmosphere delays, for the filter
+  wns::nav::GnssEpoch epoch;                 ///< the used satellites with atmosphere delays, for the filter
 };
 
 /// The candidates as the point solver takes them: every band's code (and

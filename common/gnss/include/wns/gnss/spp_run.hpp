@@ -26,9 +26,9 @@ struct EpochSolution {
 struct SppRunSummary {
   int epochs = 0;
   int solved = 0;
-  int failed = 0;           ///< no solution (too few satellites, geometry, convergence)
-  int rejected_chi2 = 0;    ///< solved but the chi-square test still failed
-  int exclusions = 0;       ///< satellites excluded by FDE over the run
+  int failed = 0;                        ///< no solution (too few satellites, geometry, convergence)
+  int rejected_chi2 = 0;                 ///< solved but the chi-square test still failed
+  int exclusions = 0;                    ///< satellites excluded by FDE over the run
   std::vector<EpochSolution> solutions;  ///< accepted solutions only
 };
 

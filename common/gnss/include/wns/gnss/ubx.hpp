@@ -80,7 +80,7 @@ struct RawxMeasurement {
 };
 
 struct RawxEpoch {
-  GpsTime time;      ///< receiver time (rcvTow, week)
+  GpsTime time;  ///< receiver time (rcvTow, week)
   int leap_seconds = 0;
   bool leap_seconds_valid = false;
   bool clock_reset = false;

@@ -12,11 +12,11 @@
 #include "wns/gnss/beidou_nav.hpp"
 #include "wns/gnss/cnav.hpp"
 #include "wns/gnss/diagnostics.hpp"
-#include "wns/gnss/fnav.hpp"
 #include "wns/gnss/ephemeris.hpp"
-#include "wns/gnss/rinex_nav.hpp"
+#include "wns/gnss/fnav.hpp"
 #include "wns/gnss/inav.hpp"
 #include "wns/gnss/lnav.hpp"
+#include "wns/gnss/rinex_nav.hpp"
 #include "wns/gnss/ubx.hpp"
 
 #include <array>
@@ -42,14 +42,14 @@ struct SfrbxMessage {
 bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error);
 
 struct NavDecodeCounters {
-  int gps_lnav_subframes = 0;   ///< GPS L1 C/A subframes that passed parity
-  int gps_parity_failures = 0;  ///< subframes rejected by a word's parity (or the preamble / subframe id)
-  int gps_iode_mismatches = 0;  ///< completed subframe sets whose IODC/IODE did not match
-  int gps_cnav_messages = 0;    ///< GPS CNAV messages (L2C, L5) that passed the CRC
-  int gps_cnav_rejected = 0;    ///< CNAV messages rejected (CRC, preamble, PRN, length)
-  int gps_cnav_ephemerides = 0; ///< GPS ephemerides completed from CNAV
-  int gal_inav_words = 0;       ///< Galileo I/NAV words accepted
-  int gal_inav_rejected = 0;    ///< Galileo I/NAV pages rejected (CRC, page type, layout)
+  int gps_lnav_subframes = 0;     ///< GPS L1 C/A subframes that passed parity
+  int gps_parity_failures = 0;    ///< subframes rejected by a word's parity (or the preamble / subframe id)
+  int gps_iode_mismatches = 0;    ///< completed subframe sets whose IODC/IODE did not match
+  int gps_cnav_messages = 0;      ///< GPS CNAV messages (L2C, L5) that passed the CRC
+  int gps_cnav_rejected = 0;      ///< CNAV messages rejected (CRC, preamble, PRN, length)
+  int gps_cnav_ephemerides = 0;   ///< GPS ephemerides completed from CNAV
+  int gal_inav_words = 0;         ///< Galileo I/NAV words accepted
+  int gal_inav_rejected = 0;      ///< Galileo I/NAV pages rejected (CRC, page type, layout)
   int gal_iodnav_mismatches = 0;  ///< complete Galileo word 1-4 sets whose IODnav did not match
   int gal_inav_ephemerides = 0;   ///< Galileo ephemerides completed from I/NAV
   int gal_fnav_pages = 0;         ///< Galileo F/NAV pages that passed the CRC
@@ -62,29 +62,30 @@ struct NavDecodeCounters {
   int bds_cnav1_rejected = 0;     ///< B-CNAV1 subframes 2 rejected (CRC, length, orbit)
   int bds_cnav1_ephemerides = 0;  ///< new BeiDou ephemerides from B-CNAV1
   int ephemerides_rejected = 0;   ///< completed sets whose orbit was implausible (broadcast_record_problem)
-  int other_messages = 0;       ///< navigation data of signals not decoded (SBAS, GLONASS, E6, B-CNAV2 ...)
-  int rejected_frames = 0;      ///< RAWX / NAV-PVT / SFRBX payloads that did not decode
-  int rawx_unknown_signals = 0; ///< RAWX measurements of an undefined gnssId / sigId (not used)
+  int other_messages = 0;         ///< navigation data of signals not decoded (SBAS, GLONASS, E6, B-CNAV2 ...)
+  int rejected_frames = 0;        ///< RAWX / NAV-PVT / SFRBX payloads that did not decode
+  int rawx_unknown_signals = 0;   ///< RAWX measurements of an undefined gnssId / sigId (not used)
 
   /// SFRBX messages accounted for: each is accepted, rejected or other exactly once.
   int sfrbx_messages() const {
     return gps_lnav_subframes + gps_parity_failures + gps_cnav_messages + gps_cnav_rejected + gal_inav_words +
-           gal_inav_rejected + gal_fnav_pages + gal_fnav_rejected + bds_subframes + bds_rejected +
-           bds_cnav1_subframes + bds_cnav1_rejected + other_messages;
+           gal_inav_rejected + gal_fnav_pages + gal_fnav_rejected + bds_subframes + bds_rejected + bds_cnav1_subframes +
+           bds_cnav1_rejected + other_messages;
   }
 };
 
 struct UbxLog {
   std::vector<RawxEpoch> rawx;
   std::vector<NavPvt> pvt;
-  std::vector<Ephemeris> ephemerides;  ///< in the order they were completed (Galileo: line = byte offset of the completing page)
-  KlobucharParameters klobuchar_gps;   ///< LNAV subframe 4 page 18, else CNAV type 30 (valid when one was in the log)
-  KlobucharParameters klobuchar_bds;   ///< BeiDou D1 subframe 1 (valid when one was in the log; not used)
-  bool nequick_gal_valid = false;      ///< a Galileo I/NAV word type 5 or F/NAV page type 1 was in the log
-  std::array<double, 3> nequick_gal{}; ///< ai0, ai1, ai2 of the last one (not used: see fnav.hpp)
+  std::vector<Ephemeris>
+      ephemerides;  ///< in the order they were completed (Galileo: line = byte offset of the completing page)
+  KlobucharParameters klobuchar_gps;    ///< LNAV subframe 4 page 18, else CNAV type 30 (valid when one was in the log)
+  KlobucharParameters klobuchar_bds;    ///< BeiDou D1 subframe 1 (valid when one was in the log; not used)
+  bool nequick_gal_valid = false;       ///< a Galileo I/NAV word type 5 or F/NAV page type 1 was in the log
+  std::array<double, 3> nequick_gal{};  ///< ai0, ai1, ai2 of the last one (not used: see fnav.hpp)
   NavDecodeCounters counters;
   long bytes_outside_frames = 0;
-  std::vector<ParseError> errors;      ///< framing and decoding errors, with byte offsets
+  std::vector<ParseError> errors;  ///< framing and decoding errors, with byte offsets
 };
 
 /// Decodes frames one at a time into a log, as decode_ubx_log does for a

@@ -18,8 +18,8 @@ namespace wns::io {
 struct CsvLineOptions {
   /// generic, oxford or longmont-imu (navigine needs a whole file).
   wns::pdr::io::ImuFormat format = wns::pdr::io::ImuFormat::kGeneric;
-  std::string device_id;            ///< the lines carry none; must be set
-  std::size_t batch_size = 10;      ///< samples per frame, 1..10000
+  std::string device_id;        ///< the lines carry none; must be set
+  std::size_t batch_size = 10;  ///< samples per frame, 1..10000
   std::size_t max_line_bytes = 1024;
   TimeBase time_base = TimeBase::kDeviceMonotonic;  ///< clock of the line times
   wns::pdr::io::ImuTimeOptions time;                ///< offset added on GPS time (see imu_readers.hpp)
@@ -32,9 +32,9 @@ enum class FlowControl { kNone, kSoftware, kHardware };
 enum class SerialPayload { kProtobuf, kCsv };
 
 struct SerialOptions {
-  std::string device_path;         ///< e.g. /dev/ttyUSB0
-  unsigned baud_rate = 115200;     ///< bit/s, one of the POSIX rates
-  unsigned character_size = 8;     ///< data bits, 5..8
+  std::string device_path;      ///< e.g. /dev/ttyUSB0
+  unsigned baud_rate = 115200;  ///< bit/s, one of the POSIX rates
+  unsigned character_size = 8;  ///< data bits, 5..8
   Parity parity = Parity::kNone;
   StopBits stop_bits = StopBits::kOne;
   FlowControl flow_control = FlowControl::kNone;
@@ -73,20 +73,20 @@ struct CsvReplayOptions {
   wns::pdr::io::ImuFormat format = wns::pdr::io::ImuFormat::kGeneric;
   std::string device_id;
   ReplayPace pace = ReplayPace::kRecorded;
-  double rate_multiplier = 1.0;  ///< recorded pace x this; > 0
-  std::size_t batch_size = 10;   ///< samples per frame, 1..10000
+  double rate_multiplier = 1.0;                     ///< recorded pace x this; > 0
+  std::size_t batch_size = 10;                      ///< samples per frame, 1..10000
   TimeBase time_base = TimeBase::kDeviceMonotonic;  ///< clock of the file's times
   wns::pdr::io::ImuTimeOptions time;                ///< offset added on GPS time (see imu_readers.hpp)
   std::vector<std::string> validate(const std::string& prefix = "csv_replay") const;
 };
 
 // Names used in config files; false if unknown.
-bool parse_parity(const std::string& name, Parity& out);              ///< none, odd, even
-bool parse_stop_bits(const std::string& name, StopBits& out);         ///< 1, 1.5, 2
-bool parse_flow_control(const std::string& name, FlowControl& out);   ///< none, software, hardware
+bool parse_parity(const std::string& name, Parity& out);                 ///< none, odd, even
+bool parse_stop_bits(const std::string& name, StopBits& out);            ///< 1, 1.5, 2
+bool parse_flow_control(const std::string& name, FlowControl& out);      ///< none, software, hardware
 bool parse_serial_payload(const std::string& name, SerialPayload& out);  ///< protobuf, csv
-bool parse_tcp_mode(const std::string& name, TcpMode& out);           ///< client, server
-bool parse_replay_pace(const std::string& name, ReplayPace& out);     ///< recorded, fast
-bool parse_time_base(const std::string& name, TimeBase& out);  ///< gps-time-of-week, device-monotonic
+bool parse_tcp_mode(const std::string& name, TcpMode& out);              ///< client, server
+bool parse_replay_pace(const std::string& name, ReplayPace& out);        ///< recorded, fast
+bool parse_time_base(const std::string& name, TimeBase& out);            ///< gps-time-of-week, device-monotonic
 
 }  // namespace wns::io

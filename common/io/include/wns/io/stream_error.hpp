@@ -36,12 +36,12 @@ struct StreamError {
 };
 
 struct SourceCounters {
-  std::uint64_t frames = 0;           ///< valid frames delivered
-  std::uint64_t samples = 0;          ///< samples in those frames
-  std::uint64_t bytes = 0;            ///< bytes received (datagrams, stream reads, file)
-  std::uint64_t bytes_discarded = 0;  ///< bytes skipped while resynchronizing
-  std::uint64_t connections = 0;      ///< TCP connections made or accepted
-  std::uint64_t reconnects = 0;       ///< TCP client connections after the first
+  std::uint64_t frames = 0;                             ///< valid frames delivered
+  std::uint64_t samples = 0;                            ///< samples in those frames
+  std::uint64_t bytes = 0;                              ///< bytes received (datagrams, stream reads, file)
+  std::uint64_t bytes_discarded = 0;                    ///< bytes skipped while resynchronizing
+  std::uint64_t connections = 0;                        ///< TCP connections made or accepted
+  std::uint64_t reconnects = 0;                         ///< TCP client connections after the first
   std::array<std::uint64_t, kErrorKindCount> errors{};  ///< by ErrorKind
 
   std::uint64_t count(ErrorKind kind) const { return errors[static_cast<std::size_t>(kind)]; }
@@ -53,7 +53,7 @@ struct SourceCounters {
 struct Handlers {
   std::function<void(const ImuFrame&)> on_frame;
   std::function<void(const StreamError&)> on_error;  ///< optional
-  std::function<void()> on_end;  ///< optional: replay done, serial closed
+  std::function<void()> on_end;                      ///< optional: replay done, serial closed
 };
 
 }  // namespace wns::io

@@ -31,15 +31,15 @@ struct ScanResult {
   std::map<std::uint16_t, std::uint64_t> channel_message_counts;
   std::uint64_t message_start_time_ns = 0;  ///< of the messages found (0 when none)
   std::uint64_t message_end_time_ns = 0;
-  std::set<std::string> compressions;       ///< of the chunks ("" for none)
-  bool has_footer = false;                  ///< a complete, closed file
+  std::set<std::string> compressions;  ///< of the chunks ("" for none)
+  bool has_footer = false;             ///< a complete, closed file
   bool has_statistics = false;
-  Statistics statistics;                    ///< from the summary, when has_statistics
-  std::vector<ChunkIndex> chunk_indexes;    ///< from the summary
+  Statistics statistics;                  ///< from the summary, when has_statistics
+  std::vector<ChunkIndex> chunk_indexes;  ///< from the summary
   /// Recover mode: the first damage met, or "" when the file is whole.
   std::string problem;
   ErrorKind problem_kind = ErrorKind::kIo;
-  std::uint64_t messages_lost_hint = 0;     ///< records in the damaged chunk, when it decompressed
+  std::uint64_t messages_lost_hint = 0;  ///< records in the damaged chunk, when it decompressed
 };
 
 using MessageCallback = std::function<void(const Channel& channel, const MessageView& message)>;

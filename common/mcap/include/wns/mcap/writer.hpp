@@ -25,9 +25,9 @@ struct WriterOptions {
   Compression compression = Compression::kZstd;
   std::size_t chunk_size_bytes = 1U << 20;  ///< a chunk is closed once its records reach this size
   int zstd_level = 3;
-  std::string profile;                      ///< the Header's profile ("" for none)
+  std::string profile;  ///< the Header's profile ("" for none)
   std::string library = "wns-mcap 0.1";
-  std::string temp_suffix = ".part";        ///< written as path + temp_suffix until close ("" writes in place)
+  std::string temp_suffix = ".part";  ///< written as path + temp_suffix until close ("" writes in place)
 };
 
 class Writer {
@@ -44,8 +44,8 @@ class Writer {
   /// Returns the new channel's id (from 0). schema_id 0 means no schema.
   std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
                             const std::map<std::string, std::string>& metadata = {});
-  void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
-             std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size);
+  void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+             const std::uint8_t* data, std::size_t size);
   /// Writes the open chunk (if any) to the file (each record goes to the OS as it is written).
   void flush_chunk();
   /// Drops the open chunk without writing it (after flush_chunk failed);
@@ -72,8 +72,8 @@ class Writer {
   std::string temp_path_;
   WriterOptions options_;
   int fd_ = -1;
-  std::uint64_t offset_ = 0;     ///< bytes in the file so far
-  std::uint32_t data_crc_ = 0;   ///< over every byte before DataEnd
+  std::uint64_t offset_ = 0;    ///< bytes in the file so far
+  std::uint32_t data_crc_ = 0;  ///< over every byte before DataEnd
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   Statistics stats_;

@@ -53,12 +53,12 @@ struct FilterOptions {
   // ed., sec. 5.6.2.1; the form of the SIGMA-epsilon model of Hartinger & Brunner 1999):
   //   sigma^2 = F_sys^2 [ sigma_el^2 + floor^2 + c_cn0 10^(-C/N0 / 10) ],
   //   sigma_el = pseudorange_sigma_m / max(sin el, 0.1) with elevation_weighting, else pseudorange_sigma_m.
-  double pseudorange_sigma_m = 1.5;          ///< pseudorange noise at zenith
-  bool elevation_weighting = false;          ///< sigma(el) = sigma / sin(el) when the elevation is known
-  double pseudorange_floor_sigma_m = 0.0;    ///< elevation-independent term
-  double cn0_noise_m2_hz = 0.0;              ///< c_cn0: variance times C/N0 (m^2 Hz); used when C/N0 is known
-  std::string system_sigma_factors;          ///< F_sys per system, "E:1.5,C:2" (1 for a system not named)
-  double pseudorange_rate_sigma_mps = 0.1;   ///< Doppler noise when Doppler rows are used
+  double pseudorange_sigma_m = 1.5;         ///< pseudorange noise at zenith
+  bool elevation_weighting = false;         ///< sigma(el) = sigma / sin(el) when the elevation is known
+  double pseudorange_floor_sigma_m = 0.0;   ///< elevation-independent term
+  double cn0_noise_m2_hz = 0.0;             ///< c_cn0: variance times C/N0 (m^2 Hz); used when C/N0 is known
+  std::string system_sigma_factors;         ///< F_sys per system, "E:1.5,C:2" (1 for a system not named)
+  double pseudorange_rate_sigma_mps = 0.1;  ///< Doppler noise when Doppler rows are used
   bool use_doppler = false;
 
   bool multipath_states = false;             ///< add a first-order Gauss-Markov multipath state per satellite
@@ -86,8 +86,8 @@ struct FilterOptions {
   bool robust_weighting = false;
   double robust_k0 = 2.0;
 
-  double gate_alpha = 1.0e-3;                ///< false-alarm probability of the per-satellite chi-square gate (1 dof)
-  double standing_after_s = 2.0;             ///< after this long without a step the walker is taken to stand still
+  double gate_alpha = 1.0e-3;     ///< false-alarm probability of the per-satellite chi-square gate (1 dof)
+  double standing_after_s = 2.0;  ///< after this long without a step the walker is taken to stand still
 
   /// Probability per pose that the true horizontal position lies outside the horizontal
   /// protection level (NavSolution::protection_level_m).
@@ -103,12 +103,12 @@ bool parse_system_factors(const std::string& text, std::vector<std::pair<char, d
 /// What one GNSS or fix update did.
 struct UpdateReport {
   double t_s = 0.0;
-  bool held = false;                ///< held for the next step (kInterpolateNextStep), applied later
-  int used = 0;                     ///< measurements that passed the gate and were applied
-  int rejected = 0;                 ///< measurements excluded by the gate
-  int downweighted = 0;             ///< measurements whose R the robust weighting inflated
+  bool held = false;     ///< held for the next step (kInterpolateNextStep), applied later
+  int used = 0;          ///< measurements that passed the gate and were applied
+  int rejected = 0;      ///< measurements excluded by the gate
+  int downweighted = 0;  ///< measurements whose R the robust weighting inflated
   std::vector<int> rejected_prns;
-  double nis = 0.0;                 ///< z^T S^-1 z of the applied measurements
+  double nis = 0.0;  ///< z^T S^-1 z of the applied measurements
   int nis_dof = 0;
   std::vector<std::string> warnings;
 };
@@ -159,7 +159,7 @@ struct FilterStart {
 /// for the next step (kInterpolateNextStep) are not part of it: after a step
 /// there are none.
 struct FilterSnapshot {
-  Geodetic origin;                 ///< P0 of the local frame
+  Geodetic origin;  ///< P0 of the local frame
   WnsNominal nominal;
   Mat9 covariance = Mat9::Zero();
   /// States beyond the 9 (multipath per satellite, inter-system clock biases, the

@@ -34,22 +34,23 @@ namespace wns::nav {
 
 /// Options of the GNSS-only filter; every sigma is 1-sigma, every PSD two-sided per axis.
 struct GnssOnlyOptions {
-  std::string systems = "G";                 ///< one clock bias state per letter, in this order
-  double accel_psd_horizontal_m2ps3 = 1.0;   ///< walking: accelerations of about 1 m/s^2 over a second
+  std::string systems = "G";                ///< one clock bias state per letter, in this order
+  double accel_psd_horizontal_m2ps3 = 1.0;  ///< walking: accelerations of about 1 m/s^2 over a second
   double accel_psd_vertical_m2ps3 = 0.01;
-  double clock_bias_psd_m2ps = 1.0;          ///< white frequency noise of a receiver TCXO, with margin
-  double clock_drift_psd_m2ps3 = 0.1;        ///< random-walk frequency noise
-  double pseudorange_sigma_m = 3.0;          ///< at zenith
-  bool elevation_weighting = true;           ///< sigma / sin(el) when the elevation is known
+  double clock_bias_psd_m2ps = 1.0;    ///< white frequency noise of a receiver TCXO, with margin
+  double clock_drift_psd_m2ps3 = 0.1;  ///< random-walk frequency noise
+  double pseudorange_sigma_m = 3.0;    ///< at zenith
+  bool elevation_weighting = true;     ///< sigma / sin(el) when the elevation is known
   double pseudorange_rate_sigma_mps = 0.3;
   bool use_doppler = true;
-  double gate_alpha = 1.0e-3;                ///< false-alarm probability of each measurement's gate
+  double gate_alpha = 1.0e-3;  ///< false-alarm probability of each measurement's gate
   double init_velocity_sigma_mps = 3.0;
   double init_clock_drift_sigma_mps = 100.0;
-  double max_gap_s = 61.0;                   ///< a longer gap between epochs asks for a new start (two epochs of a 30 s file, their time tags off by ms)
+  double max_gap_s = 61.0;  ///< a longer gap between epochs asks for a new start (two epochs of a 30 s file, their time
+                            ///< tags off by ms)
   // Multi-frequency epochs:
-  double band_bias_init_sigma_m = 30.0;      ///< a receiver band bias is metres to tens of metres
-  double band_bias_psd_m2ps = 1.0e-6;        ///< receiver hardware delays drift by millimetres over an hour
+  double band_bias_init_sigma_m = 30.0;  ///< a receiver band bias is metres to tens of metres
+  double band_bias_psd_m2ps = 1.0e-6;    ///< receiver hardware delays drift by millimetres over an hour
   /// Initial sigma of q (point_solver.hpp (S4)) in its units; 0: that component not estimated.
   IonoVector iono_init_sigma = IonoVector::Zero();
   /// PSD of q's random walk: by default each component may change by its initial sigma in an hour
@@ -73,13 +74,13 @@ std::string validate(const GnssOnlyOptions& o);
 /// What one epoch did.
 struct GnssOnlyReport {
   int pseudoranges_used = 0;
-  int pseudoranges_rejected = 0;   ///< by the gate
+  int pseudoranges_rejected = 0;  ///< by the gate
   int rates_used = 0;
   int rates_rejected = 0;
-  int skipped_system = 0;          ///< satellites of a system without a clock state
-  bool clock_jump = false;         ///< most pre-fit residuals out of their gates with one common offset
-  double clock_jump_m = 0.0;       ///< the offset taken into the clock biases
-  bool restart_needed = false;     ///< gap too long, or most pseudoranges rejected even after a clock jump
+  int skipped_system = 0;       ///< satellites of a system without a clock state
+  bool clock_jump = false;      ///< most pre-fit residuals out of their gates with one common offset
+  double clock_jump_m = 0.0;    ///< the offset taken into the clock biases
+  bool restart_needed = false;  ///< gap too long, or most pseudoranges rejected even after a clock jump
   std::vector<std::string> warnings;
 };
 
@@ -173,11 +174,11 @@ class GnssOnlyFilter {
   Eigen::VectorXd x_;
   Eigen::MatrixXd p_;
   int iono_index_ = -1;
-  std::string band_systems_;    ///< the system of each band bias state, in state order
-  std::vector<int> band_ids_;   ///< the band of each
+  std::string band_systems_;   ///< the system of each band bias state, in state order
+  std::vector<int> band_ids_;  ///< the band of each
   int first_band_state_ = 0;
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
-  Eigen::VectorXd ph_;  ///< workspace of apply()
+  Eigen::VectorXd ph_;                   ///< workspace of apply()
   Eigen::VectorXd k_;
   Eigen::VectorXd saved_x_;  ///< the state before a block, restored when the block is rejected
   Eigen::MatrixXd saved_p_;

@@ -84,9 +84,9 @@ using IonoVector = Eigen::Matrix<double, kMaxIonoParameters, 1>;
 struct PointCode {
   double pseudorange_m = 0.0;
   double frequency_hz = kIonoReference_hz;
-  double sat_clock_m = 0.0;  ///< c (dt_sv - group delay of this signal)
-  int band = 0;              ///< the caller's band identifier: one receiver bias per system and band
-  int band_rank = 0;         ///< the band's preference in its system; the lowest rank used is the reference
+  double sat_clock_m = 0.0;      ///< c (dt_sv - group delay of this signal)
+  int band = 0;                  ///< the caller's band identifier: one receiver bias per system and band
+  int band_rank = 0;             ///< the band's preference in its system; the lowest rank used is the reference
   bool ionosphere_only = false;  ///< an (S3) row: pseudorange_m holds L_i, band the pair (never a reference)
 };
 
@@ -106,13 +106,13 @@ struct LookAngle {
 
 /// The caller's models of one satellite at the current position.
 struct PathModel {
-  bool usable = true;          ///< false: not used (below the mask)
-  double tropo_m = 0.0;        ///< T_i
-  double iono_ref_m = 0.0;     ///< I_model_i, on kIonoReference_hz
-  double iono_sigma_m = 0.0;   ///< sigma_I_i of the residual r_i (0: none)
+  bool usable = true;                          ///< false: not used (below the mask)
+  double tropo_m = 0.0;                        ///< T_i
+  double iono_ref_m = 0.0;                     ///< I_model_i, on kIonoReference_hz
+  double iono_sigma_m = 0.0;                   ///< sigma_I_i of the residual r_i (0: none)
   IonoVector iono_shape = IonoVector::Zero();  ///< g_i = dI_i / dq (m per unit of each q_m)
-  double common_sigma_m = 0.0; ///< sigma_eps_i
-  std::vector<double> code_sigma_m;  ///< sigma_ij, one per code
+  double common_sigma_m = 0.0;                 ///< sigma_eps_i
+  std::vector<double> code_sigma_m;            ///< sigma_ij, one per code
 };
 
 using PathModelFn = std::function<PathModel(std::size_t satellite, const Geodetic& user, const LookAngle& look)>;
@@ -135,7 +135,7 @@ struct PointSatelliteResult {
   std::string status;  ///< "used", "below mask", "excluded by FDE", "no convergence"
   LookAngle look;
   double tropo_m = 0.0;
-  double iono_ref_m = 0.0;    ///< the estimate of I_i, (S4)
+  double iono_ref_m = 0.0;         ///< the estimate of I_i, (S4)
   std::vector<double> residual_m;  ///< per code: measured minus predicted at the solution (I_i and eps_i not removed)
   std::vector<double> sigma_m;     ///< per code: sqrt of the diagonal of C_i
 };
@@ -161,9 +161,9 @@ struct PointSolution {
   int codes_used = 0;
   int exclusions = 0;
   double gdop = 0.0;
-  double chi2 = 0.0;            ///< sum of squared whitened residuals
-  double chi2_threshold = 0.0;  ///< at 1 - false_alarm with n - m degrees of freedom (0 when n = m)
-  bool chi2_passed = false;     ///< false also when there is no redundancy to test
+  double chi2 = 0.0;                             ///< sum of squared whitened residuals
+  double chi2_threshold = 0.0;                   ///< at 1 - false_alarm with n - m degrees of freedom (0 when n = m)
+  bool chi2_passed = false;                      ///< false also when there is no redundancy to test
   std::vector<PointSatelliteResult> satellites;  ///< one per input satellite, in order
 };
 

@@ -10,8 +10,8 @@ constexpr double kEarthRotation_radps = 7.2921151467e-5;  // WGS-84 / IS-GPS-200
 
 /// The geometric part of one satellite's range at the receiver.
 struct RangeGeometry {
-  double range_m = 0.0;          ///< |R_z(we tau) r_sat - r_u|, Sagnac included
-  Vec3 los_sat_to_user = Vec3::Zero();  ///< e_i = (r_u - r_sat_rot) / range: unit line of sight, satellite to user
+  double range_m = 0.0;                      ///< |R_z(we tau) r_sat - r_u|, Sagnac included
+  Vec3 los_sat_to_user = Vec3::Zero();       ///< e_i = (r_u - r_sat_rot) / range: unit line of sight, satellite to user
   Vec3 r_sat_rotated_ecef_m = Vec3::Zero();  ///< satellite position in the ECEF frame of the reception time
 };
 
@@ -23,8 +23,7 @@ RangeGeometry range_geometry(const Vec3& r_sat_ecef_m, const Vec3& r_user_ecef_m
 
 /// (19) Predicted pseudorange: range + receiver clock bias - satellite clock
 /// correction + modelled delays, all in metres.
-double predicted_pseudorange_m(const RangeGeometry& g, double clock_bias_m, double sat_clock_m,
-                               double extra_delay_m);
+double predicted_pseudorange_m(const RangeGeometry& g, double clock_bias_m, double sat_clock_m, double extra_delay_m);
 
 /// Predicted pseudorange rate: the rate of change of the range seen from a
 /// receiver moving at v_user (ECEF), plus the receiver clock drift, minus the

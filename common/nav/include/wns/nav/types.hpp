@@ -19,34 +19,35 @@ namespace wns::nav {
 
 /// One detected step, as the WNS front end delivers it to the filter.
 struct StepEvent {
-  double t_s = 0.0;                 ///< detection time (end of the step interval), GPS time of week
-  std::uint64_t index = 0;          ///< running step number, 1 for the first step
-  double frequency_hz = 0.0;        ///< step frequency from the step interval
-  double length_m = 0.0;            ///< step length from the step-length model (uncorrected)
+  double t_s = 0.0;                    ///< detection time (end of the step interval), GPS time of week
+  std::uint64_t index = 0;             ///< running step number, 1 for the first step
+  double frequency_hz = 0.0;           ///< step frequency from the step interval
+  double length_m = 0.0;               ///< step length from the step-length model (uncorrected)
   double heading_increment_rad = 0.0;  ///< integral of the (tilt-compensated) yaw rate over the step, bias not removed
-  double duration_s = 0.0;          ///< length of the interval the heading increment covers
-  double quality = 1.0;             ///< detector confidence in [0, 1]
+  double duration_s = 0.0;             ///< length of the interval the heading increment covers
+  double quality = 1.0;                ///< detector confidence in [0, 1]
   // The front end's stated uncertainty of this step, 1-sigma; 0 means "not stated"
   // (an older writer), and the filter then takes its own configured noise.
-  double length_sigma_m = 0.0;           ///< error of this step's length that does not persist to the next step
-  double length_bias_sigma_m = 0.0;      ///< steady-state sigma of the length error that persists over many steps
+  double length_sigma_m = 0.0;               ///< error of this step's length that does not persist to the next step
+  double length_bias_sigma_m = 0.0;          ///< steady-state sigma of the length error that persists over many steps
   double heading_increment_sigma_rad = 0.0;  ///< error of heading_increment_rad from the gyro noise over the step
 };
 
 /// One satellite's measurement at a GNSS epoch, with the satellite state at
 /// transmission time already computed (from the broadcast ephemeris or a simulator).
 struct SatelliteMeasurement {
-  int prn = 0;                       ///< PRN (or system-wide satellite number)
-  char system = 'G';                 ///< RINEX system letter: G, E, C, R, J
-  double pseudorange_m = 0.0;        ///< measured pseudorange
+  int prn = 0;                 ///< PRN (or system-wide satellite number)
+  char system = 'G';           ///< RINEX system letter: G, E, C, R, J
+  double pseudorange_m = 0.0;  ///< measured pseudorange
   bool has_doppler = false;
-  double pseudorange_rate_mps = 0.0; ///< -lambda * Doppler, when has_doppler
-  double cn0_dbhz = 0.0;             ///< carrier-to-noise density, 0 when unknown
-  Eigen::Vector3d r_sat_ecef_m = Eigen::Vector3d::Zero();    ///< satellite position at transmission, ECEF at transmission time
+  double pseudorange_rate_mps = 0.0;  ///< -lambda * Doppler, when has_doppler
+  double cn0_dbhz = 0.0;              ///< carrier-to-noise density, 0 when unknown
+  Eigen::Vector3d r_sat_ecef_m =
+      Eigen::Vector3d::Zero();  ///< satellite position at transmission, ECEF at transmission time
   Eigen::Vector3d v_sat_ecef_mps = Eigen::Vector3d::Zero();  ///< satellite velocity, ECEF
-  double sat_clock_m = 0.0;          ///< satellite clock correction times c (added to the satellite time)
-  double elevation_rad = -1.0;       ///< elevation at the receiver if known (< 0 when unknown)
-  double extra_delay_m = 0.0;        ///< modelled atmosphere delays to add to the predicted range
+  double sat_clock_m = 0.0;     ///< satellite clock correction times c (added to the satellite time)
+  double elevation_rad = -1.0;  ///< elevation at the receiver if known (< 0 when unknown)
+  double extra_delay_m = 0.0;   ///< modelled atmosphere delays to add to the predicted range
 };
 
 /// All satellites of one receiver epoch.

@@ -28,7 +28,7 @@ struct SynthesisStep {
   double t_s = 0.0;           ///< end of the step (heel strike)
   double frequency_hz = 2.0;  ///< 1 / duration of the step
   double length_m = 0.7;
-  double heading_rad = 0.0;   ///< heading reached at t_s (from north toward east)
+  double heading_rad = 0.0;  ///< heading reached at t_s (from north toward east)
 };
 
 struct SynthesisOptions {
@@ -40,9 +40,9 @@ struct SynthesisOptions {
   double harmonic3 = 0.10;
   double forward_ratio = 0.5;
   double lateral_ratio = 0.3;
-  double accel_noise_mps2 = 0.05;    ///< white noise, 1 sigma per axis per sample
-  double gyro_noise_radps = 0.002;   ///< white noise, 1 sigma per axis per sample
-  double gyro_bias_z_radps = 0.0;    ///< constant bias on the body down axis
+  double accel_noise_mps2 = 0.05;   ///< white noise, 1 sigma per axis per sample
+  double gyro_noise_radps = 0.002;  ///< white noise, 1 sigma per axis per sample
+  double gyro_bias_z_radps = 0.0;   ///< constant bias on the body down axis
   Eigen::Matrix3d sensor_from_body = Eigen::Matrix3d::Identity();
   unsigned seed = 1;
 };

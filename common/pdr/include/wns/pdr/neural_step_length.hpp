@@ -18,9 +18,9 @@ constexpr int kNetworkInputs = 3;
 struct NetworkWeights {
   Eigen::Vector3d input_mean = Eigen::Vector3d::Zero();
   Eigen::Vector3d input_scale = Eigen::Vector3d::Ones();
-  Eigen::MatrixXd w1;        ///< hidden x inputs
-  Eigen::VectorXd b1;        ///< hidden
-  Eigen::VectorXd w2;        ///< hidden
+  Eigen::MatrixXd w1;  ///< hidden x inputs
+  Eigen::VectorXd b1;  ///< hidden
+  Eigen::VectorXd w2;  ///< hidden
   double b2 = 0.0;
   int hidden() const { return static_cast<int>(b1.size()); }
   bool valid() const;

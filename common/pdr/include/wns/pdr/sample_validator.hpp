@@ -18,11 +18,11 @@ struct ValidatorOptions {
 
 enum class SampleVerdict {
   kAccepted = 0,
-  kAcceptedAfterGap,   ///< good sample, but the interval to the previous one is a gap
-  kNonFinite,          ///< NaN or infinity in time, accel or gyro
-  kSaturated,          ///< a component at or above the saturation limit
-  kDuplicateTime,      ///< same time as the previous accepted sample
-  kBackwardsTime,      ///< earlier than the previous accepted sample
+  kAcceptedAfterGap,  ///< good sample, but the interval to the previous one is a gap
+  kNonFinite,         ///< NaN or infinity in time, accel or gyro
+  kSaturated,         ///< a component at or above the saturation limit
+  kDuplicateTime,     ///< same time as the previous accepted sample
+  kBackwardsTime,     ///< earlier than the previous accepted sample
   kCount
 };
 

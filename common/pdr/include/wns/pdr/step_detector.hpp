@@ -99,17 +99,17 @@ struct DetectedStep {
   double interval_s = 0.0;   ///< time since the previous step of the bout (next step's for the first)
   double heading_rad = 0.0;  ///< integrated heading at t_s (the caller's value)
   StepFeatures features;
-  double quality = 1.0;      ///< regularity of the interval, in [0, 1] (filled_quality for a filled step)
+  double quality = 1.0;  ///< regularity of the interval, in [0, 1] (filled_quality for a filled step)
   bool first_of_bout = false;
-  bool filled = false;       ///< inferred from the cadence (weaker path), not from its own peak
+  bool filled = false;  ///< inferred from the cadence (weaker path), not from its own peak
 };
 
 struct DetectorCounters {
   std::size_t candidates = 0;
-  std::size_t merged = 0;       ///< candidates absorbed by a higher one within min interval
-  std::size_t discarded = 0;    ///< candidates of bouts never confirmed
+  std::size_t merged = 0;     ///< candidates absorbed by a higher one within min interval
+  std::size_t discarded = 0;  ///< candidates of bouts never confirmed
   std::size_t bouts = 0;
-  std::size_t filled = 0;       ///< steps released by the weaker path
+  std::size_t filled = 0;  ///< steps released by the weaker path
 };
 
 class StepDetector {
@@ -150,14 +150,14 @@ class StepDetector {
   DetectorCounters counters_;
   PeakState state_ = PeakState::kBelow;
   double peak_mean_mps2_ = 0.0;
-  double mean_square_m2ps4_ = 0.0;  ///< running mean square of the signal
-  double cadence_s_ = 0.0;          ///< running mean interval of the confirmed bout
+  double mean_square_m2ps4_ = 0.0;    ///< running mean square of the signal
+  double cadence_s_ = 0.0;            ///< running mean interval of the confirmed bout
   double step_variance_m2ps4_ = 0.0;  ///< running mean step-window variance of the bout
   double last_candidate_t_s_ = 0.0;
   double last_update_t_s_ = 0.0;
-  Candidate current_{};          ///< maximum being tracked in kAbove
-  FeatureAccumulator window_;    ///< samples since the last candidate
-  bool has_last_ = false;        ///< a candidate exists in the current bout
+  Candidate current_{};        ///< maximum being tracked in kAbove
+  FeatureAccumulator window_;  ///< samples since the last candidate
+  bool has_last_ = false;      ///< a candidate exists in the current bout
   Candidate last_{};
   double last_interval_s_ = 0.0;
   bool confirmed_ = false;

@@ -9,9 +9,9 @@
 namespace wns::pdr {
 
 struct StepFeatures {
-  double frequency_hz = 0.0;        ///< 1 / step interval
-  double variance_m2ps4 = 0.0;      ///< variance of the vertical acceleration over the step, (m/s^2)^2
-  double peak_to_peak_mps2 = 0.0;   ///< max - min of the vertical acceleration over the step
+  double frequency_hz = 0.0;       ///< 1 / step interval
+  double variance_m2ps4 = 0.0;     ///< variance of the vertical acceleration over the step, (m/s^2)^2
+  double peak_to_peak_mps2 = 0.0;  ///< max - min of the vertical acceleration over the step
 };
 
 /// Running sums over one step window; reset at every step boundary.

@@ -10,9 +10,9 @@
 namespace wns::service {
 
 struct CliSpec {
-  std::string name;                               ///< e.g. "wns-fusion"
-  std::string summary;                            ///< one paragraph for --help
-  std::map<std::string, std::string> flag_keys;   ///< "--scenario" -> "sim.scenario"
+  std::string name;                              ///< e.g. "wns-fusion"
+  std::string summary;                           ///< one paragraph for --help
+  std::map<std::string, std::string> flag_keys;  ///< "--scenario" -> "sim.scenario"
 };
 
 /// Declares log.level and the dds.* keys.

@@ -12,7 +12,7 @@ namespace wns::sim {
 
 /// The true state at the end of one step.
 struct TruthStep {
-  double t_s = 0.0;          ///< true end of the step interval
+  double t_s = 0.0;  ///< true end of the step interval
   nav::Vec2 d_ne_m = nav::Vec2::Zero();
   double heading_rad = 0.0;
   double length_m = 0.0;
@@ -21,16 +21,16 @@ struct TruthStep {
 };
 
 struct RunData {
-  std::vector<TruthStep> truth;            ///< per step
-  std::vector<nav::StepEvent> steps;       ///< what the WNS front end delivers, per step
-  std::vector<double> clock_bias_at_step_m;    ///< true receiver clock at each delivered step time
+  std::vector<TruthStep> truth;              ///< per step
+  std::vector<nav::StepEvent> steps;         ///< what the WNS front end delivers, per step
+  std::vector<double> clock_bias_at_step_m;  ///< true receiver clock at each delivered step time
   std::vector<double> clock_drift_at_step_mps;
-  std::vector<nav::GnssEpoch> epochs;      ///< up to the last step
+  std::vector<nav::GnssEpoch> epochs;  ///< up to the last step
   std::vector<nav::Vec2> epoch_truth_d_ne_m;
-  double gyro_bias_radps = 0.0;            ///< true, constant over the run
-  double step_length_bias_m = 0.0;         ///< true, constant over the run
-  double troposphere_zenith_m = 0.0;       ///< true residual
-  double start_heading_rad = 0.0;          ///< the WNS's initial heading: truth plus the scenario's offset
+  double gyro_bias_radps = 0.0;       ///< true, constant over the run
+  double step_length_bias_m = 0.0;    ///< true, constant over the run
+  double troposphere_zenith_m = 0.0;  ///< true residual
+  double start_heading_rad = 0.0;     ///< the WNS's initial heading: truth plus the scenario's offset
   double true_start_heading_rad = 0.0;
 };
 

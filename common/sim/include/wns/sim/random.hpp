@@ -23,9 +23,7 @@ class Rng {
   }
 
   /// Uniform in (0, 1), 53 random bits.
-  double uniform() {
-    return (static_cast<double>(engine_() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  }
+  double uniform() { return (static_cast<double>(engine_() >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
 
   /// Standard normal deviate.
   double normal() {

@@ -13,9 +13,9 @@
 namespace wns::sim {
 
 enum class Aiding {
-  kNone,              ///< WNS alone
-  kPseudoranges,      ///< tightly coupled
-  kPositionFixes,     ///< loosely coupled: single-point fixes when 4 or more satellites are visible
+  kNone,           ///< WNS alone
+  kPseudoranges,   ///< tightly coupled
+  kPositionFixes,  ///< loosely coupled: single-point fixes when 4 or more satellites are visible
 };
 
 struct FilterSetup {
@@ -31,16 +31,16 @@ std::vector<FilterSetup> default_filters(const Scenario& s);
 
 /// One filter on one run.
 struct RunScore {
-  std::vector<nav::Vec2> position_ne_m;      ///< per step, the filter's moved distance
-  std::vector<double> horizontal_error_m;    ///< per step
-  std::vector<double> heading_error_rad;     ///< per step, wrapped to (-pi, pi]
-  std::vector<double> gyro_bias_error_radps; ///< per step: estimated minus true
+  std::vector<nav::Vec2> position_ne_m;          ///< per step, the filter's moved distance
+  std::vector<double> horizontal_error_m;        ///< per step
+  std::vector<double> heading_error_rad;         ///< per step, wrapped to (-pi, pi]
+  std::vector<double> gyro_bias_error_radps;     ///< per step: estimated minus true
   std::vector<double> gyro_bias_estimate_radps;  ///< per step
-  std::vector<double> nees;                  ///< per step
+  std::vector<double> nees;                      ///< per step
   int nees_dof = 0;
-  std::vector<double> nees_position;         ///< per step, 2 dof (dD_N, dD_E)
-  std::vector<double> protection_level_m;    ///< per step, the filter's horizontal protection level
-  std::vector<double> nis;                   ///< per applied epoch
+  std::vector<double> nees_position;       ///< per step, 2 dof (dD_N, dD_E)
+  std::vector<double> protection_level_m;  ///< per step, the filter's horizontal protection level
+  std::vector<double> nis;                 ///< per applied epoch
   std::vector<int> nis_dof;
   int updates = 0;
   int measurements_used = 0;
@@ -60,21 +60,21 @@ struct FilterSummary {
   std::optional<double> final_gyro_bias_error_dps_rms;
   std::optional<double> nees_mean;
   int nees_dof = 0;
-  double nees_band_low = 0.0;   ///< 95% two-sided band of the run-averaged NEES
+  double nees_band_low = 0.0;  ///< 95% two-sided band of the run-averaged NEES
   double nees_band_high = 0.0;
   double nees_steps_in_band_fraction = 0.0;
   double coverage_95_horizontal = 0.0;  ///< fraction of run-steps inside the 95% ellipse of the 2x2 covariance
   double nees_position_mean = 0.0;      ///< 2-dof position NEES over all run-steps
   double hpl_bound_fraction = 0.0;      ///< fraction of run-steps whose horizontal error is within the protection level
   double hpl_median_m = 0.0;            ///< median protection level over all run-steps
-  std::optional<double> nis_mean;  ///< per degree of freedom
+  std::optional<double> nis_mean;       ///< per degree of freedom
   double nis_band_low = 0.0;
   double nis_band_high = 0.0;
   long updates = 0;
   long measurements_used = 0;
   long measurements_rejected = 0;
   long epochs_without_update = 0;
-  std::vector<double> mean_horizontal_error_m;   ///< per step, over runs
+  std::vector<double> mean_horizontal_error_m;  ///< per step, over runs
   std::vector<double> mean_abs_heading_error_deg;
   std::vector<double> rms_gyro_bias_error_dps;
   std::vector<double> example_gyro_bias_estimate_dps;  ///< run 0
@@ -85,7 +85,7 @@ struct MonteCarloResult {
   int runs = 0;
   std::uint64_t seed = 0;
   std::vector<FilterSummary> filters;
-  std::vector<int> visible_per_step;   ///< satellites visible at each step's epoch
+  std::vector<int> visible_per_step;  ///< satellites visible at each step's epoch
   double example_gyro_bias_true_dps = 0.0;
 };
 
