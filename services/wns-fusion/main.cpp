@@ -264,7 +264,7 @@ class FusionNode {
       if (!problem.empty()) {
         ++counters_.rejected;
         log_warn("step from " + id + " rejected: " + problem);
-        engine_.reject(id, true, "malformed step: " + problem);
+        engine_.reject(id, wns::fusion::Stream::kSteps, "malformed step: " + problem);
         continue;
       }
       note_week(id, m.gps_week());
@@ -304,7 +304,7 @@ class FusionNode {
       if (!problem.empty()) {
         ++counters_.rejected;
         log_warn("GNSS epoch from " + id + " rejected: " + problem);
-        engine_.reject(id, false, "malformed epoch: " + problem);
+        engine_.reject(id, wns::fusion::Stream::kEpochs, "malformed epoch: " + problem);
         continue;
       }
       ++counters_.epochs;
@@ -343,7 +343,7 @@ class FusionNode {
     const auto it = instances.find(st.last_instance_handle);
     const std::string id = it == instances.end() ? std::string("an unknown wearer") : it->second;
     const std::string why = "deadline missed: no " + what + " for " + std::to_string(period_s).substr(0, 4) + " s";
-    engine_.warn_missing(id, what == "step", why);
+    engine_.warn_missing(id, what == "step" ? wns::fusion::Stream::kSteps : wns::fusion::Stream::kEpochs, why);
     log_warn(id + ": " + why + " (" + std::to_string(st.total_count) + " misses on this topic)");
   }
 

@@ -81,7 +81,7 @@ OfflineReport run_offline(const Recording& recording, fusion::EngineOptions opti
       if (const std::string problem = wns::dds::from_msg(m, s); !problem.empty()) {
         ++report.rejected;
         service::log_warn(where + " from " + id + " rejected: " + problem);
-        engine.reject(id, true, "malformed step: " + problem);
+        engine.reject(id, fusion::Stream::kSteps, "malformed step: " + problem);
         continue;
       }
       ++report.steps;
@@ -99,7 +99,7 @@ OfflineReport run_offline(const Recording& recording, fusion::EngineOptions opti
       if (const std::string problem = wns::dds::from_msg(m, g); !problem.empty()) {
         ++report.rejected;
         service::log_warn(where + " from " + id + " rejected: " + problem);
-        engine.reject(id, false, "malformed epoch: " + problem);
+        engine.reject(id, fusion::Stream::kEpochs, "malformed epoch: " + problem);
         continue;
       }
       ++report.epochs;

@@ -120,7 +120,7 @@ TEST(FusionEngine, WearersAreKeptApartAndMalformedInputIsCounted) {
   nav::StepEvent bad = w.data.steps[1];
   bad.t_s = std::numeric_limits<double>::quiet_NaN();
   engine.add_step("b", bad);
-  engine.reject("b", false, "malformed epoch: t_s is not finite");
+  engine.reject("b", fusion::Stream::kEpochs, "malformed epoch: t_s is not finite");
   EXPECT_EQ(engine.wearers(), 2u);
   for (const fusion::Status& s : engine.status()) {
     EXPECT_EQ(s.steps, 1u) << s.device_id;
@@ -151,8 +151,8 @@ TEST(FusionEngine, AMissingInputIsInTheStatusUntilItComesAgain) {
     engine.add_step("w-000", d.steps[k]);
   }
   const std::string why = "deadline missed: no step for 2.00 s";
-  EXPECT_FALSE(engine.warn_missing("nobody", true, why));
-  EXPECT_TRUE(engine.warn_missing("w-000", true, why));
+  EXPECT_FALSE(engine.warn_missing("nobody", fusion::Stream::kSteps, why));
+  EXPECT_TRUE(engine.warn_missing("w-000", fusion::Stream::kSteps, why));
   // The walker's steps stop, its epochs go on: the filter's own warnings
   // (epochs applied standing) come after, and the status still names the gap.
   for (int n = 0; n < 10 && j < d.epochs.size(); ++n, ++j) engine.add_epoch("w-000", d.epochs[j]);

@@ -47,24 +47,13 @@ std::vector<fusion::Input> inputs(const sim::RunData& d) {
   std::vector<fusion::Input> out;
   std::size_t j = 0;
   for (const nav::StepEvent& s : d.steps) {
-    for (; j < d.epochs.size() && d.epochs[j].t_s <= s.t_s; ++j) {
-      fusion::Input e;
-      e.t_s = d.epochs[j].t_s;
-      e.epoch = d.epochs[j];
-      out.push_back(e);
-    }
-    fusion::Input in;
-    in.t_s = s.t_s;
-    in.is_step = true;
-    in.step = s;
-    out.push_back(in);
+    for (; j < d.epochs.size() && d.epochs[j].t_s <= s.t_s; ++j) out.push_back(d.epochs[j]);
+    out.push_back(s);
   }
   return out;
 }
 
-std::vector<fusion::Pose> feed(fusion::Engine& e, const fusion::Input& in) {
-  return in.is_step ? e.add_step(kId, in.step) : e.add_epoch(kId, in.epoch);
-}
+std::vector<fusion::Pose> feed(fusion::Engine& e, const fusion::Input& in) { return e.add(kId, in); }
 
 using PoseMap = std::map<std::uint64_t, fusion::Pose>;
 
@@ -135,7 +124,7 @@ TEST(FusionHandover, TheStandbyGoesOnExactlyAsTheOwnerWould) {
     // Die mid-walk, right after an input that is an epoch between steps.
     const std::vector<fusion::Input> in = inputs(w.data);
     std::size_t die_after = in.size() / 2;
-    while (in[die_after].is_step) ++die_after;
+    while (fusion::stream_of(in[die_after]) == fusion::Stream::kSteps) ++die_after;
     const PoseMap all = handover(w, die_after, 0, &owner);
     ASSERT_EQ(all.size(), 500u) << "window " << window_s;
     EXPECT_GT(owner.size(), 200u);

@@ -126,19 +126,8 @@ SimWalk paper_b_from_the_walk(double window_s) {
 // stream arriving `epoch_lag_s` (epochs) later than its data time.
 std::vector<fusion::Input> arrivals(const sim::RunData& d, double epoch_lag_s) {
   std::vector<std::pair<double, fusion::Input>> keyed;
-  for (const nav::GnssEpoch& e : d.epochs) {
-    fusion::Input in;
-    in.t_s = e.t_s;
-    in.epoch = e;
-    keyed.push_back({e.t_s + epoch_lag_s - 1e-9, in});
-  }
-  for (const nav::StepEvent& s : d.steps) {
-    fusion::Input in;
-    in.t_s = s.t_s;
-    in.is_step = true;
-    in.step = s;
-    keyed.push_back({s.t_s, in});
-  }
+  for (const nav::GnssEpoch& e : d.epochs) keyed.push_back({e.t_s + epoch_lag_s - 1e-9, e});
+  for (const nav::StepEvent& s : d.steps) keyed.push_back({s.t_s, s});
   std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<fusion::Input> out;
   for (auto& [key, in] : keyed) out.push_back(std::move(in));
@@ -149,7 +138,7 @@ std::vector<fusion::Pose> run(fusion::Engine& engine, const std::vector<fusion::
                               std::size_t* before_flush = nullptr) {
   std::vector<fusion::Pose> out;
   for (const fusion::Input& in : inputs) {
-    std::vector<fusion::Pose> p = in.is_step ? engine.add_step("w-000", in.step) : engine.add_epoch("w-000", in.epoch);
+    std::vector<fusion::Pose> p = engine.add("w-000", in);
     out.insert(out.end(), p.begin(), p.end());
   }
   if (before_flush) *before_flush = out.size();

@@ -139,7 +139,7 @@ TEST(FuseLongmont, TheDaemonsFusionWithTheHandheldTuningGivesWnsFusesPoses) {
   fusion::Engine engine(eo);
   std::vector<fusion::Pose> poses;
   for (const fusion::Input& in : r.inputs) {
-    const auto p = in.is_step ? engine.add_step("device-000", in.step) : engine.add_epoch("device-000", in.epoch);
+    const auto p = engine.add("device-000", in);
     poses.insert(poses.end(), p.begin(), p.end());
   }
   const auto rest = engine.flush();

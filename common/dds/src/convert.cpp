@@ -94,7 +94,7 @@ msg::FusionStatus to_msg(const fusion::Status& s) {
   m.measurements_used(s.measurements_used);
   m.measurements_rejected(s.measurements_rejected);
   m.nis_mean_per_dof(s.nis_mean_per_dof);
-  m.last_gnss_t_s(s.last_gnss_t_s);
+  m.last_gnss_t_s(s.last_gnss_t_s.value_or(-1.0));  // the IDL's "< 0: none"
   m.gnss_gap_s(s.gnss_gap_s);
   m.steps_rejected(s.steps_rejected);
   m.epochs_rejected(s.epochs_rejected);
@@ -211,7 +211,7 @@ bool to_msg(const std::string& instance_id, int gps_week, const fusion::Checkpoi
   m.measurements_rejected(c.counters.measurements_rejected);
   m.steps_rejected(c.counters.steps_rejected);
   m.epochs_rejected(c.counters.epochs_rejected);
-  m.last_applied_epoch_t_s(c.last_applied_epoch_t_s);
+  m.last_applied_epoch_t_s(c.last_applied_epoch_t_s.value_or(-1.0));  // the IDL's "< 0: none"
   m.latest_t_s(c.latest_t_s);
   m.last_used(static_cast<std::uint16_t>(c.last_used));
   m.last_rejected(static_cast<std::uint16_t>(c.last_rejected));
@@ -253,7 +253,8 @@ std::string from_msg(const msg::FusionCheckpoint& m, fusion::Checkpoint& c) {
   c.counters.measurements_rejected = m.measurements_rejected();
   c.counters.steps_rejected = m.steps_rejected();
   c.counters.epochs_rejected = m.epochs_rejected();
-  c.last_applied_epoch_t_s = m.last_applied_epoch_t_s();
+  // The IDL's "< 0: none"; a NaN is kept, for validate() to refuse.
+  if (!(m.last_applied_epoch_t_s() < 0.0)) c.last_applied_epoch_t_s = m.last_applied_epoch_t_s();
   c.latest_t_s = m.latest_t_s();
   c.last_used = m.last_used();
   c.last_rejected = m.last_rejected();

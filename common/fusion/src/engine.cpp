@@ -36,27 +36,49 @@ std::vector<std::string> validate(const Checkpoint& c) {
   if (c.device_id.empty()) errors.push_back("no device id");
   if (c.step_index == 0) errors.push_back("step index 0 (steps count from 1)");
   if (c.last_used < 0 || c.last_rejected < 0) errors.push_back("negative satellite counts");
-  if (!std::isfinite(c.last_applied_epoch_t_s) || !std::isfinite(c.latest_t_s)) errors.push_back("non-finite times");
+  if ((c.last_applied_epoch_t_s && !std::isfinite(*c.last_applied_epoch_t_s)) || !std::isfinite(c.latest_t_s))
+    errors.push_back("non-finite times");
   return errors;
+}
+
+double time_s(const Input& in) {
+  return std::visit([](const auto& x) { return x.t_s; }, in);
+}
+
+Stream stream_of(const Input& in) {
+  return std::holds_alternative<nav::StepEvent>(in) ? Stream::kSteps : Stream::kEpochs;
 }
 
 namespace {
 // Time order of inputs: epochs sort before steps of the same time (an epoch
 // at a step's time belongs before the step).
 bool input_before(const Input& a, const Input& b) {
-  return a.t_s < b.t_s || (a.t_s == b.t_s && !a.is_step && b.is_step);
+  const double ta = time_s(a), tb = time_s(b);
+  return ta < tb || (ta == tb && stream_of(a) == Stream::kEpochs && stream_of(b) == Stream::kSteps);
+}
+
+// t_s is at or before the mark (false without one).
+bool at_or_before(double t_s, const std::optional<double>& mark) { return mark && t_s <= *mark; }
+// t_s is after the mark (true without one).
+bool after(double t_s, const std::optional<double>& mark) { return !mark || t_s > *mark; }
+// Moves the mark up to t_s.
+void raise(std::optional<double>& mark, double t_s) {
+  if (after(t_s, mark)) mark = t_s;
 }
 }  // namespace
 
-Wearer::Wearer(std::string device_id, const EngineOptions& options)
-    : device_id_(std::move(device_id)), options_(options) {
+Wearer::Wearer(std::string device_id, std::shared_ptr<const EngineOptions> options)
+    : device_id_(std::move(device_id)), options_(std::move(options)) {
   counters_.device_id = device_id_;
 }
 
-Wearer::Wearer(const Checkpoint& c, const EngineOptions& options)
+Wearer::Wearer(std::string device_id, const EngineOptions& options)
+    : Wearer(std::move(device_id), std::make_shared<const EngineOptions>(options)) {}
+
+Wearer::Wearer(const Checkpoint& c, std::shared_ptr<const EngineOptions> options)
     : device_id_(c.device_id),
-      options_(options),
-      filter_(std::make_unique<nav::WnsGpsFilter>(options.filter, c.filter)),
+      options_(std::move(options)),
+      filter_(std::make_unique<nav::WnsGpsFilter>(options_->filter, c.filter)),
       newest_t_s_(c.t_s()),
       released_step_t_s_(c.t_s()),
       last_step_t_s_(c.t_s()),
@@ -87,26 +109,24 @@ std::vector<Input> Wearer::inputs_after_checkpoint() const {
   return out;
 }
 
-void Wearer::warn_missing(bool steps, const std::string& why) { (steps ? missing_steps_ : missing_epochs_) = why; }
+void Wearer::warn_missing(Stream stream, const std::string& why) {
+  (stream == Stream::kSteps ? missing_steps_ : missing_epochs_) = why;
+}
 
 std::vector<Pose> Wearer::add_step(const nav::StepEvent& step) {
   missing_steps_.clear();
-  Input in;
-  in.t_s = step.t_s;
-  in.is_step = true;
-  in.step = step;
   if (!std::isfinite(step.t_s)) {
     ++counters_.steps_rejected;
     counters_.last_warning = "step " + std::to_string(step.index) + " with a non-finite time rejected";
     return {};
   }
-  if (step.t_s <= released_step_t_s_ || step.t_s <= last_step_t_s_) {
+  if (at_or_before(step.t_s, released_step_t_s_) || at_or_before(step.t_s, last_step_t_s_)) {
     ++counters_.steps_rejected;
     counters_.last_warning = "step " + std::to_string(step.index) + " older than the reorder window: rejected";
     return {};
   }
-  queue(std::move(in));
-  return release(false);
+  queue(step);
+  return release(Release::kReady);
 }
 
 std::vector<Pose> Wearer::add_epoch(const nav::GnssEpoch& epoch) {
@@ -116,26 +136,27 @@ std::vector<Pose> Wearer::add_epoch(const nav::GnssEpoch& epoch) {
     counters_.last_warning = "epoch with a non-finite time rejected";
     return {};
   }
-  Input in;
-  in.t_s = epoch.t_s;
-  in.is_step = false;
-  in.epoch = epoch;
   std::vector<Pose> out;
-  if (epoch.t_s < released_step_t_s_) {
+  if (released_step_t_s_ && epoch.t_s < *released_step_t_s_) {
     // Behind the window: the filter still takes it if it falls inside the last step.
-    process(in, out);
+    process(epoch, out);
     return out;
   }
-  queue(std::move(in));
-  return release(false);
+  queue(epoch);
+  return release(Release::kReady);
 }
 
-std::vector<Pose> Wearer::flush() { return release(true); }
+std::vector<Pose> Wearer::add(const Input& in) {
+  if (const auto* step = std::get_if<nav::StepEvent>(&in)) return add_step(*step);
+  return add_epoch(std::get<nav::GnssEpoch>(in));
+}
+
+std::vector<Pose> Wearer::flush() { return release(Release::kAll); }
 
 void Wearer::queue(Input input) {
-  newest_t_s_ = std::max(newest_t_s_, input.t_s);
-  double& newest_of_stream = input.is_step ? newest_step_t_s_ : newest_epoch_t_s_;
-  newest_of_stream = std::max(newest_of_stream, input.t_s);
+  const double t_s = time_s(input);
+  raise(newest_t_s_, t_s);
+  raise(stream_of(input) == Stream::kSteps ? newest_step_t_s_ : newest_epoch_t_s_, t_s);
   auto it = std::upper_bound(queue_.begin(), queue_.end(), input, input_before);
   queue_.insert(it, std::move(input));
 }
@@ -143,18 +164,21 @@ void Wearer::queue(Input input) {
 bool Wearer::passed_by_both(const Input& in) const {
   // Its own stream has (it is here). An epoch goes before a step of the same
   // time, so a step waits for a later epoch, an epoch for a step at its time.
-  return in.is_step ? newest_epoch_t_s_ > in.t_s : newest_step_t_s_ >= in.t_s;
+  const double t_s = time_s(in);
+  return stream_of(in) == Stream::kSteps ? newest_epoch_t_s_ && *newest_epoch_t_s_ > t_s
+                                         : newest_step_t_s_ && *newest_step_t_s_ >= t_s;
 }
 
-std::vector<Pose> Wearer::release(bool all) {
+std::vector<Pose> Wearer::release(Release which) {
   std::vector<Pose> out;
-  const bool windowed = options_.reorder_window_s > 0.0;
-  while (!queue_.empty() &&
-         (all || queue_.front().t_s <= newest_t_s_ - options_.reorder_window_s ||
-          queue_.size() > options_.reorder_capacity || (windowed && passed_by_both(queue_.front())))) {
+  const EngineOptions& o = *options_;
+  const bool windowed = o.reorder_window_s > 0.0;
+  // queue() has set newest_t_s_ whenever the queue holds an input.
+  while (!queue_.empty() && (which == Release::kAll || time_s(queue_.front()) <= *newest_t_s_ - o.reorder_window_s ||
+                             queue_.size() > o.reorder_capacity || (windowed && passed_by_both(queue_.front())))) {
     const Input in = std::move(queue_.front());
     queue_.pop_front();
-    if (in.is_step) released_step_t_s_ = std::max(released_step_t_s_, in.t_s);
+    if (stream_of(in) == Stream::kSteps) raise(released_step_t_s_, time_s(in));
     process(in, out);
   }
   return out;
@@ -164,21 +188,21 @@ void Wearer::try_initialize(const nav::GnssEpoch& epoch) {
   nav::FilterStart start;
   start.t_s = epoch.t_s;
   nav::Geodetic origin;
-  if (options_.start) {
-    origin = options_.start->position;
-    start.heading_rad = options_.start->heading_rad;
+  if (options_->start) {
+    origin = options_->start->position;
+    start.heading_rad = options_->start->heading_rad;
   } else {
     if (epoch.satellites.size() < 4) return;
     nav::SppOptions spp;
-    spp.pseudorange_sigma_m = options_.filter.pseudorange_sigma_m;
+    spp.pseudorange_sigma_m = options_->filter.pseudorange_sigma_m;
     // From the Earth's centre: the iteration converges from anywhere on the surface side.
     const nav::SppResult fix = nav::solve_spp(epoch, nav::Vec3(6378137.0, 0, 0), 0.0, spp);
     if (!fix.ok) return;
     origin = nav::geodetic_from_ecef(fix.r_ecef_m);
-    start.heading_rad = options_.unknown_start_heading_rad;
+    start.heading_rad = options_->unknown_start_heading_rad;
     start.clock_bias_m = fix.clock_bias_m;
   }
-  filter_ = std::make_unique<nav::WnsGpsFilter>(options_.filter, nav::LocalFrame(origin), start);
+  filter_ = std::make_unique<nav::WnsGpsFilter>(options_->filter, nav::LocalFrame(origin), start);
 }
 
 void Wearer::account(const nav::UpdateReport& r) {
@@ -199,12 +223,12 @@ void Wearer::account(const nav::UpdateReport& r) {
 }
 
 bool Wearer::waits_for_walk_start() const {
-  return !filter_ && !options_.start && options_.unknown_start == StartMethod::kWalk;
+  return !filter_ && !options_->start && options_->unknown_start == StartMethod::kWalk;
 }
 
 void Wearer::drop_held_through(double t_s) {
   StartHold& h = start_hold_;
-  while (!h.inputs.empty() && h.inputs.front().t_s <= t_s) h.inputs.pop_front();
+  while (!h.inputs.empty() && time_s(h.inputs.front()) <= t_s) h.inputs.pop_front();
   const auto fix_end = std::find_if(h.fixes.begin(), h.fixes.end(), [t_s](const Fix& f) { return f.t_s > t_s; });
   h.fixes.erase(h.fixes.begin(), fix_end);
   const auto step_end =
@@ -213,37 +237,38 @@ void Wearer::drop_held_through(double t_s) {
 }
 
 void Wearer::hold_for_start(const Input& in, std::vector<Pose>& out) {
-  latest_t_s_ = std::max(latest_t_s_, in.t_s);
+  const double t_s = time_s(in);
+  latest_t_s_ = std::max(latest_t_s_, t_s);
   StartHold& h = start_hold_;
   // In time order, an epoch before a step of its time: an epoch late for the
   // reorder window (none with one wide enough) still goes to its place.
   h.inputs.insert(std::upper_bound(h.inputs.begin(), h.inputs.end(), in, input_before), in);
-  if (in.is_step) {
-    h.steps.push_back(in.step);  // steps come in order (add_step rejects older ones)
+  if (const auto* step = std::get_if<nav::StepEvent>(&in)) {
+    h.steps.push_back(*step);  // steps come in order (add_step rejects older ones)
   } else {
     nav::SppOptions spp;
-    spp.pseudorange_sigma_m = options_.filter.pseudorange_sigma_m;
-    spp.elevation_weighting = options_.filter.elevation_weighting;
+    spp.pseudorange_sigma_m = options_->filter.pseudorange_sigma_m;
+    spp.elevation_weighting = options_->filter.elevation_weighting;
     // The first from the Earth's centre (it converges from anywhere on the surface side), then from the last fix.
     const nav::Vec3 guess = h.fixes.empty() ? nav::Vec3(6378137.0, 0, 0) : h.fixes.back().r_ecef_m;
     const double clock_guess_m = h.fixes.empty() ? 0.0 : h.fixes.back().clock_bias_m;
-    const nav::SppResult fix = nav::solve_spp(in.epoch, guess, clock_guess_m, spp);
+    const nav::SppResult fix = nav::solve_spp(std::get<nav::GnssEpoch>(in), guess, clock_guess_m, spp);
     if (fix.ok) {
-      const Fix f{in.t_s, fix.r_ecef_m, fix.clock_bias_m};
+      const Fix f{t_s, fix.r_ecef_m, fix.clock_bias_m};
       const auto at =
           std::upper_bound(h.fixes.begin(), h.fixes.end(), f, [](const Fix& a, const Fix& b) { return a.t_s < b.t_s; });
       h.fixes.insert(at, f);
     }
   }
-  drop_held_through(in.t_s - options_.walk_start.max_hold_s);
+  drop_held_through(t_s - options_->walk_start.max_hold_s);
   if (h.fixes.empty() || h.steps.empty()) return;
   // In time order: once an input is past the course window, every fix and step the estimate uses is here.
-  if (in.t_s <= walk_start_complete_s(h.fixes.front().t_s, h.steps.front().t_s, options_.walk_start)) return;
+  if (t_s <= walk_start_complete_s(h.fixes.front().t_s, h.steps.front().t_s, options_->walk_start)) return;
   start_from_walk(out);
 }
 
 void Wearer::start_from_walk(std::vector<Pose>& out) {
-  const WalkStart ws = estimate_walk_start(start_hold_.fixes, start_hold_.steps, options_.walk_start);
+  const WalkStart ws = estimate_walk_start(start_hold_.fixes, start_hold_.steps, options_->walk_start);
   if (!ws.ok) {
     counters_.last_warning = "start from the walk: " + ws.error + "; trying again from the next step";
     drop_held_through(start_hold_.steps.front().t_s);
@@ -254,13 +279,13 @@ void Wearer::start_from_walk(std::vector<Pose>& out) {
   fs.heading_rad = ws.heading_rad;
   fs.clock_bias_m = ws.clock_bias_m;
   fs.clock_drift_mps = ws.clock_drift_mps;
-  filter_ = std::make_unique<nav::WnsGpsFilter>(options_.filter, nav::LocalFrame(ws.p0), fs);
+  filter_ = std::make_unique<nav::WnsGpsFilter>(options_->filter, nav::LocalFrame(ws.p0), fs);
   walk_start_ = ws;
   const std::deque<Input> held = std::move(start_hold_.inputs);
   start_hold_ = StartHold{};
   // As the filter starts at the first fix: the epochs from it on, the steps after it.
   for (const Input& in : held) {
-    if (in.is_step ? in.t_s > ws.t0_s : in.t_s >= ws.t0_s) process(in, out);
+    if (stream_of(in) == Stream::kSteps ? time_s(in) > ws.t0_s : time_s(in) >= ws.t0_s) process(in, out);
   }
 }
 
@@ -269,44 +294,45 @@ void Wearer::process(const Input& in, std::vector<Pose>& out) {
     hold_for_start(in, out);
     return;
   }
-  latest_t_s_ = std::max(latest_t_s_, in.t_s);
-  if (!in.is_step) {
-    if (!filter_) try_initialize(in.epoch);
+  latest_t_s_ = std::max(latest_t_s_, time_s(in));
+  if (const auto* epoch = std::get_if<nav::GnssEpoch>(&in)) {
+    if (!filter_) try_initialize(*epoch);
     if (filter_) {
-      const nav::UpdateReport r = filter_->on_epoch(in.epoch);
+      const nav::UpdateReport r = filter_->on_epoch(*epoch);
       account(r);
-      if (observer_) observer_(in.epoch, r, *filter_);
+      if (observer_) observer_(*epoch, r, *filter_);
     }
-    if (options_.checkpoints && since_checkpoint_.size() < options_.standby_capacity) since_checkpoint_.push_back(in);
+    if (options_->checkpoints && since_checkpoint_.size() < options_->standby_capacity) since_checkpoint_.push_back(in);
     return;
   }
+  const nav::StepEvent& step = std::get<nav::StepEvent>(in);
   if (!filter_) {
-    if (!options_.start) return;  // waiting for a first fix
+    if (!options_->start) return;  // waiting for a first fix
     nav::GnssEpoch none;
-    none.t_s = in.step.t_s - 1.0 / std::max(in.step.frequency_hz, 0.1);
+    none.t_s = step.t_s - 1.0 / std::max(step.frequency_hz, 0.1);
     try_initialize(none);
   }
-  const nav::StepReport report = filter_->on_step(in.step);
+  const nav::StepReport report = filter_->on_step(step);
   if (!report.warnings.empty()) {
     ++counters_.steps_rejected;
     counters_.last_warning = report.warnings.back();
     return;
   }
-  last_step_t_s_ = in.step.t_s;
+  last_step_t_s_ = step.t_s;
   ++counters_.steps;
   for (const nav::UpdateReport& r : report.updates) account(r);
   Pose p;
   p.device_id = device_id_;
-  p.step_index = in.step.index;
+  p.step_index = step.index;
   p.solution = filter_->solution();
   p.satellites_used = last_used_;
   p.satellites_rejected = last_rejected_;
   p.mode = mode();
   out.push_back(std::move(p));
-  if (options_.checkpoints) {
-    if (counters_.steps % options_.checkpoint_every_steps == 0) {
-      make_checkpoint(in.step.index);
-    } else if (since_checkpoint_.size() < options_.standby_capacity) {
+  if (options_->checkpoints) {
+    if (counters_.steps % options_->checkpoint_every_steps == 0) {
+      make_checkpoint(step.index);
+    } else if (since_checkpoint_.size() < options_->standby_capacity) {
       since_checkpoint_.push_back(in);
     }
   }
@@ -329,14 +355,14 @@ void Wearer::make_checkpoint(std::uint64_t step_index) {
 
 Mode Wearer::mode() const {
   if (!filter_) return Mode::kInitializing;
-  if (last_applied_epoch_t_s_ < 0.0 || latest_t_s_ - last_applied_epoch_t_s_ > options_.dead_reckoning_after_s) {
+  if (!last_applied_epoch_t_s_ || latest_t_s_ - *last_applied_epoch_t_s_ > options_->dead_reckoning_after_s) {
     return Mode::kDeadReckoning;
   }
   return Mode::kTightlyCoupled;
 }
 
-void Wearer::reject(bool is_step, const std::string& why) {
-  if (is_step) ++counters_.steps_rejected;
+void Wearer::reject(Stream stream, const std::string& why) {
+  if (stream == Stream::kSteps) ++counters_.steps_rejected;
   else ++counters_.epochs_rejected;
   counters_.last_warning = why;
 }
@@ -348,19 +374,19 @@ Status Wearer::status() {
   s.t_s = latest_t_s_;
   s.mode = mode();
   s.last_gnss_t_s = last_applied_epoch_t_s_;
-  s.gnss_gap_s = last_applied_epoch_t_s_ < 0.0 ? 0.0 : latest_t_s_ - last_applied_epoch_t_s_;
+  s.gnss_gap_s = last_applied_epoch_t_s_ ? latest_t_s_ - *last_applied_epoch_t_s_ : 0.0;
   s.nis_mean_per_dof = nis_dof_ > 0.0 ? nis_sum_ / nis_dof_ : 0.0;
   nis_sum_ = 0.0;
   nis_dof_ = 0.0;
   return s;
 }
 
-Engine::Engine(EngineOptions options) : options_(std::move(options)) {}
+Engine::Engine(EngineOptions options) : options_(std::make_shared<const EngineOptions>(std::move(options))) {}
 
 Wearer* Engine::wearer(const std::string& device_id) {
   auto it = wearers_.find(device_id);
   if (it != wearers_.end()) return it->second.get();
-  if (wearers_.size() + standby_.size() >= options_.max_wearers) {
+  if (wearers_.size() + standby_.size() >= options_->max_wearers) {
     ++refused_;
     return nullptr;
   }
@@ -375,11 +401,7 @@ bool Engine::held_elsewhere(const std::string& device_id) const {
 
 std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::StepEvent& step) {
   if (held_elsewhere(device_id)) {
-    Input in;
-    in.t_s = step.t_s;
-    in.is_step = true;
-    in.step = step;
-    hold(device_id, std::move(in));
+    hold(device_id, step);
     return {};
   }
   Wearer* w = wearer(device_id);
@@ -391,10 +413,7 @@ std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::Step
 
 std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch) {
   if (held_elsewhere(device_id)) {
-    Input in;
-    in.t_s = epoch.t_s;
-    in.epoch = epoch;
-    hold(device_id, std::move(in));
+    hold(device_id, epoch);
     return {};
   }
   Wearer* w = wearer(device_id);
@@ -404,10 +423,15 @@ std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::Gns
   return poses;
 }
 
+std::vector<Pose> Engine::add(const std::string& device_id, const Input& in) {
+  if (const auto* step = std::get_if<nav::StepEvent>(&in)) return add_step(device_id, *step);
+  return add_epoch(device_id, std::get<nav::GnssEpoch>(in));
+}
+
 Engine::Standby* Engine::standby(const std::string& device_id) {
   auto it = standby_.find(device_id);
   if (it != standby_.end()) return &it->second;
-  if (wearers_.size() + standby_.size() >= options_.max_wearers) {
+  if (wearers_.size() + standby_.size() >= options_->max_wearers) {
     ++refused_;
     return nullptr;
   }
@@ -422,9 +446,9 @@ void Engine::hold(const std::string& device_id, Input input) {
   Standby* sb = standby(device_id);
   if (!sb) return;
   // Already inside the owner's checkpoint: not needed for a takeover.
-  if (sb->checkpoint && input.t_s <= sb->checkpoint->t_s()) return;
+  if (sb->checkpoint && time_s(input) <= sb->checkpoint->t_s()) return;
   sb->inputs.push_back(std::move(input));
-  if (sb->inputs.size() > options_.standby_capacity) {
+  if (sb->inputs.size() > options_->standby_capacity) {
     sb->inputs.pop_front();
     ++standby_dropped_;
   }
@@ -437,7 +461,7 @@ bool Engine::add_checkpoint(const Checkpoint& checkpoint) {
   sb->checkpoint = checkpoint;
   const double cut = checkpoint.t_s();
   sb->inputs.erase(
-      std::remove_if(sb->inputs.begin(), sb->inputs.end(), [cut](const Input& in) { return in.t_s <= cut; }),
+      std::remove_if(sb->inputs.begin(), sb->inputs.end(), [cut](const Input& in) { return time_s(in) <= cut; }),
       sb->inputs.end());
   return true;
 }
@@ -491,7 +515,7 @@ std::vector<Pose> Engine::take_over(const std::string& device_id, Standby standb
   Wearer* wearer = wearers_.emplace(device_id, std::move(w)).first->second.get();
   std::vector<Pose> out;
   for (const Input& in : standby.inputs) {
-    std::vector<Pose> p = in.is_step ? wearer->add_step(in.step) : wearer->add_epoch(in.epoch);
+    std::vector<Pose> p = wearer->add(in);
     out.insert(out.end(), p.begin(), p.end());
   }
   note_checkpoint(device_id, *wearer);
@@ -519,14 +543,14 @@ std::vector<Status> Engine::status(std::size_t slice, std::size_t slices) {
   return out;
 }
 
-void Engine::reject(const std::string& device_id, bool is_step, const std::string& why) {
-  if (Wearer* w = wearer(device_id)) w->reject(is_step, why);
+void Engine::reject(const std::string& device_id, Stream stream, const std::string& why) {
+  if (Wearer* w = wearer(device_id)) w->reject(stream, why);
 }
 
-bool Engine::warn_missing(const std::string& device_id, bool steps, const std::string& why) {
+bool Engine::warn_missing(const std::string& device_id, Stream stream, const std::string& why) {
   auto it = wearers_.find(device_id);
   if (it == wearers_.end()) return false;
-  it->second->warn_missing(steps, why);
+  it->second->warn_missing(stream, why);
   return true;
 }
 

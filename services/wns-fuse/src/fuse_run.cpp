@@ -77,22 +77,14 @@ std::vector<wns::fusion::Input> merged_inputs(const std::vector<wns::nav::StepEv
   std::vector<std::pair<char, int>> kept;
   std::size_t k = 0;
   const auto add_steps_before = [&](double t_s, bool inclusive) {
-    for (; k < steps.size() && (inclusive ? steps[k].t_s <= t_s : steps[k].t_s < t_s); ++k) {
-      wns::fusion::Input in;
-      in.t_s = steps[k].t_s;
-      in.is_step = true;
-      in.step = steps[k];
-      out.push_back(in);
-    }
+    for (; k < steps.size() && (inclusive ? steps[k].t_s <= t_s : steps[k].t_s < t_s); ++k) out.push_back(steps[k]);
   };
   for (const wns::gnss::LogEpoch& e : prepared.epochs) {
     if (!e.usable) continue;
     add_steps_before(e.time.tow_s, false);
-    wns::fusion::Input in;
-    in.t_s = e.time.tow_s;
-    in.epoch = e.epoch;
-    if (in_outage(o.outage, e.time.tow_s - t_first)) keep_for_outage(o.outage, kept, in.epoch.satellites);
-    out.push_back(std::move(in));
+    wns::nav::GnssEpoch epoch = e.epoch;
+    if (in_outage(o.outage, e.time.tow_s - t_first)) keep_for_outage(o.outage, kept, epoch.satellites);
+    out.push_back(std::move(epoch));
   }
   add_steps_before(1e300, true);
   return out;
@@ -128,7 +120,7 @@ void run_wearer(const FuseOptions& o, const std::vector<wns::fusion::Input>& inp
   const auto keep = [&](std::vector<wns::fusion::Pose> poses) {
     r.poses.insert(r.poses.end(), poses.begin(), poses.end());
   };
-  for (const wns::fusion::Input& in : inputs) keep(in.is_step ? wearer.add_step(in.step) : wearer.add_epoch(in.epoch));
+  for (const wns::fusion::Input& in : inputs) keep(wearer.add(in));
   keep(wearer.flush());
   const wns::fusion::Status st = wearer.status();
   r.counters.updates = static_cast<int>(st.updates);

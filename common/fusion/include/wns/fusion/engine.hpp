@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace wns::fusion {
@@ -87,8 +88,8 @@ struct Status {
   std::uint64_t epochs = 0;
   std::uint64_t measurements_used = 0;
   std::uint64_t measurements_rejected = 0;
-  double nis_mean_per_dof = 0.0;  ///< since the last status
-  double last_gnss_t_s = -1.0;
+  double nis_mean_per_dof = 0.0;        ///< since the last status
+  std::optional<double> last_gnss_t_s;  ///< of the last applied epoch; none before the first
   double gnss_gap_s = 0.0;
   std::uint64_t steps_rejected = 0;
   std::uint64_t epochs_rejected = 0;
@@ -98,12 +99,13 @@ struct Status {
 };
 
 /// One step or GNSS epoch of a wearer, as queued.
-struct Input {
-  double t_s = 0.0;
-  bool is_step = false;
-  nav::StepEvent step;
-  nav::GnssEpoch epoch;
-};
+using Input = std::variant<nav::StepEvent, nav::GnssEpoch>;
+/// The input's time (the step's or the epoch's t_s), s.
+double time_s(const Input& in);
+
+/// A wearer's two input streams.
+enum class Stream { kSteps, kEpochs };
+Stream stream_of(const Input& in);
 
 /// A wearer's whole state right after a step: what another fusion instance
 /// needs to go on with the wearer exactly where this one stopped, given the
@@ -115,7 +117,7 @@ struct Checkpoint {
   /// The wearer's running counts (steps, epochs, measurements used and
   /// rejected, steps and epochs rejected); its other fields are not carried.
   Status counters;
-  double last_applied_epoch_t_s = -1.0;
+  std::optional<double> last_applied_epoch_t_s;  ///< none before the first
   double latest_t_s = 0.0;
   int last_used = 0;
   int last_rejected = 0;
@@ -133,22 +135,27 @@ using EpochObserver =
 /// One wearer.
 class Wearer {
  public:
+  /// The options are shared by every wearer of an engine.
+  Wearer(std::string device_id, std::shared_ptr<const EngineOptions> options);
+  /// A wearer of its own (a copy of the options).
   Wearer(std::string device_id, const EngineOptions& options);
   /// Goes on from another instance's checkpoint (validated).
-  Wearer(const Checkpoint& checkpoint, const EngineOptions& options);
+  Wearer(const Checkpoint& checkpoint, std::shared_ptr<const EngineOptions> options);
 
   /// Queues an input; returns the poses of the steps it released.
   std::vector<Pose> add_step(const nav::StepEvent& step);
   std::vector<Pose> add_epoch(const nav::GnssEpoch& epoch);
+  /// add_step or add_epoch, as the input is.
+  std::vector<Pose> add(const Input& in);
   /// Releases every queued input (end of stream).
   std::vector<Pose> flush();
   Status status();
-  /// Counts an input that did not even convert (malformed), with why.
-  void reject(bool is_step, const std::string& why);
-  /// A warning that one of the wearer's inputs is missing (a missed
+  /// Counts an input of the stream that did not even convert (malformed), with why.
+  void reject(Stream stream, const std::string& why);
+  /// A warning that one of the wearer's streams is missing (a missed
   /// deadline): its status says so, before any other warning, until that
-  /// input comes again.
-  void warn_missing(bool steps, const std::string& why);
+  /// stream's next input.
+  void warn_missing(Stream stream, const std::string& why);
 
   bool initialized() const { return filter_ != nullptr; }
   const nav::WnsGpsFilter* filter() const { return filter_.get(); }
@@ -165,7 +172,9 @@ class Wearer {
 
  private:
   void queue(Input input);
-  std::vector<Pose> release(bool all);
+  /// Which queued inputs go to the filter: those the reorder window lets go, or all.
+  enum class Release { kReady, kAll };
+  std::vector<Pose> release(Release which);
   /// Both streams have passed the input: nothing older can come from either.
   bool passed_by_both(const Input& input) const;
   void process(const Input& input, std::vector<Pose>& out);
@@ -181,13 +190,14 @@ class Wearer {
   Mode mode() const;
 
   std::string device_id_;
-  const EngineOptions& options_;
+  std::shared_ptr<const EngineOptions> options_;
   std::unique_ptr<nav::WnsGpsFilter> filter_;
   std::deque<Input> queue_;  ///< sorted by time
-  double newest_t_s_ = -1e300;
-  double released_step_t_s_ = -1e300;  ///< newest step released to the filter
-  double last_step_t_s_ = -1e300;
-  double last_applied_epoch_t_s_ = -1.0;
+  // Times of the newest inputs, s; none before the first.
+  std::optional<double> newest_t_s_;
+  std::optional<double> released_step_t_s_;  ///< newest step released to the filter
+  std::optional<double> last_step_t_s_;      ///< newest step the filter took
+  std::optional<double> last_applied_epoch_t_s_;
   double latest_t_s_ = 0.0;
   int last_used_ = 0;
   int last_rejected_ = 0;
@@ -199,8 +209,8 @@ class Wearer {
   std::vector<Input> since_checkpoint_;  ///< inputs processed after the checkpoint's step
   std::string missing_steps_;            ///< why steps are missing, until the next one
   std::string missing_epochs_;           ///< why epochs are missing, until the next one
-  double newest_step_t_s_ = -1e300;
-  double newest_epoch_t_s_ = -1e300;
+  std::optional<double> newest_step_t_s_;
+  std::optional<double> newest_epoch_t_s_;
   EpochObserver observer_;
   /// StartMethod::kWalk, before the start: the inputs in time order, the fixes of the epochs and the steps.
   struct StartHold {
@@ -241,14 +251,16 @@ class Engine {
   std::uint64_t standby_dropped() const { return standby_dropped_; }
   std::vector<Pose> add_step(const std::string& device_id, const nav::StepEvent& step);
   std::vector<Pose> add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch);
+  /// add_step or add_epoch, as the input is.
+  std::vector<Pose> add(const std::string& device_id, const Input& in);
   std::vector<Pose> flush();
   std::vector<Status> status();
   /// The status of every slices-th wearer from slice on, so a large fleet's
   /// statuses can go out spread over the period rather than in one burst.
   std::vector<Status> status(std::size_t slice, std::size_t slices);
-  void reject(const std::string& device_id, bool is_step, const std::string& why);
+  void reject(const std::string& device_id, Stream stream, const std::string& why);
   /// Wearer::warn_missing of a known wearer; false when the wearer is unknown.
-  bool warn_missing(const std::string& device_id, bool steps, const std::string& why);
+  bool warn_missing(const std::string& device_id, Stream stream, const std::string& why);
   std::size_t wearers() const { return wearers_.size(); }
   const Wearer* find(const std::string& device_id) const;
   /// Inputs refused because max_wearers was reached.
@@ -267,7 +279,7 @@ class Engine {
   bool held_elsewhere(const std::string& device_id) const;
   void hold(const std::string& device_id, Input input);
   std::vector<Pose> take_over(const std::string& device_id, Standby standby);
-  EngineOptions options_;
+  std::shared_ptr<const EngineOptions> options_;
   Ownership owns_;
   std::map<std::string, std::unique_ptr<Wearer>> wearers_;
   /// Finds or creates a wearer's standby entry; nullptr when max_wearers is reached.
