@@ -1,4 +1,5 @@
 #include "json_convert.hpp"
+#include "wns/nav/time_constants.hpp"
 
 #include <cmath>
 #include <initializer_list>
@@ -11,7 +12,6 @@ namespace {
 using nlohmann::json;
 
 constexpr std::int64_t kGpsEpochUnixS = 315964800;  // 1980-01-06T00:00:00Z
-constexpr std::int64_t kSecondsPerWeek = 604800;
 
 std::array<double, 4> ne_covariance(const wns::msg::NavPose& pose) {
   std::array<double, 4> c{};
@@ -56,7 +56,7 @@ int covariance_type(const std::array<double, 4>& ne_m2) { return ne_m2[1] == 0.0
 UnixTime gps_to_unix(unsigned gps_week, double t_s, int leap_seconds) {
   const double whole = std::floor(t_s);
   auto nsec = static_cast<std::int64_t>(std::llround((t_s - whole) * 1e9));
-  std::int64_t sec = kGpsEpochUnixS + static_cast<std::int64_t>(gps_week) * kSecondsPerWeek +
+  std::int64_t sec = kGpsEpochUnixS + static_cast<std::int64_t>(gps_week) * nav::kSecondsPerWeek +
                      static_cast<std::int64_t>(whole) - leap_seconds;
   if (nsec >= 1000000000) {
     nsec -= 1000000000;

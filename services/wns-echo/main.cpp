@@ -102,10 +102,8 @@ void print_status(const wns::msg::FusionStatus& s, bool json) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  wns::service::Config config;
+// The echo.* keys, beside the common ones.
+void declare_keys(wns::service::Config& config) {
   wns::service::add_common_keys(config);
   config.add_string("echo.format", "text", "text or json (one JSON object per line)",
                     [](const std::string& v) { return v == "text" || v == "json" ? "" : "must be text or json"; });
@@ -117,6 +115,13 @@ int main(int argc, char** argv) {
   config.add_int("echo.samples", 0, 0, 1000000000, "", "leave after this many poses (0: no limit)");
   config.add_double("echo.timeout_s", 0.0, 0.0, 86400.0, "s",
                     "leave after this long without a pose once one came, or without any at all (0: never)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  wns::service::Config config;
+  declare_keys(config);
   const wns::service::CliSpec spec{"wns-echo",
                                    "Prints the poses (and status) every wearer's fusion publishes.",
                                    {{"--format", "echo.format"},

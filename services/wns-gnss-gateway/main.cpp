@@ -70,10 +70,8 @@ int run_live(const service::Config& config) {
   return status;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  service::Config config;
+// The keys of every input kind, beside the common ones.
+void declare_keys(service::Config& config) {
   service::add_common_keys(config);
   gateway::add_sim_keys(config);
   config.add_string(
@@ -87,6 +85,13 @@ int main(int argc, char** argv) {
   gnss_gateway::add_rinex_keys(config);
   gnss_gateway::add_ubx_keys(config);
   config.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last epoch, wait this long before leaving");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  service::Config config;
+  declare_keys(config);
   const service::CliSpec spec{
       "wns-gnss-gateway",
       "Publishes GNSS epochs (raw pseudoranges, Doppler, C/N0 and satellite states) per wearer.",

@@ -36,6 +36,21 @@ void add_keys(wns::service::Config& c) {
   c.add_string("replay.out", "-", "offline: where the poses go as JSON lines (-: standard output)");
 }
 
+// --offline: the fusion over the recording, the poses as JSON lines to out_path (-: standard output).
+int run_offline_to(const std::string& out_path, const wns::replay::Recording& recording,
+                   const wns::fusion::EngineOptions& engine_options) {
+  std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "w");
+  if (out == nullptr) {
+    wns::service::log_error("cannot create " + out_path);
+    return wns::service::kExitInput;
+  }
+  const wns::replay::OfflineReport r = wns::replay::run_offline(recording, engine_options, out);
+  if (out != stdout) std::fclose(out);
+  log_info("offline: steps " + std::to_string(r.steps) + ", epochs " + std::to_string(r.epochs) + ", rejected " +
+           std::to_string(r.rejected) + ", poses " + std::to_string(r.poses));
+  return wns::service::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,19 +116,7 @@ int main(int argc, char** argv) {
   log_info(std::to_string(recording.entries.size()) + " messages to replay, " + std::to_string(recording.skipped) +
            " skipped");
 
-  if (offline) {
-    const std::string out_path = config.get_string("replay.out");
-    std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "w");
-    if (out == nullptr) {
-      wns::service::log_error("cannot create " + out_path);
-      return wns::service::kExitInput;
-    }
-    const wns::replay::OfflineReport r = wns::replay::run_offline(recording, engine_options, out);
-    if (out != stdout) std::fclose(out);
-    log_info("offline: steps " + std::to_string(r.steps) + ", epochs " + std::to_string(r.epochs) + ", rejected " +
-             std::to_string(r.rejected) + ", poses " + std::to_string(r.poses));
-    return wns::service::kExitOk;
-  }
+  if (offline) return run_offline_to(config.get_string("replay.out"), recording, engine_options);
   try {
     player = std::make_unique<wns::replay::Player>(wns::dds::dds_options(config), recording);
   } catch (const wns::dds::DdsError& e) {

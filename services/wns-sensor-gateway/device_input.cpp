@@ -14,6 +14,7 @@
 #include "wns/service/shutdown.hpp"
 
 #include "wns.h"
+#include "wns/nav/time_constants.hpp"
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
@@ -45,7 +46,7 @@ void add_device_keys(service::Config& c) {
   c.add_string("csv.device_id", "device-000", "CSV input: device id of the file's samples");
   c.add_string("csv.pace", "recorded", "CSV input: recorded (at the file's pace) or fast");
   c.add_double("csv.rate", 1.0, 0.001, 10000.0, "", "CSV input: multiplier of the recorded pace");
-  c.add_double("csv.time_offset_s", 0.0, -604800.0, 604800.0, "s",
+  c.add_double("csv.time_offset_s", 0.0, -wns::nav::kSecondsPerWeek_s, wns::nav::kSecondsPerWeek_s, "s",
                "CSV input (and csv serial lines): seconds added to the times once on GPS time; unset: the "
                "format's own, -18 for longmont-imu (its clock is GPS time written as Unix time, as wns-fuse "
                "--imu-time-offset takes it), 0 for the others");

@@ -24,6 +24,7 @@ struct LivePose {
   double north_m = 0.0;
   double east_m = 0.0;
 };
+using LivePoses = std::map<std::string, std::map<std::uint64_t, LivePose>>;
 
 struct Track {
   std::vector<nav::Vec2> truth;
@@ -80,18 +81,14 @@ std::string plot(const std::map<std::string, Track>& tracks, const std::string& 
   return rc == 0 ? "" : "gnuplot failed";
 }
 
-}  // namespace
-
-int compare_live_run(const Scenario& s, const CompareRequest& r) {
-  std::ifstream in(r.poses_path);
-  if (!in) {
-    std::cerr << "wns-sim: cannot open " << r.poses_path << "\n";
-    return wns::service::kExitInput;
-  }
-  std::map<std::string, std::map<std::uint64_t, LivePose>> live;
+// The poses of a wns-echo --format json file, per wearer and step; false when
+// it cannot be opened. A line that is no pose is counted in bad (the first
+// five named on stderr).
+bool read_live_poses(const std::string& path, LivePoses& live, long& bad) {
+  std::ifstream in(path);
+  if (!in) return false;
   std::string line;
   long number = 0;
-  long bad = 0;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
@@ -101,8 +98,20 @@ int compare_live_run(const Scenario& s, const CompareRequest& r) {
       live[j.at("device_id").get<std::string>()][j.at("step").get<std::uint64_t>()] =
           LivePose{j.at("north_m").get<double>(), j.at("east_m").get<double>()};
     } catch (const std::exception& e) {
-      if (++bad <= 5) std::cerr << r.poses_path << ":" << number << ": not a pose line: " << e.what() << "\n";
+      if (++bad <= 5) std::cerr << path << ":" << number << ": not a pose line: " << e.what() << "\n";
     }
+  }
+  return true;
+}
+
+}  // namespace
+
+int compare_live_run(const Scenario& s, const CompareRequest& r) {
+  LivePoses live;
+  long bad = 0;
+  if (!read_live_poses(r.poses_path, live, bad)) {
+    std::cerr << "wns-sim: cannot open " << r.poses_path << "\n";
+    return wns::service::kExitInput;
   }
   const nav::LocalFrame frame(nav::Geodetic{s.lat_deg * nav::kDegToRad, s.lon_deg * nav::kDegToRad, s.height_m});
   FilterSetup chosen;

@@ -19,8 +19,18 @@ start fusion "$BIN/wns-fusion" --scenario "$S" --exit-after-idle 3
 start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 3 --rate 10 --start-at "$T0"
 start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 3 --rate 10 --start-at "$T0"
 sleep 6  # the walks are under way
-browse --virtual-time-budget=8000 --dump-dom "http://127.0.0.1:$PORT/" > "$WORK/dom.html" 2> "$WORK/chromium-dom.log" ||
-  fail "chromium --dump-dom failed"
+# The page shows what came over its WebSocket before Chromium's virtual time
+# ran out, which on a loaded machine can be the first poses of only some
+# wearers: the DOM is dumped again, up to 5 times 1 s apart (the walks, 500
+# steps at 10 times real time, last about 28 s), until it has a row for each.
+for attempt in 1 2 3 4 5; do
+  browse --virtual-time-budget=8000 --dump-dom "http://127.0.0.1:$PORT/" > "$WORK/dom.html" 2> "$WORK/chromium-dom.log" ||
+    fail "chromium --dump-dom failed"
+  rows=$({ grep -o '<tr id="row-wearer-00[0-2]"' "$WORK/dom.html" || true; } | sort -u | wc -l)
+  [ "$rows" -ge 3 ] && break
+  echo "dump $attempt: $rows of the 3 wearers in the page"
+  sleep 1
+done
 browse --virtual-time-budget=8000 --window-size=1200,800 --screenshot="$SHOT" "http://127.0.0.1:$PORT/" \
   > /dev/null 2> "$WORK/chromium-shot.log" || fail "chromium --screenshot failed"
 wait "$PID_sensor" "$PID_gnss" "$PID_fusion" || fail "a pipeline service failed"

@@ -1,4 +1,5 @@
 #include "wns/export/track.hpp"
+#include "wns/nav/time_constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +25,7 @@ std::string check_point(const TrackPoint& p) {
     if (!std::isfinite(v)) return "a value is not finite";
   }
   if (p.gps_week < 0) return "negative GPS week";
-  if (p.tow_s < 0.0 || p.tow_s >= 604800.0) return "time of week outside [0, 604800) s";
+  if (p.tow_s < 0.0 || p.tow_s >= nav::kSecondsPerWeek_s) return "time of week outside [0, 604800) s";
   if (p.latitude_deg < -90.0 || p.latitude_deg > 90.0) return "latitude outside [-90, 90] deg";
   if (p.longitude_deg < -180.0 || p.longitude_deg > 180.0) return "longitude outside [-180, 180] deg";
   // A 2x2 symmetric matrix is positive semi-definite when both diagonal
@@ -36,7 +37,7 @@ std::string check_point(const TrackPoint& p) {
   return "";
 }
 
-double gps_seconds(const TrackPoint& p) { return static_cast<double>(p.gps_week) * 604800.0 + p.tow_s; }
+double gps_seconds(const TrackPoint& p) { return static_cast<double>(p.gps_week) * nav::kSecondsPerWeek_s + p.tow_s; }
 
 ModeCounts count_modes(const Track& t) {
   ModeCounts c;

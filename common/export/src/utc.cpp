@@ -1,6 +1,7 @@
 #include "wns/export/utc.hpp"
 
 #include "wns/gnss/gnss_time.hpp"
+#include "wns/nav/time_constants.hpp"
 
 #include "text.hpp"
 
@@ -16,11 +17,11 @@ UtcTime gps_to_utc(int week, double tow_s, int decimals) {
   // Rounded once, in whole units since the GPS epoch, so that a carry
   // (59.9996 s to 3 decimals) reaches the minutes and the date.
   const auto leap = static_cast<std::int64_t>(gps_utc_leap_seconds(week, tow_s));
-  const std::int64_t units = static_cast<std::int64_t>(week) * 604800 * unit +
+  const std::int64_t units = static_cast<std::int64_t>(week) * nav::kSecondsPerWeek * unit +
                              std::llround(tow_s * static_cast<double>(unit)) - leap * unit;
   const std::int64_t whole_s = units / unit;
   gnss::GpsTime t;
-  t.week = static_cast<int>(whole_s / 604800);
+  t.week = static_cast<int>(whole_s / nav::kSecondsPerWeek);
   t.tow_s = static_cast<double>(whole_s % 604800);  // whole seconds: exact in the calendar conversion
   const gnss::CalendarTime c = gnss::calendar_from_gps_time(t);
   UtcTime u;

@@ -1,4 +1,6 @@
 #include "wns/gnss/android_raw.hpp"
+#include "wns/nav/constants.hpp"
+#include "wns/nav/time_constants.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -11,10 +13,9 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kC_mps = 299792458.0;
 constexpr double kGpsL1_hz = 1575.42e6;
 constexpr double kL1Tolerance_hz = 1.0e6;  // L1 C/A is 1575.42 MHz; L5 (1176.45) and others are far outside
-constexpr std::int64_t kWeek_ns = 604800LL * 1000000000LL;
+constexpr std::int64_t kWeek_ns = nav::kNanosecondsPerWeek;
 
 std::string trim(const std::string& s) {
   std::size_t b = 0;
@@ -230,7 +231,7 @@ AndroidPseudorange android_pseudorange(const AndroidRaw& raw) {
     p.week_rollover = true;
   }
   const double bias_ns = raw.has_bias ? raw.bias_nanos : 0.0;
-  p.pseudorange_m = (static_cast<double>(dt_ns) + raw.time_offset_nanos - bias_ns) * 1e-9 * kC_mps;
+  p.pseudorange_m = (static_cast<double>(dt_ns) + raw.time_offset_nanos - bias_ns) * 1e-9 * nav::kSpeedOfLight_mps;
   p.reception = add_seconds(GpsTime{static_cast<int>(week), static_cast<double>(t_rx_tow_ns) * 1e-9}, -bias_ns * 1e-9);
   p.ok = true;
   return p;
@@ -367,7 +368,7 @@ AndroidLog parse_android_log(std::istream& in, const std::string& name, const An
       continue;
     }
     const AndroidPseudorange p = android_pseudorange(r);
-    const double travel_s = p.pseudorange_m / kC_mps;
+    const double travel_s = p.pseudorange_m / nav::kSpeedOfLight_mps;
     if (!(travel_s > 0.0 && travel_s < options.max_travel_time_s)) {
       ++n.dropped_implausible_range;
       continue;
@@ -388,7 +389,7 @@ AndroidLog parse_android_log(std::istream& in, const std::string& name, const An
     if (r.has_pseudorange_rate) {
       // Doppler D = -prr / lambda (white paper 2.4; RINEX sign: positive when approaching).
       const double f_hz = r.has_carrier_frequency ? r.carrier_frequency_hz : kGpsL1_hz;
-      sat.values.push_back(ObsValue{"D1C", -r.pseudorange_rate_mps * f_hz / kC_mps, 0, 0});
+      sat.values.push_back(ObsValue{"D1C", -r.pseudorange_rate_mps * f_hz / nav::kSpeedOfLight_mps, 0, 0});
     }
     sat.values.push_back(ObsValue{"S1C", r.cn0_dbhz, 0, 0});
     cur.epoch.satellites.push_back(std::move(sat));

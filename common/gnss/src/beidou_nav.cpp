@@ -2,6 +2,7 @@
 
 #include "wns/gnss/lnav.hpp"
 #include "wns/gnss/nav_bits.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <cmath>
 
@@ -9,7 +10,7 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kPi = 3.1415926535898;     // BDS-SIS-ICD-B1I-3.0 5.2.4.10: semicircles to rad
+constexpr double kPi = nav::kGnssIcdPi;     // semicircles to rad
 constexpr std::uint32_t kPreamble = 0x712;  // 11100010010 (5.2.3)
 constexpr std::uint32_t kGenerator = 0x13;  // g(X) = X^4 + X + 1 (5.1.3)
 constexpr std::size_t kWords = 10;

@@ -1,6 +1,7 @@
 #include "wns/gnss/cnav.hpp"
 
 #include "wns/gnss/nav_bits.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <cmath>
 
@@ -8,7 +9,7 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kPi = 3.1415926535898;  // IS-GPS-200 30.3.3.1.3: semicircles to rad
+constexpr double kPi = nav::kGnssIcdPi;  // semicircles to rad
 constexpr std::size_t kWords = 10;
 constexpr int kCrcCoveredBits = 276;  // 30.3.5: bits 1-276, parity 277-300
 constexpr std::uint64_t kPreamble = 0x8B;

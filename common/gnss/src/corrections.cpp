@@ -1,4 +1,5 @@
 #include "wns/gnss/corrections.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <cmath>
 
@@ -6,7 +7,6 @@ namespace wns::gnss {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kC_mps = 299792458.0;
 }  // namespace
 
 double klobuchar_obliquity(double elevation_rad) {
@@ -53,7 +53,7 @@ double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic&
   if (per < 72000.0) per = 72000.0;
   const double x = 2.0 * kPi * (t - 50400.0) / per;  // phase, rad
   const double t_iono = std::abs(x) < 1.57 ? f * (5e-9 + amp * (1.0 - x * x / 2.0 + x * x * x * x / 24.0)) : f * 5e-9;
-  return kC_mps * t_iono;
+  return nav::kSpeedOfLight_mps * t_iono;
 }
 
 Atmosphere standard_atmosphere(double height_m, double relative_humidity) {

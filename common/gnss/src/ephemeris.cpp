@@ -1,12 +1,11 @@
 #include "wns/gnss/ephemeris.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <cmath>
 
 namespace wns::gnss {
 
 namespace {
-
-constexpr double kC_mps = 299792458.0;
 
 struct SystemConstants {
   double mu_m3ps2;
@@ -110,10 +109,10 @@ double l1_group_delay_s(const Ephemeris& eph) {
 
 SatelliteState state_at_transmission(const Ephemeris& eph, const GpsTime& t_rx, double pseudorange_m,
                                      GpsTime* t_tx_out) {
-  GpsTime t_tx = add_seconds(t_rx, -pseudorange_m / kC_mps);
+  GpsTime t_tx = add_seconds(t_rx, -pseudorange_m / nav::kSpeedOfLight_mps);
   for (int i = 0; i < 2; ++i) {
     const SatelliteState s = satellite_state(eph, t_tx);
-    t_tx = add_seconds(t_rx, -pseudorange_m / kC_mps - s.clock_s);
+    t_tx = add_seconds(t_rx, -pseudorange_m / nav::kSpeedOfLight_mps - s.clock_s);
   }
   if (t_tx_out) *t_tx_out = t_tx;
   return satellite_state(eph, t_tx);

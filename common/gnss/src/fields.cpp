@@ -87,4 +87,23 @@ std::string trim_right(const std::string& s) {
   return e == std::string::npos ? std::string() : s.substr(0, e + 1);
 }
 
+bool LineReader::next(std::string& line) {
+  if (has_pushed_) {
+    line = pushed_;
+    has_pushed_ = false;
+    ++line_no_;
+    return true;
+  }
+  if (!std::getline(in_, line)) return false;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  ++line_no_;
+  return true;
+}
+
+void LineReader::push_back(const std::string& line) {
+  pushed_ = line;
+  has_pushed_ = true;
+  --line_no_;
+}
+
 }  // namespace wns::gnss

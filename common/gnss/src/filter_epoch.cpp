@@ -1,4 +1,5 @@
 #include "wns/gnss/filter_epoch.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <wns/nav/range_model.hpp>
 
@@ -7,7 +8,6 @@
 namespace wns::gnss {
 
 namespace {
-constexpr double kC_mps = 299792458.0;
 constexpr double kL1_hz = 1575.42e6;
 }  // namespace
 
@@ -17,7 +17,7 @@ wns::nav::SatelliteMeasurement satellite_measurement(const Candidate& c, double 
   s.system = c.system;
   s.pseudorange_m = c.pseudorange_m;
   s.has_doppler = c.has_doppler;
-  s.pseudorange_rate_mps = -kC_mps / c.frequency_hz * c.doppler_hz;
+  s.pseudorange_rate_mps = -nav::kSpeedOfLight_mps / c.frequency_hz * c.doppler_hz;
   s.cn0_dbhz = c.cn0_dbhz;
   s.r_sat_ecef_m = c.state.r_ecef_m;
   s.v_sat_ecef_mps = c.state.v_ecef_mps;

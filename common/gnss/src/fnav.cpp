@@ -1,6 +1,7 @@
 #include "wns/gnss/fnav.hpp"
 
 #include "wns/gnss/nav_bits.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <cmath>
 
@@ -8,7 +9,7 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kPi = 3.1415926535898;  // OS SIS ICD 5.1.1: semicircles to rad
+constexpr double kPi = nav::kGnssIcdPi;  // semicircles to rad
 constexpr std::size_t kWords = 8;
 constexpr int kCrcCoveredBits = 214;   // page type 6 + data 208 (4.2.2.1)
 constexpr int kGstWeekOffset = 1024;   // GST week 0 = GPS week 1024 (5.1.2)

@@ -9,7 +9,7 @@ namespace wns::gnss {
 
 namespace {
 
-double continuous_s(const GpsTime& t) { return t.week * 604800.0 + t.tow_s; }
+double continuous_s(const GpsTime& t) { return t.week * kSecondsPerWeek_s + t.tow_s; }
 
 // The filter's ionosphere states as the single point's priors (spp_fde.hpp),
 // each free to change by its prior sigma in an hour.

@@ -1,4 +1,5 @@
 #include "wns/gnss/inav.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <cmath>
 
@@ -6,7 +7,7 @@ namespace wns::gnss {
 
 namespace {
 
-constexpr double kPi = 3.1415926535898;  // OS SIS ICD 5.1.1: pi as the ICD gives it (semicircles to rad)
+constexpr double kPi = nav::kGnssIcdPi;  // semicircles to rad
 constexpr int kGstWeekOffset = 1024;     // GST week 0 starts at GPS week 1024 (22 Aug 1999), OS SIS ICD 5.1.2
 constexpr int kGstWeekModulus = 4096;    // 12-bit GST WN
 constexpr std::size_t kPageWords = 8;    // u-blox RXM-SFRBX for Galileo I/NAV (F9 interface description)

@@ -1,9 +1,9 @@
 #include "wns/gnss/iono_dual_frequency.hpp"
+#include "wns/nav/constants.hpp"
 
 namespace wns::gnss {
 
 namespace {
-constexpr double kC_mps = 299792458.0;
 constexpr double kL1_hz = 1575.42e6;
 constexpr double kL2_hz = 1227.60e6;
 constexpr double kGamma = (kL1_hz / kL2_hz) * (kL1_hz / kL2_hz);
@@ -14,14 +14,14 @@ constexpr double kGammaE5a = (kL1_hz / kE5a_hz) * (kL1_hz / kE5a_hz);
 double l1_delay_from_l1ca_l2c_m(double p_l1ca_m, double p_l2c_m, const Ephemeris& eph) {
   // CNAV: I1 = (P2 - P1 + c (ISC_L2C - ISC_L1C/A)) / (gamma - 1), IS-GPS-200 30.3.3.3.1.1.
   if (eph.message == NavMessage::kGpsCnav)
-    return (p_l2c_m - p_l1ca_m + kC_mps * (eph.isc_s[kIscL2C] - eph.isc_s[kIscL1Ca])) / (kGamma - 1.0);
+    return (p_l2c_m - p_l1ca_m + nav::kSpeedOfLight_mps * (eph.isc_s[kIscL2C] - eph.isc_s[kIscL1Ca])) / (kGamma - 1.0);
   // LNAV: I1 = (P2 - P1) / (gamma - 1) - c TGD, IS-GPS-200 20.3.3.3.3.2-3.
-  return (p_l2c_m - p_l1ca_m) / (kGamma - 1.0) - kC_mps * eph.tgd_s;
+  return (p_l2c_m - p_l1ca_m) / (kGamma - 1.0) - nav::kSpeedOfLight_mps * eph.tgd_s;
 }
 
 double e1_delay_from_e1_e5a_m(double p_e1_m, double p_e5a_m, const Ephemeris& eph) {
   // I1 = (P_E5a - P_E1) / (gamma_E5a - 1) - c BGD(E1, E5a), Galileo OS SIS ICD 5.1.5.
-  return (p_e5a_m - p_e1_m) / (kGammaE5a - 1.0) - kC_mps * eph.tgd_s;
+  return (p_e5a_m - p_e1_m) / (kGammaE5a - 1.0) - nav::kSpeedOfLight_mps * eph.tgd_s;
 }
 
 DualFrequencyIonosphere::DualFrequencyIonosphere(const ObsFile& obs, const std::vector<Ephemeris>& ephemerides,

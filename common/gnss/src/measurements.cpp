@@ -1,6 +1,7 @@
 #include "wns/gnss/measurements.hpp"
 
 #include "wns/gnss/group_delay.hpp"
+#include "wns/nav/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,6 @@
 namespace wns::gnss {
 
 namespace {
-
-constexpr double kC_mps = 299792458.0;
 
 struct PickedCode {
   const BandInfo* band = nullptr;
@@ -76,10 +75,10 @@ SignalMeasurement measurement_of(const ObsSatellite& sat, const PickedCode& p, c
   if (const ObsValue* s = companion(sat, m.code, 'S')) m.cn0_dbhz = s->value;
   if (const ObsValue* l = companion(sat, m.code, 'L'); l && l->value != 0.0) {
     m.has_phase = true;
-    m.phase_m = l->value * kC_mps / m.frequency_hz;
+    m.phase_m = l->value * nav::kSpeedOfLight_mps / m.frequency_hz;
     m.phase_lli = l->lli;
   }
-  m.sat_clock_m = kC_mps * (clock_s - signal_group_delay_s(eph, m.band, m.attribute));
+  m.sat_clock_m = nav::kSpeedOfLight_mps * (clock_s - signal_group_delay_s(eph, m.band, m.attribute));
   return m;
 }
 

@@ -34,35 +34,18 @@ bool optional_field(int row, int col) {
 
 class Parser {
  public:
-  Parser(std::istream& in, const std::string& name, NavFile& out) : in_(in), name_(name), out_(out) {}
+  Parser(std::istream& in, const std::string& name, NavFile& out) : lines_(in), name_(name), out_(out) {}
 
   void run() {
     if (!read_header()) return;
     std::string line;
-    while (next(line)) {
+    while (lines_.next(line)) {
       if (trim_right(line).empty()) continue;
       record(line);
     }
   }
 
  private:
-  bool next(std::string& line) {
-    if (has_pushed_) {
-      line = pushed_;
-      has_pushed_ = false;
-      ++line_no_;
-      return true;
-    }
-    if (!std::getline(in_, line)) return false;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    ++line_no_;
-    return true;
-  }
-  void push_back(const std::string& line) {
-    pushed_ = line;
-    has_pushed_ = true;
-    --line_no_;
-  }
   void error(long line, const std::string& msg) { out_.errors.push_back(ParseError{name_, line, msg}); }
 
   void read_iono(const std::string& line, std::size_t start, std::array<double, 4>& into, bool& ok_flag, int n = 4) {
@@ -72,24 +55,24 @@ class Parser {
       if (!v) ok = false;
       else into[static_cast<std::size_t>(k)] = *v;
     }
-    if (!ok) error(line_no_, "ionosphere parameters are not numbers; not used");
+    if (!ok) error(lines_.line_no(), "ionosphere parameters are not numbers; not used");
     ok_flag = ok;
   }
 
   bool read_header() {
     std::string line;
-    if (!next(line) || label_of(line) != "RINEX VERSION / TYPE") {
-      error(line_no_, "first line is not RINEX VERSION / TYPE; not a RINEX file");
+    if (!lines_.next(line) || label_of(line) != "RINEX VERSION / TYPE") {
+      error(lines_.line_no(), "first line is not RINEX VERSION / TYPE; not a RINEX file");
       return false;
     }
     const auto v = parse_real(column(line, 0, 9));
     if (!v || *v < 2.0 || *v >= 4.0) {
-      error(line_no_, "unsupported RINEX version '" + column(line, 0, 9) + "'");
+      error(lines_.line_no(), "unsupported RINEX version '" + column(line, 0, 9) + "'");
       return false;
     }
     const std::string type = column(line, 20, 1);
     if (type != "N") {
-      error(line_no_, "not a GPS or mixed navigation file (type '" + type + "')");
+      error(lines_.line_no(), "not a GPS or mixed navigation file (type '" + type + "')");
       return false;
     }
     version_ = *v;
@@ -100,7 +83,7 @@ class Parser {
     bool beta_ok = false;
     bool bds_a = false;
     bool bds_b = false;
-    while (next(line)) {
+    while (lines_.next(line)) {
       const std::string label = label_of(line);
       if (label == "END OF HEADER") {
         out_.klobuchar_gps.valid = alpha_ok && beta_ok;
@@ -127,20 +110,23 @@ class Parser {
         if (const auto l = parse_int(column(line, 0, 6))) out_.leap_seconds = *l;
       }
     }
-    error(line_no_, "file ends inside the header (no END OF HEADER)");
+    error(lines_.line_no(), "file ends inside the header (no END OF HEADER)");
     return false;
   }
 
-  void record(const std::string& first) {
-    const long start = line_no_;
-    char system = default_system_;
+  // The satellite and epoch of a record's first line, and where its values start.
+  struct FirstLine {
+    char system = ' ';
     int prn = 0;
     CalendarTime toc;
-    std::size_t value0 = 0;
-    std::size_t cont0 = 0;
-    bool ok = true;
+    std::size_t value0 = 0;  ///< column of the first clock field
+    std::size_t cont0 = 0;   ///< columns of indent of the continuation lines
+    bool ok = false;         ///< satellite and epoch read
+  };
+  FirstLine first_line(const std::string& first) const {
+    FirstLine f;
     if (version_ >= 3.0) {
-      system = first[0];
+      f.system = first[0];
       const auto p = parse_int(column(first, 1, 2));
       const auto y = parse_int(column(first, 4, 4));
       const auto mo = parse_int(column(first, 9, 2));
@@ -148,14 +134,15 @@ class Parser {
       const auto h = parse_int(column(first, 15, 2));
       const auto mi = parse_int(column(first, 18, 2));
       const auto s = parse_int(column(first, 21, 2));
-      ok = p && y && mo && d && h && mi && s;
-      if (ok) {
-        prn = *p;
-        toc = CalendarTime{*y, *mo, *d, *h, *mi, static_cast<double>(*s)};
+      f.ok = p && y && mo && d && h && mi && s;
+      if (f.ok) {
+        f.prn = *p;
+        f.toc = CalendarTime{*y, *mo, *d, *h, *mi, static_cast<double>(*s)};
       }
-      value0 = 23;
-      cont0 = 4;
+      f.value0 = 23;
+      f.cont0 = 4;
     } else {
+      f.system = default_system_;
       const auto p = parse_int(column(first, 0, 2));
       const auto y = parse_int(column(first, 3, 2));
       const auto mo = parse_int(column(first, 6, 2));
@@ -163,14 +150,26 @@ class Parser {
       const auto h = parse_int(column(first, 12, 2));
       const auto mi = parse_int(column(first, 15, 2));
       const auto s = parse_real(column(first, 17, 5));
-      ok = p && y && mo && d && h && mi && s;
-      if (ok) {
-        prn = *p;
-        toc = CalendarTime{full_year(*y), *mo, *d, *h, *mi, *s};
+      f.ok = p && y && mo && d && h && mi && s;
+      if (f.ok) {
+        f.prn = *p;
+        f.toc = CalendarTime{full_year(*y), *mo, *d, *h, *mi, *s};
       }
-      value0 = 22;
-      cont0 = 3;
+      f.value0 = 22;
+      f.cont0 = 3;
     }
+    return f;
+  }
+
+  void record(const std::string& first) {
+    const long start = lines_.line_no();
+    const FirstLine head = first_line(first);
+    const char system = head.system;
+    const int prn = head.prn;
+    const CalendarTime toc = head.toc;
+    const std::size_t value0 = head.value0;
+    const std::size_t cont0 = head.cont0;
+    bool ok = head.ok;
     const int n_lines = record_lines(system);
     if (n_lines == 0) {
       error(start, std::string("unknown record '") + column(first, 0, 3) + "'; skipping to the next record");
@@ -191,15 +190,15 @@ class Parser {
     }
     for (int row = 1; row < n_lines; ++row) {
       std::string l;
-      if (!next(l)) {
+      if (!lines_.next(l)) {
         error(start, sat + ": file ends inside the record (" + std::to_string(row) + " of " + std::to_string(n_lines) +
                          " lines); record dropped");
         return;
       }
       if (!is_blank(column(l, 0, cont0))) {
-        error(line_no_, sat + ": record of line " + std::to_string(start) +
-                            " ends early (a new record starts here); record dropped");
-        push_back(l);
+        error(lines_.line_no(), sat + ": record of line " + std::to_string(start) +
+                                    " ends early (a new record starts here); record dropped");
+        lines_.push_back(l);
         return;
       }
       if (system == 'R' || system == 'S') continue;
@@ -209,8 +208,9 @@ class Parser {
         const auto x = parse_real(f);
         if (!x) {
           if (ok) {
-            error(line_no_, sat + ": orbit field " + std::to_string(row) + "." + std::to_string(col + 1) + " is " +
-                                (is_blank(f) ? "blank" : "not a number ('" + f + "')") + "; record dropped");
+            error(lines_.line_no(), sat + ": orbit field " + std::to_string(row) + "." + std::to_string(col + 1) +
+                                        " is " + (is_blank(f) ? "blank" : "not a number ('" + f + "')") +
+                                        "; record dropped");
           }
           ok = false;
         } else {
@@ -232,9 +232,9 @@ class Parser {
 
   void skip_continuation(std::size_t cont0) {
     std::string l;
-    while (next(l)) {
+    while (lines_.next(l)) {
       if (!is_blank(column(l, 0, cont0))) {
-        push_back(l);
+        lines_.push_back(l);
         return;
       }
     }
@@ -298,12 +298,9 @@ class Parser {
     return e;
   }
 
-  std::istream& in_;
+  LineReader lines_;
   std::string name_;
   NavFile& out_;
-  long line_no_ = 0;
-  std::string pushed_;
-  bool has_pushed_ = false;
   double version_ = 0.0;
   char default_system_ = 'G';
 };

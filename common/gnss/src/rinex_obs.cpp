@@ -102,7 +102,7 @@ bool known_system(char c) { return c == 'G' || c == 'R' || c == 'E' || c == 'C' 
 class Parser {
  public:
   Parser(std::istream& in, const std::string& name, ObsFile& out, const ObsEpochSink& sink)
-      : in_(in), name_(name), out_(out), sink_(sink) {}
+      : lines_(in), name_(name), out_(out), sink_(sink) {}
 
   void run() {
     read_header();
@@ -115,25 +115,6 @@ class Parser {
   }
 
  private:
-  bool next(std::string& line) {
-    if (has_pushed_) {
-      line = pushed_;
-      has_pushed_ = false;
-      ++line_no_;
-      return true;
-    }
-    if (!std::getline(in_, line)) return false;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    ++line_no_;
-    return true;
-  }
-  // The line just read had no end of line: the file was cut inside it.
-  bool unterminated() const { return !has_pushed_ && in_.eof(); }
-  void push_back(const std::string& line) {
-    pushed_ = line;
-    has_pushed_ = true;
-    --line_no_;
-  }
   void error(long line, const std::string& msg) { out_.errors.push_back(ParseError{name_, line, msg}); }
 
   void header_line(const std::string& line) {
@@ -153,7 +134,7 @@ class Parser {
         h.approx_position_ecef_m = Eigen::Vector3d(*x, *y, *z);
         h.has_approx_position = true;
       } else {
-        error(line_no_, "APPROX POSITION XYZ is not three numbers; no approximate position");
+        error(lines_.line_no(), "APPROX POSITION XYZ is not three numbers; no approximate position");
       }
     } else if (label == "INTERVAL") {
       if (const auto v = parse_real(column(line, 0, 10))) h.interval_s = *v;
@@ -191,8 +172,8 @@ class Parser {
         types.push_back(t);
         if (known_system(v3_system_) && parse_obs_code(v3_system_, t).kind == ObsCode::Kind::kInvalid) {
           ++out_.counters.unknown_codes;
-          error(line_no_, std::string("observation code '") + t + "' is no code of system " + v3_system_ +
-                              "; its values are read but never used");
+          error(lines_.line_no(), std::string("observation code '") + t + "' is no code of system " + v3_system_ +
+                                      "; its values are read but never used");
         }
       }
     }
@@ -201,21 +182,21 @@ class Parser {
   void read_header() {
     std::string line;
     bool first = true;
-    while (next(line)) {
+    while (lines_.next(line)) {
       const std::string label = label_of(line);
       if (first) {
         first = false;
         if (label != "RINEX VERSION / TYPE") {
-          error(line_no_, "first line is not RINEX VERSION / TYPE; not a RINEX file");
+          error(lines_.line_no(), "first line is not RINEX VERSION / TYPE; not a RINEX file");
           return;
         }
         const auto v = parse_real(column(line, 0, 9));
         if (!v || *v < 2.0 || *v >= 4.0) {
-          error(line_no_, "unsupported RINEX version '" + column(line, 0, 9) + "'");
+          error(lines_.line_no(), "unsupported RINEX version '" + column(line, 0, 9) + "'");
           return;
         }
         if (column(line, 20, 1) != "O") {
-          error(line_no_, "not an observation file (type '" + column(line, 20, 1) + "')");
+          error(lines_.line_no(), "not an observation file (type '" + column(line, 20, 1) + "')");
           return;
         }
         version_ = *v;
@@ -227,14 +208,14 @@ class Parser {
         out_.header.version = version_;
         if (out_.header.time_system == "BDT") time_offset_s_ = -kBdtMinusGpst_s;
         if (out_.header.time_system == "GLO") {
-          if (leap_s_ < 0) error(line_no_, "GLONASS time system without LEAP SECONDS; epochs taken as UTC+0");
+          if (leap_s_ < 0) error(lines_.line_no(), "GLONASS time system without LEAP SECONDS; epochs taken as UTC+0");
           time_offset_s_ = leap_s_ > 0 ? leap_s_ : 0;
         }
         return;
       }
       header_line(line);
     }
-    error(line_no_, "file ends inside the header (no END OF HEADER)");
+    error(lines_.line_no(), "file ends inside the header (no END OF HEADER)");
   }
 
   GpsTime epoch_time(const CalendarTime& c) const { return add_seconds(gps_time_from_calendar(c), time_offset_s_); }
@@ -290,7 +271,7 @@ class Parser {
     ev.line = line;
     std::string l;
     for (int i = 0; i < n; ++i) {
-      if (!next(l)) {
+      if (!lines_.next(l)) {
         error(line, "file ends inside the event record (" + std::to_string(i) + " of " + std::to_string(n) +
                         " special records)");
         break;
@@ -304,9 +285,9 @@ class Parser {
   void body_v2() {
     std::string line;
     bool resyncing = false;
-    while (next(line)) {
+    while (lines_.next(line)) {
       if (trim_right(line).empty()) continue;
-      const long line_no = line_no_;
+      const long line_no = lines_.line_no();
       const auto e = parse_epoch_v2(line);
       if (!e) {
         if (label_of(line) == "COMMENT") {
@@ -330,7 +311,7 @@ class Parser {
         for (int k = 0; k < 12 && static_cast<int>(ids.size()) < e->count; ++k)
           ids.push_back(column(list_line, 32 + 3 * k, 3));
         if (static_cast<int>(ids.size()) >= e->count) break;
-        if (!next(list_line)) {
+        if (!lines_.next(list_line)) {
           ok = false;
           break;
         }
@@ -356,23 +337,24 @@ class Parser {
         if (!id_ok) error(line_no, "bad satellite identifier '" + id + "'; its observations dropped");
         for (int li = 0; li < lines_per_sat && complete; ++li) {
           std::string& ol = sat_line_;
-          if (!next(ol)) {
+          if (!lines_.next(ol)) {
             complete = false;
             break;
           }
           if (parse_epoch_v2(ol)) {
-            push_back(ol);
+            lines_.push_back(ol);
             complete = false;
             break;
           }
-          if (unterminated()) {
+          if (lines_.unterminated()) {
             complete = false;
             break;
           }
           if (e->flag == 6) slips.records.push_back(ol);
           for (int k = 0; k < 5 && li * 5 + k < nt; ++k) {
             if (id_ok)
-              add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column_view(ol, 16 * k, 16), line_no_);
+              add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column_view(ol, 16 * k, 16),
+                        lines_.line_no());
           }
         }
         if (!complete) break;
@@ -398,9 +380,9 @@ class Parser {
   void body_v3() {
     std::string line;
     bool resyncing = false;
-    while (next(line)) {
+    while (lines_.next(line)) {
       if (trim_right(line).empty()) continue;
-      const long line_no = line_no_;
+      const long line_no = lines_.line_no();
       const auto e = parse_epoch_v3(line);
       if (!e) {
         if (!resyncing) {
@@ -425,16 +407,16 @@ class Parser {
       bool complete = true;
       for (int i = 0; i < e->count; ++i) {
         std::string& ol = sat_line_;
-        if (!next(ol)) {
+        if (!lines_.next(ol)) {
           complete = false;
           break;
         }
         if (!ol.empty() && ol[0] == '>') {
-          push_back(ol);
+          lines_.push_back(ol);
           complete = false;
           break;
         }
-        if (unterminated()) {
+        if (lines_.unterminated()) {
           complete = false;
           break;
         }
@@ -444,18 +426,18 @@ class Parser {
         }
         ObsSatellite sat;
         if (!parse_sat_id(column(ol, 0, 3), sat.system, sat.prn)) {
-          error(line_no_, "bad satellite identifier '" + column(ol, 0, 3) + "'; line dropped");
+          error(lines_.line_no(), "bad satellite identifier '" + column(ol, 0, 3) + "'; line dropped");
           continue;
         }
         const auto it = out_.header.obs_types.find(sat.system);
         if (it == out_.header.obs_types.end()) {
-          error(line_no_, std::string("system ") + sat.system + " has no SYS / # / OBS TYPES; line dropped");
+          error(lines_.line_no(), std::string("system ") + sat.system + " has no SYS / # / OBS TYPES; line dropped");
           continue;
         }
         const std::vector<std::string>& types = it->second;
         sat.values.reserve(types.size());
         for (std::size_t k = 0; k < types.size(); ++k)
-          add_field(sat, types[k], column_view(ol, 3 + 16 * k, 16), line_no_);
+          add_field(sat, types[k], column_view(ol, 3 + 16 * k, 16), lines_.line_no());
         ep.satellites.push_back(std::move(sat));
       }
       if (!complete) {
@@ -475,14 +457,11 @@ class Parser {
     }
   }
 
-  std::istream& in_;
+  LineReader lines_;
   std::string name_;
   ObsFile& out_;
   const ObsEpochSink& sink_;
-  long line_no_ = 0;
-  std::string pushed_;
   std::string sat_line_;  ///< reused for the satellite lines of an epoch
-  bool has_pushed_ = false;
   double version_ = 0.0;
   std::vector<std::string> v2_types_;
   int v2_expected_ = 0;

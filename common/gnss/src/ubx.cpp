@@ -22,7 +22,9 @@ T read_le(const std::vector<std::uint8_t>& p, std::size_t at) {
   return v;
 }
 
-char system_of(int gnss_id) {
+}  // namespace
+
+char ubx_system_of(int gnss_id) {
   switch (gnss_id) {
     case 0: return 'G';
     case 1: return 'S';
@@ -33,8 +35,6 @@ char system_of(int gnss_id) {
     default: return '?';
   }
 }
-
-}  // namespace
 
 void ubx_checksum(const std::uint8_t* data, std::size_t n, std::uint8_t& ck_a, std::uint8_t& ck_b) {
   unsigned a = 0;
@@ -131,7 +131,7 @@ UbxStream read_ubx(const std::string& path) {
 
 bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error) {
   const std::vector<std::uint8_t>& p = f.payload;
-  if (f.msg_class != 0x02 || f.msg_id != 0x15) {
+  if (f.msg_class != kUbxClassRxm || f.msg_id != kUbxIdRxmRawx) {
     error = "not RXM-RAWX";
     return false;
   }
@@ -160,7 +160,7 @@ bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error) {
     m.pseudorange_m = read_le<double>(p, o);
     m.carrier_phase_cycles = read_le<double>(p, o + 8);
     m.doppler_hz = read_le<float>(p, o + 16);
-    m.system = system_of(p[o + 20]);
+    m.system = ubx_system_of(p[o + 20]);
     m.prn = p[o + 21];
     m.signal_id = p[o + 22];
     m.glonass_frequency = static_cast<int>(p[o + 23]) - 7;
@@ -178,7 +178,7 @@ bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error) {
 
 bool decode_nav_pvt(const UbxFrame& f, NavPvt& out, std::string& error) {
   const std::vector<std::uint8_t>& p = f.payload;
-  if (f.msg_class != 0x01 || f.msg_id != 0x07) {
+  if (f.msg_class != kUbxClassNav || f.msg_id != kUbxIdNavPvt) {
     error = "not NAV-PVT";
     return false;
   }

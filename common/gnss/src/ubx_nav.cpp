@@ -8,31 +8,9 @@
 
 namespace wns::gnss {
 
-namespace {
-
-constexpr std::uint8_t kClassRxm = 0x02;
-constexpr std::uint8_t kIdRawx = 0x15;
-constexpr std::uint8_t kIdSfrbx = 0x13;
-constexpr std::uint8_t kClassNav = 0x01;
-constexpr std::uint8_t kIdPvt = 0x07;
-
-char system_of_gnss_id(int gnss_id) {
-  switch (gnss_id) {
-    case 0: return 'G';
-    case 1: return 'S';
-    case 2: return 'E';
-    case 3: return 'C';
-    case 5: return 'J';
-    case 6: return 'R';
-    default: return '?';
-  }
-}
-
-}  // namespace
-
 bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error) {
   const std::vector<std::uint8_t>& p = f.payload;
-  if (f.msg_class != kClassRxm || f.msg_id != kIdSfrbx) {
+  if (f.msg_class != kUbxClassRxm || f.msg_id != kUbxIdRxmSfrbx) {
     error = "not RXM-SFRBX";
     return false;
   }
@@ -46,7 +24,7 @@ bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error) {
     return false;
   }
   out = SfrbxMessage();
-  out.system = system_of_gnss_id(p[0]);
+  out.system = ubx_system_of(p[0]);
   out.prn = p[1];
   out.signal_id = p[2];
   out.frequency_id = p[3];
@@ -91,7 +69,7 @@ UbxNavDecoder::~UbxNavDecoder() = default;
 
 void UbxNavDecoder::add(const UbxFrame& f, UbxLog& log) {
   std::string err;
-  if (f.msg_class == kClassRxm && f.msg_id == kIdRawx) {
+  if (f.msg_class == kUbxClassRxm && f.msg_id == kUbxIdRxmRawx) {
     RawxEpoch e;
     if (!decode_rawx(f, e, err)) {
       ++log.counters.rejected_frames;
@@ -106,7 +84,7 @@ void UbxNavDecoder::add(const UbxFrame& f, UbxLog& log) {
     bds_.set_reference_week(e.time.week);
     reference_week_ = e.time.week;
     log.rawx.push_back(std::move(e));
-  } else if (f.msg_class == kClassNav && f.msg_id == kIdPvt) {
+  } else if (f.msg_class == kUbxClassNav && f.msg_id == kUbxIdNavPvt) {
     NavPvt pvt;
     if (!decode_nav_pvt(f, pvt, err)) {
       ++log.counters.rejected_frames;
@@ -114,7 +92,7 @@ void UbxNavDecoder::add(const UbxFrame& f, UbxLog& log) {
       return;
     }
     log.pvt.push_back(pvt);
-  } else if (f.msg_class == kClassRxm && f.msg_id == kIdSfrbx) {
+  } else if (f.msg_class == kUbxClassRxm && f.msg_id == kUbxIdRxmSfrbx) {
     SfrbxMessage m;
     if (!decode_sfrbx(f, m, err)) {
       ++log.counters.rejected_frames;
@@ -273,7 +251,7 @@ UbxLog decode_ubx_log(const UbxStream& stream, const std::string& name) {
   for (const UbxFrame& f : stream.frames) {
     RawxEpoch e;
     std::string err;
-    if (f.msg_class == kClassRxm && f.msg_id == kIdRawx && decode_rawx(f, e, err)) {
+    if (f.msg_class == kUbxClassRxm && f.msg_id == kUbxIdRxmRawx && decode_rawx(f, e, err)) {
       reference_week = e.time.week;
       break;
     }

@@ -1,6 +1,7 @@
 #include "wns/io/csv_replay_source.hpp"
 
 #include "wns/io/sample_check.hpp"
+#include "wns/nav/time_constants.hpp"
 
 #include <boost/asio/post.hpp>
 
@@ -67,7 +68,7 @@ void CsvReplaySource::load() {
     }
     // Absolute times are ordered across the week: a sample's week counts.
     const int week = log.gps_weeks.empty() ? -1 : log.gps_weeks[i];
-    const double t_s = week < 0 ? s.t_s : week * 604800.0 + s.t_s;
+    const double t_s = week < 0 ? s.t_s : week * nav::kSecondsPerWeek_s + s.t_s;
     if (has_last && !(t_s > last_s_)) {
       std::ostringstream m;
       m.precision(12);

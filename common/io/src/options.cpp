@@ -1,4 +1,5 @@
 #include "wns/io/options.hpp"
+#include "wns/nav/time_constants.hpp"
 
 #include <boost/asio/ip/address.hpp>
 
@@ -37,7 +38,7 @@ void check_batch_size(std::size_t n, const std::string& key, std::vector<std::st
 }
 
 void check_time_offset(const wns::pdr::io::ImuTimeOptions& t, const std::string& key, std::vector<std::string>& out) {
-  if (!(std::isfinite(t.offset_s) && std::abs(t.offset_s) <= 604800.0))
+  if (!(std::isfinite(t.offset_s) && std::abs(t.offset_s) <= nav::kSecondsPerWeek_s))
     out.push_back(key + ": " + std::to_string(t.offset_s) + " s is not a finite offset of at most a week");
 }
 

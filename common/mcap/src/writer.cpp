@@ -40,6 +40,44 @@ void put_channel(ByteWriter& w, const Channel& c) {
   w.end_record(r);
 }
 
+void put_statistics(ByteWriter& s, const Statistics& st) {
+  const std::size_t q = s.begin_record(Opcode::kStatistics);
+  s.u64(st.message_count);
+  s.u16(st.schema_count);
+  s.u32(st.channel_count);
+  s.u32(st.attachment_count);
+  s.u32(st.metadata_count);
+  s.u32(st.chunk_count);
+  s.u64(st.message_start_time_ns);
+  s.u64(st.message_end_time_ns);
+  const std::size_t a = s.begin_length32();
+  for (const auto& [id, n] : st.channel_message_counts) {
+    s.u16(id);
+    s.u64(n);
+  }
+  s.end_length32(a);
+  s.end_record(q);
+}
+
+void put_chunk_index(ByteWriter& s, const ChunkIndex& c) {
+  const std::size_t q = s.begin_record(Opcode::kChunkIndex);
+  s.u64(c.message_start_time_ns);
+  s.u64(c.message_end_time_ns);
+  s.u64(c.chunk_start_offset);
+  s.u64(c.chunk_length);
+  const std::size_t a = s.begin_length32();
+  for (const auto& [id, at] : c.message_index_offsets) {
+    s.u16(id);
+    s.u64(at);
+  }
+  s.end_length32(a);
+  s.u64(c.message_index_length);
+  s.str(c.compression);
+  s.u64(c.compressed_size);
+  s.u64(c.uncompressed_size);
+  s.end_record(q);
+}
+
 }  // namespace
 
 Writer::Writer(const std::string& path, WriterOptions options)
@@ -284,42 +322,10 @@ void Writer::write_summary() {
   group(Opcode::kStatistics, [&] {
     stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
     stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
-    const std::size_t q = s.begin_record(Opcode::kStatistics);
-    s.u64(stats_.message_count);
-    s.u16(stats_.schema_count);
-    s.u32(stats_.channel_count);
-    s.u32(stats_.attachment_count);
-    s.u32(stats_.metadata_count);
-    s.u32(stats_.chunk_count);
-    s.u64(stats_.message_start_time_ns);
-    s.u64(stats_.message_end_time_ns);
-    const std::size_t a = s.begin_length32();
-    for (const auto& [id, n] : stats_.channel_message_counts) {
-      s.u16(id);
-      s.u64(n);
-    }
-    s.end_length32(a);
-    s.end_record(q);
+    put_statistics(s, stats_);
   });
   group(Opcode::kChunkIndex, [&] {
-    for (const ChunkIndex& c : chunk_indexes_) {
-      const std::size_t q = s.begin_record(Opcode::kChunkIndex);
-      s.u64(c.message_start_time_ns);
-      s.u64(c.message_end_time_ns);
-      s.u64(c.chunk_start_offset);
-      s.u64(c.chunk_length);
-      const std::size_t a = s.begin_length32();
-      for (const auto& [id, at] : c.message_index_offsets) {
-        s.u16(id);
-        s.u64(at);
-      }
-      s.end_length32(a);
-      s.u64(c.message_index_length);
-      s.str(c.compression);
-      s.u64(c.compressed_size);
-      s.u64(c.uncompressed_size);
-      s.end_record(q);
-    }
+    for (const ChunkIndex& c : chunk_indexes_) put_chunk_index(s, c);
   });
   const std::uint64_t summary_offset_start = summary_start + summary.size();
   for (const Group& g : groups) {

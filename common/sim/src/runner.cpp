@@ -114,6 +114,35 @@ std::vector<FilterSetup> default_filters(const Scenario& s) {
   return out;
 }
 
+namespace {
+// The errors of the filter against the truth at step k, their NEES and the protection level.
+void score_step(const nav::WnsGpsFilter& filter, const RunData& data, std::size_t k, double protection_level_risk,
+                RunScore& score) {
+  const nav::WnsNominal& x = filter.nominal();
+  const TruthStep& truth = data.truth[k];
+  Eigen::Matrix<double, 7, 1> err;
+  err << x.d_ne_m - truth.d_ne_m, wrap_pi(x.heading_rad - truth.heading_rad),
+      data.step_length_bias_m - x.step_length_correction_m, data.gyro_bias_radps - x.gyro_bias_radps,
+      x.clock_bias_m - data.clock_bias_at_step_m[k], x.clock_drift_mps - data.clock_drift_at_step_mps[k];
+  score.position_ne_m.push_back(x.d_ne_m);
+  score.horizontal_error_m.push_back(err.head<2>().norm());
+  score.heading_error_rad.push_back(err(2));
+  score.gyro_bias_error_radps.push_back(-err(4));
+  score.gyro_bias_estimate_radps.push_back(x.gyro_bias_radps);
+
+  static const int kIdx[7] = {nav::kDn, nav::kDe, nav::kPsi, nav::kL, nav::kEps, nav::kCb, nav::kCd};
+  const int n = score.nees_dof;
+  Eigen::MatrixXd p(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) p(a, b) = filter.covariance()(kIdx[a], kIdx[b]);
+  const Eigen::VectorXd e = err.head(n);
+  score.nees.push_back(e.dot(p.ldlt().solve(e)));
+  const nav::Mat2 p_pos = filter.covariance().block<2, 2>(nav::kDn, nav::kDn);
+  score.nees_position.push_back(err.head<2>().dot(p_pos.ldlt().solve(nav::Vec2(err.head<2>()))));
+  score.protection_level_m.push_back(nav::protection_level_m(p_pos, protection_level_risk));
+}
+}  // namespace
+
 RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::LocalFrame& frame, const RunData& data) {
   nav::FilterStart start;
   start.t_s = s.gps_tow_s;
@@ -174,29 +203,7 @@ RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::Loca
     score.warnings += static_cast<int>(step_report.warnings.size());
     for (const nav::UpdateReport& r : step_report.updates) account(r);
 
-    // Errors at this step.
-    const nav::WnsNominal& x = filter.nominal();
-    const TruthStep& truth = data.truth[k];
-    Eigen::Matrix<double, 7, 1> err;
-    err << x.d_ne_m - truth.d_ne_m, wrap_pi(x.heading_rad - truth.heading_rad),
-        data.step_length_bias_m - x.step_length_correction_m, data.gyro_bias_radps - x.gyro_bias_radps,
-        x.clock_bias_m - data.clock_bias_at_step_m[k], x.clock_drift_mps - data.clock_drift_at_step_mps[k];
-    score.position_ne_m.push_back(x.d_ne_m);
-    score.horizontal_error_m.push_back(err.head<2>().norm());
-    score.heading_error_rad.push_back(err(2));
-    score.gyro_bias_error_radps.push_back(-err(4));
-    score.gyro_bias_estimate_radps.push_back(x.gyro_bias_radps);
-
-    static const int kIdx[7] = {nav::kDn, nav::kDe, nav::kPsi, nav::kL, nav::kEps, nav::kCb, nav::kCd};
-    const int n = score.nees_dof;
-    Eigen::MatrixXd p(n, n);
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b) p(a, b) = filter.covariance()(kIdx[a], kIdx[b]);
-    const Eigen::VectorXd e = err.head(n);
-    score.nees.push_back(e.dot(p.ldlt().solve(e)));
-    const nav::Mat2 p_pos = filter.covariance().block<2, 2>(nav::kDn, nav::kDn);
-    score.nees_position.push_back(err.head<2>().dot(p_pos.ldlt().solve(nav::Vec2(err.head<2>()))));
-    score.protection_level_m.push_back(nav::protection_level_m(p_pos, setup.options.protection_level_risk));
+    score_step(filter, data, k, setup.options.protection_level_risk, score);
   }
   return score;
 }

@@ -1,4 +1,5 @@
 #include "wns/sim/scenario.hpp"
+#include "wns/nav/time_constants.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -127,7 +128,7 @@ Scenario parse_scenario(const std::string& json_text) {
   if (week < 0) Fields::fail("start.gps_week", "must be >= 0");
   s.gps_week = static_cast<int>(week);
   s.gps_tow_s = start.non_negative("gps_tow_s");
-  if (s.gps_tow_s >= 604800.0) Fields::fail("start.gps_tow_s", "must be below 604800");
+  if (s.gps_tow_s >= nav::kSecondsPerWeek_s) Fields::fail("start.gps_tow_s", "must be below 604800");
   start.finish();
 
   const json& gait = top.array("gait");

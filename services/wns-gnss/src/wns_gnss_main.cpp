@@ -108,6 +108,25 @@ class Solver {
   std::optional<GnssFilterRunner> filter_;
 };
 
+// The track's horizontal errors against the Q = 1 epochs of a reference .pos file.
+void print_against_reference(const std::string& path, const std::vector<GpsTime>& times,
+                             const std::vector<wns::nav::Geodetic>& track) {
+  const PosFile ref = read_pos(path);
+  cli::report_errors(ref.errors);
+  const TrackErrorStats st = horizontal_errors(times, track, epochs_with_quality(ref, 1));
+  std::printf("against the Q = 1 epochs of %s: horizontal RMS %.3f m, median %.3f m, max %.3f m over %d epochs\n",
+              path.c_str(), st.horizontal_rms_m, st.horizontal_median_m, st.horizontal_max_m, st.epochs);
+}
+
+// The solutions' errors against a known point.
+void print_against_truth(const std::vector<Eigen::Vector3d>& positions, const Eigen::Vector3d& truth) {
+  const AccuracyStats st = accuracy_against(positions, truth);
+  std::printf("horizontal RMS %.3f m, vertical RMS %.3f m, horizontal median %.3f m, max %.3f m\n", st.horizontal_rms_m,
+              st.vertical_rms_m, st.horizontal_median_m, st.horizontal_max_m);
+  std::printf("mean error north %.3f m, east %.3f m, up %.3f m over %d epochs\n", st.mean_north_m, st.mean_east_m,
+              st.mean_up_m, st.epochs);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,14 +185,7 @@ int main(int argc, char** argv) {
     track.push_back(wns::nav::geodetic_from_ecef(rec.r_ecef_m));
   }
 
-  if (!opt->reference_path.empty()) {
-    const PosFile ref = read_pos(opt->reference_path);
-    cli::report_errors(ref.errors);
-    const TrackErrorStats st = horizontal_errors(times, track, epochs_with_quality(ref, 1));
-    std::printf("against the Q = 1 epochs of %s: horizontal RMS %.3f m, median %.3f m, max %.3f m over %d epochs\n",
-                opt->reference_path.c_str(), st.horizontal_rms_m, st.horizontal_median_m, st.horizontal_max_m,
-                st.epochs);
-  }
+  if (!opt->reference_path.empty()) print_against_reference(opt->reference_path, times, track);
   bool has_truth = opt->has_truth;
   Eigen::Vector3d truth = Eigen::Vector3d::Zero();
   if (opt->truth_from_header) {
@@ -191,12 +203,6 @@ int main(int argc, char** argv) {
     std::cerr << "wns-gnss: no epoch of " << inputs.front() << " gave a solution\n";
     return wns::service::kExitInput;
   }
-  if (has_truth) {
-    const AccuracyStats st = accuracy_against(positions, truth);
-    std::printf("horizontal RMS %.3f m, vertical RMS %.3f m, horizontal median %.3f m, max %.3f m\n",
-                st.horizontal_rms_m, st.vertical_rms_m, st.horizontal_median_m, st.horizontal_max_m);
-    std::printf("mean error north %.3f m, east %.3f m, up %.3f m over %d epochs\n", st.mean_north_m, st.mean_east_m,
-                st.mean_up_m, st.epochs);
-  }
+  if (has_truth) print_against_truth(positions, truth);
   return 0;
 }

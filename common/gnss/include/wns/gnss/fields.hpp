@@ -3,6 +3,7 @@
 // file has a million fields.
 #pragma once
 
+#include <istream>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,5 +28,26 @@ std::optional<int> parse_int(std::string_view field);
 
 /// Removes trailing blanks and a carriage return.
 std::string trim_right(const std::string& s);
+
+/// The lines of a text file (RINEX), numbered from 1, the CR of a CRLF end
+/// removed, with one line of push-back for a parser that read one too far.
+class LineReader {
+ public:
+  explicit LineReader(std::istream& in) : in_(in) {}
+  /// The next line (the pushed-back one first); false at the end.
+  bool next(std::string& line);
+  /// Gives the line just read back: the next call returns it again.
+  void push_back(const std::string& line);
+  /// The number of the line just read (0 before the first).
+  long line_no() const { return line_no_; }
+  /// The line just read had no end of line: the file was cut inside it.
+  bool unterminated() const { return !has_pushed_ && in_.eof(); }
+
+ private:
+  std::istream& in_;
+  long line_no_ = 0;
+  std::string pushed_;
+  bool has_pushed_ = false;
+};
 
 }  // namespace wns::gnss

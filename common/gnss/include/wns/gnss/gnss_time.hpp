@@ -5,9 +5,11 @@
 // only one): GPST - UTC, 18 s since 2017-01-01.
 #pragma once
 
+#include "wns/nav/time_constants.hpp"
+
 namespace wns::gnss {
 
-constexpr double kSecondsPerWeek_s = 604800.0;
+using nav::kSecondsPerWeek_s;
 constexpr double kBdtMinusGpst_s = -14.0;  ///< BDT - GPST
 constexpr int kBdtWeekOffset = 1356;       ///< GPS week of BDT week 0
 

@@ -60,6 +60,16 @@ class UbxFramer {
   std::vector<ParseError> errors_;
 };
 
+/// The message classes and ids the decoders read (u-blox F9 interface description).
+constexpr std::uint8_t kUbxClassNav = 0x01;
+constexpr std::uint8_t kUbxIdNavPvt = 0x07;
+constexpr std::uint8_t kUbxClassRxm = 0x02;
+constexpr std::uint8_t kUbxIdRxmSfrbx = 0x13;
+constexpr std::uint8_t kUbxIdRxmRawx = 0x15;
+
+/// The RINEX system letter of a UBX gnssId (G, S, E, C, J, R), '?' when unknown.
+char ubx_system_of(int gnss_id);
+
 /// Fletcher checksum over class, id, length and payload (UBX protocol 3.4).
 void ubx_checksum(const std::uint8_t* data, std::size_t n, std::uint8_t& ck_a, std::uint8_t& ck_b);
 

@@ -1,12 +1,10 @@
 // Pseudorange and pseudorange-rate model (model.md eq. 19, 21-28).
 #pragma once
 
+#include "wns/nav/constants.hpp"
 #include "wns/nav/state_index.hpp"
 
 namespace wns::nav {
-
-constexpr double kSpeedOfLight_mps = 299792458.0;
-constexpr double kEarthRotation_radps = 7.2921151467e-5;  // WGS-84 / IS-GPS-200
 
 /// The geometric part of one satellite's range at the receiver.
 struct RangeGeometry {
