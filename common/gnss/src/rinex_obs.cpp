@@ -35,62 +35,45 @@ struct EpochLine {
   double clock_s = 0.0;
 };
 
-// RINEX 2 epoch record: (1X,I2.2,4(1X,I2),F11.7,2X,I1,I3,12(A1,I2),F12.9).
-std::optional<EpochLine> parse_epoch_v2(const std::string& l) {
-  if (l.size() < 32 || l[0] != ' ') return std::nullopt;
-  EpochLine e;
-  const auto flag = parse_int(column(l, 28, 1));
-  const auto count = parse_int(column(l, 29, 3));
-  if (!flag || *flag < 0 || *flag > 6 || !count || *count < 0) return std::nullopt;
-  e.flag = *flag;
-  e.count = *count;
-  if (!is_blank(column(l, 0, 26))) {
-    const auto yy = parse_int(column(l, 1, 2));
-    const auto mo = parse_int(column(l, 4, 2));
-    const auto dd = parse_int(column(l, 7, 2));
-    const auto hh = parse_int(column(l, 10, 2));
-    const auto mi = parse_int(column(l, 13, 2));
-    const auto ss = parse_real(column(l, 15, 11));
-    if (!yy || !mo || !dd || !hh || !mi || !ss) return std::nullopt;
-    e.time = CalendarTime{full_year(*yy), *mo, *dd, *hh, *mi, *ss};
-    if (!is_valid_calendar(e.time)) return std::nullopt;
-    e.has_time = true;
-  } else if (e.flag < 2) {
-    return std::nullopt;
-  }
-  if (!is_blank(column(l, 68, 12))) {
-    const auto clk = parse_real(column(l, 68, 12));
-    if (!clk) return std::nullopt;
-    e.clock_s = *clk;
-  }
-  return e;
-}
+// Where the fields of an epoch record stand (0-based columns):
+//   RINEX 2: (1X,I2.2,4(1X,I2),F11.7,2X,I1,I3,12(A1,I2),F12.9)
+//   RINEX 3: (A1,1X,I4,4(1X,I2.2),F11.7,2X,I1,I3,6X,F15.12)
+struct EpochColumns {
+  char lead;               ///< the record's first character
+  std::size_t min_length;  ///< shorter lines are no epoch record
+  std::size_t flag, count;
+  std::size_t time, time_width;  ///< the whole date and time, blank in a flag 2-5 event without time
+  std::size_t year, year_width, month, day, hour, minute, second;  ///< I2 fields but the year and F11.7 seconds
+  std::size_t clock, clock_width;
+  bool two_digit_year;
+};
+constexpr EpochColumns kEpochV2{' ', 32, 28, 29, 0, 26, 1, 2, 4, 7, 10, 13, 15, 68, 12, true};
+constexpr EpochColumns kEpochV3{'>', 1, 31, 32, 2, 27, 2, 4, 7, 10, 13, 16, 18, 41, 15, false};
 
-// RINEX 3 epoch record: (A1,1X,I4,4(1X,I2.2),F11.7,2X,I1,I3,6X,F15.12).
-std::optional<EpochLine> parse_epoch_v3(const std::string& l) {
-  if (l.empty() || l[0] != '>') return std::nullopt;
+std::optional<EpochLine> parse_epoch(const std::string& l, const EpochColumns& c) {
+  if (l.size() < c.min_length || l[0] != c.lead) return std::nullopt;
   EpochLine e;
-  const auto flag = parse_int(column(l, 31, 1));
-  const auto count = parse_int(column(l, 32, 3));
+  const auto flag = parse_int(column(l, c.flag, 1));
+  const auto count = parse_int(column(l, c.count, 3));
   if (!flag || *flag < 0 || *flag > 6 || !count || *count < 0) return std::nullopt;
   e.flag = *flag;
   e.count = *count;
-  if (!is_blank(column(l, 2, 27))) {
-    const auto yy = parse_int(column(l, 2, 4));
-    const auto mo = parse_int(column(l, 7, 2));
-    const auto dd = parse_int(column(l, 10, 2));
-    const auto hh = parse_int(column(l, 13, 2));
-    const auto mi = parse_int(column(l, 16, 2));
-    const auto ss = parse_real(column(l, 18, 11));
+  if (!is_blank(column(l, c.time, c.time_width))) {
+    const auto yy = parse_int(column(l, c.year, c.year_width));
+    const auto mo = parse_int(column(l, c.month, 2));
+    const auto dd = parse_int(column(l, c.day, 2));
+    const auto hh = parse_int(column(l, c.hour, 2));
+    const auto mi = parse_int(column(l, c.minute, 2));
+    const auto ss = parse_real(column(l, c.second, 11));
     if (!yy || !mo || !dd || !hh || !mi || !ss) return std::nullopt;
-    e.time = CalendarTime{*yy, *mo, *dd, *hh, *mi, *ss};
+    e.time = CalendarTime{c.two_digit_year ? full_year(*yy) : *yy, *mo, *dd, *hh, *mi, *ss};
     if (!is_valid_calendar(e.time)) return std::nullopt;
     e.has_time = true;
   } else if (e.flag < 2) {
     return std::nullopt;
   }
-  if (!is_blank(column(l, 41, 15))) {
-    const auto clk = parse_real(column(l, 41, 15));
+  if (!is_blank(column(l, c.clock, c.clock_width))) {
+    const auto clk = parse_real(column(l, c.clock, c.clock_width));
     if (!clk) return std::nullopt;
     e.clock_s = *clk;
   }
@@ -288,7 +271,7 @@ class Parser {
     while (lines_.next(line)) {
       if (trim_right(line).empty()) continue;
       const long line_no = lines_.line_no();
-      const auto e = parse_epoch_v2(line);
+      const auto e = parse_epoch(line, kEpochV2);
       if (!e) {
         if (label_of(line) == "COMMENT") {
           out_.comments_in_body.push_back(trim_right(column(line, 0, 60)));
@@ -341,7 +324,7 @@ class Parser {
             complete = false;
             break;
           }
-          if (parse_epoch_v2(ol)) {
+          if (parse_epoch(ol, kEpochV2)) {
             lines_.push_back(ol);
             complete = false;
             break;
@@ -383,7 +366,7 @@ class Parser {
     while (lines_.next(line)) {
       if (trim_right(line).empty()) continue;
       const long line_no = lines_.line_no();
-      const auto e = parse_epoch_v3(line);
+      const auto e = parse_epoch(line, kEpochV3);
       if (!e) {
         if (!resyncing) {
           error(line_no, line.empty() || line[0] != '>' ? "not an epoch record; skipping to the next '>'"
