@@ -58,12 +58,9 @@ std::string format_from_extension(const std::string& out) {
   return "";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  namespace svc = wns::service;
-  svc::Config config;
-  svc::add_common_keys(config);
+// The export.* keys, beside the common ones.
+void declare_keys(wns::service::Config& config) {
+  wns::service::add_common_keys(config);
   config.add_string("export.input", "", "the MCAP recording to export (or give it as the first argument)");
   config.add_bool("export.live", false, "export the live wns_nav_pose topic instead of a recording");
   config.add_string("export.format", "", "gpx, kml, geojson, csv or nmea (default: from the extension of --out)",
@@ -81,6 +78,27 @@ int main(int argc, char** argv) {
   config.add_double("export.timeout_s", 10.0, 0.0, 86400.0, "s",
                     "--live: leave after this long without a pose (0: only on SIGINT or SIGTERM)");
   config.add_int("export.samples", 0, 0, 1000000000, "", "--live: leave after this many poses (0: no limit)");
+}
+
+// The options of the keys (all but the format, which the output's extension may give).
+wns::exporter::ExportOptions export_options(const wns::service::Config& config) {
+  wns::exporter::ExportOptions o;
+  o.input = config.get_string("export.input");
+  o.live = config.get_bool("export.live");
+  o.out = config.get_string("export.out");
+  o.devices = split(config.get_string("export.devices"));
+  o.live_options.dds = wns::dds::dds_options(config);
+  o.live_options.timeout_s = config.get_double("export.timeout_s");
+  o.live_options.samples = static_cast<std::uint64_t>(config.get_int("export.samples"));
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace svc = wns::service;
+  svc::Config config;
+  declare_keys(config);
   const svc::CliSpec spec{
       "wns-export",
       "Exports fused poses, from a recording (wns-export REC.mcap or --input REC.mcap) or live (--live, until "
@@ -102,14 +120,7 @@ int main(int argc, char** argv) {
   const int parsed = svc::parse_command_line(static_cast<int>(normalized.size()), v.data(), spec, config);
   if (parsed >= 0) return parsed;
 
-  wns::exporter::ExportOptions o;
-  o.input = config.get_string("export.input");
-  o.live = config.get_bool("export.live");
-  o.out = config.get_string("export.out");
-  o.devices = split(config.get_string("export.devices"));
-  o.live_options.dds = wns::dds::dds_options(config);
-  o.live_options.timeout_s = config.get_double("export.timeout_s");
-  o.live_options.samples = static_cast<std::uint64_t>(config.get_int("export.samples"));
+  wns::exporter::ExportOptions o = export_options(config);
   if (o.live == !o.input.empty()) {
     std::cerr << "wns-export: give one input: --input REC.mcap (or REC.mcap) or --live\n";
     return svc::kExitUsage;

@@ -286,20 +286,8 @@ class Parser {
         event_records(*e, line_no, e->count);
         continue;
       }
-      // Satellite list: 12 per line, continuation lines carry the rest at column 33.
       std::vector<std::string> ids;
-      std::string list_line = line;
-      bool ok = true;
-      while (true) {
-        for (int k = 0; k < 12 && static_cast<int>(ids.size()) < e->count; ++k)
-          ids.push_back(column(list_line, 32 + 3 * k, 3));
-        if (static_cast<int>(ids.size()) >= e->count) break;
-        if (!lines_.next(list_line)) {
-          ok = false;
-          break;
-        }
-      }
-      if (!ok) {
+      if (!satellite_list_v2(line, e->count, ids)) {
         error(line_no, "file ends inside the satellite list of the epoch; epoch dropped");
         return;
       }
@@ -349,14 +337,31 @@ class Parser {
         continue;
       }
       if (e->flag == 6) {
-        slips.flag = 6;
-        slips.has_time = e->has_time;
-        slips.time = ep.time;
-        slips.line = line_no;
-        out_.events.push_back(slips);
+        add_slip_event(std::move(slips), e->has_time, ep.time, line_no);
         continue;
       }
       sink_(out_.header, std::move(ep));
+    }
+  }
+
+  // A flag 6 record (cycle slips): kept as an event with its lines.
+  void add_slip_event(ObsEvent slips, bool has_time, const GpsTime& time, long line_no) {
+    slips.flag = 6;
+    slips.has_time = has_time;
+    slips.time = time;
+    slips.line = line_no;
+    out_.events.push_back(std::move(slips));
+  }
+
+  // A RINEX 2 epoch's satellite list: 12 per line from column 33, continuation
+  // lines carry the rest. False when the file ends inside it.
+  bool satellite_list_v2(const std::string& epoch_line, int count, std::vector<std::string>& ids) {
+    std::string list_line = epoch_line;
+    while (true) {
+      for (int k = 0; k < 12 && static_cast<int>(ids.size()) < count; ++k)
+        ids.push_back(column(list_line, 32 + 3 * k, 3));
+      if (static_cast<int>(ids.size()) >= count) return true;
+      if (!lines_.next(list_line)) return false;
     }
   }
 
@@ -429,11 +434,7 @@ class Parser {
         continue;
       }
       if (e->flag == 6) {
-        slips.flag = 6;
-        slips.has_time = e->has_time;
-        slips.time = ep.time;
-        slips.line = line_no;
-        out_.events.push_back(slips);
+        add_slip_event(std::move(slips), e->has_time, ep.time, line_no);
         continue;
       }
       sink_(out_.header, std::move(ep));
