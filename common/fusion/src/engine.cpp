@@ -166,7 +166,7 @@ bool Wearer::passed_by_both(const Input& in) const {
   // time, so a step waits for a later epoch, an epoch for a step at its time.
   const double t_s = time_s(in);
   return stream_of(in) == Stream::kSteps ? newest_epoch_t_s_ && *newest_epoch_t_s_ > t_s
-                                         : newest_step_t_s_ && *newest_step_t_s_ >= t_s;
+                                         : at_or_before(t_s, newest_step_t_s_);
 }
 
 std::vector<Pose> Wearer::release(Release which) {

@@ -163,13 +163,8 @@ class Parser {
 
   void record(const std::string& first) {
     const long start = lines_.line_no();
-    const FirstLine head = first_line(first);
-    const char system = head.system;
-    const int prn = head.prn;
-    const CalendarTime toc = head.toc;
-    const std::size_t value0 = head.value0;
-    const std::size_t cont0 = head.cont0;
-    bool ok = head.ok;
+    const auto [system, prn, toc, value0, cont0, first_ok] = first_line(first);
+    bool ok = first_ok;
     const int n_lines = record_lines(system);
     if (n_lines == 0) {
       error(start, std::string("unknown record '") + column(first, 0, 3) + "'; skipping to the next record");
