@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <climits>
 #include <iostream>
 
@@ -53,21 +54,96 @@ void add_common_keys(Config& config) {
                     "participant profile to create the participant from (loopback keeps all traffic on this machine)");
 }
 
-int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& config) {
-  const auto usage = [&] {
-    std::string flags;
-    for (const auto& [flag, key] : spec.flag_keys) flags += "  " + flag + " VALUE   sets " + key + "\n";
-    return "usage: " + spec.name + " [--config FILE] [--set KEY=VALUE]... [--log-level LEVEL] [flags]\n\n" +
-           spec.summary + "\n\nflags:\n" + flags +
-           "  --config FILE   JSON configuration (nested objects give dotted keys)\n"
-           "  --set KEY=VALUE override one key (after the file)\n"
-           "  --log-level L   error, warn, info or debug\n"
-           "  --help, --version\n\n"
-           "configuration keys:\n" +
-           config.describe() +
-           "\nexit status: 0 done, 1 runtime error, 2 bad command line, 3 bad configuration, "
-           "4 DDS set-up failed, 5 input cannot be opened\n";
+namespace {
+
+std::string usage_of(const CliSpec& spec, const Config& config) {
+  std::string flags;
+  for (const auto& [flag, key] : spec.flag_keys) flags += "  " + flag + " VALUE   sets " + key + "\n";
+  for (const auto& [flag, m] : spec.multi_value_flags) {
+    std::string values;
+    std::string keys;
+    for (const std::string& k : m.keys) {
+      values += " VALUE";
+      keys += (keys.empty() ? "" : ", ") + k;
+    }
+    flags += "  " + flag + values + "   sets " + keys + "\n";
+    if (!m.word.empty()) flags += "  " + flag + " " + m.word + "   sets " + m.word_key + "\n";
+  }
+  for (const auto& [flag, key] : spec.switch_flags) flags += "  " + flag + "   sets " + key + " true\n";
+  for (const auto& [flag, key] : spec.repeated_flags)
+    flags += "  " + flag + " VALUE   (repeatable) adds to " + key + "\n";
+  if (!spec.positional_key.empty()) flags += "  ARG ...   (words without a flag) add to " + spec.positional_key + "\n";
+  return "usage: " + spec.name + " [--config FILE] [--set KEY=VALUE]... [--log-level LEVEL] [flags]\n\n" +
+         spec.summary + "\n\nflags:\n" + flags +
+         "  --config FILE   JSON configuration (nested objects give dotted keys)\n"
+         "  --set KEY=VALUE override one key (after the file)\n"
+         "  --log-level L   error, warn, info or debug\n"
+         "  --help, --version\n\n"
+         "configuration keys:\n" +
+         config.describe() +
+         "\nexit status: 0 done, 1 runtime error, 2 bad command line, 3 bad configuration, "
+         "4 DDS set-up failed, 5 input cannot be opened\n";
+}
+
+/// Appends one value to a list key.
+void append(Config& config, const std::string& key, const std::string& value, char separator,
+            const std::string& where) {
+  const std::string& now = config.get_string(key);
+  config.set(key + "=" + (config.is_set(key) && !now.empty() ? now + separator : std::string()) + value, where);
+}
+
+/// The flag at argv[i] with its values; i moves past them. Returns -1 to go
+/// on or an exit status (a bad flag or a missing value, with its message printed).
+int take_flag(int argc, char** argv, int& i, const CliSpec& spec, Config& config) {
+  const std::string flag = argv[i];
+  const auto missing = [&](std::size_t n) {
+    std::cerr << spec.name << ": " << flag << " needs " << n << " value(s) (see --help)\n";
+    return kExitUsage;
   };
+  if (auto it = spec.switch_flags.find(flag); it != spec.switch_flags.end()) {
+    config.set(it->second + "=true", flag);
+    return -1;
+  }
+  if (auto it = spec.multi_value_flags.find(flag); it != spec.multi_value_flags.end()) {
+    const MultiValueFlag& m = it->second;
+    if (!m.word.empty() && i + 1 < argc && argv[i + 1] == m.word) {
+      config.set(m.word_key + "=true", flag);
+      ++i;
+      return -1;
+    }
+    if (i + static_cast<int>(m.keys.size()) >= argc) return missing(m.keys.size());
+    for (const std::string& key : m.keys) config.set(key + "=" + argv[++i], flag);
+    return -1;
+  }
+  if (flag.rfind("--", 0) != 0) {
+    if (spec.positional_key.empty()) {
+      std::cerr << spec.name << ": unexpected argument " << flag << " (see --help)\n";
+      return kExitUsage;
+    }
+    append(config, spec.positional_key, flag, spec.list_separator, "argument");
+    return -1;
+  }
+  if (i + 1 >= argc) return missing(1);
+  const std::string value = argv[++i];
+  if (flag == "--config") return -1;
+  if (flag == "--set") {
+    config.set(value, "--set");
+  } else if (flag == "--log-level") {
+    config.set("log.level=" + value, flag);
+  } else if (auto f = spec.flag_keys.find(flag); f != spec.flag_keys.end()) {
+    config.set(f->second + "=" + value, flag);
+  } else if (auto r = spec.repeated_flags.find(flag); r != spec.repeated_flags.end()) {
+    append(config, r->second, value, spec.list_separator, flag);
+  } else {
+    std::cerr << spec.name << ": unknown option " << flag << " (see --help)\n";
+    return kExitUsage;
+  }
+  return -1;
+}
+
+}  // namespace
+
+int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& config) {
   try {
     // The file first, wherever --config stands, so that flags override it.
     for (int i = 1; i < argc; ++i) {
@@ -79,29 +155,14 @@ int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& confi
     for (int i = 1; i < argc; ++i) {
       const std::string flag = argv[i];
       if (flag == "--help" || flag == "-h") {
-        std::cout << usage();
+        std::cout << usage_of(spec, config);
         return kExitOk;
       }
       if (flag == "--version") {
         std::cout << spec.name << " " << WNS_VERSION << "\n";
         return kExitOk;
       }
-      if (i + 1 >= argc) {
-        std::cerr << spec.name << ": " << flag << " needs a value (see --help)\n";
-        return kExitUsage;
-      }
-      const std::string value = argv[++i];
-      if (flag == "--config") continue;
-      if (flag == "--set") {
-        config.set(value, "--set");
-      } else if (flag == "--log-level") {
-        config.set("log.level=" + value, flag);
-      } else if (auto it = spec.flag_keys.find(flag); it != spec.flag_keys.end()) {
-        config.set(it->second + "=" + value, flag);
-      } else {
-        std::cerr << spec.name << ": unknown option " << flag << " (see --help)\n";
-        return kExitUsage;
-      }
+      if (const int status = take_flag(argc, argv, i, spec, config); status >= 0) return status;
     }
   } catch (const ConfigError& e) {
     std::cerr << spec.name << ": " << e.what() << "\n";
@@ -113,6 +174,17 @@ int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& confi
   set_log_level(level);
   set_log_name(spec.name);
   return -1;
+}
+
+std::vector<std::string> split_list(const std::string& joined, char separator) {
+  std::vector<std::string> out;
+  std::size_t begin = 0;
+  while (begin < joined.size()) {
+    const std::size_t end = std::min(joined.find(separator, begin), joined.size());
+    if (end > begin) out.push_back(joined.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return out;
 }
 
 }  // namespace wns::service
