@@ -1,155 +1,137 @@
 #include "cli_options.hpp"
 
+#include <wns/service/cli.hpp>
+#include <wns/service/shutdown.hpp>
+
 #include <cstdlib>
+#include <iostream>
 
 namespace wns::gnss::cli {
 
 namespace {
-bool to_double(const std::string& s, double& v) {
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end == s.c_str() + s.size();
-}
-}  // namespace
 
-std::string usage() {
-  return "usage: wns-gnss (--rinex OBS NAV | --ubx FILE | --android LOG NAV) --out SOLUTION.pos [options]\n"
-         "inputs:\n"
-         "  --rinex OBS NAV       RINEX 2.10-3.05 observation and navigation files\n"
-         "  --ubx FILE            u-blox log (RXM-RAWX, RXM-SFRBX: the ephemerides come from the log)\n"
-         "  --android LOG NAV     Android GnssLogger text log (Raw records, GPS L1) with a RINEX navigation file\n"
-         "  --out FILE            solutions in RTKLIB .pos form (required)\n"
-         "options:\n"
-         "  --mode spp|filter     spp: single point per epoch with fault exclusion (default); filter: the\n"
-         "                        GNSS-only filter (constant velocity, receiver clocks), a position on every\n"
-         "                        epoch after its start\n"
-         "  --systems LIST        constellations, e.g. G,E (default G,E,C,J: every one with broadcast orbits:\n"
-         "                        G GPS, E Galileo, C BeiDou, J QZSS)\n"
-         "  --frequencies N|all   bands per satellite in each system's preference order (default all;\n"
-         "                        1: single frequency with the broadcast ionosphere model)\n"
-         "  --elevation-mask DEG  elevation mask (default 10)\n"
-         "  --keep-failed-chi2    keep single point solutions whose chi-square test fails after exclusions\n"
-         "  --truth LAT_DEG LON_DEG H_M | --truth header\n"
-         "                        accuracy statistics against a fixed position (header: APPROX POSITION XYZ)\n"
-         "  --reference REF.pos   horizontal statistics against the Q = 1 epochs of an RTKLIB .pos file\n"
-         "  --help                this text\n";
-}
+using wns::service::Config;
 
-namespace {
-
-/// --systems LIST; an empty message when it parses.
-std::string parse_systems(const std::string& list, std::string& systems) {
-  systems.clear();
+/// gnss.systems: letters of G, E, C, J with optional commas; "" when it parses.
+std::string check_systems(const std::string& list) {
+  std::string systems;
   for (char c : list) {
     if (c == ',') continue;
-    if (c != 'G' && c != 'E' && c != 'C' && c != 'J')
-      return std::string("--systems: unsupported system '") + c + "' (G, E, C, J)";
+    if (c != 'G' && c != 'E' && c != 'C' && c != 'J') return std::string("unsupported system '") + c + "' (G, E, C, J)";
     systems.push_back(c);
   }
-  return systems.empty() ? "--systems: empty" : "";
+  return systems.empty() ? "empty" : "";
 }
 
-/// --frequencies N|all (0 for all); an empty message when it parses.
-std::string parse_frequencies(const std::string& v, int& max_frequencies) {
-  double n = 0.0;
-  if (v == "all") {
-    max_frequencies = 0;
-  } else if (to_double(v, n) && n >= 1.0 && n <= 5.0 && n == static_cast<int>(n)) {
-    max_frequencies = static_cast<int>(n);
-  } else {
-    return "--frequencies: 1 to 5 or 'all' (got '" + v + "')";
-  }
-  return "";
+std::string letters_of(const std::string& list) {
+  std::string out;
+  for (char c : list)
+    if (c != ',') out.push_back(c);
+  return out;
 }
 
-/// --truth header | LAT_DEG LON_DEG H_M from argv[i + 1]; i moves past its values. An empty message when it parses.
-std::string parse_truth(int argc, char** argv, int& i, Options& o) {
-  if (i + 1 < argc && std::string(argv[i + 1]) == "header") {
-    o.truth_from_header = true;
-    ++i;
-    return "";
-  }
-  if (i + 3 >= argc) return "--truth needs 3 value(s)";
-  if (!to_double(argv[i + 1], o.truth_lat_deg) || !to_double(argv[i + 2], o.truth_lon_deg) ||
-      !to_double(argv[i + 3], o.truth_height_m) || o.truth_lat_deg < -90.0 || o.truth_lat_deg > 90.0)
-    return "--truth: expects LAT_DEG LON_DEG H_M or 'header'";
-  o.has_truth = true;
-  i += 3;
-  return "";
+/// gnss.frequencies: "all" or 1 to 5; "" when it parses.
+std::string check_frequencies(const std::string& v) {
+  if (v == "all") return "";
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  return !v.empty() && end == v.c_str() + v.size() && n >= 1 && n <= 5 ? "" : "1 to 5 or 'all'";
+}
+
+void declare_keys(Config& c) {
+  wns::service::add_common_keys(c);
+  c.add_string("input.obs", "", "RINEX 2.10-3.05 observation file (--rinex OBS NAV)");
+  c.add_string("input.nav", "", "RINEX navigation file, with input.obs or input.android");
+  c.add_string("input.ubx", "", "u-blox log (RXM-RAWX, RXM-SFRBX: the ephemerides come from the log)");
+  c.add_string("input.android", "", "Android GnssLogger text log (Raw records, GPS L1), with input.nav");
+  c.add_string("output.pos", "", "solutions in RTKLIB .pos form (required)");
+  c.add_string("solver.mode", "spp",
+               "spp: single point per epoch with fault exclusion; filter: the GNSS-only filter (constant "
+               "velocity, receiver clocks), a position on every epoch after its start",
+               [](const std::string& v) { return v == "spp" || v == "filter" ? "" : "'spp' or 'filter'"; });
+  c.add_string("gnss.systems", "G,E,C,J",
+               "constellations, e.g. G,E (every one with broadcast orbits: G GPS, E Galileo, C BeiDou, J QZSS)",
+               check_systems);
+  c.add_string("gnss.frequencies", "all",
+               "bands per satellite in each system's preference order, 1 to 5 or all (1: single frequency with "
+               "the broadcast ionosphere model)",
+               check_frequencies);
+  c.add_double("solver.elevation_mask_deg", 10.0, 0.0, 89.999, "deg", "elevation mask");
+  c.add_bool("solver.keep_failed_chi2", false,
+             "keep single point solutions whose chi-square test fails after exclusions");
+  c.add_double("truth.lat_deg", 0.0, -90.0, 90.0, "deg", "accuracy statistics against this fixed position");
+  c.add_double("truth.lon_deg", 0.0, -180.0, 360.0, "deg", "with truth.lat_deg");
+  c.add_double("truth.height_m", 0.0, -1e4, 1e5, "m", "ellipsoidal height, with truth.lat_deg");
+  c.add_bool("truth.header", false, "accuracy statistics against the RINEX header's APPROX POSITION XYZ");
+  c.add_string("truth.reference", "", "horizontal statistics against the Q = 1 epochs of an RTKLIB .pos file");
+}
+
+wns::service::CliSpec spec() {
+  wns::service::CliSpec s;
+  s.name = "wns-gnss";
+  s.summary = "Positions from RINEX files (--rinex OBS NAV), a u-blox log (--ubx FILE) or an Android GnssLogger\n"
+              "log (--android LOG NAV), by single point or the GNSS-only filter, to RTKLIB .pos (--out), with\n"
+              "accuracy statistics against --truth LAT_DEG LON_DEG H_M, --truth header or --reference REF.pos.";
+  s.flag_keys = {{"--ubx", "input.ubx"},
+                 {"--out", "output.pos"},
+                 {"--mode", "solver.mode"},
+                 {"--systems", "gnss.systems"},
+                 {"--frequencies", "gnss.frequencies"},
+                 {"--elevation-mask", "solver.elevation_mask_deg"},
+                 {"--reference", "truth.reference"}};
+  s.multi_value_flags = {{"--rinex", {{"input.obs", "input.nav"}, "", ""}},
+                         {"--android", {{"input.android", "input.nav"}, "", ""}},
+                         {"--truth", {{"truth.lat_deg", "truth.lon_deg", "truth.height_m"}, "header", "truth.header"}}};
+  s.switch_flags = {{"--keep-failed-chi2", "solver.keep_failed_chi2"}};
+  return s;
 }
 
 /// The options together: one input, a header truth only with RINEX, an output.
 std::string check_complete(const Options& o) {
   const int inputs = !o.obs_path.empty() + !o.ubx_path.empty() + !o.android_path.empty();
   if (inputs != 1) return "exactly one of --rinex OBS NAV, --ubx FILE and --android LOG NAV is required";
+  if (o.nav_path.empty() && o.ubx_path.empty()) return "input.nav: a navigation file is required";
   if (o.truth_from_header && o.obs_path.empty())
     return "--truth header: only a RINEX observation file has a header position";
   if (o.out_path.empty()) return "--out is required";
   return "";
 }
 
-/// How many values an option takes (0 for a switch), -1 for one wns-gnss does not know; --truth reads its own.
-int values_of(const std::string& a) {
-  if (a == "--rinex" || a == "--android") return 2;
-  if (a == "--ubx" || a == "--reference" || a == "--mode" || a == "--systems" || a == "--frequencies" || a == "--out" ||
-      a == "--elevation-mask" || a == "--truth")
-    return 1;
-  if (a == "--keep-failed-chi2" || a == "--help" || a == "-h") return 0;
-  return -1;
-}
-
-/// One option with its values at argv[i + 1 ...]; i moves past them. An empty message when it parses.
-std::string parse_option(const std::string& a, int argc, char** argv, int& i, Options& o) {
-  if (a == "--truth") return parse_truth(argc, argv, i, o);
-  if (a == "--rinex" || a == "--android") {
-    (a == "--rinex" ? o.obs_path : o.android_path) = argv[++i];
-    o.nav_path = argv[++i];
-    return "";
-  }
-  if (a == "--keep-failed-chi2") {
-    o.keep_failed_chi2 = true;
-    return "";
-  }
-  const std::string v = argv[++i];
-  if (a == "--ubx") o.ubx_path = v;
-  else if (a == "--reference") o.reference_path = v;
-  else if (a == "--out") o.out_path = v;
-  else if (a == "--systems") return parse_systems(v, o.systems);
-  else if (a == "--frequencies") return parse_frequencies(v, o.max_frequencies);
-  else if (a == "--mode") {
-    o.mode = v;
-    if (o.mode != "spp" && o.mode != "filter") return "--mode: 'spp' or 'filter' (got '" + o.mode + "')";
-  } else if (a == "--elevation-mask") {
-    if (!to_double(v, o.elevation_mask_deg) || o.elevation_mask_deg < 0.0 || o.elevation_mask_deg >= 90.0)
-      return "--elevation-mask: not an angle in [0, 90) deg";
-  }
-  return "";
+Options options_from(const Config& c) {
+  Options o;
+  o.obs_path = c.get_string("input.obs");
+  o.nav_path = c.get_string("input.nav");
+  o.ubx_path = c.get_string("input.ubx");
+  o.android_path = c.get_string("input.android");
+  o.out_path = c.get_string("output.pos");
+  o.mode = c.get_string("solver.mode");
+  o.systems = letters_of(c.get_string("gnss.systems"));
+  const std::string f = c.get_string("gnss.frequencies");
+  o.max_frequencies = f == "all" ? 0 : std::atoi(f.c_str());
+  o.elevation_mask_deg = c.get_double("solver.elevation_mask_deg");
+  o.keep_failed_chi2 = c.get_bool("solver.keep_failed_chi2");
+  o.has_truth = c.is_set("truth.lat_deg") || c.is_set("truth.lon_deg") || c.is_set("truth.height_m");
+  o.truth_lat_deg = c.get_double("truth.lat_deg");
+  o.truth_lon_deg = c.get_double("truth.lon_deg");
+  o.truth_height_m = c.get_double("truth.height_m");
+  o.truth_from_header = c.get_bool("truth.header");
+  o.reference_path = c.get_string("truth.reference");
+  return o;
 }
 
 }  // namespace
 
-std::optional<Options> parse_options(int argc, char** argv, std::string& error) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const int n = values_of(a);
-    if (n < 0) {
-      error = "unknown option '" + a + "'";
-      return std::nullopt;
-    }
-    if (a == "--help" || a == "-h") {
-      error = "";
-      return std::nullopt;
-    }
-    if (i + n >= argc) {
-      error = a + " needs " + std::to_string(n) + " value(s)";
-      return std::nullopt;
-    }
-    error = parse_option(a, argc, argv, i, o);
-    if (!error.empty()) return std::nullopt;
+std::optional<Options> parse_options(int argc, char** argv, int& exit_status) {
+  Config config;
+  declare_keys(config);
+  exit_status = wns::service::parse_command_line(argc, argv, spec(), config);
+  if (exit_status >= 0) return std::nullopt;
+  Options o = options_from(config);
+  if (const std::string e = check_complete(o); !e.empty()) {
+    std::cerr << "wns-gnss: " << e << " (see --help)\n";
+    exit_status = wns::service::kExitUsage;
+    return std::nullopt;
   }
-  error = check_complete(o);
-  if (!error.empty()) return std::nullopt;
   return o;
 }
 

@@ -1,7 +1,6 @@
-// Command line of wns-gnss, parsed in one function and validated there.
+// Command line of wns-gnss: its flags and config keys (service::CliSpec and
+// the config registry), read into Options and validated in one place.
 #pragma once
-
-#include <Eigen/Core>
 
 #include <optional>
 #include <string>
@@ -27,9 +26,9 @@ struct Options {
   bool keep_failed_chi2 = false;
 };
 
-/// Parses argv; on error returns nullopt and sets error to a message naming the option.
-std::optional<Options> parse_options(int argc, char** argv, std::string& error);
-
-std::string usage();
+/// Parses argv. nullopt with exit_status set when the tool should leave
+/// (0 after --help or --version; 2 or 3 for a bad command line or
+/// configuration, the reason printed naming the flag or key).
+std::optional<Options> parse_options(int argc, char** argv, int& exit_status);
 
 }  // namespace wns::gnss::cli

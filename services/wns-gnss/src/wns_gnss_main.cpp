@@ -160,19 +160,15 @@ std::optional<Eigen::Vector3d> truth_point(const cli::Options& opt, const ObsFil
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string error;
-  const auto opt = cli::parse_options(argc, argv, error);
-  if (!opt) {
-    if (!error.empty()) std::cerr << "wns-gnss: " << error << "\n";
-    std::cerr << cli::usage();
-    return error.empty() ? 0 : 2;
-  }
+  int cli_status = 0;
+  const auto opt = cli::parse_options(argc, argv, cli_status);
+  if (!opt) return cli_status;
   ObsFile obs;
   NavFile nav;
   Solver solver(*opt, nav);
   if (const std::string e = solver.check(); !e.empty()) {
     std::cerr << "wns-gnss: " << e << "\n";
-    return 2;
+    return wns::service::kExitUsage;
   }
   std::vector<std::string> inputs;
   if (!opt->ubx_path.empty() || !opt->android_path.empty()) {
