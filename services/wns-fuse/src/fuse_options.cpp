@@ -1,115 +1,116 @@
 #include "fuse_options.hpp"
 
+#include <wns/service/cli.hpp>
+#include <wns/service/shutdown.hpp>
+
 #include <cmath>
-#include <cstdlib>
+#include <iostream>
 
 namespace wns::fuse {
 
 namespace {
-bool to_double(const std::string& s, double& v) {
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
-}
 
-/// "G,E" to "GE"; false with a message naming --systems on a bad list.
-bool parse_systems(const std::string& list, std::string& systems, std::string& error) {
-  systems.clear();
+using wns::service::Config;
+
+/// fuse.systems: letters of G, E, C with optional commas; "" when it parses.
+std::string check_systems(const std::string& list) {
+  std::string systems;
   for (char c : list) {
     if (c == ',') continue;
-    if (c != 'G' && c != 'E' && c != 'C') {
-      error = std::string("--systems: unsupported system '") + c + "' (G, E, C)";
-      return false;
-    }
+    if (c != 'G' && c != 'E' && c != 'C') return std::string("unsupported system '") + c + "' (G, E, C)";
     systems.push_back(c);
   }
-  if (systems.empty()) error = "--systems: empty";
-  return !systems.empty();
-}
-}  // namespace
-
-std::string fuse_usage() {
-  return "usage: wns-fuse --ubx FILE --imu FILE --imu-format longmont-imu --out TRACK.pos\n"
-         "                [--outage START_S DURATION_S N_SATS_KEPT] [--systems G,E,C] [--reference REF.pos]\n"
-         "  --systems: default G,E,C (every system the log path uses); G for GPS alone\n"
-         "                [--imu-time-offset S] [--elevation-mask DEG] [--doppler] [--poses POSES.json]\n"
-         "  --outage: from START_S after the first epoch, for DURATION_S, keep only N satellites\n"
-         "  --reference: horizontal RMS against its Q = 1 epochs\n"
-         "  --imu-time-offset: added to the IMU times once on GPS time (default: the format's, -18 s for\n"
-         "      longmont-imu, whose clock is GPS time written as Unix time; 0 for generic)\n"
-         "  --poses: a pose per step, as wns-echo --format json prints wns-fusion's\n";
+  return systems.empty() ? "empty" : "";
 }
 
-std::optional<FuseOptions> parse_fuse_options(int argc, char** argv, std::string& error) {
+void declare_keys(Config& c) {
+  wns::service::add_common_keys(c);
+  c.add_string("input.ubx", "", "u-blox log of the walk (RXM-RAWX, RXM-SFRBX) (required)");
+  c.add_string("input.imu", "", "IMU file of the walk (required)");
+  c.add_string(
+      "input.imu_format", "longmont-imu", "longmont-imu or generic (a format with a gyro)", [](const std::string& v) {
+        return v == "longmont-imu" || v == "generic" ? "" : "has no gyro or is unknown (longmont-imu, generic)";
+      });
+  c.add_double("input.imu_time_offset_s", 0.0, -1e9, 1e9, "s",
+               "added to the IMU times once on GPS time (unset: the format's, -18 s for longmont-imu, whose clock "
+               "is GPS time written as Unix time; 0 for generic)");
+  c.add_string("output.pos", "", "the fused track in RTKLIB .pos form (required)");
+  c.add_string("output.poses", "", "a pose per step, as wns-echo --format json prints wns-fusion's (empty: none)");
+  c.add_string("truth.reference", "", "RTKLIB .pos: horizontal statistics against its Q = 1 epochs (empty: none)");
+  c.add_string("fuse.systems", "G,E,C", "constellations (every system the log path uses); G for GPS alone",
+               check_systems);
+  c.add_double("fuse.elevation_mask_deg", 10.0, 0.0, 89.999, "deg", "elevation mask");
+  c.add_bool("filter.doppler", false, "Doppler measurements too");
+  c.add_double("outage.start_s", 0.0, 0.0, 1e9, "s",
+               "the outage experiment (--outage START_S DURATION_S N_SATS_KEPT): its start after the first epoch");
+  c.add_double("outage.duration_s", 0.0, 0.0, 1e9, "s", "its length; > 0 enables it");
+  c.add_int("outage.satellites_kept", 0, 0, 64, "", "satellites kept through it (the highest ones at its start)");
+}
+
+wns::service::CliSpec spec() {
+  wns::service::CliSpec s;
+  s.name = "wns-fuse";
+  s.summary = "The whole tightly coupled WNS/GPS filter offline on a u-blox log and its IMU file:\n"
+              "  wns-fuse --ubx FILE --imu FILE --imu-format longmont-imu --out TRACK.pos\n"
+              "           [--outage START_S DURATION_S N_SATS_KEPT] [--systems G,E,C] [--reference REF.pos]\n"
+              "           [--imu-time-offset S] [--elevation-mask DEG] [--doppler] [--poses POSES.json]\n"
+              "--outage keeps only N satellites from START_S after the first epoch, for DURATION_S.";
+  s.flag_keys = {{"--ubx", "input.ubx"},
+                 {"--imu", "input.imu"},
+                 {"--imu-format", "input.imu_format"},
+                 {"--imu-time-offset", "input.imu_time_offset_s"},
+                 {"--out", "output.pos"},
+                 {"--poses", "output.poses"},
+                 {"--reference", "truth.reference"},
+                 {"--systems", "fuse.systems"},
+                 {"--elevation-mask", "fuse.elevation_mask_deg"}};
+  s.multi_value_flags = {{"--outage", {{"outage.start_s", "outage.duration_s", "outage.satellites_kept"}, "", ""}}};
+  s.switch_flags = {{"--doppler", "filter.doppler"}};
+  return s;
+}
+
+FuseOptions options_from(const Config& c) {
   FuseOptions o;
   o.filter = handheld_filter_options();
-  auto need = [&](int i, int n, const std::string& name) {
-    if (i + n >= argc) {
-      error = name + " needs " + std::to_string(n) + " value(s)";
-      return false;
-    }
-    return true;
-  };
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--ubx" || a == "--imu" || a == "--imu-format" || a == "--out" || a == "--reference" || a == "--poses") {
-      if (!need(i, 1, a)) return std::nullopt;
-      const std::string v = argv[++i];
-      if (a == "--poses") o.poses_path = v;
-      if (a == "--ubx") o.ubx_path = v;
-      if (a == "--imu") o.imu_path = v;
-      if (a == "--imu-format") o.imu_format = v;
-      if (a == "--out") o.out_path = v;
-      if (a == "--reference") o.reference_path = v;
-    } else if (a == "--outage") {
-      if (!need(i, 3, a)) return std::nullopt;
-      double n = 0.0;
-      if (!to_double(argv[i + 1], o.outage.start_s) || !to_double(argv[i + 2], o.outage.duration_s) ||
-          !to_double(argv[i + 3], n) || o.outage.start_s < 0.0 || o.outage.duration_s <= 0.0 || n < 0.0 ||
-          n != std::floor(n)) {
-        error = "--outage: expects START_S >= 0, DURATION_S > 0 and a whole N_SATS_KEPT >= 0";
-        return std::nullopt;
-      }
-      o.outage.satellites_kept = static_cast<int>(n);
-      o.outage.enabled = true;
-      i += 3;
-    } else if (a == "--systems") {
-      if (!need(i, 1, a) || !parse_systems(argv[++i], o.systems, error)) return std::nullopt;
-    } else if (a == "--imu-time-offset" || a == "--elevation-mask") {
-      if (!need(i, 1, a)) return std::nullopt;
-      double v = 0.0;
-      if (!to_double(argv[++i], v)) {
-        error = a + ": not a number";
-        return std::nullopt;
-      }
-      if (a == "--elevation-mask") {
-        if (v < 0.0 || v >= 90.0) {
-          error = "--elevation-mask: not an angle in [0, 90) deg";
-          return std::nullopt;
-        }
-        o.elevation_mask_deg = v;
-      } else {
-        o.imu_time_offset_s = v;
-      }
-    } else if (a == "--doppler") {
-      o.filter.use_doppler = true;
-    } else if (a == "--help" || a == "-h") {
-      error = "";
-      return std::nullopt;
-    } else {
-      error = "unknown option '" + a + "'";
-      return std::nullopt;
-    }
-  }
-  if (o.ubx_path.empty() || o.imu_path.empty() || o.out_path.empty()) {
-    error = "--ubx, --imu and --out are required";
-    return std::nullopt;
-  }
-  if (o.imu_format != "longmont-imu" && o.imu_format != "generic") {
-    error = "--imu-format: '" + o.imu_format + "' has no gyro or is unknown (longmont-imu, generic)";
-    return std::nullopt;
-  }
+  o.ubx_path = c.get_string("input.ubx");
+  o.imu_path = c.get_string("input.imu");
+  o.imu_format = c.get_string("input.imu_format");
+  if (c.is_set("input.imu_time_offset_s")) o.imu_time_offset_s = c.get_double("input.imu_time_offset_s");
+  o.out_path = c.get_string("output.pos");
+  o.poses_path = c.get_string("output.poses");
+  o.reference_path = c.get_string("truth.reference");
+  o.systems.clear();
+  for (char ch : c.get_string("fuse.systems"))
+    if (ch != ',') o.systems.push_back(ch);
+  o.elevation_mask_deg = c.get_double("fuse.elevation_mask_deg");
+  o.filter.use_doppler = c.get_bool("filter.doppler");
+  o.outage.start_s = c.get_double("outage.start_s");
+  o.outage.duration_s = c.get_double("outage.duration_s");
+  o.outage.satellites_kept = static_cast<int>(c.get_int("outage.satellites_kept"));
+  o.outage.enabled = o.outage.duration_s > 0.0;
   return o;
+}
+
+}  // namespace
+
+std::optional<FuseOptions> parse_fuse_options(int argc, char** argv, int& exit_status) {
+  Config config;
+  declare_keys(config);
+  exit_status = wns::service::parse_command_line(argc, argv, spec(), config);
+  if (exit_status >= 0) return std::nullopt;
+  std::string error;
+  if (config.get_string("input.ubx").empty() || config.get_string("input.imu").empty() ||
+      config.get_string("output.pos").empty()) {
+    error = "--ubx, --imu and --out are required";
+  } else if (config.is_set("outage.start_s") && !(config.get_double("outage.duration_s") > 0.0)) {
+    error = "--outage: DURATION_S must be > 0";
+  }
+  if (!error.empty()) {
+    std::cerr << "wns-fuse: " << error << " (see --help)\n";
+    exit_status = wns::service::kExitUsage;
+    return std::nullopt;
+  }
+  return options_from(config);
 }
 
 }  // namespace wns::fuse

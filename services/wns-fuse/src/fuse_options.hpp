@@ -1,5 +1,6 @@
 // Options of a wns-fuse run: inputs, the outage experiment and the filter
-// tuning for a handheld receiver and IMU, parsed and validated in one place.
+// tuning for a handheld receiver and IMU, parsed (service::CliSpec and the
+// config registry) and validated in one place.
 #pragma once
 
 #include <wns/fusion/handheld.hpp>
@@ -42,8 +43,10 @@ struct FuseOptions {
 /// states): common/fusion's, which wns-fusion takes with filter.tuning=handheld.
 using wns::fusion::handheld_filter_options;
 
-/// Parses argv; nullopt with a message naming the option on error (empty message for --help).
-std::optional<FuseOptions> parse_fuse_options(int argc, char** argv, std::string& error);
-std::string fuse_usage();
+/// Parses argv (the shared command line: every option is a config key).
+/// nullopt with exit_status set when the tool should leave (0 after --help
+/// or --version; 2 or 3 for a bad command line or configuration, the reason
+/// printed naming the flag or key).
+std::optional<FuseOptions> parse_fuse_options(int argc, char** argv, int& exit_status);
 
 }  // namespace wns::fuse

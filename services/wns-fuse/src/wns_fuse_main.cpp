@@ -60,13 +60,9 @@ void print_reference_check(const wns::fuse::FuseResult& r, const std::vector<wns
 
 int main(int argc, char** argv) {
   using namespace wns::fuse;
-  std::string error;
-  const auto opt = parse_fuse_options(argc, argv, error);
-  if (!opt) {
-    if (!error.empty()) std::cerr << "wns-fuse: " << error << "\n";
-    std::cerr << fuse_usage();
-    return error.empty() ? 0 : 2;
-  }
+  int cli_status = 0;
+  const auto opt = parse_fuse_options(argc, argv, cli_status);
+  if (!opt) return cli_status;
   const FuseResult r = run_fuse(*opt);
   for (std::size_t i = 0; i < r.ubx.errors.size() && i < 20; ++i)
     std::cerr << "wns-fuse: " << wns::gnss::to_string(r.ubx.errors[i]) << "\n";
