@@ -99,6 +99,21 @@ TEST(Cli, WithoutAPositionalKeyAWordIsAnError) {
   EXPECT_EQ(wns::service::parse_command_line(2, argv.data(), s, c), wns::service::kExitUsage);
 }
 
+TEST(Cli, TheToolsCheckOfItsKeysTogetherGivesAUsageError) {
+  const auto needs_out = [](const Config& c) {
+    return c.get_string("out.path").empty() ? std::string("--out is required") : std::string();
+  };
+  for (const bool with_out : {false, true}) {
+    Config c = keys();
+    std::vector<std::string> args = {"test-cli", "--mask", "12"};
+    if (with_out) args.insert(args.end(), {"--out", "o.pos"});
+    std::vector<char*> argv;
+    for (std::string& x : args) argv.push_back(x.data());
+    EXPECT_EQ(wns::service::parse_command_line(static_cast<int>(argv.size()), argv.data(), spec(), c, needs_out),
+              with_out ? -1 : wns::service::kExitUsage);
+  }
+}
+
 TEST(Cli, SplitListDropsEmptyItems) {
   EXPECT_EQ(wns::service::split_list("a;;b;"), (std::vector<std::string>{"a", "b"}));
   EXPECT_TRUE(wns::service::split_list("").empty());

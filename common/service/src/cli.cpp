@@ -176,6 +176,17 @@ int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& confi
   return -1;
 }
 
+int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& config,
+                       const std::function<std::string(const Config&)>& check_together) {
+  const int status = parse_command_line(argc, argv, spec, config);
+  if (status >= 0) return status;
+  if (const std::string reason = check_together(config); !reason.empty()) {
+    std::cerr << spec.name << ": " << reason << " (see --help)\n";
+    return kExitUsage;
+  }
+  return -1;
+}
+
 std::vector<std::string> split_list(const std::string& joined, char separator) {
   std::vector<std::string> out;
   std::size_t begin = 0;

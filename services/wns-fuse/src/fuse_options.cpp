@@ -4,7 +4,6 @@
 #include <wns/service/shutdown.hpp>
 
 #include <cmath>
-#include <iostream>
 
 namespace wns::fuse {
 
@@ -69,6 +68,15 @@ wns::service::CliSpec spec() {
   return s;
 }
 
+/// The required flags and the outage's length; "" when they hold together.
+std::string check_together(const Config& c) {
+  if (c.get_string("input.ubx").empty() || c.get_string("input.imu").empty() || c.get_string("output.pos").empty())
+    return "--ubx, --imu and --out are required";
+  if (c.is_set("outage.start_s") && !(c.get_double("outage.duration_s") > 0.0))
+    return "--outage: DURATION_S must be > 0";
+  return "";
+}
+
 FuseOptions options_from(const Config& c) {
   FuseOptions o;
   o.filter = handheld_filter_options();
@@ -96,20 +104,8 @@ FuseOptions options_from(const Config& c) {
 std::optional<FuseOptions> parse_fuse_options(int argc, char** argv, int& exit_status) {
   Config config;
   declare_keys(config);
-  exit_status = wns::service::parse_command_line(argc, argv, spec(), config);
+  exit_status = wns::service::parse_command_line(argc, argv, spec(), config, check_together);
   if (exit_status >= 0) return std::nullopt;
-  std::string error;
-  if (config.get_string("input.ubx").empty() || config.get_string("input.imu").empty() ||
-      config.get_string("output.pos").empty()) {
-    error = "--ubx, --imu and --out are required";
-  } else if (config.is_set("outage.start_s") && !(config.get_double("outage.duration_s") > 0.0)) {
-    error = "--outage: DURATION_S must be > 0";
-  }
-  if (!error.empty()) {
-    std::cerr << "wns-fuse: " << error << " (see --help)\n";
-    exit_status = wns::service::kExitUsage;
-    return std::nullopt;
-  }
   return options_from(config);
 }
 

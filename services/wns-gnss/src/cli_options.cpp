@@ -4,7 +4,6 @@
 #include <wns/service/shutdown.hpp>
 
 #include <cstdlib>
-#include <iostream>
 
 namespace wns::gnss::cli {
 
@@ -124,15 +123,10 @@ Options options_from(const Config& c) {
 std::optional<Options> parse_options(int argc, char** argv, int& exit_status) {
   Config config;
   declare_keys(config);
-  exit_status = wns::service::parse_command_line(argc, argv, spec(), config);
+  exit_status = wns::service::parse_command_line(argc, argv, spec(), config,
+                                                 [](const Config& c) { return check_complete(options_from(c)); });
   if (exit_status >= 0) return std::nullopt;
-  Options o = options_from(config);
-  if (const std::string e = check_complete(o); !e.empty()) {
-    std::cerr << "wns-gnss: " << e << " (see --help)\n";
-    exit_status = wns::service::kExitUsage;
-    return std::nullopt;
-  }
-  return o;
+  return options_from(config);
 }
 
 }  // namespace wns::gnss::cli

@@ -7,6 +7,7 @@
 
 #include "wns/service/config.hpp"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,6 +44,12 @@ void add_common_keys(Config& config);
 /// go on, or the exit status to leave with (help and version print and give
 /// 0; a bad flag, file or value prints the reason and gives kExitUsage or kExitConfig).
 int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& config);
+
+/// The same, then the tool's check of its keys together (required flags and
+/// combinations): a non-empty reason is printed as "NAME: REASON (see
+/// --help)" and gives kExitUsage.
+int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& config,
+                       const std::function<std::string(const Config&)>& check_together);
 
 /// The list a repeated flag or the positional words left in a string key.
 std::vector<std::string> split_list(const std::string& joined, char separator = ';');
