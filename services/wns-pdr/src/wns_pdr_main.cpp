@@ -2,13 +2,16 @@
 //
 //   wns-pdr --input FILE --format navigine|oxford|longmont-imu|generic
 //           [--json] [--track OUT.csv] [--model WEIGHTS.json]
+//           [--config FILE] [--set pdr.KEY=VALUE]
 //
-// Without --model the step length is the Weinberg fallback. --json writes
-// exactly one line: {"format": "wns-pdr/1", "steps": N, "distance_m": D,
+// Each flag sets a pdr.* key (declare_keys); --help lists them. Without
+// --model the step length is the Weinberg fallback. --json writes exactly one
+// line: {"format": "wns-pdr/1", "steps": N, "distance_m": D,
 // "mean_step_length_m": L, "duration_s": T}. Bad lines and dropped samples
 // are reported on stderr as FILE:LINE: message; processing continues.
 #include "run_front_end.hpp"
 #include "wns/pdr/io/network_json.hpp"
+#include "wns/service/cli.hpp"
 #include "wns/service/shutdown.hpp"
 
 #include <cstdio>
@@ -19,11 +22,23 @@
 
 namespace {
 
-int usage(const char* msg) {
-  std::cerr << "wns-pdr: " << msg << "\n"
-            << "usage: wns-pdr --input FILE --format navigine|oxford|longmont-imu|generic [--json] "
-               "[--track OUT.csv] [--model WEIGHTS.json]\n";
-  return 2;
+/// The pdr.* keys, beside the common ones.
+void declare_keys(wns::service::Config& config) {
+  wns::service::add_common_keys(config);
+  config.add_string("pdr.input", "", "the raw IMU log to read (required)");
+  config.add_string(
+      "pdr.format", "", "the log's format: navigine, oxford, longmont-imu or generic (required)",
+      [](const std::string& v) {
+        wns::pdr::io::ImuFormat f;
+        return v.empty() || wns::pdr::io::parse_format(v, f) ? "" : "must be navigine, oxford, longmont-imu or generic";
+      });
+  config.add_bool("pdr.json", false,
+                  "print exactly one wns-pdr/1 JSON line (steps, distance_m, mean_step_length_m, duration_s) "
+                  "instead of the text summary");
+  config.add_string("pdr.track", "", "CSV file to write one line per step to (empty: none)");
+  config.add_string("pdr.model", "",
+                    "step-length network weights, wns-pdr-network/1 JSON from wns-pdr-train (empty: the "
+                    "Weinberg fallback)");
 }
 
 double distance_m(const wns::pdr::service::RunResult& r) {
@@ -89,29 +104,31 @@ void print_summary(const std::string& input, const wns::pdr::io::ImuLog& log, co
 
 int main(int argc, char** argv) {
   using namespace wns::pdr;
-  std::string input, format_name, track, model_path;
-  bool json = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= argc) return false;
-      out = argv[++i];
-      return true;
-    };
-    if (a == "--input"    ? !value(input)
-        : a == "--format" ? !value(format_name)
-        : a == "--track"  ? !value(track)
-        : a == "--model"  ? !value(model_path)
-                          : false)
-      return usage(("missing value after " + a).c_str());
-    if (a == "--json") json = true;
-    else if (a == "--help" || a == "-h") return usage("help");
-    else if (a != "--input" && a != "--format" && a != "--track" && a != "--model")
-      return usage(("unknown argument " + a).c_str());
-  }
-  if (input.empty()) return usage("--input is required");
+  wns::service::Config config;
+  declare_keys(config);
+  wns::service::CliSpec spec;
+  spec.name = "wns-pdr";
+  spec.summary =
+      "Detects the steps in a raw IMU log and gives their lengths (the --model network, else the Weinberg "
+      "fallback) and the heading, then prints a summary (with the log's true step count and step length where "
+      "it has them) or, with --json, one wns-pdr/1 line. Bad lines and dropped samples are reported on stderr "
+      "as FILE:LINE: message; processing continues. A log without one valid sample exits with status 5.";
+  spec.flag_keys = {
+      {"--input", "pdr.input"}, {"--format", "pdr.format"}, {"--track", "pdr.track"}, {"--model", "pdr.model"}};
+  spec.switch_flags = {{"--json", "pdr.json"}};
+  const auto required = [](const wns::service::Config& c) {
+    if (c.get_string("pdr.input").empty()) return std::string("--input FILE (pdr.input) is required");
+    if (c.get_string("pdr.format").empty())
+      return std::string("--format (pdr.format) is required: navigine, oxford, longmont-imu or generic");
+    return std::string();
+  };
+  if (const int status = wns::service::parse_command_line(argc, argv, spec, config, required); status >= 0)
+    return status;
+  const std::string input = config.get_string("pdr.input");
+  const std::string track = config.get_string("pdr.track");
+  const std::string model_path = config.get_string("pdr.model");
   io::ImuFormat format;
-  if (!io::parse_format(format_name, format)) return usage(("unknown --format '" + format_name + "'").c_str());
+  io::parse_format(config.get_string("pdr.format"), format);  // the key's check accepted it
 
   std::unique_ptr<StepLengthModel> model = std::make_unique<WeinbergModel>();
   if (!model_path.empty()) {
@@ -139,10 +156,10 @@ int main(int argc, char** argv) {
     std::cerr << "wns-pdr: cannot write " << track << "\n";
     return 1;
   }
-  if (json) {
+  if (config.get_bool("pdr.json")) {
     print_json(r);
   } else {
-    print_summary(input + " (" + format_name + ")", log, r);
+    print_summary(input + " (" + config.get_string("pdr.format") + ")", log, r);
   }
   return 0;
 }

@@ -4,14 +4,19 @@
 //   wns-pdr-train --out WEIGHTS.json [--report REPORT.txt] [--hidden N]
 //                 [--iterations N] [--decay X]
 //                 [NAVIGINE.log ...] [--walk FORMAT:FILE:DISTANCE_M ...]
+//                 [--config FILE] [--set train.KEY=VALUE]
 //
-// A Navigine log carries its true mean step length in its first line; a
+// Each flag sets a train.* key (declare_keys); --help lists them. The walks
+// are the Navigine logs in their order, then the --walk walks in theirs. A
+// Navigine log carries its true mean step length in its first line; a
 // --walk gives the walked distance, divided by the detected steps.
 #include "run_front_end.hpp"
 #include "wns/pdr/io/network_json.hpp"
 #include "wns/pdr/step_length_training.hpp"
+#include "wns/service/cli.hpp"
 #include "wns/service/shutdown.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -22,11 +27,9 @@
 
 namespace {
 
-int usage(const std::string& msg) {
-  std::cerr << "wns-pdr-train: " << msg << "\n"
-            << "usage: wns-pdr-train --out WEIGHTS.json [--report REPORT.txt] [--hidden N] [--iterations N] "
-               "[--decay X] [NAVIGINE.log ...] [--walk FORMAT:FILE:DISTANCE_M ...]\n";
-  return 2;
+int usage_error(const std::string& msg) {
+  std::cerr << "wns-pdr-train: " << msg << " (see --help)\n";
+  return wns::service::kExitUsage;
 }
 
 struct WalkSpec {
@@ -35,44 +38,54 @@ struct WalkSpec {
   double distance_m = -1.0;  ///< < 0: take the mean step length from the file
 };
 
-struct Args {
-  std::string out_path;
-  std::string report_path;
-  wns::pdr::TrainingOptions options;
-  std::vector<WalkSpec> specs;
-};
-
-/// --walk FORMAT:FILE:DISTANCE_M; an empty message when it parses.
+/// One --walk FORMAT:FILE:DISTANCE_M; an empty message when it parses.
 std::string parse_walk(const std::string& v, WalkSpec& s) {
   const std::size_t c1 = v.find(':'), c2 = v.rfind(':');
   if (c1 == std::string::npos || c2 == c1 || !wns::pdr::io::parse_format(v.substr(0, c1), s.format))
-    return "bad --walk '" + v + "'";
+    return "must be FORMAT:FILE:DISTANCE_M with FORMAT navigine, oxford, longmont-imu or generic, got '" + v + "'";
   s.path = v.substr(c1 + 1, c2 - c1 - 1);
-  s.distance_m = std::atof(v.c_str() + c2 + 1);
-  if (!(s.distance_m > 0.0)) return "bad distance in --walk '" + v + "'";
+  const char* distance = v.c_str() + c2 + 1;
+  char* end = nullptr;
+  s.distance_m = std::strtod(distance, &end);
+  if (end == distance || *end != '\0' || !std::isfinite(s.distance_m) || !(s.distance_m > 0.0))
+    return "needs a distance in metres > 0 after the last ':', got '" + v + "'";
   return "";
 }
 
-/// The command line; an empty message when it is complete and valid.
-std::string parse_args(int argc, char** argv, Args& a) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--out" && has_value) a.out_path = argv[++i];
-    else if (arg == "--report" && has_value) a.report_path = argv[++i];
-    else if (arg == "--hidden" && has_value) a.options.hidden = std::atoi(argv[++i]);
-    else if (arg == "--iterations" && has_value) a.options.iterations = std::atoi(argv[++i]);
-    else if (arg == "--decay" && has_value) a.options.weight_decay = std::atof(argv[++i]);
-    else if (arg == "--walk" && has_value) {
-      WalkSpec s;
-      if (const std::string e = parse_walk(argv[++i], s); !e.empty()) return e;
-      a.specs.push_back(s);
-    } else if (!arg.empty() && arg[0] == '-') return "unknown or incomplete argument " + arg;
-    else a.specs.push_back(WalkSpec{arg});
+/// The train.* keys, beside the common ones.
+void declare_keys(wns::service::Config& config) {
+  const wns::pdr::TrainingOptions defaults;
+  wns::service::add_common_keys(config);
+  config.add_string("train.out", "", "the network weights to write, wns-pdr-network/1 JSON (required)");
+  config.add_string("train.report", "", "also write the training report to this file (empty: stdout only)");
+  config.add_int("train.hidden", defaults.hidden, 1, 16, "", "tanh hidden units of the network");
+  config.add_int("train.iterations", defaults.iterations, 1, 100000000, "", "Adam iterations");
+  config.add_double("train.decay", defaults.weight_decay, 0.0, 1e6, "", "L2 weight decay");
+  config.add_string("train.logs", "",
+                    "Navigine logs (their first line carries the true mean step length), ';'-separated; the "
+                    "words without a flag");
+  config.add_string("train.walks", "",
+                    "walks of known length, FORMAT:FILE:DISTANCE_M, ';'-separated; each --walk adds one",
+                    [](const std::string& joined) {
+                      WalkSpec s;
+                      for (const std::string& w : wns::service::split_list(joined))
+                        if (std::string e = parse_walk(w, s); !e.empty()) return e;
+                      return std::string();
+                    });
+}
+
+/// The walks of the keys, the Navigine logs first; an empty message when there are enough.
+std::string walk_specs(const wns::service::Config& config, std::vector<WalkSpec>& specs) {
+  for (const std::string& path : wns::service::split_list(config.get_string("train.logs"))) {
+    if (path[0] == '-') return "unknown argument " + path;
+    specs.push_back(WalkSpec{path});
   }
-  if (a.out_path.empty()) return "--out is required";
-  if (a.specs.size() < 2) return "need at least two walks";
-  if (a.options.hidden < 1 || a.options.hidden > 16) return "--hidden must be 1 to 16";
+  for (const std::string& w : wns::service::split_list(config.get_string("train.walks"))) {
+    WalkSpec s;
+    if (std::string e = parse_walk(w, s); !e.empty()) return "--walk " + e;
+    specs.push_back(s);
+  }
+  if (specs.size() < 2) return "need at least two walks (NAVIGINE.log or --walk)";
   return "";
 }
 
@@ -136,27 +149,49 @@ std::string report_text(const std::vector<wns::pdr::TrainingWalk>& walks, const 
 
 int main(int argc, char** argv) {
   using namespace wns::pdr;
-  Args args;
-  if (const std::string e = parse_args(argc, argv, args); !e.empty()) return usage(e);
+  wns::service::Config config;
+  declare_keys(config);
+  wns::service::CliSpec spec;
+  spec.name = "wns-pdr-train";
+  spec.summary =
+      "Fits the step-length network from walks of known length: Navigine logs (true mean step length in their "
+      "first line) and --walk FORMAT:FILE:DISTANCE_M (the walked distance divided by the detected steps); "
+      "writes the weights to --out, prints the fit and a leave-one-out table (each walk predicted by a network "
+      "trained on the others). Needs two walks with steps.";
+  spec.flag_keys = {{"--out", "train.out"},
+                    {"--report", "train.report"},
+                    {"--hidden", "train.hidden"},
+                    {"--iterations", "train.iterations"},
+                    {"--decay", "train.decay"}};
+  spec.repeated_flags = {{"--walk", "train.walks"}};
+  spec.positional_key = "train.logs";
+  if (const int status = wns::service::parse_command_line(argc, argv, spec, config); status >= 0) return status;
+  if (config.get_string("train.out").empty()) return usage_error("--out WEIGHTS.json (train.out) is required");
+  std::vector<WalkSpec> specs;
+  if (const std::string e = walk_specs(config, specs); !e.empty()) return usage_error(e);
+  TrainingOptions options;
+  options.hidden = static_cast<int>(config.get_int("train.hidden"));
+  options.iterations = static_cast<int>(config.get_int("train.iterations"));
+  options.weight_decay = config.get_double("train.decay");
   const WeinbergModel fallback;
   std::vector<TrainingWalk> walks;
-  for (const WalkSpec& s : args.specs)
+  for (const WalkSpec& s : specs)
     if (const int status = load_walk(s, fallback, walks); status != 0) return status;
   if (walks.size() < 2) {
-    std::cerr << "wns-pdr-train: " << walks.size() << " of " << args.specs.size()
+    std::cerr << "wns-pdr-train: " << walks.size() << " of " << specs.size()
               << " walks have steps; training needs two\n";
     return wns::service::kExitInput;
   }
-  const TrainingResult all = train_network(walks, args.options);
+  const TrainingResult all = train_network(walks, options);
   std::string error;
-  if (!io::write_network_json(args.out_path, all.weights, error)) {
+  if (!io::write_network_json(config.get_string("train.out"), all.weights, error)) {
     std::cerr << "wns-pdr-train: " << error << "\n";
     return 1;
   }
-  const std::string report = report_text(walks, args.options, all, leave_one_out(walks, args.options));
+  const std::string report = report_text(walks, options, all, leave_one_out(walks, options));
   std::cout << report;
-  if (!args.report_path.empty()) {
-    std::ofstream r(args.report_path);
+  if (const std::string& report_path = config.get_string("train.report"); !report_path.empty()) {
+    std::ofstream r(report_path);
     r << report;
   }
   return 0;
