@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wns::service {
@@ -23,6 +24,11 @@ struct MultiValueFlag {
 };
 
 struct CliSpec {
+  CliSpec() = default;
+  /// A tool whose flags each take one value.
+  CliSpec(std::string name_, std::string summary_, std::map<std::string, std::string> flag_keys_)
+      : name(std::move(name_)), summary(std::move(summary_)), flag_keys(std::move(flag_keys_)) {}
+
   std::string name;                                         ///< e.g. "wns-fusion"
   std::string summary;                                      ///< one paragraph for --help
   std::map<std::string, std::string> flag_keys;             ///< "--scenario" -> "sim.scenario"
