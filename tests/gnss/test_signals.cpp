@@ -91,4 +91,14 @@ TEST(GroupDelay, OnlySignalsWithTheirOwnBroadcastDelayAreMarkedBroadcast) {
   EXPECT_TRUE(group_delay_broadcast(bds, Band::kBdsB1C, 'P'));
 }
 
+TEST(Signals, SystemListsGiveTheirLettersOrSayWhatIsWrong) {
+  std::string error;
+  EXPECT_EQ(system_letters("G,E,C", "GEC", error).value_or("?"), "GEC");
+  EXPECT_EQ(system_letters("GE", "GECJ", error).value_or("?"), "GE");
+  EXPECT_FALSE(system_letters("G,J", "GEC", error));
+  EXPECT_EQ(error, "unsupported system 'J' (G, E, C)");
+  EXPECT_FALSE(system_letters(",", "GEC", error));
+  EXPECT_EQ(error, "empty");
+}
+
 }  // namespace wns::gnss

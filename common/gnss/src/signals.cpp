@@ -169,4 +169,23 @@ std::optional<Band> band_from_name(char system, const std::string& name) {
   return std::nullopt;
 }
 
+std::optional<std::string> system_letters(const std::string& list, const std::string& allowed, std::string& error) {
+  std::string letters;
+  for (const char c : list) {
+    if (c == ',') continue;
+    if (allowed.find(c) == std::string::npos) {
+      std::string names;
+      for (const char a : allowed) names += (names.empty() ? "" : ", ") + std::string(1, a);
+      error = std::string("unsupported system '") + c + "' (" + names + ")";
+      return std::nullopt;
+    }
+    letters.push_back(c);
+  }
+  if (letters.empty()) {
+    error = "empty";
+    return std::nullopt;
+  }
+  return letters;
+}
+
 }  // namespace wns::gnss

@@ -1,5 +1,6 @@
 #include "fuse_options.hpp"
 
+#include <wns/gnss/signals.hpp>
 #include <wns/service/cli.hpp>
 #include <wns/service/shutdown.hpp>
 
@@ -11,15 +12,12 @@ namespace {
 
 using wns::service::Config;
 
+constexpr const char* kSystems = "GEC";
+
 /// fuse.systems: letters of G, E, C with optional commas; "" when it parses.
 std::string check_systems(const std::string& list) {
-  std::string systems;
-  for (char c : list) {
-    if (c == ',') continue;
-    if (c != 'G' && c != 'E' && c != 'C') return std::string("unsupported system '") + c + "' (G, E, C)";
-    systems.push_back(c);
-  }
-  return systems.empty() ? "empty" : "";
+  std::string error;
+  return wns::gnss::system_letters(list, kSystems, error) ? "" : error;
 }
 
 void declare_keys(Config& c) {
@@ -87,9 +85,9 @@ FuseOptions options_from(const Config& c) {
   o.out_path = c.get_string("output.pos");
   o.poses_path = c.get_string("output.poses");
   o.reference_path = c.get_string("truth.reference");
-  o.systems.clear();
-  for (char ch : c.get_string("fuse.systems"))
-    if (ch != ',') o.systems.push_back(ch);
+  std::string unused;
+  o.systems =
+      wns::gnss::system_letters(c.get_string("fuse.systems"), kSystems, unused).value_or("");  // checked at load
   o.elevation_mask_deg = c.get_double("fuse.elevation_mask_deg");
   o.filter.use_doppler = c.get_bool("filter.doppler");
   o.outage.start_s = c.get_double("outage.start_s");

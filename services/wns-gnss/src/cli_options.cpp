@@ -1,5 +1,6 @@
 #include "cli_options.hpp"
 
+#include <wns/gnss/signals.hpp>
 #include <wns/service/cli.hpp>
 #include <wns/service/shutdown.hpp>
 
@@ -11,22 +12,12 @@ namespace {
 
 using wns::service::Config;
 
+constexpr const char* kSystems = "GECJ";
+
 /// gnss.systems: letters of G, E, C, J with optional commas; "" when it parses.
 std::string check_systems(const std::string& list) {
-  std::string systems;
-  for (char c : list) {
-    if (c == ',') continue;
-    if (c != 'G' && c != 'E' && c != 'C' && c != 'J') return std::string("unsupported system '") + c + "' (G, E, C, J)";
-    systems.push_back(c);
-  }
-  return systems.empty() ? "empty" : "";
-}
-
-std::string letters_of(const std::string& list) {
-  std::string out;
-  for (char c : list)
-    if (c != ',') out.push_back(c);
-  return out;
+  std::string error;
+  return system_letters(list, kSystems, error) ? "" : error;
 }
 
 /// gnss.frequencies: "all" or 1 to 5; "" when it parses.
@@ -104,7 +95,8 @@ Options options_from(const Config& c) {
   o.android_path = c.get_string("input.android");
   o.out_path = c.get_string("output.pos");
   o.mode = c.get_string("solver.mode");
-  o.systems = letters_of(c.get_string("gnss.systems"));
+  std::string unused;
+  o.systems = system_letters(c.get_string("gnss.systems"), kSystems, unused).value_or("");  // checked at load
   const std::string f = c.get_string("gnss.frequencies");
   o.max_frequencies = f == "all" ? 0 : std::atoi(f.c_str());
   o.elevation_mask_deg = c.get_double("solver.elevation_mask_deg");

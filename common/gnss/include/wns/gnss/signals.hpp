@@ -110,4 +110,9 @@ std::string rinex_signal_code(const SignalInfo& s);
 /// A band name of any system ("L1", "E5a", "B3I"), nullopt when unknown.
 std::optional<Band> band_from_name(char system, const std::string& name);
 
+/// The system letters of a list such as "G,E" ("GE"): commas are skipped,
+/// every other character must be one of allowed. On a bad list: nullopt and
+/// error says why ("unsupported system 'X' (G, E, C)", or "empty").
+std::optional<std::string> system_letters(const std::string& list, const std::string& allowed, std::string& error);
+
 }  // namespace wns::gnss
