@@ -63,57 +63,37 @@ if(WNS_FUZZ)
   return()
 endif()
 
-add_subdirectory(common/sim)
-# Modules left out of this build (a semicolon list such as "gnss;io"), for work in progress.
-set(WNS_EXCLUDE "" CACHE STRING "modules and services left out of the build")
-
-add_subdirectory(common/service)
-add_subdirectory(common/fusion)
+# The libraries, each after those it links: the core (above), the front end,
+# I/O, GNSS, simulation, the services' support, fusion, the DDS types and
+# adapters, recording, export. Then the services, then what tests and
+# packages them.
+foreach(module pdr io gnss sim service fusion)
+  add_subdirectory(common/${module})
+endforeach()
 add_subdirectory(idl)
-foreach(module pdr io gnss dds)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/common/${module}/CMakeLists.txt AND NOT module IN_LIST WNS_EXCLUDE)
-    add_subdirectory(common/${module})
-  endif()
+foreach(module dds mcap export)
+  add_subdirectory(common/${module})
 endforeach()
 
-add_subdirectory(services/wns-sim)
-add_subdirectory(services/gateway-common)
-foreach(service wns-pdr wns-gnss wns-sensor-gateway wns-gnss-gateway wns-fusion wns-echo wns-dashboard)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/services/${service}/CMakeLists.txt AND NOT service IN_LIST WNS_EXCLUDE)
-    add_subdirectory(services/${service})
-  endif()
+# The services, each after the services whose libraries it links
+# (wns-record's file side: wns-export; wns-fusion's options: wns-replay).
+foreach(service gateway-common wns-sim wns-pdr wns-gnss wns-fuse wns-sensor-gateway wns-gnss-gateway wns-fusion
+                wns-echo wns-dashboard wns-record wns-replay wns-info wns-export)
+  add_subdirectory(services/${service})
 endforeach()
 
+if(WNS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 if(WNS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
-# Recording and replay (MCAP); after tests/, whose support target its tests use.
-add_subdirectory(common/mcap)
 
 if(WNS_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
   add_subdirectory(tests/bench)
-endif()
-
-# Track export: the GPX, KML, GeoJSON, CSV and NMEA writers, wns-export and
-# its tests; after common/mcap, whose reader and recorder files the tool and
-# the tests use.
-if(NOT "export" IN_LIST WNS_EXCLUDE AND TARGET wns_gnss)
-  add_subdirectory(common/export)
-  if(TARGET wns_record_shared)
-    add_subdirectory(services/wns-export)
-  endif()
-  if(WNS_BUILD_TESTS AND TARGET wns-export)
-    add_subdirectory(tests/export)
-  endif()
-endif()
-
-# The offline tools' bad-input tests; last, once every tool's target exists.
-if(WNS_BUILD_TESTS AND NOT "tools" IN_LIST WNS_EXCLUDE)
-  add_subdirectory(tests/tools)
 endif()
 
 # Installation rules and the Debian package (deploy/CMakeLists.txt).

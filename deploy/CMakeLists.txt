@@ -12,15 +12,9 @@ set(wns_programs
   wns-sensor-gateway wns-gnss-gateway wns-fusion wns-record wns-dashboard
   wns-echo wns-replay wns-info wns-export wns-sim wns-pdr wns-pdr-train wns-gnss wns-fuse)
 set(wns_units wns-sensor-gateway wns-gnss-gateway wns-fusion wns-record wns-dashboard)
-set(wns_installed_programs)
-foreach(program IN LISTS wns_programs)
-  if(TARGET ${program})
-    list(APPEND wns_installed_programs ${program})
-  endif()
-endforeach()
-install(TARGETS ${wns_installed_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${wns_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_custom_target(wns-package)
-add_dependencies(wns-package ${wns_installed_programs})
+add_dependencies(wns-package ${wns_programs})
 # Installing (and so cpack) needs only what is installed, not every test.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE PARENT_SCOPE)
 
@@ -41,12 +35,9 @@ endfunction()
 
 set(wns_conffiles "")
 foreach(unit IN LISTS wns_units)
-  # A unit whose program is not built (wns-dashboard until it lands) is left out.
-  if(TARGET ${unit})
-    wns_install_for_prefix(systemd/${unit}.service lib/systemd/system)
-    wns_install_for_prefix(config/${unit}.json ${wns_conf_dir})
-    string(APPEND wns_conffiles "${wns_conf_dir}/${unit}.json\n")
-  endif()
+  wns_install_for_prefix(systemd/${unit}.service lib/systemd/system)
+  wns_install_for_prefix(config/${unit}.json ${wns_conf_dir})
+  string(APPEND wns_conffiles "${wns_conf_dir}/${unit}.json\n")
 endforeach()
 
 # The Debian package.

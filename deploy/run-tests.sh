@@ -7,10 +7,10 @@ bash deploy/install-deps.sh
 bash deploy/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 900
 if [ "${WNS_SANITIZE:-0}" = "1" ]; then
-  # The libraries and their unit tests; the DDS services and the multi-process
-  # tests run in the build above.
+  # Everything is built; the multi-process tests (system.*, security.*) and
+  # the clean-clone test run in the build above only.
   WNS_BUILD_DIR=build-asan bash deploy/build.sh -DWNS_SANITIZE=ON -DWNS_BUILD_BENCHMARKS=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DWNS_EXCLUDE=wns-sensor-gateway;wns-gnss-gateway;wns-fusion;wns-echo;system;security"
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo
   export LSAN_OPTIONS="suppressions=$PWD/deploy/lsan.supp:print_suppressions=0"
-  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1800
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1800 -E '^(system|security|repo)\.'
 fi

@@ -16,8 +16,19 @@ add_custom_command(
   COMMENT "fastddsgen wns.idl"
   VERBATIM)
 
-add_library(wns_idl ${gen_sources})
+# The IDL text itself, for the schema records of recordings (wns/idl/text.hpp).
+set(idl_text_cpp ${CMAKE_CURRENT_BINARY_DIR}/wns_idl_text.cpp)
+add_custom_command(
+  OUTPUT ${idl_text_cpp}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/wns.idl -DOUT=${idl_text_cpp} -DNAME=kWnsIdl
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wns.idl ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  COMMENT "embedding wns.idl"
+  VERBATIM)
+
+add_library(wns_idl ${gen_sources} ${idl_text_cpp})
 target_include_directories(wns_idl SYSTEM PUBLIC ${gen_dir})
+target_include_directories(wns_idl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wns_idl PUBLIC fastrtps fastcdr)
 # Generated code: its own warnings are not ours to fix.
 target_compile_options(wns_idl PRIVATE -w)

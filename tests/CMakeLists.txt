@@ -6,17 +6,11 @@ target_compile_definitions(wns_test_support INTERFACE
   WNS_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   WNS_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/deploy/scenarios")
 
-add_subdirectory(nav)
-add_subdirectory(sim)
-foreach(suite service pdr io gnss fusion system dashboard security)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt AND NOT suite IN_LIST WNS_EXCLUDE)
-    add_subdirectory(${suite})
-  endif()
+foreach(suite nav sim service pdr io gnss fusion system dashboard security mcap export tools)
+  add_subdirectory(${suite})
 endforeach()
 
 # The repository on its own: copied into an empty directory, the demo and a
 # quick subset of the suite run there (tests/repo/clean_clone.sh).
-if(NOT "system" IN_LIST WNS_EXCLUDE)
-  add_test(NAME repo.clean_clone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repo/clean_clone.sh ${CMAKE_SOURCE_DIR})
-  set_tests_properties(repo.clean_clone PROPERTIES TIMEOUT 1800 PROCESSORS 2 LABELS clone)
-endif()
+add_test(NAME repo.clean_clone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repo/clean_clone.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(repo.clean_clone PROPERTIES TIMEOUT 1800 PROCESSORS 2 LABELS clone)

@@ -8,12 +8,7 @@ add_library(wns_pdr
   src/step_length_training.cpp
   src/tilt.cpp)
 target_include_directories(wns_pdr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-if(TARGET wns_nav)
-  target_link_libraries(wns_pdr PUBLIC wns_nav)
-else()
-  target_include_directories(wns_pdr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../nav/include)
-endif()
-target_link_libraries(wns_pdr PUBLIC Eigen3::Eigen PRIVATE wns_warnings)
+target_link_libraries(wns_pdr PUBLIC wns_nav Eigen3::Eigen PRIVATE wns_warnings)
 
 # File formats and weights files (nlohmann-json); kept out of the core.
 add_library(wns_pdr_io

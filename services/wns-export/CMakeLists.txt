@@ -6,4 +6,4 @@ target_include_directories(wns_export_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wns_export_run PUBLIC wns_export wns_mcap wns_dds wns_idl PRIVATE wns_warnings)
 
 add_executable(wns-export main.cpp)
-target_link_libraries(wns-export PRIVATE wns_export_run wns_record_shared wns_service wns_warnings)
+target_link_libraries(wns-export PRIVATE wns_export_run wns_service wns_warnings)

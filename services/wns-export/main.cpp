@@ -6,7 +6,6 @@
 // is exported, the damage (file and byte offset) and the count of bad
 // messages are printed, and the exit status is 5.
 #include "export_run.hpp"
-#include "tool_args.hpp"
 
 #include "wns/mcap/records.hpp"
 #include "wns/service/cli.hpp"
@@ -17,37 +16,6 @@
 #include <iostream>
 
 namespace {
-
-// --device may be given several times; the command line parser keeps one
-// value per key, so the values are joined into one comma-separated list.
-std::vector<std::string> join_devices(int argc, char** argv) {
-  std::vector<std::string> args;
-  std::string devices;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--device" && i + 1 < argc) {
-      devices += (devices.empty() ? "" : ",") + std::string(argv[++i]);
-    } else {
-      args.push_back(a);
-    }
-  }
-  if (!devices.empty()) {
-    args.emplace_back("--device");
-    args.push_back(devices);
-  }
-  return args;
-}
-
-std::set<std::string> split(const std::string& list) {
-  std::set<std::string> out;
-  std::size_t begin = 0;
-  while (begin <= list.size()) {
-    const std::size_t end = std::min(list.find(',', begin), list.size());
-    if (end > begin) out.insert(list.substr(begin, end - begin));
-    begin = end + 1;
-  }
-  return out;
-}
 
 // The format from the output's extension, when --format is not given.
 std::string format_from_extension(const std::string& out) {
@@ -86,7 +54,9 @@ wns::exporter::ExportOptions export_options(const wns::service::Config& config) 
   o.input = config.get_string("export.input");
   o.live = config.get_bool("export.live");
   o.out = config.get_string("export.out");
-  o.devices = split(config.get_string("export.devices"));
+  for (const std::string& d : wns::service::split_list(config.get_string("export.devices"), ',')) {
+    o.devices.insert(d);
+  }
   o.live_options.dds = wns::dds::dds_options(config);
   o.live_options.timeout_s = config.get_double("export.timeout_s");
   o.live_options.samples = static_cast<std::uint64_t>(config.get_int("export.samples"));
@@ -99,25 +69,23 @@ int main(int argc, char** argv) {
   namespace svc = wns::service;
   svc::Config config;
   declare_keys(config);
-  const svc::CliSpec spec{
+  svc::CliSpec spec{
       "wns-export",
       "Exports fused poses, from a recording (wns-export REC.mcap or --input REC.mcap) or live (--live, until "
       "--timeout without a pose, --samples or a signal), as GPX 1.1, KML 2.2, GeoJSON (RFC 7946), CSV or NMEA "
       "0183 (GGA and RMC, UTC), one track per device. A damaged recording: what precedes the damage is "
       "exported, the damage and the bad messages are reported, exit status 5.",
       {{"--input", "export.input"},
-       {"--live", "export.live"},
        {"--format", "export.format"},
        {"--out", "export.out"},
-       {"--device", "export.devices"},
        {"--timeout", "export.timeout_s"},
        {"--samples", "export.samples"}}};
-  std::vector<std::string> joined = join_devices(argc, argv);
-  std::vector<char*> joined_argv = wns::raw::as_argv(joined);
-  std::vector<std::string> normalized =
-      wns::raw::normalize_args(static_cast<int>(joined.size()), joined_argv.data(), {"--live"}, {"--input"});
-  std::vector<char*> v = wns::raw::as_argv(normalized);
-  const int parsed = svc::parse_command_line(static_cast<int>(normalized.size()), v.data(), spec, config);
+  spec.switch_flags = {{"--live", "export.live"}};
+  spec.repeated_flags = {{"--device", "export.devices"}};  // --device A --device B: "A,B"
+  spec.list_separator = ',';
+  spec.positional_key = "export.input";  // wns-export REC.mcap
+  spec.positional_most = 1;
+  const int parsed = svc::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
 
   wns::exporter::ExportOptions o = export_options(config);

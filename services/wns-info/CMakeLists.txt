@@ -1,2 +1,2 @@
 add_executable(wns-info main.cpp summary.cpp)
-target_link_libraries(wns-info PRIVATE wns_record_shared wns_mcap wns_service wns_warnings)
+target_link_libraries(wns-info PRIVATE wns_mcap wns_service wns_warnings)

@@ -2,7 +2,6 @@
 // and rates), after checking the whole file; --recover IN OUT salvages the
 // complete chunks of a damaged or unclosed file into a valid one.
 #include "summary.hpp"
-#include "tool_args.hpp"
 
 #include "wns/mcap/recover.hpp"
 #include "wns/service/cli.hpp"
@@ -19,31 +18,17 @@ int main(int argc, char** argv) {
   config.add_string("info.out", "", "where --recover writes the salvaged file");
   config.add_bool("info.list_messages", false,
                   "print every message instead: log time (ns), publish time (ns), topic, sequence, size, payload hex");
-  const wns::service::CliSpec spec{
+  wns::service::CliSpec spec{
       "wns-info",
       "Checks an MCAP recording and prints its topics, types, message counts, duration and rates "
       "(wns-info FILE). wns-info --recover IN OUT rewrites every complete chunk of a damaged or unclosed "
       "file (a killed recorder's NAME.part) into a valid file OUT. Exit status 5 when the file is damaged.",
-      {{"--input", "info.input"},
-       {"--recover", "info.recover"},
-       {"--out", "info.out"},
-       {"--list-messages", "info.list_messages"}}};
-  // wns-info FILE, and --recover IN OUT.
-  std::vector<std::string> args;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    args.push_back(a);
-    if (a == "--recover" && i + 2 < argc && argv[i + 2][0] != '-') {
-      args.emplace_back(argv[++i]);
-      args.emplace_back("--out");
-    }
-  }
-  std::vector<char*> raw_argv;
-  for (std::string& s : args) raw_argv.push_back(s.data());
-  std::vector<std::string> normalized =
-      wns::raw::normalize_args(static_cast<int>(raw_argv.size()), raw_argv.data(), {"--list-messages"}, {"--input"});
-  std::vector<char*> v = wns::raw::as_argv(normalized);
-  const int parsed = wns::service::parse_command_line(static_cast<int>(normalized.size()), v.data(), spec, config);
+      {{"--input", "info.input"}}};
+  spec.multi_value_flags = {{"--recover", {{"info.recover", "info.out"}, "", ""}}};
+  spec.switch_flags = {{"--list-messages", "info.list_messages"}};
+  spec.positional_key = "info.input";  // wns-info FILE
+  spec.positional_most = 1;
+  const int parsed = wns::service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
 
   const std::string recover_in = config.get_string("info.recover");

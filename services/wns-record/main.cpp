@@ -1,11 +1,10 @@
 // wns-record: subscribes to the project's topics (all five by default,
 // chosen by allow and deny lists of names or patterns) with the QoS of their
 // real readers and writes what arrives, byte for byte, to MCAP files.
-#include "raw_topics.hpp"
 #include "recorder.hpp"
 #include "session.hpp"
-#include "tool_args.hpp"
 
+#include "wns/dds/raw_topics.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
 #include "wns/service/notify.hpp"
@@ -73,7 +72,7 @@ std::string with_start_time(std::string path, std::chrono::system_clock::time_po
 
 /// The command line into config; -1 to go on, else the exit status (help, version, a bad flag).
 int parse_arguments(int argc, char** argv, wns::service::Config& config) {
-  const wns::service::CliSpec spec{
+  wns::service::CliSpec spec{
       "wns-record",
       "Records the wns-gps DDS topics to MCAP: one channel per topic, schema encoding omgidl (the IDL text, "
       "named by the type), message encoding cdr (the payload as it arrived, encapsulation included), log time "
@@ -87,10 +86,9 @@ int parse_arguments(int argc, char** argv, wns::service::Config& config) {
        {"--split-duration", "record.split_duration_s"},
        {"--duration", "record.duration_s"},
        {"--exit-after-idle", "record.exit_after_idle_s"}}};
-  std::vector<std::string> args = wns::raw::normalize_args(argc, argv, {}, {"--output"});
-  std::vector<char*> args_v = wns::raw::as_argv(args);
-  const int parsed = wns::service::parse_command_line(static_cast<int>(args.size()), args_v.data(), spec, config);
-  return parsed;
+  spec.positional_key = "record.output";  // wns-record FILE
+  spec.positional_most = 1;
+  return wns::service::parse_command_line(argc, argv, spec, config);
 }
 
 wns::record::RecordOptions record_options(const wns::service::Config& config) {
@@ -114,10 +112,10 @@ wns::record::SessionOptions session_options(const wns::service::Config& config) 
 }
 
 /// The participant and a reader per topic; false, logged, when DDS refuses them.
-bool open_readers(const wns::service::Config& config, const std::vector<const wns::raw::TopicInfo*>& topics,
-                  std::unique_ptr<wns::raw::RawParticipant>& participant, std::vector<fdds::DataReader*>& readers) {
+bool open_readers(const wns::service::Config& config, const std::vector<const wns::dds::TopicInfo*>& topics,
+                  std::unique_ptr<wns::dds::RawParticipant>& participant, std::vector<fdds::DataReader*>& readers) {
   try {
-    participant = std::make_unique<wns::raw::RawParticipant>(wns::dds::dds_options(config));
+    participant = std::make_unique<wns::dds::RawParticipant>(wns::dds::dds_options(config));
     for (const auto* t : topics) readers.push_back(participant->reader(*t));
   } catch (const wns::dds::DdsError& e) {
     wns::service::log_error(e.what());
@@ -133,7 +131,7 @@ void attach(fdds::WaitSet& waitset, fdds::DataReader& reader) {
 }
 
 /// What the recording holds and lost, per topic and in all.
-void log_summary(const wns::record::RecordingFiles& files, const std::vector<const wns::raw::TopicInfo*>& topics,
+void log_summary(const wns::record::RecordingFiles& files, const std::vector<const wns::dds::TopicInfo*>& topics,
                  std::uint64_t rejected) {
   std::string counts;
   std::string dropped;
@@ -151,7 +149,7 @@ void log_summary(const wns::record::RecordingFiles& files, const std::vector<con
 /// encapsulation header is counted in rejected and said.
 void take_samples(fdds::DataReader& reader, std::size_t topic_index, const std::string& topic,
                   std::vector<wns::record::Taken>& batch, std::uint64_t& rejected) {
-  wns::raw::RawSample sample;
+  wns::dds::RawSample sample;
   fdds::SampleInfo info;
   while (reader.take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
@@ -176,7 +174,7 @@ int main(int argc, char** argv) {
   add_keys(config);
   if (const int parsed = parse_arguments(argc, argv, config); parsed >= 0) return parsed;
 
-  const auto topics = wns::raw::select_topics(config.get_string("record.topics"), config.get_string("record.exclude"));
+  const auto topics = wns::dds::select_topics(config.get_string("record.topics"), config.get_string("record.exclude"));
   if (topics.empty()) {
     std::cerr << "wns-record: record.topics and record.exclude leave no topic to record\n";
     return wns::service::kExitConfig;
@@ -188,7 +186,7 @@ int main(int argc, char** argv) {
     log_info("signal " + std::to_string(sig) + ": closing the recording");
     stop.set_trigger_value(true);
   });
-  std::unique_ptr<wns::raw::RawParticipant> participant;
+  std::unique_ptr<wns::dds::RawParticipant> participant;
   std::vector<fdds::DataReader*> readers;
   if (!open_readers(config, topics, participant, readers)) return wns::service::kExitDds;
   std::unique_ptr<wns::record::RecordingFiles> files;

@@ -1,6 +1,6 @@
 #include "recorder.hpp"
 
-#include "tool_args.hpp"
+#include "wns/idl/text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -16,7 +16,7 @@ std::string part_path(const std::string& output, int index) {
   return has_ext ? output.substr(0, dot) + number + output.substr(dot) : output + number + ".mcap";
 }
 
-RecordingFiles::RecordingFiles(RecordOptions options, std::vector<const raw::TopicInfo*> topics)
+RecordingFiles::RecordingFiles(RecordOptions options, std::vector<const dds::TopicInfo*> topics)
     : options_(std::move(options)),
       topics_(std::move(topics)),
       written_(topics_.size(), 0),
@@ -34,8 +34,8 @@ void RecordingFiles::open_next() {
   writer_ = std::make_unique<mcap::Writer>(path, options_.writer);
   try {
     channel_ids_.clear();
-    for (const raw::TopicInfo* t : topics_) {
-      const std::uint16_t schema = writer_->add_schema(t->type_name, "omgidl", raw::kWnsIdl);
+    for (const dds::TopicInfo* t : topics_) {
+      const std::uint16_t schema = writer_->add_schema(t->type_name, "omgidl", wns::idl::kWnsIdl);
       channel_ids_.push_back(writer_->add_channel(schema, t->topic, "cdr",
                                                   {{"dds_type", t->type_name},
                                                    {"qos_reader_profile", t->reader_profile},

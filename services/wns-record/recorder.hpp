@@ -10,7 +10,7 @@
 // try_resume() opens the next part file.
 #pragma once
 
-#include "raw_topics.hpp"
+#include "wns/dds/raw_topics.hpp"
 #include "wns/mcap/writer.hpp"
 
 #include <memory>
@@ -31,7 +31,7 @@ std::string part_path(const std::string& output, int index);
 
 class RecordingFiles {
  public:
-  RecordingFiles(RecordOptions options, std::vector<const raw::TopicInfo*> topics);
+  RecordingFiles(RecordOptions options, std::vector<const dds::TopicInfo*> topics);
   /// topic_index into the topics given at construction. While suspended the sample is counted as dropped.
   void write(std::size_t topic_index, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
              const std::vector<std::uint8_t>& bytes);
@@ -63,7 +63,7 @@ class RecordingFiles {
   void open_next();
   void suspend(const mcap::McapError& e);
   RecordOptions options_;
-  std::vector<const raw::TopicInfo*> topics_;
+  std::vector<const dds::TopicInfo*> topics_;
   std::unique_ptr<mcap::Writer> writer_;
   std::vector<std::uint16_t> channel_ids_;
   std::vector<std::uint32_t> sequences_;

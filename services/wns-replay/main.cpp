@@ -6,7 +6,6 @@
 #include "options.hpp"
 #include "player.hpp"
 #include "recording.hpp"
-#include "tool_args.hpp"
 
 #include "wns/mcap/records.hpp"
 #include "wns/service/cli.hpp"
@@ -58,7 +57,7 @@ int main(int argc, char** argv) {
   wns::service::add_common_keys(config);
   wns::fusion_service::add_keys(config);
   add_keys(config);
-  const wns::service::CliSpec spec{
+  wns::service::CliSpec spec{
       "wns-replay",
       "Publishes an MCAP recording made by wns-record back onto the wns-gps DDS topics at its recorded pace, "
       "byte for byte. With --offline it runs the fusion (wns-fusion's options: --scenario, --variant, filter.*) "
@@ -66,19 +65,18 @@ int main(int argc, char** argv) {
       "--format json lines to --out.",
       {{"--input", "replay.input"},
        {"--rate", "replay.rate"},
-       {"--loop", "replay.loop"},
        {"--start", "replay.start_s"},
        {"--end", "replay.end_s"},
        {"--topics", "replay.topics"},
        {"--exclude", "replay.exclude"},
        {"--wait-for-readers", "replay.wait_for_readers_s"},
-       {"--offline", "replay.offline"},
        {"--out", "replay.out"},
        {"--scenario", "scenario"},
        {"--variant", "filter.variant"}}};
-  std::vector<std::string> args = wns::raw::normalize_args(argc, argv, {"--loop", "--offline"}, {"--input"});
-  std::vector<char*> args_v = wns::raw::as_argv(args);
-  const int parsed = wns::service::parse_command_line(static_cast<int>(args.size()), args_v.data(), spec, config);
+  spec.switch_flags = {{"--loop", "replay.loop"}, {"--offline", "replay.offline"}};
+  spec.positional_key = "replay.input";  // wns-replay FILE
+  spec.positional_most = 1;
+  const int parsed = wns::service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
   if (config.get_string("replay.input").empty()) {
     std::cerr << "wns-replay: give the recording (wns-replay FILE or --input FILE); see --help\n";

@@ -15,8 +15,8 @@ using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
 
 struct Player::Impl {
   const Recording& recording;
-  raw::RawParticipant participant;
-  std::map<const raw::TopicInfo*, fdds::DataWriter*> writers;
+  dds::RawParticipant participant;
+  std::map<const dds::TopicInfo*, fdds::DataWriter*> writers;
   std::mutex mutex;
   std::unique_ptr<service::Pacer> pacer;
   std::atomic<bool> stopped{false};
@@ -67,7 +67,7 @@ PlayReport Player::play(const PlayOptions& o) {
   const auto& entries = m.recording.entries;
   if (entries.empty()) return report;
   const double t0_s = static_cast<double>(entries.front().log_time_ns) * 1e-9;
-  raw::RawSample sample;
+  dds::RawSample sample;
   do {
     {
       std::lock_guard<std::mutex> lock(m.mutex);

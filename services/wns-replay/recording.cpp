@@ -17,11 +17,11 @@ Recording load_recording(const std::string& paths, const LoadOptions& options) {
     begin = end + 1;
     if (path.empty()) continue;
     mcap::Reader reader = mcap::Reader::open_file(path);
-    std::map<std::uint16_t, const raw::TopicInfo*> topic_of;  // nullptr: skipped
+    std::map<std::uint16_t, const dds::TopicInfo*> topic_of;  // nullptr: skipped
     reader.scan([&](const mcap::Channel& ch, const mcap::MessageView& m) {
       auto it = topic_of.find(ch.id);
       if (it == topic_of.end()) {
-        const raw::TopicInfo* t = raw::find_topic(ch.topic);
+        const dds::TopicInfo* t = dds::find_topic(ch.topic);
         const auto schema = reader.schemas().find(ch.schema_id);
         if (t == nullptr) {
           rec.warnings.push_back(path + ": channel " + std::to_string(ch.id) + " (" + ch.topic +
@@ -50,8 +50,8 @@ Recording load_recording(const std::string& paths, const LoadOptions& options) {
                                          : ~std::uint64_t{0};
   for (Entry& e : all) {
     if (e.log_time_ns < from_ns || e.log_time_ns > to_ns) continue;
-    if (!options.allow.empty() && !raw::matches_any(e.topic->topic, options.allow)) continue;
-    if (raw::matches_any(e.topic->topic, options.deny)) continue;
+    if (!options.allow.empty() && !dds::matches_any(e.topic->topic, options.allow)) continue;
+    if (dds::matches_any(e.topic->topic, options.deny)) continue;
     rec.entries.push_back(std::move(e));
   }
   return rec;

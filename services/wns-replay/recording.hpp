@@ -2,7 +2,7 @@
 // the chosen wns topics in log-time order, checked while reading.
 #pragma once
 
-#include "raw_topics.hpp"
+#include "wns/dds/raw_topics.hpp"
 
 #include <cstdint>
 #include <string>
@@ -11,7 +11,7 @@
 namespace wns::replay {
 
 struct Entry {
-  const raw::TopicInfo* topic = nullptr;
+  const dds::TopicInfo* topic = nullptr;
   std::uint64_t log_time_ns = 0;
   std::uint64_t publish_time_ns = 0;
   std::vector<std::uint8_t> bytes;

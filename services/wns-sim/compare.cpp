@@ -16,7 +16,9 @@
 
 #include <unistd.h>
 
-namespace wns::sim {
+namespace wns::sim_cli {
+
+using namespace wns::sim;
 
 namespace {
 
@@ -183,4 +185,4 @@ int compare_live_run(const Scenario& s, const CompareRequest& r) {
   return 0;
 }
 
-}  // namespace wns::sim
+}  // namespace wns::sim_cli

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace wns::sim {
+namespace wns::sim_cli {
 
 struct CompareRequest {
   std::string poses_path;
@@ -20,6 +20,6 @@ struct CompareRequest {
 };
 
 /// Prints one line per wearer and a total; returns the process exit status.
-int compare_live_run(const Scenario& s, const CompareRequest& request);
+int compare_live_run(const sim::Scenario& s, const CompareRequest& request);
 
-}  // namespace wns::sim
+}  // namespace wns::sim_cli

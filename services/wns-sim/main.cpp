@@ -116,7 +116,7 @@ int simulate(const wns::sim::Scenario& scenario, const wns::service::Config& con
     return kOutputError;
   }
   if (!plot.empty()) {
-    const std::string plot_error = wns::sim::plot_report(result, plot);
+    const std::string plot_error = wns::sim_cli::plot_report(result, plot);
     if (!plot_error.empty()) {
       std::cerr << "wns-sim: plot " << plot << ": " << plot_error << '\n';
       return kOutputError;
@@ -147,13 +147,13 @@ int main(int argc, char** argv) {
     return kScenarioError;
   }
   if (!config.get_string("sim.compare").empty()) {
-    wns::sim::CompareRequest request;
+    wns::sim_cli::CompareRequest request;
     request.poses_path = config.get_string("sim.compare");
     request.filter = config.get_string("sim.filter");
     request.first_run = static_cast<int>(config.get_int("sim.first_run"));
     request.seed = config.is_set("sim.seed") ? static_cast<std::uint64_t>(config.get_int("sim.seed")) : scenario.seed;
     request.plot_path = config.get_string("sim.plot");
-    return wns::sim::compare_live_run(scenario, request);
+    return wns::sim_cli::compare_live_run(scenario, request);
   }
   return simulate(scenario, config);
 }

@@ -7,7 +7,9 @@
 
 #include <unistd.h>
 
-namespace wns::sim {
+namespace wns::sim_cli {
+
+using namespace wns::sim;
 
 namespace {
 std::string quote(const std::string& s) {
@@ -80,4 +82,4 @@ std::string plot_report(const MonteCarloResult& r, const std::string& png_path) 
   return {};
 }
 
-}  // namespace wns::sim
+}  // namespace wns::sim_cli

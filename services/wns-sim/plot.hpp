@@ -5,10 +5,10 @@
 
 #include <string>
 
-namespace wns::sim {
+namespace wns::sim_cli {
 
 /// Writes a PNG of horizontal error, heading error and gyro bias estimate
 /// against step. Returns an empty string on success, else the reason.
-std::string plot_report(const MonteCarloResult& result, const std::string& png_path);
+std::string plot_report(const sim::MonteCarloResult& result, const std::string& png_path);
 
-}  // namespace wns::sim
+}  // namespace wns::sim_cli

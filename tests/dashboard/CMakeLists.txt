@@ -15,12 +15,10 @@ add_executable(dashboard_ws_client dashboard_ws_client.cpp)
 target_link_libraries(dashboard_ws_client PRIVATE Boost::headers Boost::system nlohmann_json::nlohmann_json
   wns_warnings)
 
-# The end-to-end tests run the whole pipeline: only in a build that has it.
-if(TARGET wns-fusion AND TARGET wns-sensor-gateway AND TARGET wns-gnss-gateway AND NOT "system" IN_LIST WNS_EXCLUDE)
-  foreach(name dashboard_pipeline dashboard_chromium)
-    add_test(NAME system.${name}
-      COMMAND ${CMAKE_SOURCE_DIR}/tests/system/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh
-              ${CMAKE_BINARY_DIR}/bin)
-    set_tests_properties(system.${name} PROPERTIES TIMEOUT 180)
-  endforeach()
-endif()
+# The end-to-end tests run the whole pipeline.
+foreach(name dashboard_pipeline dashboard_chromium)
+  add_test(NAME system.${name}
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/system/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh
+            ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(system.${name} PROPERTIES TIMEOUT 180)
+endforeach()

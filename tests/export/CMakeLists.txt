@@ -23,7 +23,7 @@ endif()
 # The real pipeline: a simulated walk recorded and exported live and from
 # the recording (in a network namespace, loopback only).
 set(wns_root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-if(GPSBABEL AND TARGET wns-fusion AND TARGET wns-record AND TARGET wns-info AND NOT "system" IN_LIST WNS_EXCLUDE)
+if(GPSBABEL)
   add_test(NAME system.export_recording
     COMMAND ${wns_root}/tests/system/run_in_netns.sh ${wns_root}/tests/system/export_recording.sh
             ${CMAKE_BINARY_DIR}/bin)

@@ -65,7 +65,7 @@ inline std::size_t write_recording(const std::string& path, const std::vector<Tr
   o.writer.compression = spec.compression;
   o.writer.chunk_size_bytes = spec.chunk_size_bytes;
   o.writer.profile = "wns-gps";
-  wns::record::RecordingFiles files(o, {raw::find_topic("wns_nav_pose"), raw::find_topic("wns_fusion_status")});
+  wns::record::RecordingFiles files(o, {dds::find_topic("wns_nav_pose"), dds::find_topic("wns_fusion_status")});
   struct Item {
     double t;
     const Track* track;

@@ -28,12 +28,9 @@ target_link_libraries(test_gnss_acceptance PRIVATE wns_gnss wns_test_support wns
 gtest_discover_tests(test_gnss_acceptance TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)
 
 # The whole WNS/GPS filter on the Longmont walk (services/wns-fuse).
-# With wns-fusion's options (compiled here as wns-replay does) to check that the
-# daemon, configured for a real walk, runs wns-fuse's filter and start.
-if(TARGET wns_fuse_core AND TARGET wns-fusion)
-  set(fusion_dir ${CMAKE_SOURCE_DIR}/services/wns-fusion)
-  add_executable(test_gnss_fuse test_fuse_longmont.cpp ${fusion_dir}/options.cpp)
-  target_include_directories(test_gnss_fuse PRIVATE ${fusion_dir})
-  target_link_libraries(test_gnss_fuse PRIVATE wns_fuse_core wns_fusion wns_sim wns_service wns_test_support wns_warnings)
-  gtest_discover_tests(test_gnss_fuse TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)
-endif()
+# With wns-fusion's options to check that the daemon, configured for a real
+# walk, runs wns-fuse's filter and start.
+add_executable(test_gnss_fuse test_fuse_longmont.cpp)
+target_link_libraries(test_gnss_fuse PRIVATE wns_fuse_core wns_fusion_options wns_fusion wns_sim wns_service
+                                             wns_test_support wns_warnings)
+gtest_discover_tests(test_gnss_fuse TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)

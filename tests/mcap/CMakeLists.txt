@@ -11,31 +11,27 @@ target_link_libraries(mcap_seed_files PRIVATE wns_mcap wns_warnings)
 
 set(wns_root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 
-if(TARGET wns_record_files)
-  # Sample files for the independent reader, which node reads (installed into the build tree by the test).
-  add_executable(sample_navpose_files sample_navpose_files.cpp)
-  target_link_libraries(sample_navpose_files PRIVATE wns_record_files wns_idl wns_warnings)
-  # The recorder's file side on a full disk.
-  add_executable(test_record_files test_record_files.cpp)
-  target_link_libraries(test_record_files PRIVATE wns_record_files wns_mcap wns_test_support wns_warnings)
-  gtest_discover_tests(test_record_files)
-  find_program(NODE node)
-  find_program(NPM npm)
-  if(NODE AND NPM)
-    add_test(NAME mcap.independent_reader
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node/run_check.sh ${CMAKE_BINARY_DIR}/mcap-node ${CMAKE_BINARY_DIR}/bin)
-    set_tests_properties(mcap.independent_reader PROPERTIES TIMEOUT 300 LABELS "network")
-  else()
-    message(STATUS "tests/mcap: node or npm missing, no independent reader check")
-  endif()
-
-  # Multi-process tests: record, replay, record again; offline against live (run_in_netns.sh: loopback only).
-  if(TARGET wns-fusion AND NOT "system" IN_LIST WNS_EXCLUDE)
-  foreach(name record_replay record_replay_recover)
-    add_test(NAME system.${name}
-      COMMAND ${wns_root}/tests/system/run_in_netns.sh ${wns_root}/tests/system/${name}.sh
-              ${CMAKE_BINARY_DIR}/bin)
-    set_tests_properties(system.${name} PROPERTIES TIMEOUT 240)
-  endforeach()
-  endif()
+# Sample files for the independent reader, which node reads (installed into the build tree by the test).
+add_executable(sample_navpose_files sample_navpose_files.cpp)
+target_link_libraries(sample_navpose_files PRIVATE wns_record_files wns_idl wns_warnings)
+# The recorder's file side on a full disk.
+add_executable(test_record_files test_record_files.cpp)
+target_link_libraries(test_record_files PRIVATE wns_record_files wns_mcap wns_test_support wns_warnings)
+gtest_discover_tests(test_record_files)
+find_program(NODE node)
+find_program(NPM npm)
+if(NODE AND NPM)
+  add_test(NAME mcap.independent_reader
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node/run_check.sh ${CMAKE_BINARY_DIR}/mcap-node ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(mcap.independent_reader PROPERTIES TIMEOUT 300 LABELS "network")
+else()
+  message(STATUS "tests/mcap: node or npm missing, no independent reader check")
 endif()
+
+# Multi-process tests: record, replay, record again; offline against live (run_in_netns.sh: loopback only).
+foreach(name record_replay record_replay_recover)
+  add_test(NAME system.${name}
+    COMMAND ${wns_root}/tests/system/run_in_netns.sh ${wns_root}/tests/system/${name}.sh
+            ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(system.${name} PROPERTIES TIMEOUT 240)
+endforeach()

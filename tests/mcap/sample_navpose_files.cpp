@@ -38,7 +38,7 @@ void write_set(const std::string& output, wns::mcap::Compression c, std::uint64_
   o.writer.chunk_size_bytes = 2000;
   o.writer.profile = "wns-gps";
   o.split_size_bytes = split_size_bytes;
-  const auto* pose = wns::raw::find_topic("wns_nav_pose");
+  const auto* pose = wns::dds::find_topic("wns_nav_pose");
   wns::record::RecordingFiles files(o, {pose});
   for (int i = 0; i < n; ++i) {
     const std::uint64_t t_ns = 1'700'000'000'000'000'000ULL + static_cast<std::uint64_t>(i) * 500'000'000ULL;

@@ -24,7 +24,7 @@ RecordOptions options(const std::string& output) {
   return o;
 }
 
-std::vector<const raw::TopicInfo*> two_topics() { return {&raw::known_topics().at(0), &raw::known_topics().at(1)}; }
+std::vector<const dds::TopicInfo*> two_topics() { return {&dds::known_topics().at(0), &dds::known_topics().at(1)}; }
 
 const std::vector<std::uint8_t> kSample(300, 7);
 

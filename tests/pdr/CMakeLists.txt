@@ -17,21 +17,15 @@ target_compile_definitions(test_pdr_real_data PRIVATE WNS_PDR_PLOT_DIR="${CMAKE_
                                                    WNS_PDR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command: one JSON line on a real log, and a clear error on a bad line.
-if(TARGET wns-pdr)
-  add_test(NAME wns_pdr_command_prints_one_json_line
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:wns-pdr> -DFORMAT=navigine
-                   -DINPUT=${CMAKE_SOURCE_DIR}/tests/data/steps-navigine/NexusShort3.log
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_json_line.cmake)
-  add_test(NAME wns_pdr_command_names_the_bad_line
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:wns-pdr> -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_lines.csv
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_lines.cmake)
-endif()
+add_test(NAME wns_pdr_command_prints_one_json_line
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:wns-pdr> -DFORMAT=navigine
+                 -DINPUT=${CMAKE_SOURCE_DIR}/tests/data/steps-navigine/NexusShort3.log
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_json_line.cmake)
+add_test(NAME wns_pdr_command_names_the_bad_line
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:wns-pdr> -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_lines.csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_lines.cmake)
 
-# The top level looks for Google Benchmark after adding the tests.
-if(NOT TARGET benchmark::benchmark AND (WNS_BUILD_BENCHMARKS OR NOT DEFINED WNS_BUILD_BENCHMARKS))
-  find_package(benchmark QUIET)
-endif()
-if(TARGET benchmark::benchmark)
+if(WNS_BUILD_BENCHMARKS)
   add_executable(bench_pdr bench_pdr.cpp)
   target_link_libraries(bench_pdr PRIVATE wns_pdr benchmark::benchmark wns_warnings)
 endif()

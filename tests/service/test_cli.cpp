@@ -99,6 +99,26 @@ TEST(Cli, WithoutAPositionalKeyAWordIsAnError) {
   EXPECT_EQ(wns::service::parse_command_line(2, argv.data(), s, c), wns::service::kExitUsage);
 }
 
+TEST(Cli, AToolOfOneFileTakesOneWordForItsKeyAndRejectsASecond) {
+  CliSpec s = spec();
+  s.positional_most = 1;
+  const auto run = [&s](std::vector<std::string> args, Config& c) {
+    args.insert(args.begin(), "test-cli");
+    std::vector<char*> argv;
+    for (std::string& x : args) argv.push_back(x.data());
+    return wns::service::parse_command_line(static_cast<int>(argv.size()), argv.data(), s, c);
+  };
+  Config one = keys();
+  ASSERT_EQ(run({"--keep", "walk.mcap"}, one), -1);
+  EXPECT_EQ(one.get_string("train.files"), "walk.mcap");
+  Config two = keys();
+  EXPECT_EQ(run({"a.mcap", "b.mcap"}, two), wns::service::kExitUsage);
+  // A switch takes no value: a word after it is the positional one.
+  Config after_switch = keys();
+  ASSERT_EQ(run({"--keep", "true"}, after_switch), -1);
+  EXPECT_EQ(after_switch.get_string("train.files"), "true");
+}
+
 TEST(Cli, TheToolsCheckOfItsKeysTogetherGivesAUsageError) {
   const auto needs_out = [](const Config& c) {
     return c.get_string("out.path").empty() ? std::string("--out is required") : std::string();

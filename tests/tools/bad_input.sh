@@ -56,7 +56,7 @@ case "$TOOL" in
   wns-export)
     expect_input_error "$WORK/garbage.txt" "$BIN/wns-export" --input "$WORK/garbage.txt" --format gpx --out "$WORK/x.gpx" ;;
   wns-replay)
-    expect_input_error "$WORK/garbage.txt" "$BIN/wns-replay" --input "$WORK/garbage.txt" --offline true \
+    expect_input_error "$WORK/garbage.txt" "$BIN/wns-replay" --input "$WORK/garbage.txt" --offline \
       --out "$WORK/x.jsonl" ;;
   wns-info)
     expect_input_error "$WORK/garbage.txt" "$BIN/wns-info" "$WORK/garbage.txt"

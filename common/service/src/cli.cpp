@@ -72,7 +72,11 @@ std::string usage_of(const CliSpec& spec, const Config& config) {
   for (const auto& [flag, key] : spec.switch_flags) flags += "  " + flag + "   sets " + key + " true\n";
   for (const auto& [flag, key] : spec.repeated_flags)
     flags += "  " + flag + " VALUE   (repeatable) adds to " + key + "\n";
-  if (!spec.positional_key.empty()) flags += "  ARG ...   (words without a flag) add to " + spec.positional_key + "\n";
+  if (spec.positional_most == 1) {
+    flags += "  ARG   (a word without a flag) sets " + spec.positional_key + "\n";
+  } else if (!spec.positional_key.empty()) {
+    flags += "  ARG ...   (words without a flag) add to " + spec.positional_key + "\n";
+  }
   return "usage: " + spec.name + " [--config FILE] [--set KEY=VALUE]... [--log-level LEVEL] [flags]\n\n" +
          spec.summary + "\n\nflags:\n" + flags +
          "  --config FILE   JSON configuration (nested objects give dotted keys)\n"
@@ -94,7 +98,7 @@ void append(Config& config, const std::string& key, const std::string& value, ch
 
 /// The flag at argv[i] with its values; i moves past them. Returns -1 to go
 /// on or an exit status (a bad flag or a missing value, with its message printed).
-int take_flag(int argc, char** argv, int& i, const CliSpec& spec, Config& config) {
+int take_flag(int argc, char** argv, int& i, const CliSpec& spec, Config& config, std::size_t& words) {
   const std::string flag = argv[i];
   const auto missing = [&](std::size_t n) {
     std::cerr << spec.name << ": " << flag << " needs " << n << " value(s) (see --help)\n";
@@ -120,7 +124,16 @@ int take_flag(int argc, char** argv, int& i, const CliSpec& spec, Config& config
       std::cerr << spec.name << ": unexpected argument " << flag << " (see --help)\n";
       return kExitUsage;
     }
-    append(config, spec.positional_key, flag, spec.list_separator, "argument");
+    if (spec.positional_most != 0 && ++words > spec.positional_most) {
+      std::cerr << spec.name << ": unexpected argument " << flag << ", " << spec.positional_most
+                << " at the most (see --help)\n";
+      return kExitUsage;
+    }
+    if (spec.positional_most == 1) {
+      config.set(spec.positional_key + "=" + flag, "argument");
+    } else {
+      append(config, spec.positional_key, flag, spec.list_separator, "argument");
+    }
     return -1;
   }
   if (i + 1 >= argc) return missing(1);
@@ -152,6 +165,7 @@ int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& confi
         config.load_file(argv[i + 1]);
       }
     }
+    std::size_t words = 0;  // bare words so far
     for (int i = 1; i < argc; ++i) {
       const std::string flag = argv[i];
       if (flag == "--help" || flag == "-h") {
@@ -162,7 +176,7 @@ int parse_command_line(int argc, char** argv, const CliSpec& spec, Config& confi
         std::cout << spec.name << " " << WNS_VERSION << "\n";
         return kExitOk;
       }
-      if (const int status = take_flag(argc, argv, i, spec, config); status >= 0) return status;
+      if (const int status = take_flag(argc, argv, i, spec, config, words); status >= 0) return status;
     }
   } catch (const ConfigError& e) {
     std::cerr << spec.name << ": " << e.what() << "\n";

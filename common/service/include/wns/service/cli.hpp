@@ -7,6 +7,7 @@
 
 #include "wns/service/config.hpp"
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <string>
@@ -41,6 +42,9 @@ struct CliSpec {
   /// Words that are not flags go to this string key (the values joined by
   /// list_separator when there are several); empty: a word is an error.
   std::string positional_key;
+  /// At most this many such words (0: any number). With 1 the word sets the
+  /// key as its flag would (wns-info FILE is wns-info --input FILE).
+  std::size_t positional_most = 0;
 };
 
 /// Declares log.level and the dds.* keys.

@@ -25,7 +25,7 @@ using namespace wns::gnss;
 // Either solver, fed one epoch at a time.
 class Solver {
  public:
-  Solver(const cli::Options& opt, const NavFile& nav) : opt_(opt), nav_(nav) {}
+  Solver(const wns::gnss_cli::Options& opt, const NavFile& nav) : opt_(opt), nav_(nav) {}
 
   /// An empty string when the options are usable, else the reason.
   std::string check() const {
@@ -103,7 +103,7 @@ class Solver {
     return run;
   }
 
-  const cli::Options& opt_;
+  const wns::gnss_cli::Options& opt_;
   const NavFile& nav_;
   std::optional<SppRunner> spp_;
   std::optional<GnssFilterRunner> filter_;
@@ -113,7 +113,7 @@ class Solver {
 void print_against_reference(const std::string& path, const std::vector<GpsTime>& times,
                              const std::vector<wns::nav::Geodetic>& track) {
   const PosFile ref = read_pos(path);
-  cli::report_errors(ref.errors);
+  wns::gnss_cli::report_errors(ref.errors);
   const TrackErrorStats st = horizontal_errors(times, track, epochs_with_quality(ref, 1));
   std::printf("against the Q = 1 epochs of %s: horizontal RMS %.3f m, median %.3f m, max %.3f m over %d epochs\n",
               path.c_str(), st.horizontal_rms_m, st.horizontal_median_m, st.horizontal_max_m, st.epochs);
@@ -129,7 +129,8 @@ void print_against_truth(const std::vector<Eigen::Vector3d>& positions, const Ei
 }
 
 // The truth itself checked by the file's ionosphere-free code ranges (reference_offset.hpp).
-void print_reference_check(const cli::Options& opt, const ObsFile& held, const NavFile& nav, const ReferenceAt& at) {
+void print_reference_check(const wns::gnss_cli::Options& opt, const ObsFile& held, const NavFile& nav,
+                           const ReferenceAt& at) {
   // A RINEX file is solved as it is read; the check reads it again, whole.
   const ObsFile whole = held.epochs.empty() && !opt.obs_path.empty() ? read_rinex_obs(opt.obs_path) : ObsFile();
   const ObsFile& obs = held.epochs.empty() ? whole : held;
@@ -145,7 +146,7 @@ void print_reference_check(const cli::Options& opt, const ObsFile& held, const N
 }
 
 /// The --truth point (given, or the header's), nullopt without one; exit_status set when the header has none.
-std::optional<Eigen::Vector3d> truth_point(const cli::Options& opt, const ObsFile& obs, int& exit_status) {
+std::optional<Eigen::Vector3d> truth_point(const wns::gnss_cli::Options& opt, const ObsFile& obs, int& exit_status) {
   if (opt.truth_from_header) {
     if (obs.header.has_approx_position) return obs.header.approx_position_ecef_m;
     std::cerr << "wns-gnss: --truth header: the header of " << opt.obs_path << " has no APPROX POSITION XYZ\n";
@@ -161,7 +162,7 @@ std::optional<Eigen::Vector3d> truth_point(const cli::Options& opt, const ObsFil
 
 int main(int argc, char** argv) {
   int cli_status = 0;
-  const auto opt = cli::parse_options(argc, argv, cli_status);
+  const auto opt = wns::gnss_cli::parse_options(argc, argv, cli_status);
   if (!opt) return cli_status;
   ObsFile obs;
   NavFile nav;
@@ -172,17 +173,17 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> inputs;
   if (!opt->ubx_path.empty() || !opt->android_path.empty()) {
-    const bool ok = !opt->ubx_path.empty() ? cli::load_ubx(opt->ubx_path, obs, nav)
-                                           : cli::load_android(opt->android_path, opt->nav_path, obs, nav);
+    const bool ok = !opt->ubx_path.empty() ? wns::gnss_cli::load_ubx(opt->ubx_path, obs, nav)
+                                           : wns::gnss_cli::load_android(opt->android_path, opt->nav_path, obs, nav);
     if (!ok) return wns::service::kExitInput;
     for (const ObsEpoch& epoch : obs.epochs) solver.add(obs.header, epoch);
     inputs = !opt->ubx_path.empty() ? std::vector<std::string>{opt->ubx_path}
                                     : std::vector<std::string>{opt->android_path, opt->nav_path};
   } else {
-    if (!cli::load_rinex_nav(opt->nav_path, nav)) return wns::service::kExitInput;
+    if (!wns::gnss_cli::load_rinex_nav(opt->nav_path, nav)) return wns::service::kExitInput;
     // Epochs are solved as they are read: the file is never held whole.
     obs = stream_rinex_obs(opt->obs_path, [&](const ObsHeader& h, ObsEpoch&& epoch) { solver.add(h, epoch); });
-    cli::report_errors(obs.errors);
+    wns::gnss_cli::report_errors(obs.errors);
     if (!solver.any_epoch()) {
       std::cerr << "wns-gnss: no observation epochs in " << opt->obs_path << "\n";
       return wns::service::kExitInput;

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace wns::raw {
+namespace wns::dds {
 
 /// One serialized sample: the 4-byte encapsulation header and the CDR body.
 struct RawSample {
@@ -80,4 +80,4 @@ class RawParticipant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
 };
 
-}  // namespace wns::raw
+}  // namespace wns::dds

@@ -1,4 +1,4 @@
-#include "raw_topics.hpp"
+#include "wns/dds/raw_topics.hpp"
 
 #include "wnsPubSubTypes.h"
 #include "wnsTypeObject.h"
@@ -9,7 +9,7 @@
 
 #include <cstring>
 
-namespace wns::raw {
+namespace wns::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
@@ -177,4 +177,4 @@ fdds::DataWriter* RawParticipant::writer(const TopicInfo& t, const std::string& 
   return w;
 }
 
-}  // namespace wns::raw
+}  // namespace wns::dds

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <iostream>
 
-namespace wns::gnss::cli {
+namespace wns::gnss_cli {
+
+using namespace wns::gnss;
 
 namespace {
 constexpr std::size_t kMaxErrorsShown = 20;
@@ -90,4 +92,4 @@ bool load_android(const std::string& log_path, const std::string& nav_path, ObsF
   return load_rinex_nav(nav_path, nav);
 }
 
-}  // namespace wns::gnss::cli
+}  // namespace wns::gnss_cli

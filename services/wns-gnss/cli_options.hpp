@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-namespace wns::gnss::cli {
+namespace wns::gnss_cli {
 
 struct Options {
   std::string obs_path;
@@ -31,4 +31,4 @@ struct Options {
 /// configuration, the reason printed naming the flag or key).
 std::optional<Options> parse_options(int argc, char** argv, int& exit_status);
 
-}  // namespace wns::gnss::cli
+}  // namespace wns::gnss_cli

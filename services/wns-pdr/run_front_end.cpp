@@ -1,12 +1,14 @@
 #include "run_front_end.hpp"
 
-namespace wns::pdr::service {
+namespace wns::pdr_cli {
 
-RunResult run_front_end(const std::string& path, const io::ImuLog& log, const FrontEndOptions& options,
+using namespace wns::pdr;
+
+RunResult run_front_end(const std::string& path, const pdr::io::ImuLog& log, const FrontEndOptions& options,
                         const StepLengthModel& model, std::ostream& errors, std::size_t max_messages) {
   RunResult r;
   std::size_t messages = 0;
-  for (const io::LineIssue& issue : log.issues) {
+  for (const pdr::io::LineIssue& issue : log.issues) {
     if (messages++ < max_messages) errors << path << ":" << issue.line << ": " << issue.message << ", line skipped\n";
   }
   r.lines_rejected = log.issues.size();
@@ -35,4 +37,4 @@ RunResult run_front_end(const std::string& path, const io::ImuLog& log, const Fr
   return r;
 }
 
-}  // namespace wns::pdr::service
+}  // namespace wns::pdr_cli

@@ -100,7 +100,7 @@ int load_walk(const WalkSpec& s, const wns::pdr::StepLengthModel& fallback,
     std::cerr << "wns-pdr-train: " << error << "\n";
     return wns::service::kExitInput;
   }
-  const service::RunResult r = service::run_front_end(s.path, log, FrontEndOptions{}, fallback, std::cerr);
+  const wns::pdr_cli::RunResult r = wns::pdr_cli::run_front_end(s.path, log, FrontEndOptions{}, fallback, std::cerr);
   TrainingWalk w;
   w.name = s.path.substr(s.path.find_last_of('/') + 1);
   for (const StepRecord& st : r.steps) w.inputs.push_back(network_inputs(st.features));

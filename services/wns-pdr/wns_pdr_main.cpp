@@ -41,18 +41,18 @@ void declare_keys(wns::service::Config& config) {
                     "Weinberg fallback)");
 }
 
-double distance_m(const wns::pdr::service::RunResult& r) {
+double distance_m(const wns::pdr_cli::RunResult& r) {
   double d = 0.0;
   for (const wns::pdr::StepRecord& s : r.steps) d += s.event.length_m;
   return d;
 }
 
-double mean_step_m(const wns::pdr::service::RunResult& r) {
+double mean_step_m(const wns::pdr_cli::RunResult& r) {
   return r.steps.empty() ? 0.0 : distance_m(r) / static_cast<double>(r.steps.size());
 }
 
 /// --track: one CSV line per step; false when the file cannot be written.
-bool write_track(const std::string& path, const wns::pdr::service::RunResult& r) {
+bool write_track(const std::string& path, const wns::pdr_cli::RunResult& r) {
   std::ofstream out(path);
   if (!out) return false;
   out << "t_s,frequency_hz,length_m,heading_rad,heading_increment_rad,quality\n";
@@ -66,7 +66,7 @@ bool write_track(const std::string& path, const wns::pdr::service::RunResult& r)
 }
 
 /// --json: exactly one line.
-void print_json(const wns::pdr::service::RunResult& r) {
+void print_json(const wns::pdr_cli::RunResult& r) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "{\"format\": \"wns-pdr/1\", \"steps\": %zu, \"distance_m\": %.3f, \"mean_step_length_m\": %.4f, "
@@ -76,7 +76,7 @@ void print_json(const wns::pdr::service::RunResult& r) {
 }
 
 /// The text summary, with the log's own true figures where it has them.
-void print_summary(const std::string& input, const wns::pdr::io::ImuLog& log, const wns::pdr::service::RunResult& r) {
+void print_summary(const std::string& input, const wns::pdr::io::ImuLog& log, const wns::pdr_cli::RunResult& r) {
   const std::size_t n = r.steps.size();
   char buf[256];
   std::cout << "input            " << input << "\n";
@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
     std::cerr << "wns-pdr: " << input << ": no valid IMU sample (" << log.issues.size() << " lines rejected)\n";
     return wns::service::kExitInput;
   }
-  const service::RunResult r = service::run_front_end(input, log, FrontEndOptions{}, *model, std::cerr);
+  const wns::pdr_cli::RunResult r = wns::pdr_cli::run_front_end(input, log, FrontEndOptions{}, *model, std::cerr);
   if (!track.empty() && !write_track(track, r)) {
     std::cerr << "wns-pdr: cannot write " << track << "\n";
     return 1;

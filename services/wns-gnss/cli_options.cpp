@@ -6,7 +6,9 @@
 
 #include <cstdlib>
 
-namespace wns::gnss::cli {
+namespace wns::gnss_cli {
+
+using namespace wns::gnss;
 
 namespace {
 
@@ -121,4 +123,4 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_status) {
   return options_from(config);
 }
 
-}  // namespace wns::gnss::cli
+}  // namespace wns::gnss_cli

@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-namespace wns::pdr::service {
+namespace wns::pdr_cli {
 
 struct RunResult {
-  std::vector<StepRecord> steps;
+  std::vector<pdr::StepRecord> steps;
   std::size_t lines_rejected = 0;   ///< lines that did not parse
   std::size_t samples_dropped = 0;  ///< samples the validator rejected
   std::size_t gaps = 0;
   double duration_s = 0.0;  ///< first to last accepted sample
 };
 
-RunResult run_front_end(const std::string& path, const io::ImuLog& log, const FrontEndOptions& options,
-                        const StepLengthModel& model, std::ostream& errors, std::size_t max_messages = 20);
+RunResult run_front_end(const std::string& path, const pdr::io::ImuLog& log, const pdr::FrontEndOptions& options,
+                        const pdr::StepLengthModel& model, std::ostream& errors, std::size_t max_messages = 20);
 
-}  // namespace wns::pdr::service
+}  // namespace wns::pdr_cli
