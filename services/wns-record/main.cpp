@@ -1,8 +1,10 @@
 // wns-record: subscribes to the project's topics (all five by default,
 // chosen by allow and deny lists of names or patterns) with the QoS of their
 // real readers and writes what arrives, byte for byte, to MCAP files.
+#include "reader_drain.hpp"
 #include "recorder.hpp"
 #include "session.hpp"
+#include "take_queue.hpp"
 
 #include "wns/dds/raw_topics.hpp"
 #include "wns/service/cli.hpp"
@@ -28,12 +30,6 @@ using wns::service::log_warn;
 
 namespace {
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
-}
-
 void add_keys(wns::service::Config& c) {
   c.add_string("record.output", "recording.mcap",
                "the MCAP file to write (NAME_000.mcap, ... when rotating); {time} becomes the UTC start time "
@@ -55,6 +51,15 @@ void add_keys(wns::service::Config& c) {
   c.add_double("record.duration_s", 0.0, 0.0, 1e7, "s", "stop after this long (0: run until a signal)");
   c.add_double("record.exit_after_idle_s", 0.0, 0.0, 86400.0, "s",
                "stop after this long without a sample once one came (0: never)");
+  c.add_int("record.queue_samples", 200000, 100, 100000000, "",
+            "samples taken from DDS and not yet written, at the most; past it a best-effort sample is "
+            "dropped and counted, a reliable one left in its reader (which holds its writer back)");
+  c.add_double("record.pass_period_s", 0.02, 0.001, 1.0, "s", "the queue is written out this often");
+  c.add_int("record.best_effort_depth", 512, 1, 1000000, "",
+            "history per wearer of a best-effort topic's reader (KEEP_LAST)");
+  c.add_int("record.reliable_samples", 4096, 1, 1000000, "",
+            "history per wearer of a reliable topic's reader (KEEP_ALL): what it holds untaken before the "
+            "writer must wait");
 }
 
 // The output path with each "{time}" replaced by the UTC time given.
@@ -111,28 +116,49 @@ wns::record::SessionOptions session_options(const wns::service::Config& config) 
   return so;
 }
 
-/// The participant and a reader per topic; false, logged, when DDS refuses them.
+/// The participant and a reader per topic, each emptied into the queue by its drain; false, logged, when
+/// DDS refuses them.
 bool open_readers(const wns::service::Config& config, const std::vector<const wns::dds::TopicInfo*>& topics,
-                  std::unique_ptr<wns::dds::RawParticipant>& participant, std::vector<fdds::DataReader*>& readers) {
+                  wns::record::TakeQueue& queue, std::unique_ptr<wns::dds::RawParticipant>& participant,
+                  std::vector<std::unique_ptr<wns::record::ReaderDrain>>& drains,
+                  std::vector<fdds::DataReader*>& readers) {
+  const int depth = static_cast<int>(config.get_int("record.best_effort_depth"));
+  const int reliable_samples = static_cast<int>(config.get_int("record.reliable_samples"));
   try {
     participant = std::make_unique<wns::dds::RawParticipant>(wns::dds::dds_options(config));
-    for (const auto* t : topics) readers.push_back(participant->reader(*t));
+    for (std::size_t i = 0; i < topics.size(); ++i) {
+      const fdds::DataReaderQos qos =
+          wns::record::recorder_reader_qos(participant->reader_qos(*topics[i]), depth, reliable_samples);
+      drains.push_back(std::make_unique<wns::record::ReaderDrain>(
+          i, topics[i]->topic, qos.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS, queue));
+      readers.push_back(participant->reader(*topics[i], qos, drains.back().get()));
+    }
   } catch (const wns::dds::DdsError& e) {
-    wns::service::log_error(e.what());
+    log_error(e.what());
     return false;
   }
   return true;
 }
 
-/// The reader's data-available condition on the wait set.
-void attach(fdds::WaitSet& waitset, fdds::DataReader& reader) {
-  reader.get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
-  waitset.attach_condition(reader.get_statuscondition());
+/// The queue for the status line: its depth and, once it has overflowed, what it dropped per topic.
+std::string queue_text(const wns::record::TakeQueue::Counters& q,
+                       const std::vector<const wns::dds::TopicInfo*>& topics) {
+  std::string text = "queue " + std::to_string(q.depth) + " of " + std::to_string(q.capacity) + " (peak " +
+                     std::to_string(q.peak_depth) + ")";
+  if (q.dropped_total == 0) return text;
+  text += ", " + std::to_string(q.dropped_total) + " dropped on a full queue (";
+  bool first = true;
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    if (q.dropped[i] == 0) continue;
+    text += (first ? "" : ", ") + topics[i]->topic + " " + std::to_string(q.dropped[i]);
+    first = false;
+  }
+  return text + ")";
 }
 
 /// What the recording holds and lost, per topic and in all.
 void log_summary(const wns::record::RecordingFiles& files, const std::vector<const wns::dds::TopicInfo*>& topics,
-                 std::uint64_t rejected) {
+                 std::uint64_t rejected, const wns::record::TakeQueue::Counters& queue) {
   std::string counts;
   std::string dropped;
   for (std::size_t i = 0; i < topics.size(); ++i) {
@@ -142,28 +168,65 @@ void log_summary(const wns::record::RecordingFiles& files, const std::vector<con
   log_info("recorded " + std::to_string(files.messages()) + " samples (" + counts + "), " +
            std::to_string(files.bytes()) + " bytes in " + std::to_string(files.files().size()) + " file(s), " +
            std::to_string(rejected) + " rejected, " + std::to_string(files.dropped()) + " dropped on write errors (" +
-           dropped + ")");
+           dropped + "); " + queue_text(queue, topics));
 }
 
-/// Every sample the reader holds into batch, with its reception and source times; a sample too short for an
-/// encapsulation header is counted in rejected and said.
-void take_samples(fdds::DataReader& reader, std::size_t topic_index, const std::string& topic,
-                  std::vector<wns::record::Taken>& batch, std::uint64_t& rejected) {
-  wns::dds::RawSample sample;
-  fdds::SampleInfo info;
-  while (reader.take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    if (sample.bytes.size() < 4) {
-      ++rejected;
-      log_warn("a " + topic + " sample of " + std::to_string(sample.bytes.size()) +
-               " bytes has no encapsulation header: not recorded");
-      continue;
+/// The writing thread's loop: every pass period the queue (and what a full queue left in the reliable readers)
+/// is sorted, written and compressed, until a signal, the duration or the idle time. Returns the exit status.
+int record_until_stopped(const wns::service::Config& config, const std::vector<const wns::dds::TopicInfo*>& topics,
+                         wns::record::RecordingFiles& files, wns::record::TakeQueue& queue,
+                         const std::vector<std::unique_ptr<wns::record::ReaderDrain>>& drains,
+                         const std::vector<fdds::DataReader*>& readers, fdds::GuardCondition& stop) {
+  fdds::WaitSet waitset;
+  waitset.attach_condition(stop);
+  std::string names;
+  for (const auto* t : topics) names += (names.empty() ? "" : ", ") + t->topic;
+  log_info("recording " + names + " to " + files.current_file());
+  // Ready: the readers exist and the output file is open. The watchdog is
+  // pinged from the loop below, which comes round every pass period.
+  const wns::service::Notifier& notifier = wns::service::systemd_notifier();
+  wns::service::WatchdogPing watchdog(notifier);
+  notifier.ready("recording " + names + " to " + files.current_file());
+  const double wait_s =
+      std::min(config.get_double("record.pass_period_s"), std::chrono::duration<double>(watchdog.period()).count());
+  wns::record::RecordingSession session(files, session_options(config), std::chrono::steady_clock::now());
+  std::uint64_t dropped_said = 0;
+  const auto report = [&]() {
+    for (const wns::record::SessionLog& l : session.take_log())
+      (l.level == wns::record::SessionLog::Level::kError ? log_error : log_info)(l.text);
+    if (session.new_status().empty()) return;
+    const wns::record::TakeQueue::Counters q = queue.counters();
+    notifier.status(session.new_status() + "; " + queue_text(q, topics));
+    if (q.dropped_total > dropped_said) log_warn("the recorder falls behind: " + queue_text(q, topics));
+    dropped_said = q.dropped_total;
+  };
+  std::vector<wns::record::Taken> batch;
+  try {
+    for (bool last = false; !last;) {
+      fdds::ConditionSeq active;
+      waitset.wait(active, eprosima::fastrtps::Duration_t(wait_s));
+      watchdog.kick();
+      last = stop.get_trigger_value();
+      batch.clear();
+      queue.take_all(batch);
+      for (std::size_t i = 0; i < readers.size(); ++i) drains[i]->drain(*readers[i]);  // what a full queue left
+      queue.take_all(batch);
+      const auto now = std::chrono::steady_clock::now();
+      session.pass(batch, now);
+      report();
+      const std::string reason = session.stop_reason(now);
+      if (reason.empty()) continue;
+      if (reason != "duration") log_info(reason + ": closing the recording");
+      break;
     }
-    const std::int64_t received = info.reception_timestamp.to_ns();
-    batch.push_back({topic_index, received > 0 ? static_cast<std::uint64_t>(received) : now_ns(),
-                     static_cast<std::uint64_t>(std::max<std::int64_t>(info.source_timestamp.to_ns(), 0)),
-                     sample.bytes});
+    notifier.stopping();
+    session.close();
+    report();
+  } catch (const wns::mcap::McapError& e) {
+    log_error(std::string("recording failed: ") + e.what());
+    return wns::service::kExitRuntimeError;
   }
+  return wns::service::kExitOk;
 }
 
 }  // namespace
@@ -186,61 +249,25 @@ int main(int argc, char** argv) {
     log_info("signal " + std::to_string(sig) + ": closing the recording");
     stop.set_trigger_value(true);
   });
-  std::unique_ptr<wns::dds::RawParticipant> participant;
-  std::vector<fdds::DataReader*> readers;
-  if (!open_readers(config, topics, participant, readers)) return wns::service::kExitDds;
+  // Declared before the participant, so that they outlive its readers.
+  wns::record::TakeQueue queue(static_cast<std::size_t>(config.get_int("record.queue_samples")), topics.size());
+  std::vector<std::unique_ptr<wns::record::ReaderDrain>> drains;
   std::unique_ptr<wns::record::RecordingFiles> files;
   try {
     files = std::make_unique<wns::record::RecordingFiles>(options, topics);
   } catch (const wns::mcap::McapError& e) {
-    wns::service::log_error(e.what());
+    log_error(e.what());
     return wns::service::kExitInput;
   }
-  fdds::WaitSet waitset;
-  waitset.attach_condition(stop);
-  for (fdds::DataReader* r : readers) attach(waitset, *r);
-  std::string names;
-  for (const auto* t : topics) names += (names.empty() ? "" : ", ") + t->topic;
-  log_info("recording " + names + " to " + options.output);
-  // Ready: the readers exist and the output file is open. The watchdog is
-  // pinged from the recording loop below, which comes round every 0.1 s.
-  const wns::service::Notifier& notifier = wns::service::systemd_notifier();
-  wns::service::WatchdogPing watchdog(notifier);
-  notifier.ready("recording " + names + " to " + options.output);
-  const double wait_s = std::min(0.1, std::chrono::duration<double>(watchdog.period()).count());
+  std::unique_ptr<wns::dds::RawParticipant> participant;
+  std::vector<fdds::DataReader*> readers;
+  if (!open_readers(config, topics, queue, participant, drains, readers)) return wns::service::kExitDds;
 
-  wns::record::RecordingSession session(*files, session_options(config), std::chrono::steady_clock::now());
-  const auto report = [&]() {
-    for (const wns::record::SessionLog& l : session.take_log())
-      (l.level == wns::record::SessionLog::Level::kError ? log_error : log_info)(l.text);
-    if (!session.new_status().empty()) notifier.status(session.new_status());
-  };
+  int status = record_until_stopped(config, topics, *files, queue, drains, readers, stop);
+  participant.reset();  // no reader thread touches the queue any more
   std::uint64_t rejected = 0;
-  std::vector<wns::record::Taken> batch;
-  int status = wns::service::kExitOk;
-  try {
-    while (!stop.get_trigger_value()) {
-      fdds::ConditionSeq active;
-      waitset.wait(active, eprosima::fastrtps::Duration_t(wait_s));
-      watchdog.kick();
-      batch.clear();
-      for (std::size_t i = 0; i < readers.size(); ++i) take_samples(*readers[i], i, topics[i]->topic, batch, rejected);
-      const auto now = std::chrono::steady_clock::now();
-      session.pass(batch, now);
-      report();
-      const std::string reason = session.stop_reason(now);
-      if (reason.empty()) continue;
-      if (reason != "duration") log_info(reason + ": closing the recording");
-      break;
-    }
-    notifier.stopping();
-    session.close();
-    report();
-  } catch (const wns::mcap::McapError& e) {
-    wns::service::log_error(std::string("recording failed: ") + e.what());
-    status = wns::service::kExitRuntimeError;
-  }
-  log_summary(*files, topics, rejected);
+  for (const auto& d : drains) rejected += d->rejected();
+  log_summary(*files, topics, rejected, queue.counters());
   // Samples lost to write errors make the run a failed one, for scripts and for systemd.
   if (files->dropped() > 0 && status == wns::service::kExitOk) status = wns::service::kExitRuntimeError;
   for (const std::string& f : files->files()) std::cout << f << "\n";

@@ -15,7 +15,7 @@ set(wns_root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_executable(sample_navpose_files sample_navpose_files.cpp)
 target_link_libraries(sample_navpose_files PRIVATE wns_record_files wns_idl wns_warnings)
 # The recorder's file side on a full disk.
-add_executable(test_record_files test_record_files.cpp)
+add_executable(test_record_files test_record_files.cpp test_take_queue.cpp)
 target_link_libraries(test_record_files PRIVATE wns_record_files wns_mcap wns_test_support wns_warnings)
 gtest_discover_tests(test_record_files)
 find_program(NODE node)

@@ -169,6 +169,22 @@ fdds::DataReader* RawParticipant::reader(const TopicInfo& t, fdds::DataReaderLis
   return r;
 }
 
+fdds::DataReaderQos RawParticipant::reader_qos(const TopicInfo& t) const {
+  fdds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(t.reader_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw wns::dds::DdsError("no DDS QoS profile " + t.reader_profile + " for the readers of " + t.topic);
+  }
+  return qos;
+}
+
+fdds::DataReader* RawParticipant::reader(const TopicInfo& t, const fdds::DataReaderQos& qos,
+                                         fdds::DataReaderListener* listener) {
+  fdds::DataReader* r = subscriber_->create_datareader(
+      topic(t), qos, listener, listener ? fdds::StatusMask::data_available() : fdds::StatusMask::none());
+  if (r == nullptr) throw wns::dds::DdsError("cannot create a reader on " + t.topic + " with the QoS asked for");
+  return r;
+}
+
 fdds::DataWriter* RawParticipant::writer(const TopicInfo& t, const std::string& qos_profile) {
   const std::string profile = qos_profile.empty() ? t.writer_profile : qos_profile;
   fdds::DataWriter* w = publisher_->create_datawriter_with_profile(topic(t), profile);

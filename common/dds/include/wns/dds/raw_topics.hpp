@@ -7,6 +7,7 @@
 
 #include "wns/dds/participant.hpp"
 
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 
 #include <cstdint>
@@ -70,6 +71,11 @@ class RawParticipant {
 
   eprosima::fastdds::dds::DataReader* reader(const TopicInfo& t,
                                              eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+  /// The QoS of the topic's reader profile, for a reader that changes some of it.
+  eprosima::fastdds::dds::DataReaderQos reader_qos(const TopicInfo& t) const;
+  /// A reader with that QoS (and the listener on data_available only, when given).
+  eprosima::fastdds::dds::DataReader* reader(const TopicInfo& t, const eprosima::fastdds::dds::DataReaderQos& qos,
+                                             eprosima::fastdds::dds::DataReaderListener* listener);
   /// qos_profile empty: the topic's writer profile.
   eprosima::fastdds::dds::DataWriter* writer(const TopicInfo& t, const std::string& qos_profile = "");
 
