@@ -20,6 +20,7 @@ add_library(wns_gnss
   src/lnav.cpp
   src/inav.cpp
   src/nav_bits.cpp
+  src/broadcast_fields.cpp
   src/cnav.cpp
   src/fnav.cpp
   src/beidou_nav.cpp

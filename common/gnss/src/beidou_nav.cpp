@@ -1,5 +1,6 @@
 #include "wns/gnss/beidou_nav.hpp"
 
+#include "broadcast_fields.hpp"
 #include "wns/gnss/lnav.hpp"
 #include "wns/gnss/nav_bits.hpp"
 #include "wns/nav/constants.hpp"
@@ -76,10 +77,7 @@ bool is_bds_geo(int prn) { return (prn >= 1 && prn <= 5) || (prn >= 59 && prn <=
 std::optional<BdsSubframe> check_bds_subframe(int prn, int signal_id, const std::vector<std::uint32_t>& words,
                                               std::string& error) {
   const std::string who = sat_name(prn) + " (sigId " + std::to_string(signal_id) + ")";
-  if (words.size() != kWords) {
-    error = who + ": " + std::to_string(words.size()) + " words, a D1/D2 subframe has 10";
-    return std::nullopt;
-  }
+  if (!word_count_ok(words, kWords, who, "a D1/D2 subframe", error)) return std::nullopt;
   BdsSubframe sf;
   sf.prn = prn;
   sf.signal_id = signal_id;
@@ -216,10 +214,7 @@ Ephemeris bds_d2_ephemeris(const std::array<BdsSubframe, 10>& pg, int reference_
 std::optional<Ephemeris> bcnav1_ephemeris(int prn, const std::vector<std::uint32_t>& w, int reference_week,
                                           std::string& error) {
   const std::string who = "BeiDou B-CNAV1 C" + std::string(prn < 10 ? "0" : "") + std::to_string(prn);
-  if (w.size() != kBcnav1Subframe2Words) {
-    error = who + ": " + std::to_string(w.size()) + " words, subframe 2 has 19";
-    return std::nullopt;
-  }
+  if (!word_count_ok(w, kBcnav1Subframe2Words, who, "subframe 2", error)) return std::nullopt;
   if (!nav_crc24q_ok(w, 576)) {
     error = who + ": subframe 2 CRC-24Q fails";
     return std::nullopt;
@@ -235,30 +230,21 @@ std::optional<Ephemeris> bcnav1_ephemeris(int prn, const std::vector<std::uint32
   const double how_s = static_cast<double>(raw(13, 8)) * 3600.0;
   e.iodc = static_cast<double>(raw(21, 10));
   e.iode = static_cast<double>(raw(31, 8));
-  // Ephemeris I: toe 11 (300 s), SatType 2 (01 GEO, 10 IGSO, 11 MEO), Delta A 26 (2^-9 m), A dot 25 (2^-21 m/s),
-  // Delta n0 17 (2^-44 sc/s), Delta n0 dot 23 (2^-57 sc/s^2), M0 33, e 33 (2^-34), omega 33 (2^-32 sc).
+  // Ephemeris I: toe 11 (300 s), SatType 2 (01 GEO, 10 IGSO, 11 MEO), then GPS CNAV's orbit block
+  // (cnav_orbit_fields): Delta A 26 (2^-9 m), A dot 25 (2^-21 m/s), Delta n0 17 (2^-44 sc/s),
+  // Delta n0 dot 23 (2^-57 sc/s^2), M0 33, e 33 (2^-34), omega 33 (2^-32 sc).
   e.toe_sow_s = static_cast<double>(raw(39, 11)) * 300.0;
   const int sat_type = static_cast<int>(raw(50, 2));
   const double a_ref_m = sat_type == 3 ? 27906100.0 : 42162200.0;
-  e.sqrt_a_sqrtm = std::sqrt(a_ref_m + nav_signed(w, 52, 26, -9));
-  e.a_dot_mps = nav_signed(w, 78, 25, -21);
-  e.delta_n_radps = nav_signed(w, 103, 17, -44) * kPi;
-  e.delta_n_dot_radps2 = nav_signed(w, 120, 23, -57) * kPi;
-  e.m0_rad = nav_signed(w, 143, 33, -32) * kPi;
-  e.e = nav_unsigned(w, 176, 33, -34);
-  e.omega_rad = nav_signed(w, 209, 33, -32) * kPi;
-  // Ephemeris II: Omega0 33, i0 33 (2^-32 sc), Omega dot 19, IDOT 15 (2^-44 sc/s), Cis 16, Cic 16 (2^-30 rad),
-  // Crs 24, Crc 24 (2^-8 m), Cus 21, Cuc 21 (2^-30 rad).
+  cnav_orbit_fields(e, w, 52, a_ref_m);
+  // Ephemeris II: Omega0 33, i0 33 (2^-32 sc), Omega dot 19, IDOT 15 (2^-44 sc/s), then CNAV's
+  // harmonic corrections (cnav_harmonic_fields): Cis 16, Cic 16 (2^-30 rad), Crs 24, Crc 24 (2^-8 m),
+  // Cus 21, Cuc 21 (2^-30 rad).
   e.omega0_rad = nav_signed(w, 242, 33, -32) * kPi;
   e.i0_rad = nav_signed(w, 275, 33, -32) * kPi;
   e.omega_dot_radps = nav_signed(w, 308, 19, -44) * kPi;
   e.idot_radps = nav_signed(w, 327, 15, -44) * kPi;
-  e.cis_rad = nav_signed(w, 342, 16, -30);
-  e.cic_rad = nav_signed(w, 358, 16, -30);
-  e.crs_m = nav_signed(w, 374, 24, -8);
-  e.crc_m = nav_signed(w, 398, 24, -8);
-  e.cus_rad = nav_signed(w, 422, 21, -30);
-  e.cuc_rad = nav_signed(w, 443, 21, -30);
+  cnav_harmonic_fields(e, w, 342);
   // Clock: toc 11 (300 s), a0 25 (2^-34 s), a1 22 (2^-50), a2 11 (2^-66); TGD_B2ap, ISC_B1Cd, TGD_B1Cp 12 bits, 2^-34
   // s.
   const double toc_s = static_cast<double>(raw(464, 11)) * 300.0;
@@ -278,11 +264,9 @@ std::optional<Ephemeris> bcnav1_ephemeris(int prn, const std::vector<std::uint32
 
 std::optional<Ephemeris> BdsAssembler::add(const BdsSubframe& sf, std::string& error) {
   if (!sf.d2 && sf.frame_id == 1) {
-    // 5.2.4.7: Klobuchar alpha 2^-30, 2^-27, 2^-24, 2^-24 s/semicircle^n; beta 2^11, 2^14, 2^16, 2^16 s/semicircle^n.
-    klobuchar_.valid = true;
-    klobuchar_.alpha = {sfield(sf, 98, 8, -30), sfield(sf, 106, 8, -27), sfield(sf, 114, 8, -24),
-                        sfield(sf, 122, 8, -24)};
-    klobuchar_.beta = {sfield(sf, 130, 8, 11), sfield(sf, 138, 8, 14), sfield(sf, 146, 8, 16), sfield(sf, 154, 8, 16)};
+    // 5.2.4.7: Klobuchar alpha 2^-30, 2^-27, 2^-24, 2^-24 s/semicircle^n; beta 2^11, 2^14, 2^16, 2^16 s/semicircle^n,
+    // 8 bits each from bit 98.
+    klobuchar_ = klobuchar_fields(sf.info.data(), sf.info.size(), 98);
   }
   Pending& p = pending_[sf.prn];
   if (!sf.d2 && sf.frame_id <= 3) {

@@ -1,5 +1,6 @@
 #include "wns/gnss/cnav.hpp"
 
+#include "broadcast_fields.hpp"
 #include "wns/gnss/nav_bits.hpp"
 #include "wns/nav/constants.hpp"
 
@@ -21,9 +22,6 @@ constexpr std::int64_t kNotAvailable = -4096;  // 13-bit TGD/ISC 1000000000000b:
 std::string sat_name(int prn) { return "GPS CNAV G" + std::string(prn < 10 ? "0" : "") + std::to_string(prn); }
 
 // ICD bit numbers (1-based) to offsets in the message.
-double u(const CnavMessage& m, int icd_bit, int n, int scale_exp) {
-  return nav_unsigned(m.bits, icd_bit - 1, n, scale_exp);
-}
 double s(const CnavMessage& m, int icd_bit, int n, int scale_exp) {
   return nav_signed(m.bits, icd_bit - 1, n, scale_exp);
 }
@@ -45,10 +43,7 @@ double group_delay_s(const CnavMessage& m, int icd_bit) {
 std::optional<CnavMessage> check_cnav_message(int prn, int signal_id, const std::vector<std::uint32_t>& words,
                                               std::string& error) {
   const std::string who = sat_name(prn) + " (sigId " + std::to_string(signal_id) + ")";
-  if (words.size() != kWords) {
-    error = who + ": " + std::to_string(words.size()) + " words, a CNAV message has 10";
-    return std::nullopt;
-  }
+  if (!word_count_ok(words, kWords, who, "a CNAV message", error)) return std::nullopt;
   CnavMessage m;
   m.prn = prn;
   m.signal_id = signal_id;
@@ -90,33 +85,22 @@ Ephemeris cnav_ephemeris(const CnavMessage& m10, const CnavMessage& m11, const C
   e.system = 'G';
   e.prn = m10.prn;
   e.message = NavMessage::kGpsCnav;
-  // Type 10: WN 13 (39), health 3 (52), top 11, URA_ED 5 (66), toe 11 (71), Delta A 26 (82, 2^-9 m),
-  // A dot 25 (108, 2^-21 m/s), Delta n0 17 (133, 2^-44 sc/s), Delta n0 dot 23 (150, 2^-57 sc/s^2),
-  // M0 33 (173, 2^-32 sc), e 33 (206, 2^-34), omega 33 (239, 2^-32 sc).
+  // Type 10: WN 13 (39), health 3 (52), top 11, URA_ED 5 (66), toe 11 (71), then the orbit block
+  // (cnav_orbit_fields): Delta A 26 (82, 2^-9 m), A dot 25 (108, 2^-21 m/s), Delta n0 17 (133, 2^-44 sc/s),
+  // Delta n0 dot 23 (150, 2^-57 sc/s^2), M0 33 (173, 2^-32 sc), e 33 (206, 2^-34), omega 33 (239, 2^-32 sc).
   const int wn = static_cast<int>(raw(m10, 39, 13));
   e.health = static_cast<int>(raw(m10, 52, 3));
   e.accuracy_m = cnav_ura_m(static_cast<int>(nav_sign_extend(raw(m10, 66, 5), 5)));
   e.toe_sow_s = toe_of(m10);
-  e.sqrt_a_sqrtm = std::sqrt(kAref_m + s(m10, 82, 26, -9));
-  e.a_dot_mps = s(m10, 108, 25, -21);
-  e.delta_n_radps = s(m10, 133, 17, -44) * kPi;
-  e.delta_n_dot_radps2 = s(m10, 150, 23, -57) * kPi;
-  e.m0_rad = s(m10, 173, 33, -32) * kPi;
-  e.e = u(m10, 206, 33, -34);
-  e.omega_rad = s(m10, 239, 33, -32) * kPi;
+  cnav_orbit_fields(e, m10.bits, 82 - 1, kAref_m);
   // Type 11: toe 11 (39), Omega0 33 (50), i0 33 (83), Delta Omega dot 17 (116, 2^-44 sc/s),
-  // i0 dot 15 (133, 2^-44 sc/s), Cis 16 (148), Cic 16 (164) 2^-30 rad, Crs 24 (180), Crc 24 (204) 2^-8 m,
-  // Cus 21 (228), Cuc 21 (249) 2^-30 rad.
+  // i0 dot 15 (133, 2^-44 sc/s), then the harmonic corrections (cnav_harmonic_fields): Cis 16 (148),
+  // Cic 16 (164) 2^-30 rad, Crs 24 (180), Crc 24 (204) 2^-8 m, Cus 21 (228), Cuc 21 (249) 2^-30 rad.
   e.omega0_rad = s(m11, 50, 33, -32) * kPi;
   e.i0_rad = s(m11, 83, 33, -32) * kPi;
   e.omega_dot_radps = (kOmegaDotRef_scps + s(m11, 116, 17, -44)) * kPi;
   e.idot_radps = s(m11, 133, 15, -44) * kPi;
-  e.cis_rad = s(m11, 148, 16, -30);
-  e.cic_rad = s(m11, 164, 16, -30);
-  e.crs_m = s(m11, 180, 24, -8);
-  e.crc_m = s(m11, 204, 24, -8);
-  e.cus_rad = s(m11, 228, 21, -30);
-  e.cuc_rad = s(m11, 249, 21, -30);
+  cnav_harmonic_fields(e, m11.bits, 148 - 1);
   // Clock (types 30-37): toc 11 (61, 300 s), af0 26 (72, 2^-35 s), af1 20 (98, 2^-48), af2 10 (118, 2^-60).
   const double toc_s = toc_of(clock);
   e.af0_s = s(clock, 72, 26, -35);
@@ -129,12 +113,8 @@ Ephemeris cnav_ephemeris(const CnavMessage& m10, const CnavMessage& m11, const C
   e.isc_s[kIscL5I5] = group_delay_s(m30, 167);
   e.isc_s[kIscL5Q5] = group_delay_s(m30, 180);
   // Times: the week of message 10's transmission; toe, toc within half a week of it.
-  const int week = resolve_week(wn, kGpsWeekModulus, reference_week);
   e.transmission_sow_s = m10.transmission_sow_s;
-  const GpsTime tx{week, e.transmission_sow_s};
-  e.toe = within_half_week_of(GpsTime{week, e.toe_sow_s}, tx);
-  e.toc = within_half_week_of(GpsTime{week, toc_s}, tx);
-  e.week = e.toe.week;
+  place_in_transmission_week(e, resolve_week(wn, kGpsWeekModulus, reference_week), toc_s);
   return e;
 }
 
@@ -149,9 +129,7 @@ std::optional<Ephemeris> CnavAssembler::add(const CnavMessage& m, std::string& e
     if (m.type == 30) {
       p.m30 = m;
       // Type 30 (Figure 30-3): alpha 2^-30, 2^-27, 2^-24, 2^-24; beta 2^11, 2^14, 2^16, 2^16, 8 bits each from bit 193.
-      klobuchar_.valid = true;
-      klobuchar_.alpha = {s(m, 193, 8, -30), s(m, 201, 8, -27), s(m, 209, 8, -24), s(m, 217, 8, -24)};
-      klobuchar_.beta = {s(m, 225, 8, 11), s(m, 233, 8, 14), s(m, 241, 8, 16), s(m, 249, 8, 16)};
+      klobuchar_ = klobuchar_fields(m.bits.data(), m.bits.size(), 193 - 1);
     }
   } else {
     return std::nullopt;

@@ -38,6 +38,14 @@ std::string_view number_text(std::string_view field) {
   return s;
 }
 
+// The seconds of a date and time: an integer field (I2) or a real one.
+std::optional<double> parse_second(std::string_view field, bool whole) {
+  if (!whole) return parse_real(field);
+  const std::optional<int> s = parse_int(field);
+  if (!s) return std::nullopt;
+  return static_cast<double>(*s);
+}
+
 }  // namespace
 
 std::string to_string(const ParseError& e) { return e.file + ":" + std::to_string(e.line) + ": " + e.message; }
@@ -80,6 +88,17 @@ std::optional<int> parse_int(std::string_view field) {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
   return v;
+}
+
+std::optional<CalendarTime> parse_calendar(const std::string& line, const CalendarColumns& c) {
+  const auto y = parse_int(column_view(line, c.year, c.year_width));
+  const auto mo = parse_int(column_view(line, c.month, 2));
+  const auto d = parse_int(column_view(line, c.day, 2));
+  const auto h = parse_int(column_view(line, c.hour, 2));
+  const auto mi = parse_int(column_view(line, c.minute, 2));
+  const auto s = parse_second(column_view(line, c.second, c.second_width), c.whole_second);
+  if (!y || !mo || !d || !h || !mi || !s) return std::nullopt;
+  return CalendarTime{c.two_digit_year ? full_year(*y) : *y, *mo, *d, *h, *mi, *s};
 }
 
 std::string trim_right(const std::string& s) {

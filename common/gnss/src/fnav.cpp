@@ -1,5 +1,6 @@
 #include "wns/gnss/fnav.hpp"
 
+#include "broadcast_fields.hpp"
 #include "wns/gnss/nav_bits.hpp"
 #include "wns/nav/constants.hpp"
 
@@ -30,10 +31,7 @@ double toe_of(const FnavPage& p3) { return raw(p3, 160, 14) * 60.0; }
 
 std::optional<FnavPage> check_fnav_page(int prn, const std::vector<std::uint32_t>& words, std::string& error) {
   const std::string who = sat_name(prn);
-  if (words.size() != kWords) {
-    error = who + ": " + std::to_string(words.size()) + " words, an F/NAV page has 8";
-    return std::nullopt;
-  }
+  if (!word_count_ok(words, kWords, who, "an F/NAV page", error)) return std::nullopt;
   FnavPage p;
   p.prn = prn;
   p.bits = words;
@@ -102,10 +100,7 @@ Ephemeris fnav_ephemeris(const FnavPage& p1, const FnavPage& p2, const FnavPage&
   // toc within half a week of the transmission (as inav_ephemeris).
   const int week = resolve_week(wn_gst, kGstWeekModulus, reference_week > 0 ? reference_week - kGstWeekOffset : 0) +
                    kGstWeekOffset;
-  const GpsTime tx{week, e.transmission_sow_s};
-  e.toe = within_half_week_of(GpsTime{week, e.toe_sow_s}, tx);
-  e.toc = within_half_week_of(GpsTime{week, toc_s}, tx);
-  e.week = e.toe.week;
+  place_in_transmission_week(e, week, toc_s);
   return e;
 }
 

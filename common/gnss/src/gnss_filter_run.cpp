@@ -1,5 +1,7 @@
 #include "wns/gnss/gnss_filter_run.hpp"
 
+#include "run_over_file.hpp"
+
 #include <wns/nav/geodesy.hpp>
 
 #include <cmath>
@@ -133,10 +135,7 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
 }
 
 GnssFilterSummary run_gnss_filter(const ObsFile& obs, const NavFile& nav, const GnssFilterRunOptions& options) {
-  GnssFilterRunner runner(nav, options,
-                          obs.header.has_approx_position ? obs.header.approx_position_ecef_m : Eigen::Vector3d::Zero());
-  for (const ObsEpoch& epoch : obs.epochs) runner.add(epoch);
-  return runner.take_summary();
+  return run_over_file<GnssFilterRunner>(obs, nav, options);
 }
 
 }  // namespace wns::gnss

@@ -1,4 +1,6 @@
 #include "wns/gnss/inav.hpp"
+
+#include "broadcast_fields.hpp"
 #include "wns/nav/constants.hpp"
 
 #include <cmath>
@@ -64,10 +66,7 @@ std::uint32_t inav_bits(const InavWord& w, int first, int n) {
 std::optional<InavWord> check_inav_page(int prn, int signal_id, const std::vector<std::uint32_t>& words,
                                         std::string& error) {
   const std::string who = sat_name(prn) + " (sigId " + std::to_string(signal_id) + ")";
-  if (words.size() != kPageWords) {
-    error = who + ": " + std::to_string(words.size()) + " words, an I/NAV page has " + std::to_string(kPageWords);
-    return std::nullopt;
-  }
+  if (!word_count_ok(words, kPageWords, who, "an I/NAV page", error)) return std::nullopt;
   // 4.3.2.1: even/odd bit first, then the page type bit, in each part.
   const int even_bit = page_bit(words, 0);
   const int odd_bit = page_bit(words, kPartBits);
@@ -180,18 +179,11 @@ Ephemeris inav_ephemeris(const InavWord& w1, const InavWord& w2, const InavWord&
 
   // GST week to the GPS week count: + 1024, and the 4096-week roll-over
   // resolved to the one nearest the reference week.
-  int week = wn_gst + kGstWeekOffset;
-  if (reference_week > 0) {
-    while (week - reference_week > kGstWeekModulus / 2) week -= kGstWeekModulus;
-    while (reference_week - week > kGstWeekModulus / 2) week += kGstWeekModulus;
-  }
+  const int week = resolve_week(wn_gst + kGstWeekOffset, kGstWeekModulus, reference_week);
   // GST is steered to GPS time: time of week as broadcast, no offset (as RINEX
   // records are read). toe and toc are placed within half a week of the
   // transmission time; the record's week is that of toe ("GAL week to go with toe").
-  const GpsTime tx{week, e.transmission_sow_s};
-  e.toe = within_half_week_of(GpsTime{tx.week, e.toe_sow_s}, tx);
-  e.toc = within_half_week_of(GpsTime{tx.week, toc_s}, tx);
-  e.week = e.toe.week;
+  place_in_transmission_week(e, week, toc_s);
   return e;
 }
 

@@ -1,8 +1,9 @@
 #include "wns/gnss/pos_reader.hpp"
 
+#include "open_file.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace wns::gnss {
@@ -37,13 +38,7 @@ PosFile parse_pos(std::istream& in, const std::string& file_name) {
 }
 
 PosFile read_pos(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    PosFile f;
-    f.errors.push_back(ParseError{path, 0, "cannot open file"});
-    return f;
-  }
-  return parse_pos(in, path);
+  return parse_opened_file<PosFile>(path, [&path](std::istream& in) { return parse_pos(in, path); });
 }
 
 std::vector<PosEpoch> epochs_with_quality(const PosFile& f, int quality) {

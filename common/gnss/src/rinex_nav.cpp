@@ -1,9 +1,9 @@
 #include "wns/gnss/rinex_nav.hpp"
 
+#include "open_file.hpp"
 #include "wns/gnss/fields.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <optional>
 
 namespace wns::gnss {
@@ -31,6 +31,18 @@ bool optional_field(int row, int col) {
   if (row == 5 && (col == 1 || col == 3)) return true;  // L2 codes / data sources, L2 P flag / spare
   return row == 7 && col >= 1;                          // fit interval / AODC, spares
 }
+
+// Where the fields of a record's first line stand (0-based columns):
+//   RINEX 2: (I2,1X,I2.2,4(1X,I2),F5.1,3D19.12), the system that of the file
+//   RINEX 3: (A1,I2.2,1X,I4,5(1X,I2.2),3D19.12)
+struct RecordColumns {
+  std::size_t prn;
+  CalendarColumns toc;
+  std::size_t value0;  ///< the first clock field
+  std::size_t cont0;   ///< the indent of the continuation lines
+};
+constexpr RecordColumns kRecordV2{0, {3, 2, 6, 9, 12, 15, 17, 5, true, false}, 22, 3};
+constexpr RecordColumns kRecordV3{1, {4, 4, 9, 12, 15, 18, 21, 2, false, true}, 23, 4};
 
 class Parser {
  public:
@@ -124,40 +136,18 @@ class Parser {
     bool ok = false;         ///< satellite and epoch read
   };
   FirstLine first_line(const std::string& first) const {
+    const RecordColumns& c = version_ >= 3.0 ? kRecordV3 : kRecordV2;
     FirstLine f;
-    if (version_ >= 3.0) {
-      f.system = first[0];
-      const auto p = parse_int(column(first, 1, 2));
-      const auto y = parse_int(column(first, 4, 4));
-      const auto mo = parse_int(column(first, 9, 2));
-      const auto d = parse_int(column(first, 12, 2));
-      const auto h = parse_int(column(first, 15, 2));
-      const auto mi = parse_int(column(first, 18, 2));
-      const auto s = parse_int(column(first, 21, 2));
-      f.ok = p && y && mo && d && h && mi && s;
-      if (f.ok) {
-        f.prn = *p;
-        f.toc = CalendarTime{*y, *mo, *d, *h, *mi, static_cast<double>(*s)};
-      }
-      f.value0 = 23;
-      f.cont0 = 4;
-    } else {
-      f.system = default_system_;
-      const auto p = parse_int(column(first, 0, 2));
-      const auto y = parse_int(column(first, 3, 2));
-      const auto mo = parse_int(column(first, 6, 2));
-      const auto d = parse_int(column(first, 9, 2));
-      const auto h = parse_int(column(first, 12, 2));
-      const auto mi = parse_int(column(first, 15, 2));
-      const auto s = parse_real(column(first, 17, 5));
-      f.ok = p && y && mo && d && h && mi && s;
-      if (f.ok) {
-        f.prn = *p;
-        f.toc = CalendarTime{full_year(*y), *mo, *d, *h, *mi, *s};
-      }
-      f.value0 = 22;
-      f.cont0 = 3;
+    f.system = version_ >= 3.0 ? first[0] : default_system_;
+    const auto p = parse_int(column(first, c.prn, 2));
+    const auto toc = parse_calendar(first, c.toc);
+    f.ok = p && toc;
+    if (f.ok) {
+      f.prn = *p;
+      f.toc = *toc;
     }
+    f.value0 = c.value0;
+    f.cont0 = c.cont0;
     return f;
   }
 
@@ -309,13 +299,7 @@ NavFile parse_rinex_nav(std::istream& in, const std::string& file_name) {
 }
 
 NavFile read_rinex_nav(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    NavFile out;
-    out.errors.push_back(ParseError{path, 0, "cannot open file"});
-    return out;
-  }
-  return parse_rinex_nav(in, path);
+  return parse_opened_file<NavFile>(path, [&path](std::istream& in) { return parse_rinex_nav(in, path); });
 }
 
 }  // namespace wns::gnss

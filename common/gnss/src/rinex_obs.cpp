@@ -1,10 +1,10 @@
 #include "wns/gnss/rinex_obs.hpp"
 
+#include "open_file.hpp"
 #include "wns/gnss/fields.hpp"
 #include "wns/gnss/signals.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
 
 namespace wns::gnss {
@@ -43,12 +43,11 @@ struct EpochColumns {
   std::size_t min_length;  ///< shorter lines are no epoch record
   std::size_t flag, count;
   std::size_t time, time_width;  ///< the whole date and time, blank in a flag 2-5 event without time
-  std::size_t year, year_width, month, day, hour, minute, second;  ///< I2 fields but the year and F11.7 seconds
+  CalendarColumns calendar;      ///< its fields: I2 but the year, F11.7 seconds
   std::size_t clock, clock_width;
-  bool two_digit_year;
 };
-constexpr EpochColumns kEpochV2{' ', 32, 28, 29, 0, 26, 1, 2, 4, 7, 10, 13, 15, 68, 12, true};
-constexpr EpochColumns kEpochV3{'>', 1, 31, 32, 2, 27, 2, 4, 7, 10, 13, 16, 18, 41, 15, false};
+constexpr EpochColumns kEpochV2{' ', 32, 28, 29, 0, 26, {1, 2, 4, 7, 10, 13, 15, 11, true, false}, 68, 12};
+constexpr EpochColumns kEpochV3{'>', 1, 31, 32, 2, 27, {2, 4, 7, 10, 13, 16, 18, 11, false, false}, 41, 15};
 
 std::optional<EpochLine> parse_epoch(const std::string& l, const EpochColumns& c) {
   if (l.size() < c.min_length || l[0] != c.lead) return std::nullopt;
@@ -59,15 +58,9 @@ std::optional<EpochLine> parse_epoch(const std::string& l, const EpochColumns& c
   e.flag = *flag;
   e.count = *count;
   if (!is_blank(column(l, c.time, c.time_width))) {
-    const auto yy = parse_int(column(l, c.year, c.year_width));
-    const auto mo = parse_int(column(l, c.month, 2));
-    const auto dd = parse_int(column(l, c.day, 2));
-    const auto hh = parse_int(column(l, c.hour, 2));
-    const auto mi = parse_int(column(l, c.minute, 2));
-    const auto ss = parse_real(column(l, c.second, 11));
-    if (!yy || !mo || !dd || !hh || !mi || !ss) return std::nullopt;
-    e.time = CalendarTime{c.two_digit_year ? full_year(*yy) : *yy, *mo, *dd, *hh, *mi, *ss};
-    if (!is_valid_calendar(e.time)) return std::nullopt;
+    const auto time = parse_calendar(l, c.calendar);
+    if (!time || !is_valid_calendar(*time)) return std::nullopt;
+    e.time = *time;
     e.has_time = true;
   } else if (e.flag < 2) {
     return std::nullopt;
@@ -90,11 +83,7 @@ class Parser {
   void run() {
     read_header();
     if (out_.header.version == 0.0) return;
-    if (out_.header.version >= 3.0) {
-      body_v3();
-    } else {
-      body_v2();
-    }
+    body();
   }
 
  private:
@@ -265,19 +254,25 @@ class Parser {
     out_.events.push_back(ev);
   }
 
-  void body_v2() {
+  // How the satellites of an epoch record were read.
+  enum class Satellites { kComplete, kCut, kListCut };
+
+  // The epoch records and what follows each: events, the satellites'
+  // observations (laid out differently in RINEX 2 and 3), cycle slips.
+  void body() {
+    const bool v3 = out_.header.version >= 3.0;
     std::string line;
     bool resyncing = false;
     while (lines_.next(line)) {
       if (trim_right(line).empty()) continue;
       const long line_no = lines_.line_no();
-      const auto e = parse_epoch(line, kEpochV2);
+      const auto e = parse_epoch(line, v3 ? kEpochV3 : kEpochV2);
       if (!e) {
-        if (label_of(line) == "COMMENT") {
+        if (!v3 && label_of(line) == "COMMENT") {
           out_.comments_in_body.push_back(trim_right(column(line, 0, 60)));
           continue;
         }
-        if (!resyncing) error(line_no, "not an epoch record; skipping to the next epoch record");
+        if (!resyncing) error(line_no, not_an_epoch(v3, line));
         resyncing = true;
         continue;
       }
@@ -286,54 +281,22 @@ class Parser {
         event_records(*e, line_no, e->count);
         continue;
       }
-      std::vector<std::string> ids;
-      if (!satellite_list_v2(line, e->count, ids)) {
-        error(line_no, "file ends inside the satellite list of the epoch; epoch dropped");
-        return;
-      }
-      const std::vector<std::string>& types = out_.header.obs_types['G'];
-      const int nt = static_cast<int>(types.size());
-      const int lines_per_sat = nt == 0 ? 0 : (nt + 4) / 5;
       ObsEpoch ep;
       ep.satellites.reserve(static_cast<std::size_t>(std::max(e->count, 0)));
       ep.flag = e->flag;
       ep.receiver_clock_s = e->clock_s;
       ep.line = line_no;
       if (e->has_time) ep.time = epoch_time(e->time);
-      bool complete = true;
       ObsEvent slips;
-      for (const std::string& id : ids) {
-        ObsSatellite sat;
-        const bool id_ok = parse_sat_id(id, sat.system, sat.prn);
-        if (!id_ok) error(line_no, "bad satellite identifier '" + id + "'; its observations dropped");
-        for (int li = 0; li < lines_per_sat && complete; ++li) {
-          std::string& ol = sat_line_;
-          if (!lines_.next(ol)) {
-            complete = false;
-            break;
-          }
-          if (parse_epoch(ol, kEpochV2)) {
-            lines_.push_back(ol);
-            complete = false;
-            break;
-          }
-          if (lines_.unterminated()) {
-            complete = false;
-            break;
-          }
-          if (e->flag == 6) slips.records.push_back(ol);
-          for (int k = 0; k < 5 && li * 5 + k < nt; ++k) {
-            if (id_ok)
-              add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column_view(ol, 16 * k, 16),
-                        lines_.line_no());
-          }
-        }
-        if (!complete) break;
-        if (id_ok) ep.satellites.push_back(sat);
+      const Satellites read = v3 ? satellites_v3(*e, ep, slips) : satellites_v2(line, *e, line_no, ep, slips);
+      if (read == Satellites::kListCut) {
+        error(line_no, "file ends inside the satellite list of the epoch; epoch dropped");
+        return;
       }
-      if (!complete) {
-        error(line_no, "epoch record declares " + std::to_string(e->count) +
-                           " satellites but its observations end early; epoch dropped");
+      if (read == Satellites::kCut) {
+        error(line_no, "epoch record declares " + std::to_string(e->count) + " satellites but " +
+                           (v3 ? "the file has fewer before the next record" : "its observations end early") +
+                           "; epoch dropped");
         continue;
       }
       if (e->flag == 6) {
@@ -342,6 +305,52 @@ class Parser {
       }
       sink_(out_.header, std::move(ep));
     }
+  }
+
+  static const char* not_an_epoch(bool v3, const std::string& line) {
+    if (!v3) return "not an epoch record; skipping to the next epoch record";
+    return line.empty() || line[0] != '>' ? "not an epoch record; skipping to the next '>'"
+                                          : "bad epoch record; skipping to the next '>'";
+  }
+
+  // The next line of an epoch's satellites, into sat_line_. False when the
+  // file ends or is cut inside it, or when an epoch record starts there (it
+  // is given back for the next epoch).
+  bool next_satellite_line(bool v3) {
+    std::string& ol = sat_line_;
+    if (!lines_.next(ol)) return false;
+    if (v3 ? !ol.empty() && ol[0] == '>' : parse_epoch(ol, kEpochV2).has_value()) {
+      lines_.push_back(ol);
+      return false;
+    }
+    return !lines_.unterminated();
+  }
+
+  // RINEX 2: the satellite list of the epoch line, then per satellite
+  // (nt + 4) / 5 lines of five observations in the order of # / TYPES OF OBSERV.
+  Satellites satellites_v2(const std::string& epoch_line, const EpochLine& e, long line_no, ObsEpoch& ep,
+                           ObsEvent& slips) {
+    std::vector<std::string> ids;
+    if (!satellite_list_v2(epoch_line, e.count, ids)) return Satellites::kListCut;
+    const std::vector<std::string>& types = out_.header.obs_types['G'];
+    const int nt = static_cast<int>(types.size());
+    const int lines_per_sat = nt == 0 ? 0 : (nt + 4) / 5;
+    for (const std::string& id : ids) {
+      ObsSatellite sat;
+      const bool id_ok = parse_sat_id(id, sat.system, sat.prn);
+      if (!id_ok) error(line_no, "bad satellite identifier '" + id + "'; its observations dropped");
+      for (int li = 0; li < lines_per_sat; ++li) {
+        if (!next_satellite_line(false)) return Satellites::kCut;
+        const std::string& ol = sat_line_;
+        if (e.flag == 6) slips.records.push_back(ol);
+        for (int k = 0; k < 5 && li * 5 + k < nt; ++k) {
+          if (id_ok)
+            add_field(sat, types[static_cast<std::size_t>(li * 5 + k)], column_view(ol, 16 * k, 16), lines_.line_no());
+        }
+      }
+      if (id_ok) ep.satellites.push_back(sat);
+    }
+    return Satellites::kComplete;
   }
 
   // A flag 6 record (cycle slips): kept as an event with its lines.
@@ -365,80 +374,33 @@ class Parser {
     }
   }
 
-  void body_v3() {
-    std::string line;
-    bool resyncing = false;
-    while (lines_.next(line)) {
-      if (trim_right(line).empty()) continue;
-      const long line_no = lines_.line_no();
-      const auto e = parse_epoch(line, kEpochV3);
-      if (!e) {
-        if (!resyncing) {
-          error(line_no, line.empty() || line[0] != '>' ? "not an epoch record; skipping to the next '>'"
-                                                        : "bad epoch record; skipping to the next '>'");
-        }
-        resyncing = true;
+  // RINEX 3: one line per satellite, its identifier and then the
+  // observations in the order of its system's SYS / # / OBS TYPES.
+  Satellites satellites_v3(const EpochLine& e, ObsEpoch& ep, ObsEvent& slips) {
+    for (int i = 0; i < e.count; ++i) {
+      if (!next_satellite_line(true)) return Satellites::kCut;
+      const std::string& ol = sat_line_;
+      if (e.flag == 6) {
+        slips.records.push_back(ol);
         continue;
       }
-      resyncing = false;
-      if (e->flag >= 2 && e->flag <= 5) {
-        event_records(*e, line_no, e->count);
+      ObsSatellite sat;
+      if (!parse_sat_id(column(ol, 0, 3), sat.system, sat.prn)) {
+        error(lines_.line_no(), "bad satellite identifier '" + column(ol, 0, 3) + "'; line dropped");
         continue;
       }
-      ObsEpoch ep;
-      ep.satellites.reserve(static_cast<std::size_t>(std::max(e->count, 0)));
-      ep.flag = e->flag;
-      ep.receiver_clock_s = e->clock_s;
-      ep.line = line_no;
-      if (e->has_time) ep.time = epoch_time(e->time);
-      ObsEvent slips;
-      bool complete = true;
-      for (int i = 0; i < e->count; ++i) {
-        std::string& ol = sat_line_;
-        if (!lines_.next(ol)) {
-          complete = false;
-          break;
-        }
-        if (!ol.empty() && ol[0] == '>') {
-          lines_.push_back(ol);
-          complete = false;
-          break;
-        }
-        if (lines_.unterminated()) {
-          complete = false;
-          break;
-        }
-        if (e->flag == 6) {
-          slips.records.push_back(ol);
-          continue;
-        }
-        ObsSatellite sat;
-        if (!parse_sat_id(column(ol, 0, 3), sat.system, sat.prn)) {
-          error(lines_.line_no(), "bad satellite identifier '" + column(ol, 0, 3) + "'; line dropped");
-          continue;
-        }
-        const auto it = out_.header.obs_types.find(sat.system);
-        if (it == out_.header.obs_types.end()) {
-          error(lines_.line_no(), std::string("system ") + sat.system + " has no SYS / # / OBS TYPES; line dropped");
-          continue;
-        }
-        const std::vector<std::string>& types = it->second;
-        sat.values.reserve(types.size());
-        for (std::size_t k = 0; k < types.size(); ++k)
-          add_field(sat, types[k], column_view(ol, 3 + 16 * k, 16), lines_.line_no());
-        ep.satellites.push_back(std::move(sat));
-      }
-      if (!complete) {
-        error(line_no, "epoch record declares " + std::to_string(e->count) +
-                           " satellites but the file has fewer before the next record; epoch dropped");
+      const auto it = out_.header.obs_types.find(sat.system);
+      if (it == out_.header.obs_types.end()) {
+        error(lines_.line_no(), std::string("system ") + sat.system + " has no SYS / # / OBS TYPES; line dropped");
         continue;
       }
-      if (e->flag == 6) {
-        add_slip_event(std::move(slips), e->has_time, ep.time, line_no);
-        continue;
-      }
-      sink_(out_.header, std::move(ep));
+      const std::vector<std::string>& types = it->second;
+      sat.values.reserve(types.size());
+      for (std::size_t k = 0; k < types.size(); ++k)
+        add_field(sat, types[k], column_view(ol, 3 + 16 * k, 16), lines_.line_no());
+      ep.satellites.push_back(std::move(sat));
     }
+    return Satellites::kComplete;
   }
 
   LineReader lines_;
@@ -464,13 +426,7 @@ ObsFile stream_rinex_obs(std::istream& in, const std::string& file_name, const O
 }
 
 ObsFile stream_rinex_obs(const std::string& path, const ObsEpochSink& sink) {
-  std::ifstream in(path);
-  if (!in) {
-    ObsFile out;
-    out.errors.push_back(ParseError{path, 0, "cannot open file"});
-    return out;
-  }
-  return stream_rinex_obs(in, path, sink);
+  return parse_opened_file<ObsFile>(path, [&](std::istream& in) { return stream_rinex_obs(in, path, sink); });
 }
 
 ObsFile parse_rinex_obs(std::istream& in, const std::string& file_name) {

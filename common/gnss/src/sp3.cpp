@@ -1,11 +1,18 @@
 #include "wns/gnss/sp3.hpp"
 
+#include "open_file.hpp"
 #include "wns/gnss/fields.hpp"
 
 #include <cmath>
-#include <fstream>
 
 namespace wns::gnss {
+
+namespace {
+
+// An epoch header line: (A2, I4, 4(1X,I2), 1X, F11.8).
+constexpr CalendarColumns kEpochColumns{3, 4, 8, 11, 14, 17, 20, 11, false, false};
+
+}  // namespace
 
 Sp3File parse_sp3(std::istream& in, const std::string& file_name) {
   Sp3File out;
@@ -23,19 +30,13 @@ Sp3File parse_sp3(std::istream& in, const std::string& file_name) {
     if (line.rfind("%c", 0) == 0 && n <= 13 && column(line, 9, 3) != "ccc") out.time_system = column(line, 9, 3);
     if (line.rfind("EOF", 0) == 0) break;
     if (line.rfind("* ", 0) == 0) {
-      // (A2, I4, 4(1X,I2), 1X, F11.8)
-      const auto y = parse_int(column(line, 3, 4));
-      const auto mo = parse_int(column(line, 8, 2));
-      const auto d = parse_int(column(line, 11, 2));
-      const auto h = parse_int(column(line, 14, 2));
-      const auto mi = parse_int(column(line, 17, 2));
-      const auto s = parse_real(column(line, 20, 11));
-      have_epoch = y && mo && d && h && mi && s && is_valid_calendar(CalendarTime{*y, *mo, *d, *h, *mi, *s});
+      const auto time = parse_calendar(line, kEpochColumns);
+      have_epoch = time && is_valid_calendar(*time);
       if (!have_epoch) {
         out.errors.push_back(ParseError{file_name, n, "bad epoch line; its records dropped"});
         continue;
       }
-      epoch = gps_time_from_calendar(CalendarTime{*y, *mo, *d, *h, *mi, *s});
+      epoch = gps_time_from_calendar(*time);
       continue;
     }
     if (line.size() > 1 && line[0] == 'P' && line[1] != ' ') {
@@ -71,13 +72,7 @@ Sp3File parse_sp3(std::istream& in, const std::string& file_name) {
 }
 
 Sp3File read_sp3(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    Sp3File out;
-    out.errors.push_back(ParseError{path, 0, "cannot open file"});
-    return out;
-  }
-  return parse_sp3(in, path);
+  return parse_opened_file<Sp3File>(path, [&path](std::istream& in) { return parse_sp3(in, path); });
 }
 
 }  // namespace wns::gnss

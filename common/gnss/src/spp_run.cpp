@@ -1,5 +1,7 @@
 #include "wns/gnss/spp_run.hpp"
 
+#include "run_over_file.hpp"
+
 namespace wns::gnss {
 
 void SppRunner::add(const ObsEpoch& epoch) {
@@ -25,10 +27,7 @@ void SppRunner::add(const ObsEpoch& epoch) {
 }
 
 SppRunSummary run_spp(const ObsFile& obs, const NavFile& nav, const SppRunOptions& options) {
-  SppRunner runner(nav, options,
-                   obs.header.has_approx_position ? obs.header.approx_position_ecef_m : Eigen::Vector3d::Zero());
-  for (const ObsEpoch& epoch : obs.epochs) runner.add(epoch);
-  return runner.take_summary();
+  return run_over_file<SppRunner>(obs, nav, options);
 }
 
 }  // namespace wns::gnss

@@ -1,10 +1,11 @@
 #include "wns/gnss/ubx.hpp"
 
+#include "open_file.hpp"
+#include "ubx_layout.hpp"
 #include "wns/gnss/signals.hpp"
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 
 namespace wns::gnss {
@@ -119,31 +120,39 @@ std::vector<UbxFrame> UbxFramer::feed(const std::uint8_t* data, std::size_t n) {
 }
 
 UbxStream read_ubx(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    UbxStream out;
-    out.errors.push_back(ParseError{path, 0, "cannot open file"});
-    return out;
+  const auto whole_file = [&path](std::istream& in) {
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return split_ubx(bytes, path);
+  };
+  return parse_opened_file<UbxStream>(path, whole_file, std::ios::binary);
+}
+
+std::optional<std::size_t> ubx_block_count(const UbxFrame& f, const UbxBlockLayout& layout, std::string& error) {
+  const std::vector<std::uint8_t>& p = f.payload;
+  if (f.msg_class != layout.msg_class || f.msg_id != layout.msg_id) {
+    error = std::string("not ") + layout.name;
+    return std::nullopt;
   }
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return split_ubx(bytes, path);
+  if (p.size() < layout.header_bytes) {
+    error = std::string(layout.name) + " shorter than its " + std::to_string(layout.header_bytes) + "-byte header";
+    return std::nullopt;
+  }
+  const std::size_t num = p[layout.count_at];
+  if (p.size() != layout.header_bytes + layout.block_bytes * num) {
+    error = std::string(layout.name) + " length " + std::to_string(p.size()) + " does not match " +
+            std::to_string(num) + " " + layout.blocks;
+    return std::nullopt;
+  }
+  return num;
 }
 
 bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error) {
+  // A 16-byte header, numMeas at byte 11, then 32 bytes per measurement.
+  constexpr UbxBlockLayout kRawx{kUbxClassRxm, kUbxIdRxmRawx, "RXM-RAWX", 16, 11, 32, "measurements"};
+  const std::optional<std::size_t> count = ubx_block_count(f, kRawx, error);
+  if (!count) return false;
   const std::vector<std::uint8_t>& p = f.payload;
-  if (f.msg_class != kUbxClassRxm || f.msg_id != kUbxIdRxmRawx) {
-    error = "not RXM-RAWX";
-    return false;
-  }
-  if (p.size() < 16) {
-    error = "RXM-RAWX shorter than its 16-byte header";
-    return false;
-  }
-  const std::size_t num = p[11];
-  if (p.size() != 16 + 32 * num) {
-    error = "RXM-RAWX length " + std::to_string(p.size()) + " does not match " + std::to_string(num) + " measurements";
-    return false;
-  }
+  const std::size_t num = *count;
   const double rcv_tow_s = read_le<double>(p, 0);
   if (!(rcv_tow_s >= 0.0 && rcv_tow_s <= kSecondsPerWeek_s)) {
     error = "RXM-RAWX rcvTow " + std::to_string(rcv_tow_s) + " s is not a time of week";

@@ -1,5 +1,6 @@
 #include "wns/gnss/ubx_nav.hpp"
 
+#include "ubx_layout.hpp"
 #include "wns/gnss/inav.hpp"
 #include "wns/gnss/lnav.hpp"
 
@@ -9,20 +10,12 @@
 namespace wns::gnss {
 
 bool decode_sfrbx(const UbxFrame& f, SfrbxMessage& out, std::string& error) {
+  // An 8-byte header, numWords at byte 4, then the 4-byte words.
+  constexpr UbxBlockLayout kSfrbx{kUbxClassRxm, kUbxIdRxmSfrbx, "RXM-SFRBX", 8, 4, 4, "words"};
+  const std::optional<std::size_t> count = ubx_block_count(f, kSfrbx, error);
+  if (!count) return false;
   const std::vector<std::uint8_t>& p = f.payload;
-  if (f.msg_class != kUbxClassRxm || f.msg_id != kUbxIdRxmSfrbx) {
-    error = "not RXM-SFRBX";
-    return false;
-  }
-  if (p.size() < 8) {
-    error = "RXM-SFRBX shorter than its 8-byte header";
-    return false;
-  }
-  const std::size_t num = p[4];
-  if (p.size() != 8 + 4 * num) {
-    error = "RXM-SFRBX length " + std::to_string(p.size()) + " does not match " + std::to_string(num) + " words";
-    return false;
-  }
+  const std::size_t num = *count;
   out = SfrbxMessage();
   out.system = ubx_system_of(p[0]);
   out.prn = p[1];
@@ -71,11 +64,7 @@ void UbxNavDecoder::add(const UbxFrame& f, UbxLog& log) {
   std::string err;
   if (f.msg_class == kUbxClassRxm && f.msg_id == kUbxIdRxmRawx) {
     RawxEpoch e;
-    if (!decode_rawx(f, e, err)) {
-      ++log.counters.rejected_frames;
-      log.errors.push_back(ParseError{name_, f.offset, err + "; epoch dropped"});
-      return;
-    }
+    if (!decode_rawx(f, e, err)) return reject(log.counters.rejected_frames, f.offset, err + "; epoch dropped", log);
     count_unknown_signals(e, f.offset, log);
     gps_.set_reference_week(e.time.week);
     gal_.set_reference_week(e.time.week);
@@ -86,19 +75,13 @@ void UbxNavDecoder::add(const UbxFrame& f, UbxLog& log) {
     log.rawx.push_back(std::move(e));
   } else if (f.msg_class == kUbxClassNav && f.msg_id == kUbxIdNavPvt) {
     NavPvt pvt;
-    if (!decode_nav_pvt(f, pvt, err)) {
-      ++log.counters.rejected_frames;
-      log.errors.push_back(ParseError{name_, f.offset, err + "; solution dropped"});
-      return;
-    }
+    if (!decode_nav_pvt(f, pvt, err))
+      return reject(log.counters.rejected_frames, f.offset, err + "; solution dropped", log);
     log.pvt.push_back(pvt);
   } else if (f.msg_class == kUbxClassRxm && f.msg_id == kUbxIdRxmSfrbx) {
     SfrbxMessage m;
-    if (!decode_sfrbx(f, m, err)) {
-      ++log.counters.rejected_frames;
-      log.errors.push_back(ParseError{name_, f.offset, err + "; subframe dropped"});
-      return;
-    }
+    if (!decode_sfrbx(f, m, err))
+      return reject(log.counters.rejected_frames, f.offset, err + "; subframe dropped", log);
     add_sfrbx(m, f.offset, log);
   }
 }
@@ -125,6 +108,11 @@ void UbxNavDecoder::add_sfrbx(const SfrbxMessage& m, long offset, UbxLog& log) {
   }
 }
 
+void UbxNavDecoder::reject(int& counter, long offset, const std::string& why, UbxLog& log) const {
+  ++counter;
+  log.errors.push_back(ParseError{name_, offset, why});
+}
+
 void UbxNavDecoder::emit(std::optional<Ephemeris> eph, const std::string& rejection, long offset, UbxLog& log,
                          int& counter) {
   if (eph) {
@@ -132,8 +120,7 @@ void UbxNavDecoder::emit(std::optional<Ephemeris> eph, const std::string& reject
     log.ephemerides.push_back(*eph);
     ++counter;
   } else if (!rejection.empty()) {
-    ++log.counters.ephemerides_rejected;
-    log.errors.push_back(ParseError{name_, offset, rejection + "; ephemeris dropped"});
+    reject(log.counters.ephemerides_rejected, offset, rejection + "; ephemeris dropped", log);
   }
 }
 
@@ -142,11 +129,7 @@ void UbxNavDecoder::add_gps_lnav(const SfrbxMessage& m, long offset, UbxLog& log
   std::array<std::uint32_t, 10> w{};
   std::copy(m.words.begin(), m.words.end(), w.begin());
   const auto sf = check_lnav_subframe(m.prn, w, err);
-  if (!sf) {
-    ++log.counters.gps_parity_failures;
-    log.errors.push_back(ParseError{name_, offset, err + "; subframe dropped"});
-    return;
-  }
+  if (!sf) return reject(log.counters.gps_parity_failures, offset, err + "; subframe dropped", log);
   ++log.counters.gps_lnav_subframes;
   const int mismatches_before = gps_.iode_mismatches();
   if (auto eph = gps_.add(*sf)) {
@@ -164,11 +147,7 @@ void UbxNavDecoder::add_gps_lnav(const SfrbxMessage& m, long offset, UbxLog& log
 void UbxNavDecoder::add_gps_cnav(const SfrbxMessage& m, long offset, UbxLog& log) {
   std::string err;
   const auto msg = check_cnav_message(m.prn, m.signal_id, m.words, err);
-  if (!msg) {
-    ++log.counters.gps_cnav_rejected;
-    log.errors.push_back(ParseError{name_, offset, err + "; message dropped"});
-    return;
-  }
+  if (!msg) return reject(log.counters.gps_cnav_rejected, offset, err + "; message dropped", log);
   ++log.counters.gps_cnav_messages;
   emit(cnav_.add(*msg, err), err, offset, log, log.counters.gps_cnav_ephemerides);
   // The same parameters as LNAV subframe 4 page 18: taken until LNAV gives them.
@@ -178,11 +157,7 @@ void UbxNavDecoder::add_gps_cnav(const SfrbxMessage& m, long offset, UbxLog& log
 void UbxNavDecoder::add_gal_inav(const SfrbxMessage& m, long offset, UbxLog& log) {
   std::string err;
   const auto w = check_inav_page(m.prn, m.signal_id, m.words, err);
-  if (!w) {
-    ++log.counters.gal_inav_rejected;
-    log.errors.push_back(ParseError{name_, offset, err + "; page dropped"});
-    return;
-  }
+  if (!w) return reject(log.counters.gal_inav_rejected, offset, err + "; page dropped", log);
   ++log.counters.gal_inav_words;
   const int mismatches_before = gal_.iodnav_mismatches();
   if (auto eph = gal_.add(*w)) {
@@ -199,11 +174,7 @@ void UbxNavDecoder::add_gal_inav(const SfrbxMessage& m, long offset, UbxLog& log
 void UbxNavDecoder::add_gal_fnav(const SfrbxMessage& m, long offset, UbxLog& log) {
   std::string err;
   const auto page = check_fnav_page(m.prn, m.words, err);
-  if (!page) {
-    ++log.counters.gal_fnav_rejected;
-    log.errors.push_back(ParseError{name_, offset, err + "; page dropped"});
-    return;
-  }
+  if (!page) return reject(log.counters.gal_fnav_rejected, offset, err + "; page dropped", log);
   ++log.counters.gal_fnav_pages;
   emit(fnav_.add(*page, err), err, offset, log, log.counters.gal_fnav_ephemerides);
   if (page->page_type == 1) {
@@ -215,11 +186,7 @@ void UbxNavDecoder::add_gal_fnav(const SfrbxMessage& m, long offset, UbxLog& log
 void UbxNavDecoder::add_bds(const SfrbxMessage& m, long offset, UbxLog& log) {
   std::string err;
   const auto sf = check_bds_subframe(m.prn, m.signal_id, m.words, err);
-  if (!sf) {
-    ++log.counters.bds_rejected;
-    log.errors.push_back(ParseError{name_, offset, err + "; subframe dropped"});
-    return;
-  }
+  if (!sf) return reject(log.counters.bds_rejected, offset, err + "; subframe dropped", log);
   ++log.counters.bds_subframes;
   emit(bds_.add(*sf, err), err, offset, log, log.counters.bds_ephemerides);
   if (bds_.klobuchar().valid) log.klobuchar_bds = bds_.klobuchar();
@@ -228,11 +195,7 @@ void UbxNavDecoder::add_bds(const SfrbxMessage& m, long offset, UbxLog& log) {
 void UbxNavDecoder::add_bds_cnav1(const SfrbxMessage& m, long offset, UbxLog& log) {
   std::string err;
   const auto eph = bcnav1_ephemeris(m.prn, m.words, reference_week_, err);
-  if (!eph) {
-    ++log.counters.bds_cnav1_rejected;
-    log.errors.push_back(ParseError{name_, offset, err + "; subframe dropped"});
-    return;
-  }
+  if (!eph) return reject(log.counters.bds_cnav1_rejected, offset, err + "; subframe dropped", log);
   ++log.counters.bds_cnav1_subframes;
   // Every 18 s frame repeats the record: kept once per IODE and toe.
   const std::pair<double, double> key{eph->iode, eph->toe_sow_s};

@@ -3,6 +3,8 @@
 // file has a million fields.
 #pragma once
 
+#include "wns/gnss/gnss_time.hpp"
+
 #include <istream>
 #include <optional>
 #include <string>
@@ -25,6 +27,18 @@ std::optional<double> parse_real(std::string_view field);
 
 /// An integer filling the whole field apart from blanks; nullopt when blank or not an integer.
 std::optional<int> parse_int(std::string_view field);
+
+/// Where a record's date and time stand (0-based columns): the year, then
+/// month, day, hour and minute as I2, then the seconds.
+struct CalendarColumns {
+  std::size_t year, year_width, month, day, hour, minute, second, second_width;
+  bool two_digit_year;  ///< a RINEX 2 year, taken by full_year
+  bool whole_second;    ///< the seconds an integer (I2), else a real
+};
+
+/// The date and time of a record, each field a number; nullopt when one is
+/// not (whether the date exists is is_valid_calendar's to say).
+std::optional<CalendarTime> parse_calendar(const std::string& line, const CalendarColumns& c);
 
 /// Removes trailing blanks and a carriage return.
 std::string trim_right(const std::string& s);

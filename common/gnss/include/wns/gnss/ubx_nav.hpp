@@ -111,6 +111,8 @@ class UbxNavDecoder {
   void add_gal_fnav(const SfrbxMessage& m, long offset, UbxLog& log);
   void add_bds(const SfrbxMessage& m, long offset, UbxLog& log);
   void add_bds_cnav1(const SfrbxMessage& m, long offset, UbxLog& log);
+  /// Counts a rejected payload, message or record and reports why at its offset.
+  void reject(int& counter, long offset, const std::string& why, UbxLog& log) const;
   /// Appends a completed record, or counts and reports its rejection.
   void emit(std::optional<Ephemeris> eph, const std::string& rejection, long offset, UbxLog& log, int& counter);
 
