@@ -41,6 +41,7 @@ if(WNS_FUZZ)
 endif()
 
 add_library(wns_io
+  src/csv_batcher.cpp
   src/csv_line_decoder.cpp
   src/csv_replay_source.cpp
   src/options.cpp

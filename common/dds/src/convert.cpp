@@ -5,6 +5,35 @@
 #include <cmath>
 
 namespace wns::dds {
+namespace {
+
+/// The WNS state's motion and clock, which NavPose (from the solution) and
+/// FusionCheckpoint (from the filter's nominal state) carry alike.
+template <class Msg, class State>
+void put_motion(Msg& m, const State& x) {
+  m.moved_north_m(x.d_ne_m.x());
+  m.moved_east_m(x.d_ne_m.y());
+  m.velocity_north_mps(x.v_ne_mps.x());
+  m.velocity_east_mps(x.v_ne_mps.y());
+  m.heading_rad(x.heading_rad);
+  m.step_length_m(x.step_length_m);
+  m.gyro_bias_radps(x.gyro_bias_radps);
+  m.clock_bias_m(x.clock_bias_m);
+  m.clock_drift_mps(x.clock_drift_mps);
+}
+
+/// A wearer's running counts, which FusionStatus and FusionCheckpoint carry alike.
+template <class Msg>
+void put_counters(Msg& m, const fusion::Status& s) {
+  m.steps(s.steps);
+  m.epochs(s.epochs);
+  m.measurements_used(s.measurements_used);
+  m.measurements_rejected(s.measurements_rejected);
+  m.steps_rejected(s.steps_rejected);
+  m.epochs_rejected(s.epochs_rejected);
+}
+
+}  // namespace
 
 msg::StepEvent to_msg(const std::string& device_id, int gps_week, const nav::StepEvent& s) {
   msg::StepEvent m;
@@ -65,15 +94,7 @@ msg::NavPose to_msg(int gps_week, const fusion::Pose& p) {
   m.latitude_deg(s.position.lat_rad * nav::kRadToDeg);
   m.longitude_deg(s.position.lon_rad * nav::kRadToDeg);
   m.height_m(s.position.height_m);
-  m.moved_north_m(s.d_ne_m.x());
-  m.moved_east_m(s.d_ne_m.y());
-  m.velocity_north_mps(s.v_ne_mps.x());
-  m.velocity_east_mps(s.v_ne_mps.y());
-  m.heading_rad(s.heading_rad);
-  m.step_length_m(s.step_length_m);
-  m.gyro_bias_radps(s.gyro_bias_radps);
-  m.clock_bias_m(s.clock_bias_m);
-  m.clock_drift_mps(s.clock_drift_mps);
+  put_motion(m, s);
   m.position_covariance_m2({s.covariance(nav::kDn, nav::kDn), s.covariance(nav::kDn, nav::kDe),
                             s.covariance(nav::kDe, nav::kDn), s.covariance(nav::kDe, nav::kDe)});
   m.heading_sigma_rad(std::sqrt(s.covariance(nav::kPsi, nav::kPsi)));
@@ -89,15 +110,10 @@ msg::FusionStatus to_msg(const fusion::Status& s) {
   m.device_id(s.device_id);
   m.t_s(s.t_s);
   m.mode(to_msg(s.mode));
-  m.steps(s.steps);
-  m.epochs(s.epochs);
-  m.measurements_used(s.measurements_used);
-  m.measurements_rejected(s.measurements_rejected);
+  put_counters(m, s);
   m.nis_mean_per_dof(s.nis_mean_per_dof);
   m.last_gnss_t_s(s.last_gnss_t_s.value_or(-1.0));  // the IDL's "< 0: none"
   m.gnss_gap_s(s.gnss_gap_s);
-  m.steps_rejected(s.steps_rejected);
-  m.epochs_rejected(s.epochs_rejected);
   m.last_warning(s.last_warning.substr(0, 255));
   return m;
 }
@@ -188,16 +204,8 @@ bool to_msg(const std::string& instance_id, int gps_week, const fusion::Checkpoi
   m.origin_height_m(f.origin.height_m);
   const nav::WnsNominal& x = f.nominal;
   m.t_s(x.t_s);
-  m.moved_north_m(x.d_ne_m.x());
-  m.moved_east_m(x.d_ne_m.y());
-  m.velocity_north_mps(x.v_ne_mps.x());
-  m.velocity_east_mps(x.v_ne_mps.y());
-  m.heading_rad(x.heading_rad);
+  put_motion(m, x);
   m.step_length_correction_m(x.step_length_correction_m);
-  m.gyro_bias_radps(x.gyro_bias_radps);
-  m.clock_bias_m(x.clock_bias_m);
-  m.clock_drift_mps(x.clock_drift_mps);
-  m.step_length_m(x.step_length_m);
   m.step_frequency_hz(x.step_frequency_hz);
   m.step_duration_s(x.step_duration_s);
   RowMajorMap(m.covariance().data(), nav::kStateSize, nav::kStateSize) = f.covariance;
@@ -205,12 +213,7 @@ bool to_msg(const std::string& instance_id, int gps_week, const fusion::Checkpoi
   m.multipath_m().assign(f.multipath_m.data(), f.multipath_m.data() + f.multipath_m.size());
   m.multipath_cross() = row_major(f.multipath_cross);
   m.multipath_cov() = row_major(f.multipath_cov);
-  m.steps(c.counters.steps);
-  m.epochs(c.counters.epochs);
-  m.measurements_used(c.counters.measurements_used);
-  m.measurements_rejected(c.counters.measurements_rejected);
-  m.steps_rejected(c.counters.steps_rejected);
-  m.epochs_rejected(c.counters.epochs_rejected);
+  put_counters(m, c.counters);
   m.last_applied_epoch_t_s(c.last_applied_epoch_t_s.value_or(-1.0));  // the IDL's "< 0: none"
   m.latest_t_s(c.latest_t_s);
   m.last_used(static_cast<std::uint16_t>(c.last_used));

@@ -1,17 +1,14 @@
 #include "wns/io/csv_line_decoder.hpp"
 
-#include "wns/io/sample_check.hpp"
-#include "wns/nav/time_constants.hpp"
-
 #include <sstream>
 
 namespace wns::io {
 
 CsvLineDecoder::CsvLineDecoder(std::string place, CsvLineOptions options, Outlet& outlet)
-    : place_(std::move(place)), options_(std::move(options)), outlet_(outlet) {
-  batch_.device_id = options_.device_id;
-  batch_.time_base = options_.time_base;
-}
+    : place_(std::move(place)),
+      options_(std::move(options)),
+      outlet_(outlet),
+      batcher_(options_.device_id, options_.time_base, options_.batch_size) {}
 
 void CsvLineDecoder::feed(const std::string& bytes) {
   feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
@@ -65,37 +62,20 @@ void CsvLineDecoder::line(const std::string& text) {
     reject(line_number_, ErrorKind::kBadCsvLine, log.issues.front().message);
     return;
   }
+  const CsvBatcher::Sink sink = to_outlet();
   for (std::size_t i = 0; i < log.samples.size(); ++i) {
-    const wns::pdr::ImuSample& s = log.samples[i];
-    if (!is_finite_sample(s)) {
-      reject(line_number_, ErrorKind::kNonFinite, "non-finite value");
-      continue;
-    }
     // Absolute times are ordered across the week: a sample's week counts.
     const int week = log.gps_weeks.empty() ? -1 : log.gps_weeks[i];
-    const double t_s = week < 0 ? s.t_s : week * nav::kSecondsPerWeek_s + s.t_s;
-    if (has_last_ && !(t_s > last_s_)) {
-      std::ostringstream m;
-      m.precision(12);
-      m << "t_s " << s.t_s << " not after " << last_t_s_;
-      reject(line_number_, ErrorKind::kTimeOrder, m.str());
-      continue;
-    }
-    if (week != batch_.gps_week) flush();  // a frame never spans two weeks
-    has_last_ = true;
-    last_s_ = t_s;
-    last_t_s_ = s.t_s;
-    batch_.gps_week = week;
-    batch_.samples.push_back(s);
-    if (batch_.samples.size() >= options_.batch_size) flush();
+    ErrorKind kind = ErrorKind::kBadCsvLine;
+    std::string message;
+    if (!batcher_.add(log.samples[i], week, sink, kind, message)) reject(line_number_, kind, message);
   }
 }
 
-void CsvLineDecoder::flush() {
-  if (batch_.samples.empty()) return;
-  outlet_.frame(batch_);
-  ++batch_.sequence;
-  batch_.samples.clear();
+void CsvLineDecoder::flush() { batcher_.flush(to_outlet()); }
+
+CsvBatcher::Sink CsvLineDecoder::to_outlet() {
+  return [this](const ImuFrame& frame, double) { outlet_.frame(frame); };
 }
 
 }  // namespace wns::io

@@ -1,7 +1,6 @@
 #include "wns/io/csv_replay_source.hpp"
 
-#include "wns/io/sample_check.hpp"
-#include "wns/nav/time_constants.hpp"
+#include "wns/io/csv_batcher.hpp"
 
 #include <boost/asio/post.hpp>
 
@@ -47,45 +46,21 @@ void CsvReplaySource::load() {
   for (const wns::pdr::io::LineIssue& issue : log.issues)
     outlet_.error({ErrorKind::kBadCsvLine, place_ + " line " + std::to_string(issue.line), issue.message});
 
-  ImuFrame batch;
-  batch.device_id = options_.device_id;
-  batch.time_base = options_.time_base;
-  const auto close_batch = [&] {
-    if (batch.samples.empty()) return;
-    batches_.push_back(batch);
-    batch_last_s_.push_back(last_s_);
-    ++batch.sequence;
-    batch.samples.clear();
+  CsvBatcher batcher(options_.device_id, options_.time_base, options_.batch_size);
+  const CsvBatcher::Sink keep = [this](const ImuFrame& frame, double last_s) {
+    batches_.push_back(frame);
+    batch_last_s_.push_back(last_s);
   };
-  bool has_last = false;
-  double last_t_s = 0.0;  // as read: time of week for the absolute formats
   for (std::size_t i = 0; i < log.samples.size(); ++i) {
-    const wns::pdr::ImuSample& s = log.samples[i];
-    const std::string where = place_ + " line " + std::to_string(log.lines[i]);
-    if (!is_finite_sample(s)) {
-      outlet_.error({ErrorKind::kNonFinite, where, "non-finite value"});
-      continue;
-    }
     // Absolute times are ordered across the week: a sample's week counts.
     const int week = log.gps_weeks.empty() ? -1 : log.gps_weeks[i];
-    const double t_s = week < 0 ? s.t_s : week * nav::kSecondsPerWeek_s + s.t_s;
-    if (has_last && !(t_s > last_s_)) {
-      std::ostringstream m;
-      m.precision(12);
-      m << "t_s " << s.t_s << " not after " << last_t_s;
-      outlet_.error({ErrorKind::kTimeOrder, where, m.str()});
-      continue;
-    }
-    if (week != batch.gps_week) close_batch();  // a frame never spans two weeks
-    if (!has_last) first_s_ = t_s;
-    has_last = true;
-    last_s_ = t_s;
-    last_t_s = s.t_s;
-    batch.gps_week = week;
-    batch.samples.push_back(s);
-    if (batch.samples.size() == options_.batch_size) close_batch();
+    ErrorKind kind = ErrorKind::kBadCsvLine;
+    std::string message;
+    if (!batcher.add(log.samples[i], week, keep, kind, message))
+      outlet_.error({kind, place_ + " line " + std::to_string(log.lines[i]), message});
   }
-  close_batch();
+  batcher.flush(keep);
+  first_s_ = batcher.first_s();
 }
 
 ReplayClock::Duration CsvReplaySource::due(std::size_t batch) const {

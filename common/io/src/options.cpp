@@ -47,6 +47,25 @@ void check_port(int port, int lowest, const std::string& key, std::vector<std::s
     out.push_back(key + ": " + std::to_string(port) + " is outside " + std::to_string(lowest) + "..65535");
 }
 
+/// A config file's name of an enum value.
+template <class Enum>
+struct Named {
+  const char* name;
+  Enum value;
+};
+
+/// Sets out to the value called name in names; false, out untouched, when none is.
+template <class Enum, std::size_t N>
+bool parse_named(const std::string& name, const Named<Enum> (&names)[N], Enum& out) {
+  for (const Named<Enum>& n : names) {
+    if (name == n.name) {
+      out = n.value;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::string> CsvLineOptions::validate(const std::string& prefix) const {
@@ -111,55 +130,42 @@ std::vector<std::string> CsvReplayOptions::validate(const std::string& prefix) c
 }
 
 bool parse_parity(const std::string& name, Parity& out) {
-  if (name == "none") out = Parity::kNone;
-  else if (name == "odd") out = Parity::kOdd;
-  else if (name == "even") out = Parity::kEven;
-  else return false;
-  return true;
+  static constexpr Named<Parity> kNames[] = {{"none", Parity::kNone}, {"odd", Parity::kOdd}, {"even", Parity::kEven}};
+  return parse_named(name, kNames, out);
 }
 
 bool parse_stop_bits(const std::string& name, StopBits& out) {
-  if (name == "1") out = StopBits::kOne;
-  else if (name == "1.5") out = StopBits::kOnePointFive;
-  else if (name == "2") out = StopBits::kTwo;
-  else return false;
-  return true;
+  static constexpr Named<StopBits> kNames[] = {
+      {"1", StopBits::kOne}, {"1.5", StopBits::kOnePointFive}, {"2", StopBits::kTwo}};
+  return parse_named(name, kNames, out);
 }
 
 bool parse_flow_control(const std::string& name, FlowControl& out) {
-  if (name == "none") out = FlowControl::kNone;
-  else if (name == "software") out = FlowControl::kSoftware;
-  else if (name == "hardware") out = FlowControl::kHardware;
-  else return false;
-  return true;
+  static constexpr Named<FlowControl> kNames[] = {
+      {"none", FlowControl::kNone}, {"software", FlowControl::kSoftware}, {"hardware", FlowControl::kHardware}};
+  return parse_named(name, kNames, out);
 }
 
 bool parse_serial_payload(const std::string& name, SerialPayload& out) {
-  if (name == "protobuf") out = SerialPayload::kProtobuf;
-  else if (name == "csv") out = SerialPayload::kCsv;
-  else return false;
-  return true;
+  static constexpr Named<SerialPayload> kNames[] = {{"protobuf", SerialPayload::kProtobuf},
+                                                    {"csv", SerialPayload::kCsv}};
+  return parse_named(name, kNames, out);
 }
 
 bool parse_tcp_mode(const std::string& name, TcpMode& out) {
-  if (name == "client") out = TcpMode::kClient;
-  else if (name == "server") out = TcpMode::kServer;
-  else return false;
-  return true;
+  static constexpr Named<TcpMode> kNames[] = {{"client", TcpMode::kClient}, {"server", TcpMode::kServer}};
+  return parse_named(name, kNames, out);
 }
 
 bool parse_replay_pace(const std::string& name, ReplayPace& out) {
-  if (name == "recorded") out = ReplayPace::kRecorded;
-  else if (name == "fast") out = ReplayPace::kFast;
-  else return false;
-  return true;
+  static constexpr Named<ReplayPace> kNames[] = {{"recorded", ReplayPace::kRecorded}, {"fast", ReplayPace::kFast}};
+  return parse_named(name, kNames, out);
 }
 
 bool parse_time_base(const std::string& name, TimeBase& out) {
-  if (name == "gps-time-of-week") out = TimeBase::kGpsTimeOfWeek;
-  else if (name == "device-monotonic") out = TimeBase::kDeviceMonotonic;
-  else return false;
-  return true;
+  static constexpr Named<TimeBase> kNames[] = {{"gps-time-of-week", TimeBase::kGpsTimeOfWeek},
+                                               {"device-monotonic", TimeBase::kDeviceMonotonic}};
+  return parse_named(name, kNames, out);
 }
 
 }  // namespace wns::io

@@ -1,6 +1,6 @@
 #include "wns/io/serial_source.hpp"
 
-#include <stdexcept>
+#include "asio_handle.hpp"
 
 namespace wns::io {
 namespace asio = boost::asio;
@@ -58,11 +58,7 @@ void SerialSource::start() {
   set(asio::serial_port_base::parity(to_asio(options_.parity)), "parity");
   set(asio::serial_port_base::stop_bits(to_asio(options_.stop_bits)), "stop_bits");
   set(asio::serial_port_base::flow_control(to_asio(options_.flow_control)), "flow_control");
-  if (ec) {
-    boost::system::error_code ignored;
-    port_.close(ignored);
-    throw std::runtime_error(place_ + ": " + step + ": " + ec.message());
-  }
+  throw_if_failed(ec, port_, place_ + ": " + step);
   if (options_.payload == SerialPayload::kProtobuf)
     frames_ = std::make_unique<FrameDecoder>(place_, options_.max_frame_bytes, outlet_);
   else lines_ = std::make_unique<CsvLineDecoder>(place_, options_.csv, outlet_);
@@ -73,8 +69,7 @@ void SerialSource::start() {
 void SerialSource::stop() {
   if (!running_) return;
   running_ = false;
-  boost::system::error_code ignored;
-  port_.close(ignored);
+  close_quietly(port_);
 }
 
 void SerialSource::read() {
@@ -99,8 +94,7 @@ void SerialSource::close_stream(const std::string& why) {
   if (frames_) frames_->finish();
   if (lines_) lines_->finish();
   running_ = false;
-  boost::system::error_code ignored;
-  port_.close(ignored);
+  close_quietly(port_);
   outlet_.error({ErrorKind::kTransport, place_, "read: " + why});
   outlet_.end();
 }

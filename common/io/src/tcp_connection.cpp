@@ -1,5 +1,7 @@
 #include "tcp_connection.hpp"
 
+#include "asio_handle.hpp"
+
 namespace wns::io {
 
 TcpConnection::TcpConnection(boost::asio::ip::tcp::socket socket, std::string place, std::size_t max_frame_bytes,
@@ -15,8 +17,7 @@ void TcpConnection::start() { read(); }
 
 void TcpConnection::close() {
   open_ = false;
-  boost::system::error_code ignored;
-  socket_.close(ignored);
+  close_quietly(socket_);
 }
 
 void TcpConnection::read() {

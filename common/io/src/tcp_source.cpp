@@ -1,5 +1,6 @@
 #include "wns/io/tcp_source.hpp"
 
+#include "asio_handle.hpp"
 #include "tcp_connection.hpp"
 #include "wns/io/endpoint_text.hpp"
 
@@ -59,8 +60,7 @@ class Client final : public TcpSource::Mode {
     if (!running_) return;
     running_ = false;
     timer_.cancel();
-    boost::system::error_code ignored;
-    socket_.close(ignored);
+    close_quietly(socket_);
     if (connection_) connection_->close();
     connection_.reset();
   }
@@ -126,11 +126,7 @@ class Server final : public TcpSource::Mode {
     if (!ec) acceptor_.bind(wanted, ec);
     if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
     if (!ec) endpoint_ = acceptor_.local_endpoint(ec);
-    if (ec) {
-      boost::system::error_code ignored;
-      acceptor_.close(ignored);
-      throw std::runtime_error(where + ": listen: " + ec.message());
-    }
+    throw_if_failed(ec, acceptor_, where + ": listen");
     place_ = "tcp server " + endpoint_text(endpoint_);
     running_ = true;
     accept();
@@ -139,8 +135,7 @@ class Server final : public TcpSource::Mode {
   void stop() override {
     if (!running_) return;
     running_ = false;
-    boost::system::error_code ignored;
-    acceptor_.close(ignored);
+    close_quietly(acceptor_);
     retry_.cancel();
     for (auto& entry : connections_) entry.second->close();
     connections_.clear();

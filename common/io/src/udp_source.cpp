@@ -1,5 +1,6 @@
 #include "wns/io/udp_source.hpp"
 
+#include "asio_handle.hpp"
 #include "wns/io/endpoint_text.hpp"
 
 #include <stdexcept>
@@ -31,11 +32,7 @@ void UdpSource::start() {
   socket_.open(endpoint.protocol(), ec);
   if (!ec) socket_.bind(endpoint, ec);
   if (!ec) local_ = socket_.local_endpoint(ec);
-  if (ec) {
-    boost::system::error_code ignored;
-    socket_.close(ignored);
-    throw std::runtime_error(where + ": bind: " + ec.message());
-  }
+  throw_if_failed(ec, socket_, where + ": bind");
   place_ = "udp " + endpoint_text(local_);
   running_ = true;
   receive();
@@ -44,8 +41,7 @@ void UdpSource::start() {
 void UdpSource::stop() {
   if (!running_) return;
   running_ = false;
-  boost::system::error_code ignored;
-  socket_.close(ignored);
+  close_quietly(socket_);
 }
 
 void UdpSource::receive() {

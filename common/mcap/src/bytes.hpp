@@ -9,6 +9,8 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace wns::mcap::detail {
@@ -29,11 +31,14 @@ class ByteWriter {
     u32(static_cast<std::uint32_t>(s.size()));
     raw(s.data(), s.size());
   }
-  void string_map(const std::map<std::string, std::string>& m) {
+  /// A map: uint32 byte length, then key, value, key, value ... (uint16,
+  /// uint64 or string each).
+  template <class K, class V>
+  void map(const std::map<K, V>& m) {
     const std::size_t at = begin_length32();
     for (const auto& [k, v] : m) {
-      str(k);
-      str(v);
+      field(k);
+      field(v);
     }
     end_length32(at);
   }
@@ -54,6 +59,9 @@ class ByteWriter {
   void end_record(std::size_t at) { patch(at, out_.size() - at - 8, 8); }
 
  private:
+  void field(std::uint16_t v) { u16(v); }
+  void field(std::uint64_t v) { u64(v); }
+  void field(const std::string& s) { str(s); }
   void le(std::uint64_t v, int n) {
     for (int i = 0; i < n; ++i) out_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
   }
@@ -86,14 +94,17 @@ class Cursor {
   /// a cursor over those bytes and moves past them.
   Cursor sub32(const char* field) { return sub(field, u32(field)); }
   Cursor sub64(const char* field) { return sub(field, u64(field)); }
-  std::map<std::string, std::string> string_map(const char* field) {
+  /// A map as ByteWriter::map writes it, into out; field names the map and
+  /// each of its keys and values. A repeated key keeps its last value.
+  template <class K, class V>
+  void map(const char* field, std::map<K, V>& out) {
     Cursor c = sub32(field);
-    std::map<std::string, std::string> m;
+    std::map<K, V> m;
     while (!c.done()) {
-      std::string k = c.str(field);
-      m[k] = c.str(field);
+      K k = c.read<K>(field);
+      m[k] = c.read<V>(field);
     }
-    return m;
+    out = std::move(m);
   }
   const std::uint8_t* here() const { return data_ + pos_; }
   std::size_t left() const { return size_ - pos_; }
@@ -111,6 +122,17 @@ class Cursor {
   }
 
  private:
+  template <class T>
+  T read(const char* field) {
+    if constexpr (std::is_same_v<T, std::string>) {
+      return str(field);
+    } else if constexpr (std::is_same_v<T, std::uint16_t>) {
+      return u16(field);
+    } else {
+      static_assert(std::is_same_v<T, std::uint64_t>, "a map holds uint16, uint64 or string");
+      return u64(field);
+    }
+  }
   Cursor sub(const char* field, std::uint64_t n) {
     need(field, n);
     Cursor c(data_ + pos_, static_cast<std::size_t>(n), base_ + pos_, what_);

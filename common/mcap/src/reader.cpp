@@ -1,15 +1,16 @@
 #include "wns/mcap/reader.hpp"
 
 #include "bytes.hpp"
+#include "time_span.hpp"
 #include "wns/mcap/compression.hpp"
 #include "wns/mcap/crc32.hpp"
 
-#include <algorithm>
 #include <cstring>
 
 namespace wns::mcap {
 
 using detail::Cursor;
+using detail::widen_time_span;
 
 const char* opcode_name(std::uint8_t opcode) {
   static const char* const names[] = {"unknown",    "Header",        "Footer",          "Schema",
@@ -72,7 +73,7 @@ struct Reader::Scan {
     ch.schema_id = c.u16("schema_id");
     ch.topic = c.str("topic");
     ch.message_encoding = c.str("message_encoding");
-    ch.metadata = c.string_map("metadata");
+    c.map("metadata", ch.metadata);
     if (ch.schema_id != 0 && r.schemas_.count(ch.schema_id) == 0) {
       fail(ErrorKind::kBadRecord, c.what() + ": channel " + std::to_string(ch.id) + " (" + ch.topic +
                                       ") refers to the unknown schema " + std::to_string(ch.schema_id));
@@ -96,12 +97,8 @@ struct Reader::Scan {
   }
 
   void deliver(const MessageView& m) {
-    if (result.messages == 0) {
-      result.message_start_time_ns = m.log_time_ns;
-      result.message_end_time_ns = m.log_time_ns;
-    }
-    result.message_start_time_ns = std::min(result.message_start_time_ns, m.log_time_ns);
-    result.message_end_time_ns = std::max(result.message_end_time_ns, m.log_time_ns);
+    widen_time_span(result.messages == 0, m.log_time_ns, m.log_time_ns, result.message_start_time_ns,
+                    result.message_end_time_ns);
     ++result.messages;
     ++result.channel_message_counts[m.channel_id];
     if (on_message) on_message(r.channels_.at(m.channel_id), m);
@@ -174,11 +171,7 @@ struct Reader::Scan {
     s.chunk_count = c.u32("chunk_count");
     s.message_start_time_ns = c.u64("message_start_time");
     s.message_end_time_ns = c.u64("message_end_time");
-    Cursor m = c.sub32("channel_message_counts");
-    while (!m.done()) {
-      const std::uint16_t id = m.u16("channel_message_counts");
-      s.channel_message_counts[id] = m.u64("channel_message_counts");
-    }
+    c.map("channel_message_counts", s.channel_message_counts);
     result.statistics = s;
     result.has_statistics = true;
   }
@@ -189,11 +182,7 @@ struct Reader::Scan {
     x.message_end_time_ns = c.u64("message_end_time");
     x.chunk_start_offset = c.u64("chunk_start_offset");
     x.chunk_length = c.u64("chunk_length");
-    Cursor m = c.sub32("message_index_offsets");
-    while (!m.done()) {
-      const std::uint16_t id = m.u16("message_index_offsets");
-      x.message_index_offsets[id] = m.u64("message_index_offsets");
-    }
+    c.map("message_index_offsets", x.message_index_offsets);
     x.message_index_length = c.u64("message_index_length");
     x.compression = c.str("compression");
     x.compressed_size = c.u64("compressed_size");

@@ -1,9 +1,9 @@
 #include "wns/mcap/writer.hpp"
 
 #include "bytes.hpp"
+#include "time_span.hpp"
 #include "wns/mcap/crc32.hpp"
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +14,7 @@
 namespace wns::mcap {
 
 using detail::ByteWriter;
+using detail::widen_time_span;
 
 namespace {
 
@@ -36,7 +37,7 @@ void put_channel(ByteWriter& w, const Channel& c) {
   w.u16(c.schema_id);
   w.str(c.topic);
   w.str(c.message_encoding);
-  w.string_map(c.metadata);
+  w.map(c.metadata);
   w.end_record(r);
 }
 
@@ -50,12 +51,7 @@ void put_statistics(ByteWriter& s, const Statistics& st) {
   s.u32(st.chunk_count);
   s.u64(st.message_start_time_ns);
   s.u64(st.message_end_time_ns);
-  const std::size_t a = s.begin_length32();
-  for (const auto& [id, n] : st.channel_message_counts) {
-    s.u16(id);
-    s.u64(n);
-  }
-  s.end_length32(a);
+  s.map(st.channel_message_counts);
   s.end_record(q);
 }
 
@@ -65,12 +61,7 @@ void put_chunk_index(ByteWriter& s, const ChunkIndex& c) {
   s.u64(c.message_end_time_ns);
   s.u64(c.chunk_start_offset);
   s.u64(c.chunk_length);
-  const std::size_t a = s.begin_length32();
-  for (const auto& [id, at] : c.message_index_offsets) {
-    s.u16(id);
-    s.u64(at);
-  }
-  s.end_length32(a);
+  s.map(c.message_index_offsets);
   s.u64(c.message_index_length);
   s.str(c.compression);
   s.u64(c.compressed_size);
@@ -177,12 +168,7 @@ void Writer::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64
   if (channel_id >= channels_.size()) {
     throw McapError(ErrorKind::kBadRecord, "message on the unknown channel " + std::to_string(channel_id));
   }
-  if (chunk_records_.empty()) {
-    chunk_start_ns_ = log_time_ns;
-    chunk_end_ns_ = log_time_ns;
-  }
-  chunk_start_ns_ = std::min(chunk_start_ns_, log_time_ns);
-  chunk_end_ns_ = std::max(chunk_end_ns_, log_time_ns);
+  widen_time_span(chunk_records_.empty(), log_time_ns, log_time_ns, chunk_start_ns_, chunk_end_ns_);
   chunk_message_index_[channel_id].emplace_back(log_time_ns, chunk_records_.size());
   ByteWriter w(chunk_records_);
   const std::size_t r = w.begin_record(Opcode::kMessage);
@@ -246,12 +232,8 @@ void Writer::flush_chunk() {
     index.message_index_length = out.size() - index.chunk_length;
     emit(out, true);
     // The statistics count what is in the file, not what failed to reach it.
-    if (stats_.message_count == 0) {
-      stats_.message_start_time_ns = chunk_start_ns_;
-      stats_.message_end_time_ns = chunk_end_ns_;
-    }
-    stats_.message_start_time_ns = std::min(stats_.message_start_time_ns, chunk_start_ns_);
-    stats_.message_end_time_ns = std::max(stats_.message_end_time_ns, chunk_end_ns_);
+    widen_time_span(stats_.message_count == 0, chunk_start_ns_, chunk_end_ns_, stats_.message_start_time_ns,
+                    stats_.message_end_time_ns);
     stats_.message_count += chunk_message_count_;
     for (const auto& [channel_id, entries] : chunk_message_index_) {
       stats_.channel_message_counts[channel_id] += entries.size();

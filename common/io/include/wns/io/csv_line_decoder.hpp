@@ -7,6 +7,7 @@
 // truncated.
 #pragma once
 
+#include "wns/io/csv_batcher.hpp"
 #include "wns/io/options.hpp"
 #include "wns/io/outlet.hpp"
 
@@ -28,6 +29,8 @@ class CsvLineDecoder {
   void line(const std::string& text);
   void reject(std::uint64_t line_number, ErrorKind kind, const std::string& message);
   void flush();
+  /// Hands the batcher's frames to the outlet.
+  CsvBatcher::Sink to_outlet();
 
   std::string place_;
   CsvLineOptions options_;
@@ -35,10 +38,7 @@ class CsvLineDecoder {
   std::string partial_;
   bool overlong_ = false;  ///< dropping the rest of a too-long line
   std::uint64_t line_number_ = 0;
-  ImuFrame batch_;
-  bool has_last_ = false;
-  double last_s_ = 0.0;    ///< continuous across weeks for the absolute formats
-  double last_t_s_ = 0.0;  ///< as read
+  CsvBatcher batcher_;
 };
 
 }  // namespace wns::io

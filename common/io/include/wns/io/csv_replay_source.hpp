@@ -53,7 +53,6 @@ class CsvReplaySource final : public ImuSource {
   std::vector<double> batch_last_s_;  ///< time of each batch's last sample, continuous across weeks
   std::size_t next_ = 0;
   double first_s_ = 0.0;  ///< of the first sample, continuous across weeks
-  double last_s_ = 0.0;   ///< of the last sample taken
   ReplayClock::Duration start_ = ReplayClock::Duration::zero();
   bool running_ = false;
   bool started_ = false;
