@@ -3,7 +3,8 @@
 # project topic while bench_record_publisher sends WEARERS wearers at RATE
 # times their live rates; afterwards wns-info counts what the file holds per
 # topic. Prints one JSON line: sent and recorded per topic, messages/s, MB/s
-# of payload and of file, the recorder's CPU time and peak memory.
+# of payload and of file, the recorder's CPU time (in all, as a share of a
+# core, and per 1,000 messages recorded) and peak memory.
 # usage: run_record_bench.sh BUILD_BIN_DIR [WEARERS] [RATE] [SECONDS] [COMPRESSION]
 set -euo pipefail
 bin=$(realpath "$1")
@@ -39,4 +40,5 @@ awk -v s="$(get seconds)" -v si="$(get sent_imu)" -v ss="$(get sent_steps)" -v s
   printf "\"sent\":{\"imu\":%d,\"steps\":%d,\"epochs\":%d,\"poses\":%d},", si, ss, se, sp
   printf "\"recorded\":{\"imu\":%d,\"steps\":%d,\"epochs\":%d,\"poses\":%d},\"lost\":%d,", ri, rs, re, rp, sent - rec
   printf "\"messages_per_s\":%.0f,\"payload_mb_per_s\":%.2f,\"file_mb_per_s\":%.2f,", rec / s, pl / s / 1e6, b / s / 1e6
-  printf "\"recorder_cpu_s\":%.2f,\"recorder_core_share\":%.2f,\"recorder_peak_rss_mb\":%.1f}\n", cpu, cpu / s, rss / 1024 }'
+  printf "\"recorder_cpu_s\":%.2f,\"recorder_core_share\":%.2f,\"recorder_cpu_ms_per_1000\":%.2f,", cpu, cpu / s, (rec > 0 ? cpu * 1e6 / rec : 0)
+  printf "\"recorder_peak_rss_mb\":%.1f}\n", rss / 1024 }'
