@@ -18,7 +18,8 @@ add_dependencies(wns-package ${wns_programs})
 # Installing (and so cpack) needs only what is installed, not every test.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE PARENT_SCOPE)
 
-install(FILES dds/wns-qos.xml dds/loopback.xml dds/lan.xml dds/discovery-client.xml.in DESTINATION ${CMAKE_INSTALL_DATADIR}/wns-gps/dds)
+install(FILES dds/wns-qos.xml dds/loopback.xml dds/lan.xml dds/discovery-client.xml.in dds/discovery-server.xml.in
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/wns-gps/dds)
 
 # The units and configurations name /usr/bin and /usr/share; another prefix
 # gets its own paths written in.
@@ -39,6 +40,19 @@ foreach(unit IN LISTS wns_units)
   wns_install_for_prefix(config/${unit}.json ${wns_conf_dir})
   string(APPEND wns_conffiles "${wns_conf_dir}/${unit}.json\n")
 endforeach()
+
+# The Discovery Server unit, its server profile filled in for this machine
+# (127.0.0.1), and for a site of several hosts the drop-in and the
+# configuration it makes the services read (deployment.md, "Several hosts").
+wns_install_for_prefix(systemd/wns-discovery.service lib/systemd/system)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/dds/discovery-server.xml.in server_profile)
+string(REPLACE "@SERVER_ADDRESS@" "127.0.0.1" server_profile "${server_profile}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/discovery-server.xml CONTENT "${server_profile}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dds/discovery-server.xml.in)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/discovery-server.xml DESTINATION ${wns_conf_dir}/dds)
+wns_install_for_prefix(config/multi-host.json ${wns_conf_dir})
+wns_install_for_prefix(systemd/multi-host.conf ${CMAKE_INSTALL_DATADIR}/wns-gps/systemd)
+string(APPEND wns_conffiles "${wns_conf_dir}/dds/discovery-server.xml\n${wns_conf_dir}/multi-host.json\n")
 
 # The Debian package.
 set(WNS_PACKAGE_MAINTAINER "wns-gps maintainers <wns-gps@example.org>" CACHE STRING "Maintainer field of the .deb")
@@ -63,7 +77,7 @@ set(CPACK_STRIP_FILES TRUE)
 # computed by dpkg-shlibdeps from the binaries; adduser for the postinst.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "systemd")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "systemd, fastdds-tools")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/debian/conffiles CONTENT "${wns_conffiles}")
 list(JOIN wns_units " " wns_units_text)
 foreach(script postinst prerm postrm)

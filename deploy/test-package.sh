@@ -18,6 +18,8 @@ scenario=$(realpath "${2:-deploy/scenarios/paper_b.json}")
 work=$build_dir/package-test
 mirror=http://deb.debian.org/debian
 units=(wns-sensor-gateway wns-gnss-gateway wns-fusion wns-record)
+# Checked by systemd-analyze too, not started: the Discovery Server (fastdds-tools).
+verified_units=("${units[@]}" wns-discovery)
 
 [ "$(id -u)" -eq 0 ] || { echo "test-package: needs root (debootstrap, chroot, mounts)"; exit 1; }
 [ -f "$scenario" ] || { echo "test-package: no scenario at $scenario"; exit 1; }
@@ -103,7 +105,9 @@ phase "installed"
 # The installed units checked by the systemd of the release (Recommends: systemd).
 chroot "$root" sh -c 'DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends systemd' \
   >>"$work/apt-install.log" 2>&1 || fail "apt-get install systemd"
-for unit in "${units[@]}"; do
+chroot "$root" sh -c 'DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends fastdds-tools' \
+  >>"$work/apt-install.log" 2>&1 || fail "apt-get install fastdds-tools"
+for unit in "${verified_units[@]}"; do
   out=$(chroot "$root" systemd-analyze verify "/usr/lib/systemd/system/$unit.service" 2>&1) ||
     fail "systemd-analyze verify $unit.service: $out"
   [ -z "$out" ] || fail "systemd-analyze verify $unit.service: $out"
@@ -114,11 +118,12 @@ phase "units verified"
 
 # The ExecStart and Environment lines of an installed unit.
 unit_file() { echo "$root/usr/lib/systemd/system/$1.service"; }
-exec_start() {
-  local line
+exec_start() {  # with $WNS_EXTRA_ARGS expanded as systemd does, from the unit's Environment= (empty)
+  local line extra
   line=$(sed -n 's/^ExecStart=//p' "$(unit_file "$1")")
   [ -n "$line" ] || fail "$1.service has no ExecStart"
-  echo "$line"
+  extra=$(sed -n 's/^Environment="\{0,1\}WNS_EXTRA_ARGS=\([^"]*\)"\{0,1\}$/\1/p' "$(unit_file "$1")")
+  echo "${line//\$WNS_EXTRA_ARGS/$extra}"
 }
 unit_env() { sed -n 's/^Environment=//p' "$(unit_file "$1")"; }
 

@@ -151,7 +151,8 @@ class FusionNode {
       s += ", on standby " + std::to_string(engine_.standby_wearers()) + ", taken over " +
            std::to_string(counters_.taken_over) + ", checkpoints sent " + std::to_string(counters_.checkpoints_sent) +
            ", checkpoints rejected " + std::to_string(counters_.checkpoints_rejected) + ", standby inputs dropped " +
-           std::to_string(engine_.standby_dropped());
+           std::to_string(engine_.standby_dropped()) + ", repeated poses suppressed " +
+           std::to_string(engine_.repeats_suppressed());
     }
     return s;
   }
@@ -159,8 +160,29 @@ class FusionNode {
   // The time of this input, and when input came again after a pause of half a member timeout.
   void note_input() {
     const double now = now_s();
-    if (now - last_input_s_ > share_.member_timeout_s / 2) input_resumed_s_ = now;
+    if (now - last_input_s_ > share_.member_timeout_s / 2) {
+      input_resumed_s_ = now;
+      wait_if_cut_off();
+    }
     last_input_s_ = now;
+  }
+
+  // Input comes again after a pause while an instance that went silent
+  // meanwhile is not yet taken over: this instance may be the one whose link
+  // was cut, its wearers run elsewhere meanwhile. Before it takes this input,
+  // its wearers go on standby (their checkpoints and the inputs after them),
+  // until the takeover rule in share_inputs() lets it run wearers again; they
+  // then go on from the newest checkpoint, this instance's or another's, and
+  // no step is posed twice (README, "No pose twice").
+  void wait_if_cut_off() {
+    if (!membership_ || !reassign_pending_ || engine_.wearers() == 0 ||
+        membership_->dropped_heard_s() == -std::numeric_limits<double>::infinity()) {
+      return;
+    }
+    const fusion::Reassignment r = engine_.reassign([](const std::string&) { return false; });
+    publish(r.poses);
+    log_warn("input again after a pause while an instance is silent: this instance's " +
+             std::to_string(r.released.size()) + " wearers wait on standby until the instances are settled");
   }
 
   double now_s() const { return std::chrono::duration<double>(clock_type::now() - started_).count(); }

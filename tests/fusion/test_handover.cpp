@@ -195,6 +195,91 @@ TEST(FusionHandover, AReleasedWearerIsHandedOverWhole) {
   EXPECT_EQ(b.status().front().steps, 500u);  // the counters travel with the checkpoint
 }
 
+namespace {
+
+// A partition: `a` owns the wearer; from input `cut` on it is cut off (no
+// input, and `b`, which stops hearing it, takes the wearer over from a's
+// checkpoints and runs it, its checkpoints not reaching a) until input
+// `heal`, when a gets b's checkpoints and the inputs it missed. With
+// standby_first, a does what wns-fusion does when input comes back after a
+// pause while an instance is silent: its wearers wait on standby, and go back
+// to it from the newest checkpoint once b hands them back; else a goes on
+// with its own state. Returns every pose either published, in order.
+std::vector<fusion::Pose> partition(const Walk& w, std::size_t cut, std::size_t heal, bool standby_first,
+                                    std::uint64_t* suppressed) {
+  fusion::Engine a(w.options);
+  fusion::Engine b(w.options);
+  a.reassign([](const std::string&) { return true; });
+  b.reassign([](const std::string&) { return false; });
+  std::vector<fusion::Pose> all;
+  const auto keep = [&all](const std::vector<fusion::Pose>& p) { all.insert(all.end(), p.begin(), p.end()); };
+  const std::vector<fusion::Input> in = inputs(w.data);
+  std::vector<fusion::Checkpoint> from_b;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (i == cut) keep(b.reassign([](const std::string&) { return true; }).poses);
+    if (i == heal) {
+      if (standby_first) a.reassign([](const std::string&) { return false; });
+      for (const fusion::Checkpoint& c : from_b) a.add_checkpoint(c);
+      for (std::size_t k = cut; k < heal; ++k) keep(feed(a, in[k]));  // the held-back inputs
+      // b hears a again and hands the wearer back.
+      b.reassign([](const std::string&) { return false; });
+      if (standby_first) keep(a.reassign([](const std::string&) { return true; }).poses);
+    }
+    if (i < cut || i >= heal) keep(feed(a, in[i]));
+    keep(feed(b, in[i]));
+    for (const fusion::Checkpoint& c : a.take_checkpoints()) {
+      if (i < cut || i >= heal) b.add_checkpoint(c);
+    }
+    for (fusion::Checkpoint& c : b.take_checkpoints()) from_b.push_back(std::move(c));
+  }
+  keep(a.flush());
+  *suppressed = a.repeats_suppressed();
+  return all;
+}
+
+}  // namespace
+
+TEST(FusionHandover, AfterAPartitionEveryStepIsPosedOnceAndAsASingleEngineWould) {
+  const Walk w = paper_b(0.0);
+  const PoseMap ref = reference(w);
+  const std::size_t n = inputs(w.data).size();
+  for (const bool standby_first : {false, true}) {
+    std::uint64_t suppressed = 0;
+    const std::vector<fusion::Pose> all = partition(w, n / 3, n / 3 + 90, standby_first, &suppressed);
+    std::map<std::uint64_t, int> times;
+    double worst = 0.0;
+    for (const fusion::Pose& p : all) {
+      ++times[p.step_index];
+      worst = std::max(worst, difference(p, ref.at(p.step_index)));
+    }
+    ASSERT_EQ(times.size(), 500u) << "standby first " << standby_first;
+    for (const auto& [step, count] : times) EXPECT_EQ(count, 1) << "step " << step << " posed " << count << " times";
+    EXPECT_LE(worst, 1e-9) << "standby first " << standby_first;
+    // Going on with its own state, a ran the missed steps again and held their poses back; from
+    // standby it went on from b's newest checkpoint and had nothing to hold back.
+    if (standby_first) {
+      EXPECT_EQ(suppressed, 0u);
+    } else {
+      EXPECT_GT(suppressed, 20u);
+    }
+  }
+}
+
+TEST(FusionHandover, AStepNumberingThatStartsAgainIsNotTakenForRepeats) {
+  const Walk w = paper_b(0.0);
+  fusion::Engine e(w.options);
+  std::vector<fusion::Input> in = inputs(w.data);
+  std::size_t posed = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    // Halfway the sensor gateway restarts and numbers its steps from 0 again.
+    if (auto* s = std::get_if<nav::StepEvent>(&in[i]); s && i > in.size() / 2) s->index -= 250;
+    posed += feed(e, in[i]).size();
+  }
+  posed += e.flush().size();
+  EXPECT_EQ(posed, 500u);
+  EXPECT_EQ(e.repeats_suppressed(), 0u);
+}
+
 TEST(FusionHandover, AStandbyHoldsAtMostItsCapacity) {
   Walk w = paper_b(0.0);
   w.options.standby_capacity = 10;

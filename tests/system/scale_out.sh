@@ -12,13 +12,19 @@
 #     fusion-2, cut off and without input, takes nothing (it may be the one
 #     cut off); when the link is back, the wearers go back to fusion-2;
 #   - fusion-1 is killed (SIGKILL): fusion-2 takes its wearers over;
-#   - every step of every wearer gets a pose, and no wearer's pose stream is
+#   - every step of every wearer gets exactly one pose (after the heal,
+#     fusion-2's wearers wait on standby and go on from fusion-1's newest
+#     checkpoint), and no wearer's pose stream is
 #     silent for longer than the stated takeover bound, 2.5 s (member timeout
 #     1 s, plus a heartbeat period, a step interval and the delivery).
 source "$(dirname "$0")/lib.sh"
 S=$SCENARIOS/paper_b.json
-TEMPLATE=$(cd "$(dirname "$0")/../../deploy/dds" && pwd)/discovery-client.xml.in
-QOS=$(cd "$(dirname "$0")/../../deploy/dds" && pwd)/wns-qos.xml
+# The files the package installs for a site of several hosts: the client and
+# server profile templates, and multi-host.json, which the multi-host drop-in
+# makes every service read (its two paths pointed at this test's copies).
+DEPLOY=$(cd "$(dirname "$0")/../../deploy" && pwd)
+TEMPLATE=$DEPLOY/dds/discovery-client.xml.in
+QOS=$DEPLOY/dds/wns-qos.xml
 BOUND_S=2.5
 SERVER=10.213.0.1
 
@@ -36,14 +42,16 @@ for i in 0 1 2; do
   ip link set "h$i" up
   nsenter -t "${HOLD[$i]}" -n sh -c "ip link set lo up && ip addr add 10.213.0.$((i + 1))/24 dev eth0 && ip link set eth0 up"
   sed -e "s/@HOST_ADDRESS@/10.213.0.$((i + 1))/" -e "s/@SERVER_ADDRESS@/$SERVER/" "$TEMPLATE" > "$WORK/host$i.xml"
+  sed -e "s|/usr/share/wns-gps/dds/wns-qos.xml|$QOS|" -e "s|/etc/wns-gps/dds/host.xml|$WORK/host$i.xml|" \
+    "$DEPLOY/config/multi-host.json" > "$WORK/multi-host$i.json"
 done
-on() {  # on HOST NAME COMMAND...: starts NAME on host HOST with that host's DDS profile
+on() {  # on HOST NAME COMMAND...: starts NAME on host HOST with that host's multi-host configuration
   local host=$1 name=$2; shift 2
-  start "$name" nsenter -t "${HOLD[$host]}" -n "$@" --set "dds.profiles=$QOS,$WORK/host$host.xml" \
-    --set dds.participant_profile=discovery_client
+  start "$name" nsenter -t "${HOLD[$host]}" -n "$@" --config "$WORK/multi-host$host.json"
 }
 
-start server nsenter -t "${HOLD[0]}" -n fastdds discovery -i 0 -l "$SERVER" -p 11811
+sed "s/@SERVER_ADDRESS@/$SERVER/" "$DEPLOY/dds/discovery-server.xml.in" > "$WORK/discovery-server.xml"
+start server nsenter -t "${HOLD[0]}" -n fastdds discovery -x "$WORK/discovery-server.xml"
 sleep 1
 T0=$(start_at 8)
 on 0 echo "$BIN/wns-echo" --format json --set echo.receipt=true --timeout 12
@@ -67,8 +75,12 @@ wait "$PID_echo" || true
 grep "instances alive" "$WORK/fa.log" "$WORK/fb.log" | sed 's/^.*wns-fusion info: /  /'
 tail -n 1 "$WORK/fb.log"
 grep -q "no input since an instance went silent" "$WORK/fb.log" || fail "fusion-2, cut off, did not wait for input"
-early=$(awk -v k="$KILL" '$1 < k && /instances alive/ && !/took 0,/' "$WORK/fb.log")
-[ -z "$early" ] || fail "fusion-2 took wearers over before fusion-1 was killed: $early"
+grep "wait on standby" "$WORK/fb.log" | sed 's/^.*wns-fusion warn: /  /' || true
+# Before the kill fusion-2 never runs every wearer: after the heal it takes
+# its own back from standby (from fusion-1's newest checkpoints), never
+# fusion-1's.
+early=$(awk -v k="$KILL" '$1 < k && /instances alive/ && /running 8 wearers/' "$WORK/fb.log")
+[ -z "$early" ] || fail "fusion-2 took fusion-1's wearers over before fusion-1 was killed: $early"
 
 python3 - "$WORK/echo.out" "$CUT" "$HEAL" "$KILL" "$BOUND_S" <<'PY' || fail "pose streams"
 import collections, json, sys
@@ -105,6 +117,8 @@ if len(writers_before_cut) != 2:
     print(f"FAIL: {len(writers_before_cut)} instances ran wearers before the cut, not 2"); ok = False
 print(f"wearers per instance before the cut: {sorted(len(d) for d in writers_before_cut.values())}; "
       f"longest silence {worst_gap:.2f} s (bound {bound} s); {duplicates} poses published twice")
+if duplicates:
+    print("FAIL: a (device, step) was posed more than once"); ok = False
 sys.exit(0 if ok else 1)
 PY
-echo "PASS: wearers split, taken over after a link cut and a kill within $BOUND_S s, no step without a pose"
+echo "PASS: wearers split, taken over after a link cut and a kill within $BOUND_S s, every step posed once"

@@ -408,7 +408,7 @@ std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::Step
   if (!w) return {};
   std::vector<Pose> poses = w->add_step(step);
   note_checkpoint(device_id, *w);
-  return poses;
+  return once(std::move(poses));
 }
 
 std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch) {
@@ -420,7 +420,7 @@ std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::Gns
   if (!w) return {};
   std::vector<Pose> poses = w->add_epoch(epoch);
   note_checkpoint(device_id, *w);
-  return poses;
+  return once(std::move(poses));
 }
 
 std::vector<Pose> Engine::add(const std::string& device_id, const Input& in) {
@@ -455,6 +455,7 @@ void Engine::hold(const std::string& device_id, Input input) {
 }
 
 bool Engine::add_checkpoint(const Checkpoint& checkpoint) {
+  if (options_->checkpoints) note_posed(checkpoint.device_id, checkpoint.step_index, checkpoint.t_s());
   if (!owns_ || owns_(checkpoint.device_id) || wearers_.count(checkpoint.device_id) > 0) return false;
   Standby* sb = standby(checkpoint.device_id);
   if (!sb || (sb->checkpoint && checkpoint.step_index <= sb->checkpoint->step_index)) return false;
@@ -502,7 +503,7 @@ Reassignment Engine::reassign(Ownership owns) {
     const std::string id = it->first;
     Standby sb = std::move(it->second);
     it = standby_.erase(it);
-    std::vector<Pose> poses = take_over(id, std::move(sb));
+    std::vector<Pose> poses = once(take_over(id, std::move(sb)));
     r.poses.insert(r.poses.end(), poses.begin(), poses.end());
     r.taken.push_back(id);
   }
@@ -529,7 +530,28 @@ std::vector<Pose> Engine::flush() {
     out.insert(out.end(), p.begin(), p.end());
     note_checkpoint(id, *w);
   }
+  return once(std::move(out));
+}
+
+std::vector<Pose> Engine::once(std::vector<Pose> poses) {
+  if (!options_->checkpoints) return poses;
+  std::vector<Pose> out;
+  out.reserve(poses.size());
+  for (Pose& p : poses) {
+    const auto it = posed_.find(p.device_id);
+    if (it != posed_.end() && p.step_index <= it->second.step_index && p.solution.t_s <= it->second.t_s) {
+      ++repeats_suppressed_;
+      continue;
+    }
+    note_posed(p.device_id, p.step_index, p.solution.t_s);
+    out.push_back(std::move(p));
+  }
   return out;
+}
+
+void Engine::note_posed(const std::string& device_id, std::uint64_t step_index, double t_s) {
+  Posed& newest = posed_[device_id];
+  if (t_s >= newest.t_s) newest = {step_index, t_s};
 }
 
 std::vector<Status> Engine::status() { return status(0, 1); }

@@ -242,8 +242,15 @@ class Engine {
   /// wearer changes hands only here; a new one goes by `owns` when first seen.
   Reassignment reassign(Ownership owns);
   /// Another instance's checkpoint; ignored (false) for a wearer this engine
-  /// runs or when older than the one held.
+  /// runs or when older than the one held. Either way its step counts as
+  /// posed (see repeats_suppressed).
   bool add_checkpoint(const Checkpoint& checkpoint);
+  /// With checkpoints on (instances sharing wearers), each (device, step) is
+  /// posed once: a pose whose step is no newer, by index and by time, than
+  /// the newest step already posed here or in a checkpoint heard from
+  /// another instance is not returned, only counted here. (A gateway that
+  /// restarts its step numbering goes on: its steps are newer in time.)
+  std::uint64_t repeats_suppressed() const { return repeats_suppressed_; }
   /// The checkpoints of the wearers it runs made since the last call.
   std::vector<Checkpoint> take_checkpoints();
   std::size_t standby_wearers() const { return standby_.size(); }
@@ -279,6 +286,10 @@ class Engine {
   bool held_elsewhere(const std::string& device_id) const;
   void hold(const std::string& device_id, Input input);
   std::vector<Pose> take_over(const std::string& device_id, Standby standby);
+  /// The poses whose steps were not posed yet (repeats_suppressed), noting them.
+  std::vector<Pose> once(std::vector<Pose> poses);
+  /// Notes a step as posed, here or elsewhere, when it is the wearer's newest.
+  void note_posed(const std::string& device_id, std::uint64_t step_index, double t_s);
   std::shared_ptr<const EngineOptions> options_;
   Ownership owns_;
   std::map<std::string, std::unique_ptr<Wearer>> wearers_;
@@ -290,6 +301,13 @@ class Engine {
   std::vector<std::string> new_checkpoints_;  ///< wearers with a checkpoint not yet taken
   std::uint64_t refused_ = 0;
   std::uint64_t standby_dropped_ = 0;
+  /// The newest step of each wearer posed here or by another instance (checkpoints on).
+  struct Posed {
+    std::uint64_t step_index = 0;
+    double t_s = 0.0;
+  };
+  std::map<std::string, Posed> posed_;
+  std::uint64_t repeats_suppressed_ = 0;
 };
 
 }  // namespace wns::fusion
