@@ -5,6 +5,9 @@
 #include "wns/dds/participant.hpp"
 #include "wns/sim/wearers.hpp"
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +29,21 @@ int main(int argc, char** argv) {
   wns::dds::Participant participant(options);
   auto* steps = participant.writer(wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer");
   auto* gnss = participant.writer(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer");
-  std::this_thread::sleep_for(std::chrono::seconds(2));  // discovery
+  // Writes only once the fusion's readers are matched (at most 60 s): on a
+  // loaded machine discovery can take longer than any fixed wait, and steps
+  // written before would reach the fusion only as far as the history goes.
+  const auto matched = [](eprosima::fastdds::dds::DataWriter* w) {
+    eprosima::fastdds::dds::PublicationMatchedStatus st;
+    w->get_publication_matched_status(st);
+    return st.current_count > 0;
+  };
+  for (int tenth = 0; !(matched(steps) && matched(gnss)); ++tenth) {
+    if (tenth == 600) {
+      std::fprintf(stderr, "inject_bad: no reader of the steps and epochs after 60 s\n");
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   const std::string id = wearers[0].device_id;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::size_t j = 0;
