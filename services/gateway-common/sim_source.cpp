@@ -27,6 +27,14 @@ void add_sim_keys(service::Config& c) {
   c.add_bool("sim.skip_past", true, "on a late start, skip what is already past instead of sending it at once");
 }
 
+std::map<std::string, std::string> with_sim_flags(std::map<std::string, std::string> flag_keys) {
+  flag_keys.insert({{"--scenario", "sim.scenario"},
+                    {"--wearers", "sim.wearers"},
+                    {"--rate", "sim.rate"},
+                    {"--start-at", "sim.start_unix_s"}});
+  return flag_keys;
+}
+
 SimSetup load_sim(const service::Config& c) {
   SimSetup out;
   if (c.get_string("sim.scenario").empty()) throw ConfigError("sim.scenario: a scenario file is needed for input sim");

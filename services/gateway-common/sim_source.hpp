@@ -9,12 +9,16 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace wns::gateway {
 
 void add_sim_keys(service::Config& config);
+/// The flags of the simulated input that both gateways take (--scenario,
+/// --wearers, --rate, --start-at), with the tool's own flags added.
+std::map<std::string, std::string> with_sim_flags(std::map<std::string, std::string> flag_keys);
 
 struct SimSetup {
   sim::Scenario scenario;

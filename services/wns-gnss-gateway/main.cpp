@@ -93,19 +93,14 @@ int main(int argc, char** argv) {
   service::Config config;
   declare_keys(config);
   const service::CliSpec spec{
-      "wns-gnss-gateway",
-      "Publishes GNSS epochs (raw pseudoranges, Doppler, C/N0 and satellite states) per wearer.",
-      {{"--input", "input.kind"},
-       {"--obs", "rinex.obs"},
-       {"--nav", "rinex.nav"},
-       {"--device-id", "rinex.device_id"},
-       {"--ubx", "ubx.file"},
-       {"--ubx-tcp", "ubx.tcp"},
-       {"--ubx-serial", "ubx.serial"},
-       {"--scenario", "sim.scenario"},
-       {"--wearers", "sim.wearers"},
-       {"--rate", "sim.rate"},
-       {"--start-at", "sim.start_unix_s"}}};
+      "wns-gnss-gateway", "Publishes GNSS epochs (raw pseudoranges, Doppler, C/N0 and satellite states) per wearer.",
+      gateway::with_sim_flags({{"--input", "input.kind"},
+                               {"--obs", "rinex.obs"},
+                               {"--nav", "rinex.nav"},
+                               {"--device-id", "rinex.device_id"},
+                               {"--ubx", "ubx.file"},
+                               {"--ubx-tcp", "ubx.tcp"},
+                               {"--ubx-serial", "ubx.serial"}})};
   const int parsed = service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
 

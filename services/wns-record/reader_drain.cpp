@@ -40,6 +40,10 @@ fdds::DataReaderQos recorder_reader_qos(fdds::DataReaderQos qos, int best_effort
 ReaderDrain::ReaderDrain(std::size_t topic_index, std::string topic, bool reliable, TakeQueue& queue)
     : topic_index_(topic_index), topic_(std::move(topic)), reliable_(reliable), queue_(queue) {}
 
+void ReaderDrain::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) {
+  service::log_info(topic_ + ": " + std::to_string(status.current_count) + " writer(s) matched");
+}
+
 void ReaderDrain::drain(fdds::DataReader& reader) {
   dds::RawSample sample;
   fdds::SampleInfo info;

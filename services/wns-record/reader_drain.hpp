@@ -31,6 +31,9 @@ class ReaderDrain : public eprosima::fastdds::dds::DataReaderListener {
   ReaderDrain(std::size_t topic_index, std::string topic, bool reliable, TakeQueue& queue);
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override { drain(*reader); }
+  /// Says on the log when a writer of the topic is matched or goes ("wns_gnss_epoch: 1 writer(s) matched").
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override;
   /// Takes what the reader holds into the queue (a reliable topic: until the queue is full).
   void drain(eprosima::fastdds::dds::DataReader& reader);
 

@@ -34,15 +34,9 @@ int main(int argc, char** argv) {
                     });
   sensor_gateway::add_device_keys(config);
   config.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last step, wait this long before leaving");
-  const service::CliSpec spec{"wns-sensor-gateway",
-                              "Publishes each wearer's IMU batches and detected steps.",
-                              {{"--input", "input.kind"},
-                               {"--udp-port", "udp.port"},
-                               {"--csv", "csv.path"},
-                               {"--scenario", "sim.scenario"},
-                               {"--wearers", "sim.wearers"},
-                               {"--rate", "sim.rate"},
-                               {"--start-at", "sim.start_unix_s"}}};
+  const service::CliSpec spec{
+      "wns-sensor-gateway", "Publishes each wearer's IMU batches and detected steps.",
+      gateway::with_sim_flags({{"--input", "input.kind"}, {"--udp-port", "udp.port"}, {"--csv", "csv.path"}})};
   const int parsed = service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
 

@@ -8,6 +8,9 @@
 
 #include "wnsPubSubTypes.h"
 
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,7 +38,21 @@ int main(int argc, char** argv) {
   fdds::DataWriter* steps = p.writer(wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer");
   fdds::DataWriter* gnss = p.writer(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer");
   fdds::DataWriter* poses = p.writer(wns::dds::topic::kPose, wns::dds::pose_type(), "pose_writer");
-  std::this_thread::sleep_for(std::chrono::seconds(2));  // discovery of the recorder
+  // Sends once the recorder's readers are matched on all four topics (at most
+  // 60 s): a best-effort sample written before is lost to no reader, which is
+  // not the recorder's loss.
+  const auto matched = [](fdds::DataWriter* w) {
+    fdds::PublicationMatchedStatus st;
+    w->get_publication_matched_status(st);
+    return st.current_count > 0;
+  };
+  for (int tenth = 0; !(matched(imu) && matched(steps) && matched(gnss) && matched(poses)); ++tenth) {
+    if (tenth == 600) {
+      std::fprintf(stderr, "bench_record_publisher: no recorder matched after 60 s\n");
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
 
   // Ticks of 0.1 s of data time: per wearer one IMU batch, every 5th tick a
   // step and a pose, every 10th an epoch; the tick period is 0.1 s / rate.

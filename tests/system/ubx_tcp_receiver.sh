@@ -12,12 +12,19 @@ UBX=$DATA/walk-longmont-2025/gnss_1730.ubx
 file_epochs=$(sed -n 's/.*epochs sent \([0-9]*\).*/\1/p' "$WORK/file.log")
 read -r total unusable < <(sed -n 's/.*, epochs \([0-9]*\), unusable \([0-9]*\),.*/\1 \2/p' "$WORK/file.log")
 start rec "$BIN/wns-record" --output "$WORK/live.mcap" --topics wns_gnss_epoch --exit-after-idle 6
-start server "$BIN/serve_bytes" "$UBX" 47011 400000
-sleep 0.5
+# The gateway first, retrying the closed port; the bytes only once the
+# recorder has matched its writer (at most 30 s): epochs published before
+# would reach the recorder only as far as the writer's history goes.
 start gateway "$BIN/wns-gnss-gateway" --input ubx-tcp --ubx-tcp 127.0.0.1:47011
+for _ in $(seq 1 300); do
+  grep -q "wns_gnss_epoch: 1 writer(s) matched" "$WORK/rec.log" && break
+  sleep 0.1
+done
+grep -q "wns_gnss_epoch: 1 writer(s) matched" "$WORK/rec.log" || fail "the recorder never matched the gateway"
+start server "$BIN/serve_bytes" "$UBX" 47011 400000
 wait "$PID_server" || fail "the byte server failed"
 sleep 3
-grep -q "reopening in 1 s" "$WORK/gateway.log" || fail "the closed stream was not retried"
+grep -q "End of file; reopening in 1 s" "$WORK/gateway.log" || fail "the closed stream was not retried"
 kill -TERM "$PID_gateway"
 wait "$PID_gateway" || fail "the gateway did not stop cleanly on SIGTERM"
 wait "$PID_rec" || fail "wns-record failed"

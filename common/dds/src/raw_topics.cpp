@@ -179,8 +179,10 @@ fdds::DataReaderQos RawParticipant::reader_qos(const TopicInfo& t) const {
 
 fdds::DataReader* RawParticipant::reader(const TopicInfo& t, const fdds::DataReaderQos& qos,
                                          fdds::DataReaderListener* listener) {
-  fdds::DataReader* r = subscriber_->create_datareader(
-      topic(t), qos, listener, listener ? fdds::StatusMask::data_available() : fdds::StatusMask::none());
+  fdds::DataReader* r = subscriber_->create_datareader(topic(t), qos, listener,
+                                                       listener ? fdds::StatusMask::data_available()
+                                                                      << fdds::StatusMask::subscription_matched()
+                                                                : fdds::StatusMask::none());
   if (r == nullptr) throw wns::dds::DdsError("cannot create a reader on " + t.topic + " with the QoS asked for");
   return r;
 }

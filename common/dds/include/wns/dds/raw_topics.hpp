@@ -73,7 +73,7 @@ class RawParticipant {
                                              eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
   /// The QoS of the topic's reader profile, for a reader that changes some of it.
   eprosima::fastdds::dds::DataReaderQos reader_qos(const TopicInfo& t) const;
-  /// A reader with that QoS (and the listener on data_available only, when given).
+  /// A reader with that QoS (and the listener on data_available and subscription_matched, when given).
   eprosima::fastdds::dds::DataReader* reader(const TopicInfo& t, const eprosima::fastdds::dds::DataReaderQos& qos,
                                              eprosima::fastdds::dds::DataReaderListener* listener);
   /// qos_profile empty: the topic's writer profile.
