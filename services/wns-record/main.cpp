@@ -209,7 +209,10 @@ int record_until_stopped(const wns::service::Config& config, const std::vector<c
       last = stop.get_trigger_value();
       batch.clear();
       queue.take_all(batch);
-      for (std::size_t i = 0; i < readers.size(); ++i) drains[i]->drain(*readers[i]);  // what a full queue left
+      // What a full queue left in the reliable readers (a best-effort one drops instead).
+      for (std::size_t i = 0; i < readers.size(); ++i) {
+        if (drains[i]->reliable()) drains[i]->drain(*readers[i]);
+      }
       queue.take_all(batch);
       const auto now = std::chrono::steady_clock::now();
       session.pass(batch, now);
