@@ -6,7 +6,7 @@ target_compile_definitions(wns_test_support INTERFACE
   WNS_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   WNS_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/deploy/scenarios")
 
-foreach(suite nav sim service pdr io gnss fusion system dashboard security mcap export tools)
+foreach(suite nav sim service pdr io gnss fusion dds system dashboard security mcap export tools)
   add_subdirectory(${suite})
 endforeach()
 

@@ -98,7 +98,7 @@ PublishCounts publish_paced(const std::vector<Scheduled>& schedule, const SimSet
 
 int run_gateway(const service::Config& config, const SimSetup& setup, const std::string& topic,
                 const std::string& type_name, const std::vector<Scheduled>& schedule, const std::string& what,
-                const std::function<bool(eprosima::fastdds::dds::DataWriter*, const Scheduled&)>& write) {
+                const std::function<bool(dds::WearerWriters&, const Scheduled&)>& write) {
   service::Pacer pacer(setup.start_unix_s, setup.scenario.gps_tow_s, setup.rate);
   // The watchdog is pinged from the publishing thread only: between items
   // and while it waits for the next one, so a writer that blocks stops the pings.
@@ -110,10 +110,13 @@ int run_gateway(const service::Config& config, const SimSetup& setup, const std:
     pacer.stop();
   });
   std::unique_ptr<dds::Participant> participant;
-  eprosima::fastdds::dds::DataWriter* writer = nullptr;
+  std::unique_ptr<dds::WearerWriters> writers;
   try {
-    participant = std::make_unique<dds::Participant>(dds::dds_options(config));
-    writer = participant->writer(topic, type_name, "event_writer");
+    const dds::DdsOptions options = dds::dds_options(config);
+    participant = std::make_unique<dds::Participant>(options);
+    std::vector<std::string> ids;
+    for (const sim::SimulatedWearer& w : setup.wearers) ids.push_back(w.device_id);
+    writers = std::make_unique<dds::WearerWriters>(*participant, topic, type_name, "event_writer", options.shards, ids);
   } catch (const dds::DdsError& e) {
     service::log_error(e.what());
     return service::kExitDds;
@@ -126,7 +129,7 @@ int run_gateway(const service::Config& config, const SimSetup& setup, const std:
   watchdog.kick();
   const PublishCounts counts = publish_paced(schedule, setup, pacer, [&](const Scheduled& item) {
     watchdog.kick();
-    return write(writer, item);
+    return write(*writers, item);
   });
   if (!pacer.stopped()) {
     notifier.status(what + " sent " + std::to_string(counts.sent) + ", lingering");

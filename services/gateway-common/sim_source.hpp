@@ -5,8 +5,8 @@
 #include "wns/service/config.hpp"
 #include "wns/service/pacer.hpp"
 
+#include "wns/dds/shards.hpp"
 #include "wns/sim/wearers.hpp"
-#include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include <functional>
 #include <map>
@@ -50,11 +50,11 @@ struct PublishCounts {
 PublishCounts publish_paced(const std::vector<Scheduled>& schedule, const SimSetup& setup, service::Pacer& pacer,
                             const std::function<bool(const Scheduled&)>& write);
 
-/// A gateway's whole run: stop on SIGINT/SIGTERM, one writer on topic with
-/// the event QoS, the schedule sent at its wall times through write, a
-/// linger of run.linger_s, counts logged with `what`. Returns the exit status.
+/// A gateway's whole run: stop on SIGINT/SIGTERM, the writers of topic with
+/// the event QoS (one per shard of the wearers, made before the first sample), the schedule sent at its wall times
+/// through write, a linger of run.linger_s, counts logged with `what`. Returns the exit status.
 int run_gateway(const service::Config& config, const SimSetup& setup, const std::string& topic,
                 const std::string& type_name, const std::vector<Scheduled>& schedule, const std::string& what,
-                const std::function<bool(eprosima::fastdds::dds::DataWriter*, const Scheduled&)>& write);
+                const std::function<bool(dds::WearerWriters&, const Scheduled&)>& write);
 
 }  // namespace wns::gateway

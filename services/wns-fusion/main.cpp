@@ -5,11 +5,15 @@
 // wns_fusion_member): it runs the wearers rendezvous hashing gives it,
 // publishes a checkpoint of each after every step (wns_fusion_checkpoint),
 // and holds the others' checkpoints and inputs to take them over when their
-// instance goes.
+// instance goes. With dds.shards > 0 (the default) it owns whole shards and
+// subscribes to the partitions of its own shards only: DDS delivers it the
+// inputs of its own wearers, and a takeover gets the steps and epochs after
+// the checkpoint from the gateways' transient-local history.
 #include "options.hpp"
 
 #include "wns/dds/convert.hpp"
 #include "wns/dds/participant.hpp"
+#include "wns/dds/shards.hpp"
 #include "wns/fusion/membership.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
@@ -55,32 +59,38 @@ class FusionNode {
  public:
   FusionNode(const wns::dds::DdsOptions& dds_options, fusion::EngineOptions engine_options,
              fusion_service::ShareOptions share)
-      : participant_(dds_options), engine_(std::move(engine_options)), share_(std::move(share)) {
-    steps_ = participant_.reader(wns::dds::topic::kSteps, wns::dds::step_type(), "event_reader");
-    gnss_ = participant_.reader(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_reader");
+      : participant_(dds_options),
+        engine_(std::move(engine_options)),
+        share_(std::move(share)),
+        shards_(share_.enabled() ? dds_options.shards : 0) {
+    if (shards_ > 0) {
+      // Publishers that do not shard (wns-replay, other tools) in the default
+      // partition: their wearers are filtered by owner here, as without shards.
+      steps_ = participant_.reader_in("", wns::dds::topic::kSteps, wns::dds::step_type(), "event_reader");
+      gnss_ = participant_.reader_in("", wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_reader");
+    } else {
+      steps_ = participant_.reader(wns::dds::topic::kSteps, wns::dds::step_type(), "event_reader");
+      gnss_ = participant_.reader(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_reader");
+    }
     poses_ = participant_.writer(wns::dds::topic::kPose, wns::dds::pose_type(), "pose_writer");
     status_ = participant_.writer(wns::dds::topic::kStatus, wns::dds::status_type(), "pose_writer");
     if (share_.enabled()) {
-      membership_.emplace(share_.instance_id, share_.member_timeout_s);
+      membership_.emplace(share_.instance_id, share_.member_timeout_s, shards_);
       members_in_ = participant_.reader(wns::dds::topic::kMembers, wns::dds::member_type(), "share_reader");
       members_out_ = participant_.writer(wns::dds::topic::kMembers, wns::dds::member_type(), "share_writer");
       checkpoints_in_ = participant_.reader(wns::dds::topic::kCheckpoints, wns::dds::checkpoint_type(), "share_reader");
       checkpoints_out_ =
           participant_.writer(wns::dds::topic::kCheckpoints, wns::dds::checkpoint_type(), "share_writer");
-      for (fdds::DataReader* r : {members_in_, checkpoints_in_}) {
-        r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
-        waitset_.attach_condition(r->get_statuscondition());
-      }
+      // Heartbeats wake the loop. Checkpoints do not: the reader keeps each
+      // wearer's newest (KEEP_LAST 1), which is all a takeover needs, and the
+      // loop takes them every half heartbeat period and before any
+      // reassignment, instead of waking for each of the others' thousands a second.
+      members_in_->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+      waitset_.attach_condition(members_in_->get_statuscondition());
       // Until it has heard the others for one member timeout, a new instance runs no wearer.
       engine_.reassign([](const std::string&) { return false; });
     }
-    for (fdds::DataReader* r : {steps_, gnss_}) {
-      fdds::StatusMask mask = fdds::StatusMask::data_available();
-      mask << fdds::StatusMask::liveliness_changed();
-      mask << fdds::StatusMask::requested_deadline_missed();
-      r->get_statuscondition().set_enabled_statuses(mask);
-      waitset_.attach_condition(r->get_statuscondition());
-    }
+    for (fdds::DataReader* r : {steps_, gnss_}) attach_input(r);
     waitset_.attach_condition(stop_);
   }
 
@@ -152,7 +162,9 @@ class FusionNode {
            std::to_string(counters_.taken_over) + ", checkpoints sent " + std::to_string(counters_.checkpoints_sent) +
            ", checkpoints rejected " + std::to_string(counters_.checkpoints_rejected) + ", standby inputs dropped " +
            std::to_string(engine_.standby_dropped()) + ", repeated poses suppressed " +
-           std::to_string(engine_.repeats_suppressed());
+           std::to_string(engine_.repeats_suppressed()) + ", inputs already in their checkpoint " +
+           std::to_string(engine_.inputs_in_checkpoint());
+      if (shards_ > 0) s += ", shards " + std::to_string(shard_readers_.size()) + " of " + std::to_string(shards_);
     }
     return s;
   }
@@ -200,9 +212,23 @@ class FusionNode {
         membership_->left(id);
       } else {
         membership_->heard(id, now);
+        if (id != share_.instance_id) other_heard_s_ = now;
       }
     }
+    if (membership_->update(now)) reassign_pending_ = true;
+    if (now >= share_.member_timeout_s && !settled_) reassign_pending_ = true;
+    // Before a reassignment, every checkpoint heard: a takeover goes on from
+    // the newest, and the steps in it count as posed.
+    if (reassign_pending_ || now - checkpoints_taken_s_ >= share_.heartbeat_period_s / 2) take_checkpoints(now);
+    if (now < share_.member_timeout_s) return;  // still listening for the others
+    takeover_if_proven(now);
+  }
+
+  // The others' checkpoints: each wearer's newest since the last call.
+  void take_checkpoints(double now) {
+    checkpoints_taken_s_ = now;
     msg::FusionCheckpoint m;
+    fdds::SampleInfo info;
     while (checkpoints_in_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || m.instance_id().to_string() == share_.instance_id) continue;
       fusion::Checkpoint c;
@@ -216,9 +242,9 @@ class FusionNode {
       week_[c.device_id] = m.gps_week();
       engine_.add_checkpoint(c);
     }
-    if (membership_->update(now)) reassign_pending_ = true;
-    if (now < share_.member_timeout_s) return;  // still listening for the others
-    if (!settled_) reassign_pending_ = true;
+  }
+
+  void takeover_if_proven(double now) {
     // An instance that went silent is taken over only once input has come
     // here after its last heartbeat (two heartbeat periods later), and, when
     // the input itself had stopped meanwhile, has come again for a member
@@ -226,9 +252,13 @@ class FusionNode {
     // would run every wearer on a held-back burst before hearing the others.
     const double dropped_s = membership_->dropped_heard_s();
     const double after_s = dropped_s + 2.0 * share_.heartbeat_period_s;
-    const bool proof =
-        dropped_s == -std::numeric_limits<double>::infinity() ||
-        (last_input_s_ > after_s && (input_resumed_s_ <= after_s || now - input_resumed_s_ >= share_.member_timeout_s));
+    // An instance subscribed to no shard has no input to judge its link by:
+    // another member's heartbeat after that time is its proof instead.
+    const bool no_input_expected = shards_ > 0 && shard_readers_.empty();
+    const bool proof = dropped_s == -std::numeric_limits<double>::infinity() ||
+                       (last_input_s_ > after_s &&
+                        (input_resumed_s_ <= after_s || now - input_resumed_s_ >= share_.member_timeout_s)) ||
+                       (no_input_expected && other_heard_s_ > after_s);
     if (reassign_pending_ && !proof && !deferral_logged_) {
       log_warn("no input since an instance went silent: its wearers are taken over once input comes");
       deferral_logged_ = true;
@@ -241,6 +271,7 @@ class FusionNode {
       const fusion::Reassignment r = engine_.reassign([this](const std::string& d) { return membership_->owns(d); });
       counters_.taken_over += r.taken.size();
       publish(r.poses);
+      follow_shards();
       std::string alive;
       for (const std::string& a : membership_->alive()) alive += (alive.empty() ? "" : ", ") + a;
       log_info("instances alive: " + alive + "; running " + std::to_string(engine_.wearers()) + " wearers (took " +
@@ -275,10 +306,66 @@ class FusionNode {
     members_out_->write(&m);
   }
 
+  void attach_input(fdds::DataReader* r) {
+    fdds::StatusMask mask = fdds::StatusMask::data_available();
+    mask << fdds::StatusMask::liveliness_changed();
+    mask << fdds::StatusMask::requested_deadline_missed();
+    r->get_statuscondition().set_enabled_statuses(mask);
+    waitset_.attach_condition(r->get_statuscondition());
+  }
+
+  // With shards: after a change of ownership, the readers follow it. A shard
+  // this instance no longer owns loses its readers; a shard it took gets new
+  // ones, which receive the writers' transient-local history, the inputs after
+  // the checkpoints they go on from (older ones the engine skips).
+  void follow_shards() {
+    if (shards_ == 0) return;
+    const std::vector<std::uint32_t> owned = membership_->owned_shards();
+    std::size_t left = 0;
+    for (auto it = shard_readers_.begin(); it != shard_readers_.end();) {
+      if (std::binary_search(owned.begin(), owned.end(), it->first)) {
+        ++it;
+        continue;
+      }
+      for (fdds::DataReader* r : {it->second.steps, it->second.gnss}) {
+        waitset_.detach_condition(r->get_statuscondition());
+        participant_.delete_reader(r);
+      }
+      it = shard_readers_.erase(it);
+      ++left;
+    }
+    std::size_t taken = 0;
+    for (const std::uint32_t k : owned) {
+      if (shard_readers_.count(k) > 0) continue;
+      const std::string partition = wns::dds::shard_partition(k);
+      ShardReaders r;
+      r.steps = participant_.reader_in(partition, wns::dds::topic::kSteps, wns::dds::step_type(), "event_reader");
+      r.gnss = participant_.reader_in(partition, wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_reader");
+      attach_input(r.steps);
+      attach_input(r.gnss);
+      shard_readers_[k] = r;
+      ++taken;
+    }
+    if (taken + left > 0) {
+      log_info("subscribed to " + std::to_string(shard_readers_.size()) + " of " + std::to_string(shards_) +
+               " shards (" + std::to_string(taken) + " new, " + std::to_string(left) + " left)");
+    }
+  }
+
   void drain_steps() {
+    drain_steps(steps_);
+    for (const auto& [k, r] : shard_readers_) drain_steps(r.steps);
+  }
+
+  void drain_epochs() {
+    drain_epochs(gnss_);
+    for (const auto& [k, r] : shard_readers_) drain_epochs(r.gnss);
+  }
+
+  void drain_steps(fdds::DataReader* reader) {
     msg::StepEvent m;
     fdds::SampleInfo info;
-    while (steps_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       nav::StepEvent s;
       const std::string id = m.device_id().to_string();
@@ -315,10 +402,10 @@ class FusionNode {
              "not the receiver's week)");
   }
 
-  void drain_epochs() {
+  void drain_epochs(fdds::DataReader* reader) {
     msg::GnssEpoch m;
     fdds::SampleInfo info;
-    while (gnss_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       nav::GnssEpoch e;
       const std::string id = m.device_id().to_string();
@@ -338,18 +425,26 @@ class FusionNode {
     }
   }
 
+  // The gateways' writers (one per shard with shards), summed over this instance's readers of each topic.
   void check_liveliness() {
-    const std::pair<fdds::DataReader*, const char*> readers[] = {{steps_, "sensor"}, {gnss_, "GNSS"}};
-    for (const auto& [reader, name] : readers) {
-      fdds::LivelinessChangedStatus st;
-      reader->get_liveliness_changed_status(st);
-      if (st.not_alive_count_change > 0)
-        log_warn(std::string(name) + " gateway lost (alive writers: " + std::to_string(st.alive_count) + ")");
-      if (st.alive_count_change > 0)
-        log_info(std::string(name) + " gateway alive (alive writers: " + std::to_string(st.alive_count) + ")");
+    for (const bool steps : {true, false}) {
+      std::vector<fdds::DataReader*> readers{steps ? steps_ : gnss_};
+      for (const auto& [k, r] : shard_readers_) readers.push_back(steps ? r.steps : r.gnss);
+      int alive = 0;
+      int lost = 0;
+      int came = 0;
+      for (fdds::DataReader* reader : readers) {
+        fdds::LivelinessChangedStatus st;
+        reader->get_liveliness_changed_status(st);
+        alive += st.alive_count;
+        lost += st.not_alive_count_change > 0 ? st.not_alive_count_change : 0;
+        came += st.alive_count_change > 0 ? st.alive_count_change : 0;
+        check_deadline(reader, steps ? "step" : "GNSS epoch");
+      }
+      const std::string name = steps ? "sensor" : "GNSS";
+      if (lost > 0) log_warn(name + " gateway lost (alive writers: " + std::to_string(alive) + ")");
+      if (came > 0) log_info(name + " gateway alive (alive writers: " + std::to_string(alive) + ")");
     }
-    check_deadline(steps_, "step");
-    check_deadline(gnss_, "GNSS epoch");
   }
 
   // The QoS deadline (deploy/dds/wns-qos.xml) of a wearer's steps or epochs
@@ -386,6 +481,13 @@ class FusionNode {
 
   wns::dds::Participant participant_;
   fusion::Engine engine_;
+  fusion_service::ShareOptions share_;
+  std::uint32_t shards_;  ///< dds.shards when sharing, else 0
+  struct ShardReaders {
+    fdds::DataReader* steps = nullptr;
+    fdds::DataReader* gnss = nullptr;
+  };
+  std::map<std::uint32_t, ShardReaders> shard_readers_;  ///< of the shards this instance owns
   fdds::DataReader* steps_ = nullptr;
   fdds::DataReader* gnss_ = nullptr;
   fdds::DataWriter* poses_ = nullptr;
@@ -398,7 +500,6 @@ class FusionNode {
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> step_instances_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> epoch_instances_;
   Counters counters_;
-  fusion_service::ShareOptions share_;
   std::optional<fusion::Membership> membership_;
   fdds::DataReader* members_in_ = nullptr;
   fdds::DataWriter* members_out_ = nullptr;
@@ -410,8 +511,10 @@ class FusionNode {
   bool settled_ = false;
   bool reassign_pending_ = false;
   bool deferral_logged_ = false;
-  double last_input_s_ = -1e300;     ///< now_s() of the latest step or epoch taken
-  double input_resumed_s_ = -1e300;  ///< now_s() when input came after a pause
+  double last_input_s_ = -1e300;         ///< now_s() of the latest step or epoch taken
+  double input_resumed_s_ = -1e300;      ///< now_s() when input came after a pause
+  double other_heard_s_ = -1e300;        ///< now_s() of the latest heartbeat of another instance
+  double checkpoints_taken_s_ = -1e300;  ///< now_s() when the checkpoints were last taken
   static constexpr std::size_t kSlices = 10;
   std::size_t slice_ = 0;
 };

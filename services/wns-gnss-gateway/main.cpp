@@ -37,16 +37,20 @@ int run_live(const service::Config& config) {
     stopping = true;
     if (stop) stop();
   });
+  const std::string device = config.get_string("ubx.device_id");
   std::unique_ptr<wns::dds::Participant> participant;
   eprosima::fastdds::dds::DataWriter* writer = nullptr;
+  std::unique_ptr<wns::dds::WearerWriters> writers;
   try {
     participant = std::make_unique<wns::dds::Participant>(wns::dds::dds_options(config));
-    writer = participant->writer(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer");
+    writers = std::make_unique<wns::dds::WearerWriters>(*participant, wns::dds::topic::kGnss, wns::dds::gnss_type(),
+                                                        "event_writer", wns::dds::dds_options(config).shards,
+                                                        std::vector<std::string>{device});
+    writer = writers->for_device(device);
   } catch (const wns::dds::DdsError& e) {
     service::log_error(e.what());
     return service::kExitDds;
   }
-  const std::string device = config.get_string("ubx.device_id");
   std::uint64_t number = 0;
   std::uint64_t sent = 0;
   int status = service::kExitOk;
@@ -151,10 +155,10 @@ int main(int argc, char** argv) {
   std::vector<std::uint64_t> numbers(setup.wearers.size(), 0);
   return gateway::run_gateway(config, setup, wns::dds::topic::kGnss, wns::dds::gnss_type(),
                               gateway::schedule_epochs(setup.wearers), "epochs",
-                              [&](eprosima::fastdds::dds::DataWriter* writer, const gateway::Scheduled& item) {
+                              [&](wns::dds::WearerWriters& writers, const gateway::Scheduled& item) {
                                 const sim::SimulatedWearer& w = setup.wearers[item.wearer];
                                 msg::GnssEpoch m = wns::dds::to_msg(w.device_id, setup.scenario.gps_week,
                                                                     numbers[item.wearer]++, w.data.epochs[item.index]);
-                                return static_cast<bool>(writer->write(&m));
+                                return static_cast<bool>(writers.for_device(w.device_id)->write(&m));
                               });
 }

@@ -141,7 +141,7 @@ io::TcpOptions tcp_options(const service::Config& c) {
 /// its own when the input's times carry one, else the configured imu.gps_week.
 class Devices {
  public:
-  Devices(const service::Config& c, eprosima::fastdds::dds::DataWriter* imu, eprosima::fastdds::dds::DataWriter* steps)
+  Devices(const service::Config& c, dds::WearerWriters& imu, dds::WearerWriters& steps)
       : imu_(imu), steps_(steps), week_(static_cast<int>(c.get_int("imu.gps_week"))) {
     const std::string& model = c.get_string("pdr.model");
     if (model.empty()) {
@@ -168,7 +168,7 @@ class Devices {
       m.gyro_radps({s.gyro_radps.x(), s.gyro_radps.y(), s.gyro_radps.z()});
       batch.samples().push_back(m);
     }
-    imu_->write(&batch);
+    imu_.for_device(f.device_id)->write(&batch);
     auto it = devices_.find(f.device_id);
     if (it == devices_.end()) {
       it = devices_.emplace(f.device_id, Device{std::make_unique<pdr::FrontEnd>(pdr::FrontEndOptions{}, *model_), week})
@@ -198,13 +198,13 @@ class Devices {
   void publish_steps(const std::string& id, Device& d) {
     for (const pdr::StepRecord& r : d.front_end->take_steps()) {
       msg::StepEvent m = dds::to_msg(id, d.week, r.event);
-      steps_->write(&m);
+      steps_.for_device(id)->write(&m);
       ++steps_sent_;
     }
   }
 
-  eprosima::fastdds::dds::DataWriter* imu_;
-  eprosima::fastdds::dds::DataWriter* steps_;
+  dds::WearerWriters& imu_;
+  dds::WearerWriters& steps_;
   int week_;
   std::unique_ptr<pdr::StepLengthModel> model_;
   std::map<std::string, Device> devices_;
@@ -234,8 +234,8 @@ void check_device_keys(const service::Config& c) {
   if (kind == "tcp") tcp_options(c);
 }
 
-int run_device_input(const service::Config& c, eprosima::fastdds::dds::DataWriter* imu,
-                     eprosima::fastdds::dds::DataWriter* steps, std::function<void(std::function<void()>)> on_stop) {
+int run_device_input(const service::Config& c, dds::WearerWriters& imu, dds::WearerWriters& steps,
+                     std::function<void(std::function<void()>)> on_stop) {
   boost::asio::io_context io;
   Devices devices(c, imu, steps);
   note_week_source(c);

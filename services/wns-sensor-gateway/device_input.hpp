@@ -5,7 +5,7 @@
 
 #include "wns/service/config.hpp"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
+#include "wns/dds/shards.hpp"
 
 #include <functional>
 
@@ -16,7 +16,8 @@ void add_device_keys(service::Config& config);
 void check_device_keys(const service::Config& config);
 
 /// Runs until stop is called (from any thread) or the input ends; returns the exit status.
-int run_device_input(const service::Config& config, eprosima::fastdds::dds::DataWriter* imu,
-                     eprosima::fastdds::dds::DataWriter* steps, std::function<void(std::function<void()>)> on_stop);
+/// Each device's samples go to the writer of its shard.
+int run_device_input(const service::Config& config, dds::WearerWriters& imu, dds::WearerWriters& steps,
+                     std::function<void(std::function<void()>)> on_stop);
 
 }  // namespace wns::sensor_gateway

@@ -58,8 +58,13 @@ int main(int argc, char** argv) {
     });
     try {
       wns::dds::Participant participant(wns::dds::dds_options(config));
-      auto* imu = participant.writer(wns::dds::topic::kImu, wns::dds::imu_type(), "imu_writer");
-      auto* steps = participant.writer(wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer");
+      // A CSV file's device is known before its first sample; devices over the network are met as they come.
+      const std::vector<std::string> known{config.get_string("csv.device_id")};
+      const std::uint32_t shards = wns::dds::dds_options(config).shards;
+      wns::dds::WearerWriters imu(participant, wns::dds::topic::kImu, wns::dds::imu_type(), "imu_writer", shards,
+                                  known);
+      wns::dds::WearerWriters steps(participant, wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer", shards,
+                                    known);
       return sensor_gateway::run_device_input(config, imu, steps, [&](std::function<void()> stop) {
         const std::lock_guard<std::mutex> lock(stop_mutex);
         stop_input = std::move(stop);
@@ -83,9 +88,9 @@ int main(int argc, char** argv) {
   }
   return gateway::run_gateway(
       config, setup, wns::dds::topic::kSteps, wns::dds::step_type(), gateway::schedule_steps(setup.wearers), "steps",
-      [&](eprosima::fastdds::dds::DataWriter* writer, const gateway::Scheduled& item) {
+      [&](wns::dds::WearerWriters& writers, const gateway::Scheduled& item) {
         const sim::SimulatedWearer& w = setup.wearers[item.wearer];
         msg::StepEvent m = wns::dds::to_msg(w.device_id, setup.scenario.gps_week, w.data.steps[item.index]);
-        return static_cast<bool>(writer->write(&m));
+        return static_cast<bool>(writers.for_device(w.device_id)->write(&m));
       });
 }

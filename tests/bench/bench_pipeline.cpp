@@ -9,6 +9,7 @@
 //       its resident memory every S seconds and the growth after the first fifth of the run).
 #include "wns/dds/convert.hpp"
 #include "wns/dds/participant.hpp"
+#include "wns/dds/shards.hpp"
 #include "wns/sim/wearers.hpp"
 
 #include "wnsPubSubTypes.h"
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -58,9 +60,10 @@ const char* kScenario = R"({
   "gnss": {"epoch_interval_s": 1.0}
 })";
 
-wns::dds::DdsOptions dds_options() {
+wns::dds::DdsOptions dds_options(std::uint32_t shards = 0) {
   wns::dds::DdsOptions o;
   o.profile_files = {WNS_QOS_FILE, WNS_LOOPBACK_FILE};
+  o.shards = shards;
   return o;
 }
 
@@ -115,14 +118,19 @@ ProcSample proc_sample(int pid) {
   return s;
 }
 
-int measure(const std::string& target, int wearers, double seconds, int fusion_pid, double rss_every_s) {
+int measure(const std::string& target, int wearers, double seconds, int fusion_pid, double rss_every_s,
+            std::uint32_t shards) {
   const wns::sim::Scenario s = wns::sim::parse_scenario(kScenario);
   const auto walkers = wns::sim::simulated_wearers(s, wearers, 0, s.seed, "bench");
   const bool fusion = target == "fusion";
-  wns::dds::Participant p(dds_options());
-  fdds::DataWriter* steps =
-      p.writer(fusion ? wns::dds::topic::kSteps : "bench_ping", wns::dds::step_type(), "event_writer");
-  fdds::DataWriter* gnss = fusion ? p.writer(wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer") : nullptr;
+  wns::dds::Participant p(dds_options(fusion ? shards : 0));
+  // As the gateways publish: each wearer into its shard's partition (dds.shards), the writers made before the run.
+  std::vector<std::string> ids;
+  for (const auto& w : walkers) ids.push_back(w.device_id);
+  wns::dds::WearerWriters steps(p, fusion ? wns::dds::topic::kSteps : "bench_ping", wns::dds::step_type(),
+                                "event_writer", fusion ? shards : 0, ids);
+  std::optional<wns::dds::WearerWriters> gnss;
+  if (fusion) gnss.emplace(p, wns::dds::topic::kGnss, wns::dds::gnss_type(), "event_writer", shards, ids);
   fdds::DataReader* poses =
       p.reader(fusion ? wns::dds::topic::kPose : "bench_pong", wns::dds::pose_type(), "pose_reader");
   std::this_thread::sleep_for(std::chrono::seconds(3));  // discovery
@@ -196,11 +204,11 @@ int measure(const std::string& target, int wearers, double seconds, int fusion_p
         const std::lock_guard<std::mutex> lock(mutex);
         sent[w.device_id + "#" + std::to_string(m.index())] = Clock::now();
       }
-      steps->write(&m);
+      steps.for_device(w.device_id)->write(&m);
       ++steps_sent;
     } else {
       wns::msg::GnssEpoch m = wns::dds::to_msg(w.device_id, s.gps_week, it.index, w.data.epochs[it.index]);
-      gnss->write(&m);
+      gnss->for_device(w.device_id)->write(&m);
     }
   }
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -250,10 +258,11 @@ int main(int argc, char** argv) {
                    a.count("--wearers") ? std::atoi(a["--wearers"].c_str()) : 1,
                    a.count("--seconds") ? std::atof(a["--seconds"].c_str()) : 10.0,
                    a.count("--fusion-pid") ? std::atoi(a["--fusion-pid"].c_str()) : 0,
-                   a.count("--rss-every") ? std::atof(a["--rss-every"].c_str()) : 0.0);
+                   a.count("--rss-every") ? std::atof(a["--rss-every"].c_str()) : 0.0,
+                   static_cast<std::uint32_t>(a.count("--shards") ? std::atoi(a["--shards"].c_str()) : 32));
   }
   std::fprintf(stderr,
                "usage: bench_pipeline relay | measure --target relay|fusion --wearers N --seconds S [--fusion-pid P] "
-               "[--rss-every S]\n");
+               "[--rss-every S] [--shards N (dds.shards of the fusion, default 32)]\n");
   return 2;
 }

@@ -11,7 +11,8 @@
 # usage: run_scale_out_bench.sh BUILD_BIN_DIR [WEARERS] [SECONDS]
 set -euo pipefail
 bin=$(realpath "$1")
-export bin wearers=${2:-500} seconds=${3:-60}
+# SHARDS (default 32, the dds.shards default) is the gateways' and the fusions' shard count.
+export bin wearers=${2:-500} seconds=${3:-60} shards=${SHARDS:-32}
 export FASTRTPS_DEFAULT_PROFILES_FILE=$(realpath "$(dirname "$0")/../../deploy/dds/loopback.xml")
 unshare -n bash -c '
 set -euo pipefail
@@ -24,9 +25,9 @@ run() {  # run NAME CHECKPOINT_EVERY INSTANCE_IDS...: one measured run with that
   local pids=() ids=("$@")
   for id in "${ids[@]}"; do
     if [ "$id" = alone ]; then
-      taskset -c 0 "$bin/wns-fusion" $start --log-level error & pids+=($!)
+      taskset -c 0 "$bin/wns-fusion" $start --log-level error --set dds.shards=$shards & pids+=($!)
     else
-      taskset -c 0 "$bin/wns-fusion" $start --log-level error --set fusion.instance_id=$id \
+      taskset -c 0 "$bin/wns-fusion" $start --log-level error --set dds.shards=$shards --set fusion.instance_id=$id \
         --set fusion.checkpoint_every_steps=$every & pids+=($!)
     fi
   done
@@ -35,7 +36,7 @@ run() {  # run NAME CHECKPOINT_EVERY INSTANCE_IDS...: one measured run with that
   for i in "${!pids[@]}"; do before[$i]=$(cpu_s ${pids[$i]}); done
   local t0=$(date +%s.%N)
   local result
-  result=$(taskset -c 1 "$bin/bench_pipeline" measure --target fusion --wearers "$wearers" --seconds "$seconds")
+  result=$(taskset -c 1 "$bin/bench_pipeline" measure --target fusion --wearers "$wearers" --seconds "$seconds" --shards "$shards")
   local t1=$(date +%s.%N)
   local shares="" rss=""
   for i in "${!pids[@]}"; do

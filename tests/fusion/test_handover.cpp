@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -373,4 +374,121 @@ TEST(FusionMembership, RendezvousOwnershipIsBalancedAgreedAndMovesOnlyTheGoneMem
   EXPECT_EQ(a.dropped_heard_s(), -std::numeric_limits<double>::infinity());  // it said it leaves
   EXPECT_EQ(a.alive(), std::vector<std::string>{"fusion-a"});
   EXPECT_TRUE(a.owns("anyone"));
+}
+
+// With shards the wearers go by shard: every wearer of a shard has the shard's
+// owner, the shards of two members cover the shard range once, the wearers
+// spread over the shards, and when a member goes only its shards move.
+TEST(FusionMembership, WithShardsAWearerGoesWithItsShardAndOnlyTheGoneMembersShardsMove) {
+  constexpr std::uint32_t kShards = 32;
+  fusion::Membership a("fusion-1", 1.0, kShards);
+  fusion::Membership b("fusion-2", 1.0, kShards);
+  a.heard("fusion-2", 0.0);
+  b.heard("fusion-1", 0.0);
+  a.update(0.1);
+  b.update(0.1);
+  const std::vector<std::uint32_t> sa = a.owned_shards();
+  const std::vector<std::uint32_t> sb = b.owned_shards();
+  EXPECT_EQ(sa.size() + sb.size(), kShards);
+  std::set<std::uint32_t> all(sa.begin(), sa.end());
+  all.insert(sb.begin(), sb.end());
+  EXPECT_EQ(all.size(), kShards);
+  EXPECT_GE(sa.size(), 8u);
+  EXPECT_GE(sb.size(), 8u);
+  std::map<std::uint32_t, int> per_shard;
+  for (int i = 0; i < 3200; ++i) {
+    const std::string d = "wearer-" + std::to_string(i);
+    const std::uint32_t k = fusion::shard_of(d, kShards);
+    ASSERT_LT(k, kShards);
+    EXPECT_EQ(fusion::shard_of(d, kShards), k);
+    ++per_shard[k];
+    EXPECT_EQ(a.owner(d), a.shard_owner(k));
+    EXPECT_EQ(a.owner(d), b.owner(d));
+    EXPECT_NE(a.owns(d), b.owns(d));
+    EXPECT_EQ(a.owns(d), std::binary_search(sa.begin(), sa.end(), k));
+  }
+  ASSERT_EQ(per_shard.size(), kShards);
+  for (const auto& [k, n] : per_shard) {
+    EXPECT_GT(n, 60) << "shard " << k;  // 100 expected
+    EXPECT_LT(n, 140) << "shard " << k;
+  }
+  // The hash is fixed by its definition (FNV-1a, then splitmix64), the same in
+  // every build: these values are worked out apart from the code.
+  EXPECT_EQ(fusion::shard_of("wearer-000", kShards), 5u);
+  EXPECT_EQ(fusion::shard_of("device-000", kShards), 12u);
+  EXPECT_EQ(fusion::shard_of("anyone", 0), 0u);
+  // fusion-2 goes: fusion-1 owns every shard, and kept its own.
+  a.left("fusion-2");
+  a.update(0.2);
+  const std::vector<std::uint32_t> after = a.owned_shards();
+  EXPECT_EQ(after.size(), kShards);
+  for (const std::uint32_t k : sa) EXPECT_TRUE(std::binary_search(after.begin(), after.end(), k));
+  // A third member takes shards from both, and only shards move to it.
+  fusion::Membership c("fusion-3", 1.0, kShards);
+  c.heard("fusion-1", 0.3);
+  c.heard("fusion-2", 0.3);
+  c.update(0.3);
+  b.heard("fusion-3", 0.3);
+  b.update(0.3);
+  for (std::uint32_t k = 0; k < kShards; ++k) {
+    if (b.shard_owner(k) == "fusion-2") {
+      EXPECT_TRUE(std::binary_search(sb.begin(), sb.end(), k));
+    }
+    EXPECT_EQ(b.shard_owner(k), c.shard_owner(k));
+  }
+}
+
+// With shards a standby gets no inputs, only checkpoints. When it takes the
+// wearer over, its new subscription gets the writers' transient-local
+// history, which begins before the checkpoint: those inputs are skipped (and
+// counted, not taken for rejected), and the rest go on exactly as the owner
+// would have.
+TEST(FusionHandover, AStandbyWithCheckpointsOnlyGoesOnFromTheWritersHistory) {
+  const Walk w = paper_b(0.0);
+  const PoseMap ref = reference(w);
+  ASSERT_EQ(ref.size(), 500u);
+  fusion::Engine owner(w.options);
+  fusion::Engine standby(w.options);
+  owner.reassign([](const std::string&) { return true; });
+  standby.reassign([](const std::string&) { return false; });
+  const std::vector<fusion::Input> in = inputs(w.data);
+  std::size_t die_after = in.size() / 2;
+  while (fusion::stream_of(in[die_after]) == fusion::Stream::kSteps) ++die_after;
+  PoseMap all;
+  for (std::size_t i = 0; i <= die_after; ++i) {
+    collect(all, feed(owner, in[i]));
+    for (const fusion::Checkpoint& c : owner.take_checkpoints()) standby.add_checkpoint(c);
+  }
+  const fusion::Reassignment r = standby.reassign([](const std::string&) { return true; });
+  EXPECT_EQ(r.taken, std::vector<std::string>{kId});
+  EXPECT_TRUE(r.poses.empty());  // nothing held: the inputs come from the history
+  // The writers' history: the last 64 steps and 64 epochs up to the death, each stream in its order.
+  std::vector<fusion::Input> steps;
+  std::vector<fusion::Input> epochs;
+  for (std::size_t i = 0; i <= die_after; ++i)
+    (fusion::stream_of(in[i]) == fusion::Stream::kSteps ? steps : epochs).push_back(in[i]);
+  const auto last64 = [](const std::vector<fusion::Input>& v) {
+    return std::vector<fusion::Input>(v.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(64, v.size())),
+                                      v.end());
+  };
+  std::size_t replayed = 0;
+  for (const std::vector<fusion::Input>& h : {last64(epochs), last64(steps)}) {
+    for (const fusion::Input& x : h) {
+      collect(all, feed(standby, x));
+      ++replayed;
+    }
+  }
+  EXPECT_GT(standby.inputs_in_checkpoint(), 100u);
+  EXPECT_LT(standby.inputs_in_checkpoint(), replayed);
+  for (std::size_t i = die_after + 1; i < in.size(); ++i) collect(all, feed(standby, in[i]));
+  collect(all, standby.flush());
+  ASSERT_EQ(all.size(), 500u);
+  double worst = 0.0;
+  for (const auto& [k, p] : all) worst = std::max(worst, difference(p, ref.at(k)));
+  EXPECT_LE(worst, 1e-9);
+  const std::vector<fusion::Status> st = standby.status();
+  ASSERT_EQ(st.size(), 1u);
+  EXPECT_EQ(st[0].steps_rejected, 0u);
+  EXPECT_EQ(st[0].epochs_rejected, 0u);
+  EXPECT_EQ(standby.repeats_suppressed(), 0u);
 }

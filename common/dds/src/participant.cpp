@@ -54,6 +54,13 @@ bool is_default_profiles_file(const std::string& path) {
 
 }  // namespace
 
+fdds::SubscriberQos every_partition_subscriber_qos() {
+  fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  qos.partition().push_back("*");  // every named partition
+  qos.partition().push_back("");   // and the default one, which "*" does not match in Fast DDS 2.9
+  return qos;
+}
+
 Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListener* listener) {
   fast_dds_log_to_stderr();
   DomainParticipantFactory* factory = DomainParticipantFactory::get_instance();
@@ -84,7 +91,7 @@ Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListe
   register_type(fdds::TypeSupport(new wns::msg::FusionMemberPubSubType()));
   register_type(fdds::TypeSupport(new wns::msg::FusionCheckpointPubSubType()));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(every_partition_subscriber_qos());
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
@@ -135,6 +142,48 @@ fdds::DataReader* Participant::reader(const std::string& topic_name, const std::
   return r;
 }
 
+fdds::DataWriter* Participant::writer_in(const std::string& partition, const std::string& topic_name,
+                                         const std::string& type_name, const std::string& qos_profile) {
+  fdds::Publisher*& pub = partition_publishers_[partition];
+  if (pub == nullptr) {
+    fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
+    if (!partition.empty()) qos.partition().push_back(partition.c_str());
+    pub = participant_->create_publisher(qos);
+    if (pub == nullptr) throw DdsError("cannot create a DDS publisher in the partition '" + partition + "'");
+  }
+  fdds::DataWriter* w = pub->create_datawriter_with_profile(topic(topic_name, type_name), qos_profile);
+  if (w == nullptr) {
+    throw DdsError("cannot create a writer on " + topic_name + " in the partition '" + partition +
+                   "' with the QoS profile " + qos_profile);
+  }
+  return w;
+}
+
+fdds::DataReader* Participant::reader_in(const std::string& partition, const std::string& topic_name,
+                                         const std::string& type_name, const std::string& qos_profile) {
+  fdds::Subscriber*& sub = partition_subscribers_[partition];
+  if (sub == nullptr) {
+    fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+    qos.partition().push_back(partition.c_str());  // "" names the default partition
+    sub = participant_->create_subscriber(qos);
+    if (sub == nullptr) throw DdsError("cannot create a DDS subscriber in the partition '" + partition + "'");
+  }
+  fdds::DataReader* r = sub->create_datareader_with_profile(topic(topic_name, type_name), qos_profile);
+  if (r == nullptr) {
+    throw DdsError("cannot create a reader on " + topic_name + " in the partition '" + partition +
+                   "' with the QoS profile " + qos_profile);
+  }
+  return r;
+}
+
+void Participant::delete_reader(fdds::DataReader* reader) {
+  if (reader == nullptr) return;
+  fdds::Subscriber* sub = const_cast<fdds::Subscriber*>(reader->get_subscriber());
+  if (sub->delete_datareader(reader) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot delete a reader on " + reader->get_topicdescription()->get_name());
+  }
+}
+
 }  // namespace wns::dds
 
 #include "wns/service/config.hpp"
@@ -145,6 +194,7 @@ DdsOptions dds_options(const service::Config& config) {
   DdsOptions o;
   o.domain_id = static_cast<int>(config.get_int("dds.domain_id"));
   o.participant_profile = config.get_string("dds.participant_profile");
+  o.shards = static_cast<std::uint32_t>(config.get_int("dds.shards"));
   const std::string& list = config.get_string("dds.profiles");
   std::size_t begin = 0;
   while (begin <= list.size() && !list.empty()) {

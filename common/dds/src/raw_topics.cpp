@@ -140,7 +140,7 @@ RawParticipant::RawParticipant(const wns::dds::DdsOptions& options) {
     }
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(every_partition_subscriber_qos());
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);

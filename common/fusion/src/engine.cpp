@@ -399,11 +399,26 @@ bool Engine::held_elsewhere(const std::string& device_id) const {
   return owns_ && !owns_(device_id);
 }
 
+bool Engine::in_checkpoint(const std::string& device_id, const Input& input) {
+  const auto it = resumed_.find(device_id);
+  if (it == resumed_.end()) return false;
+  bool& past = stream_of(input) == Stream::kSteps ? it->second.steps_past : it->second.epochs_past;
+  if (past) return false;
+  if (time_s(input) > it->second.t_s) {
+    past = true;
+    if (it->second.steps_past && it->second.epochs_past) resumed_.erase(it);
+    return false;
+  }
+  ++inputs_in_checkpoint_;
+  return true;
+}
+
 std::vector<Pose> Engine::add_step(const std::string& device_id, const nav::StepEvent& step) {
   if (held_elsewhere(device_id)) {
     hold(device_id, step);
     return {};
   }
+  if (in_checkpoint(device_id, step)) return {};
   Wearer* w = wearer(device_id);
   if (!w) return {};
   std::vector<Pose> poses = w->add_step(step);
@@ -416,6 +431,7 @@ std::vector<Pose> Engine::add_epoch(const std::string& device_id, const nav::Gns
     hold(device_id, epoch);
     return {};
   }
+  if (in_checkpoint(device_id, epoch)) return {};
   Wearer* w = wearer(device_id);
   if (!w) return {};
   std::vector<Pose> poses = w->add_epoch(epoch);
@@ -492,6 +508,7 @@ Reassignment Engine::reassign(Ownership owns) {
     sb.checkpoint = it->second->checkpoint();
     for (Input& in : it->second->inputs_after_checkpoint()) sb.inputs.push_back(std::move(in));
     r.released.push_back(it->first);
+    resumed_.erase(it->first);
     standby_[it->first] = std::move(sb);
     it = wearers_.erase(it);
   }
@@ -513,6 +530,7 @@ Reassignment Engine::reassign(Ownership owns) {
 std::vector<Pose> Engine::take_over(const std::string& device_id, Standby standby) {
   auto w = standby.checkpoint ? std::make_unique<Wearer>(*standby.checkpoint, options_)
                               : std::make_unique<Wearer>(device_id, options_);
+  if (standby.checkpoint) resumed_[device_id] = Resumed{standby.checkpoint->t_s()};
   Wearer* wearer = wearers_.emplace(device_id, std::move(w)).first->second.get();
   std::vector<Pose> out;
   for (const Input& in : standby.inputs) {

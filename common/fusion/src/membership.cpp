@@ -4,19 +4,20 @@
 
 namespace wns::fusion {
 
-std::uint64_t rendezvous_weight(std::string_view member, std::string_view device_id) {
-  std::uint64_t h = 14695981039346656037ULL;  // FNV-1a offset basis
-  const auto mix_in = [&h](std::string_view text) {
-    for (const char c : text) {
-      h ^= static_cast<unsigned char>(c);
-      h *= 1099511628211ULL;  // FNV prime
-    }
-  };
-  mix_in(member);
-  h ^= 0xff;  // a separator no name byte sequence can imitate at this place
-  h *= 1099511628211ULL;
-  mix_in(device_id);
-  // splitmix64 finalizer: spreads the FNV bits over the whole word.
+namespace {
+
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ULL;
+constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
+
+void fnv1a_mix_in(std::uint64_t& h, std::string_view text) {
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= kFnvPrime;
+  }
+}
+
+// splitmix64 finalizer: spreads the FNV bits over the whole word.
+std::uint64_t splitmix64_finish(std::uint64_t h) {
   h ^= h >> 30;
   h *= 0xbf58476d1ce4e5b9ULL;
   h ^= h >> 27;
@@ -25,8 +26,30 @@ std::uint64_t rendezvous_weight(std::string_view member, std::string_view device
   return h;
 }
 
-Membership::Membership(std::string self, double timeout_s)
-    : self_(std::move(self)), timeout_s_(timeout_s), dropped_heard_s_(-std::numeric_limits<double>::infinity()) {}
+}  // namespace
+
+std::uint64_t rendezvous_weight(std::string_view member, std::string_view device_id) {
+  std::uint64_t h = kFnvOffsetBasis;
+  fnv1a_mix_in(h, member);
+  h ^= 0xff;  // a separator no name byte sequence can imitate at this place
+  h *= kFnvPrime;
+  fnv1a_mix_in(h, device_id);
+  return splitmix64_finish(h);
+}
+
+std::uint32_t shard_of(std::string_view device_id, std::uint32_t shards) {
+  std::uint64_t h = kFnvOffsetBasis;
+  fnv1a_mix_in(h, device_id);
+  return shards == 0 ? 0 : static_cast<std::uint32_t>(splitmix64_finish(h) % shards);
+}
+
+std::string shard_name(std::uint32_t shard) { return "shard-" + std::to_string(shard); }
+
+Membership::Membership(std::string self, double timeout_s, std::uint32_t shards)
+    : self_(std::move(self)),
+      timeout_s_(timeout_s),
+      shards_(shards),
+      dropped_heard_s_(-std::numeric_limits<double>::infinity()) {}
 
 void Membership::clear_dropped() { dropped_heard_s_ = -std::numeric_limits<double>::infinity(); }
 
@@ -71,10 +94,25 @@ std::vector<std::string> Membership::alive() const {
 }
 
 const std::string& Membership::owner(std::string_view device_id) const {
+  if (shards_ == 0) return owner_of_key(device_id);
+  return shard_owner(shard_of(device_id, shards_));
+}
+
+const std::string& Membership::shard_owner(std::uint32_t shard) const { return owner_of_key(shard_name(shard)); }
+
+std::vector<std::uint32_t> Membership::owned_shards() const {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t k = 0; k < shards_; ++k) {
+    if (shard_owner(k) == self_) out.push_back(k);
+  }
+  return out;
+}
+
+const std::string& Membership::owner_of_key(std::string_view key) const {
   const std::string* best = &self_;
-  std::uint64_t best_weight = rendezvous_weight(self_, device_id);
+  std::uint64_t best_weight = rendezvous_weight(self_, key);
   for (const auto& [name, t] : last_heard_s_) {
-    const std::uint64_t w = rendezvous_weight(name, device_id);
+    const std::uint64_t w = rendezvous_weight(name, key);
     // Ties (never seen in practice) go to the smaller name, the same on every instance.
     if (w > best_weight || (w == best_weight && name < *best)) {
       best = &name;

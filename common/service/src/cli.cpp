@@ -52,6 +52,10 @@ void add_common_keys(Config& config) {
                     "(empty: FASTRTPS_DEFAULT_PROFILES_FILE)");
   config.add_string("dds.participant_profile", "loopback",
                     "participant profile to create the participant from (loopback keeps all traffic on this machine)");
+  config.add_int("dds.shards", 32, 0, 1024, "",
+                 "wearer shards: the IMU, step and epoch writers publish each wearer into the DDS partition of its "
+                 "shard (wns.shard.K), and fusion instances sharing the wearers subscribe to the shards they own; "
+                 "the same on every gateway and fusion instance; 0: the default partition only");
 }
 
 namespace {

@@ -17,6 +17,7 @@
             <topic>wns_nav_pose</topic>
             <topic>wns_fusion_status</topic>
           </topics>
+          <partitions><partition>*</partition></partitions>
         </subscribe>
       </allow_rule>
       <default>DENY</default>

@@ -17,6 +17,7 @@
             <topic>wns_nav_pose</topic>
             <topic>wns_fusion_status</topic>
           </topics>
+          <partitions><partition>*</partition></partitions>
         </publish>
         <subscribe>
           <topics>
@@ -24,6 +25,7 @@
             <topic>wns_step_event</topic>
             <topic>wns_gnss_epoch</topic>
           </topics>
+          <partitions><partition>*</partition></partitions>
         </subscribe>
       </allow_rule>
       <default>DENY</default>

@@ -16,6 +16,7 @@
           <topics>
             <topic>wns_gnss_epoch</topic>
           </topics>
+          <partitions><partition>*</partition></partitions>
         </publish>
       </allow_rule>
       <default>DENY</default>

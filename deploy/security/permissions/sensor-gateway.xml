@@ -17,6 +17,7 @@
             <topic>wns_imu_batch</topic>
             <topic>wns_step_event</topic>
           </topics>
+          <partitions><partition>*</partition></partitions>
         </publish>
       </allow_rule>
       <default>DENY</default>

@@ -20,6 +20,7 @@
             <topic>wns_nav_pose</topic>
             <topic>wns_fusion_status</topic>
           </topics>
+          <partitions><partition>*</partition></partitions>
         </publish>
         <subscribe>
           <topics>
@@ -29,6 +30,7 @@
             <topic>wns_nav_pose</topic>
             <topic>wns_fusion_status</topic>
           </topics>
+          <partitions><partition>*</partition></partitions>
         </subscribe>
       </allow_rule>
       <default>DENY</default>

@@ -9,9 +9,12 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +32,10 @@ struct DdsOptions {
   /// empty, Fast DDS's own lookup (FASTRTPS_DEFAULT_PROFILES_FILE) applies.
   std::vector<std::string> profile_files;
   std::string participant_profile = "loopback";
+  /// Wearer shards (dds.shards): the writers of the wearers' inputs (IMU,
+  /// steps, epochs) publish each wearer into its shard's partition
+  /// (shards.hpp); 0 keeps them in the default partition.
+  std::uint32_t shards = 0;
 };
 
 /// Topic names; every topic is keyed by the wearer's device id.
@@ -59,16 +66,32 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name, const std::string& type_name);
   eprosima::fastdds::dds::DataWriter* writer(const std::string& topic_name, const std::string& type_name,
                                              const std::string& qos_profile);
+  /// A reader on the participant's subscriber, in the partitions "*" and "":
+  /// it hears writers in every partition, the default one included.
   eprosima::fastdds::dds::DataReader* reader(const std::string& topic_name, const std::string& type_name,
                                              const std::string& qos_profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+  /// A writer or reader in one partition only ("" is the default partition):
+  /// its publisher or subscriber, one per partition, is made on first use.
+  eprosima::fastdds::dds::DataWriter* writer_in(const std::string& partition, const std::string& topic_name,
+                                                const std::string& type_name, const std::string& qos_profile);
+  eprosima::fastdds::dds::DataReader* reader_in(const std::string& partition, const std::string& topic_name,
+                                                const std::string& type_name, const std::string& qos_profile);
+  /// Deletes a reader made here (its samples not taken are gone with it).
+  void delete_reader(eprosima::fastdds::dds::DataReader* reader);
 
  private:
   void register_type(eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> partition_publishers_;
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> partition_subscribers_;
 };
+
+/// The QoS of a subscriber that hears writers in every partition ("*" and
+/// "", the default one): the wearers' inputs come from shard partitions.
+eprosima::fastdds::dds::SubscriberQos every_partition_subscriber_qos();
 
 /// Type names as registered.
 std::string imu_type();

@@ -256,6 +256,10 @@ class Engine {
   std::size_t standby_wearers() const { return standby_.size(); }
   /// Inputs of standby wearers dropped beyond standby_capacity.
   std::uint64_t standby_dropped() const { return standby_dropped_; }
+  /// Inputs of a wearer taken over from a checkpoint that were already in it
+  /// (no newer than its step): skipped, as the history a new subscription
+  /// gets from the writers begins before the checkpoint.
+  std::uint64_t inputs_in_checkpoint() const { return inputs_in_checkpoint_; }
   std::vector<Pose> add_step(const std::string& device_id, const nav::StepEvent& step);
   std::vector<Pose> add_epoch(const std::string& device_id, const nav::GnssEpoch& epoch);
   /// add_step or add_epoch, as the input is.
@@ -286,6 +290,8 @@ class Engine {
   bool held_elsewhere(const std::string& device_id) const;
   void hold(const std::string& device_id, Input input);
   std::vector<Pose> take_over(const std::string& device_id, Standby standby);
+  /// True (and counted) when the input of a wearer taken over is already in its checkpoint.
+  bool in_checkpoint(const std::string& device_id, const Input& input);
   /// The poses whose steps were not posed yet (repeats_suppressed), noting them.
   std::vector<Pose> once(std::vector<Pose> poses);
   /// Notes a step as posed, here or elsewhere, when it is the wearer's newest.
@@ -301,6 +307,15 @@ class Engine {
   std::vector<std::string> new_checkpoints_;  ///< wearers with a checkpoint not yet taken
   std::uint64_t refused_ = 0;
   std::uint64_t standby_dropped_ = 0;
+  /// Of each wearer taken over from a checkpoint: the checkpoint's time, per
+  /// stream until that stream's first input after it.
+  struct Resumed {
+    double t_s = 0.0;
+    bool steps_past = false;
+    bool epochs_past = false;
+  };
+  std::map<std::string, Resumed> resumed_;
+  std::uint64_t inputs_in_checkpoint_ = 0;
   /// The newest step of each wearer posed here or by another instance (checkpoints on).
   struct Posed {
     std::uint64_t step_index = 0;
