@@ -12,7 +12,9 @@
 set -euo pipefail
 bin=$(realpath "$1")
 # SHARDS (default 32, the dds.shards default) is the gateways' and the fusions' shard count.
-export bin wearers=${2:-500} seconds=${3:-60} shards=${SHARDS:-32}
+# THREE=1 adds one instance alone and three sharing (a checkpoint after every
+# step) with 1.5 times the wearers.
+export bin wearers=${2:-500} seconds=${3:-60} shards=${SHARDS:-32} three=${THREE:-0}
 export FASTRTPS_DEFAULT_PROFILES_FILE=$(realpath "$(dirname "$0")/../../deploy/dds/loopback.xml")
 unshare -n bash -c '
 set -euo pipefail
@@ -36,7 +38,7 @@ run() {  # run NAME CHECKPOINT_EVERY INSTANCE_IDS...: one measured run with that
   for i in "${!pids[@]}"; do before[$i]=$(cpu_s ${pids[$i]}); done
   local t0=$(date +%s.%N)
   local result
-  result=$(taskset -c 1 "$bin/bench_pipeline" measure --target fusion --wearers "$wearers" --seconds "$seconds" --shards "$shards")
+  result=$(taskset -c 1 "$bin/bench_pipeline" measure --target fusion --wearers "${run_wearers:-$wearers}" --seconds "$seconds" --shards "$shards")
   local t1=$(date +%s.%N)
   local shares="" rss=""
   for i in "${!pids[@]}"; do
@@ -64,4 +66,20 @@ for b in map(json.loads, sys.argv[2:]):
                       \"sum_vs_alone\": round(sum(two) / one, 3), \"lost_alone\": a[\"pipeline\"][\"lost\"],
                       \"lost_shared\": b[\"pipeline\"][\"lost\"]}))
 " "$single" "$shared" "$sparse"
+if [ "$three" = 1 ]; then
+  export run_wearers=$((wearers * 3 / 2))
+  single3=$(run alone 1 alone)
+  echo "$single3"
+  shared3=$(run three_sharing 1 fusion-1 fusion-2 fusion-3)
+  echo "$shared3"
+  python3 -c "
+import json, sys
+a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+one, three = a[\"cpu_share\"][0], b[\"cpu_share\"]
+print(json.dumps({\"run\": b[\"run\"], \"wearers\": a[\"pipeline\"][\"wearers\"], \"alone_cpu\": one,
+                  \"shared_cpu_per_instance\": three, \"busiest_instance_vs_alone\": round(max(three) / one, 3),
+                  \"sum_vs_alone\": round(sum(three) / one, 3), \"lost_alone\": a[\"pipeline\"][\"lost\"],
+                  \"lost_shared\": b[\"pipeline\"][\"lost\"]}))
+" "$single3" "$shared3"
+fi
 '
