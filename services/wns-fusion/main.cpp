@@ -119,7 +119,7 @@ class FusionNode {
       drain_epochs();
       drain_steps();
       if (membership_) share_outputs(false);
-      check_liveliness();
+      check_liveliness(active);
       if (counters_.steps + counters_.epochs != before) {
         last_input = clock::now();
         had_input = true;
@@ -353,13 +353,11 @@ class FusionNode {
   }
 
   void drain_steps() {
-    drain_steps(steps_);
-    for (const auto& [k, r] : shard_readers_) drain_steps(r.steps);
+    for_each_input_reader(true, [this](fdds::DataReader* r) { drain_steps(r); });
   }
 
   void drain_epochs() {
-    drain_epochs(gnss_);
-    for (const auto& [k, r] : shard_readers_) drain_epochs(r.gnss);
+    for_each_input_reader(false, [this](fdds::DataReader* r) { drain_epochs(r); });
   }
 
   void drain_steps(fdds::DataReader* reader) {
@@ -425,26 +423,44 @@ class FusionNode {
     }
   }
 
-  // The gateways' writers (one per shard with shards), summed over this instance's readers of each topic.
-  void check_liveliness() {
+  // The gateways' writers (one per shard with shards), summed over this
+  // instance's readers of each topic. Only a reader whose condition fired in
+  // this pass can have a changed status, so only those are asked, not every
+  // shard's reader on every pass; the alive count is summed when one changed.
+  void check_liveliness(const fdds::ConditionSeq& active) {
+    const auto fired = [&active](fdds::DataReader* r) {
+      return std::find(active.begin(), active.end(), static_cast<fdds::Condition*>(&r->get_statuscondition())) !=
+             active.end();
+    };
     for (const bool steps : {true, false}) {
-      std::vector<fdds::DataReader*> readers{steps ? steps_ : gnss_};
-      for (const auto& [k, r] : shard_readers_) readers.push_back(steps ? r.steps : r.gnss);
-      int alive = 0;
       int lost = 0;
       int came = 0;
-      for (fdds::DataReader* reader : readers) {
+      const auto liveliness = [&lost, &came](fdds::DataReader* r) {
         fdds::LivelinessChangedStatus st;
-        reader->get_liveliness_changed_status(st);
-        alive += st.alive_count;
+        r->get_liveliness_changed_status(st);
         lost += st.not_alive_count_change > 0 ? st.not_alive_count_change : 0;
         came += st.alive_count_change > 0 ? st.alive_count_change : 0;
-        check_deadline(reader, steps ? "step" : "GNSS epoch");
-      }
+        return st.alive_count;
+      };
+      for_each_input_reader(steps, [&](fdds::DataReader* r) {
+        if (!fired(r)) return;
+        liveliness(r);
+        check_deadline(r, steps ? "step" : "GNSS epoch");
+      });
+      if (lost + came == 0) continue;
+      int alive = 0;
+      for_each_input_reader(steps, [&](fdds::DataReader* r) { alive += liveliness(r); });
       const std::string name = steps ? "sensor" : "GNSS";
       if (lost > 0) log_warn(name + " gateway lost (alive writers: " + std::to_string(alive) + ")");
       if (came > 0) log_info(name + " gateway alive (alive writers: " + std::to_string(alive) + ")");
     }
+  }
+
+  // The step (or epoch) readers: the one outside the shards, then each owned shard's.
+  template <typename F>
+  void for_each_input_reader(bool steps, F f) {
+    f(steps ? steps_ : gnss_);
+    for (const auto& [k, r] : shard_readers_) f(steps ? r.steps : r.gnss);
   }
 
   // The QoS deadline (deploy/dds/wns-qos.xml) of a wearer's steps or epochs

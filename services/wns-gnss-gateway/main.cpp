@@ -42,9 +42,10 @@ int run_live(const service::Config& config) {
   eprosima::fastdds::dds::DataWriter* writer = nullptr;
   std::unique_ptr<wns::dds::WearerWriters> writers;
   try {
-    participant = std::make_unique<wns::dds::Participant>(wns::dds::dds_options(config));
+    const wns::dds::DdsOptions dds_options = wns::dds::dds_options(config);
+    participant = std::make_unique<wns::dds::Participant>(dds_options);
     writers = std::make_unique<wns::dds::WearerWriters>(*participant, wns::dds::topic::kGnss, wns::dds::gnss_type(),
-                                                        "event_writer", wns::dds::dds_options(config).shards,
+                                                        "event_writer", dds_options.shards,
                                                         std::vector<std::string>{device});
     writer = writers->for_device(device);
   } catch (const wns::dds::DdsError& e) {

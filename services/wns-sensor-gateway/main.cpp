@@ -57,10 +57,11 @@ int main(int argc, char** argv) {
       if (stop_input) stop_input();
     });
     try {
-      wns::dds::Participant participant(wns::dds::dds_options(config));
+      const wns::dds::DdsOptions dds_options = wns::dds::dds_options(config);
+      wns::dds::Participant participant(dds_options);
       // A CSV file's device is known before its first sample; devices over the network are met as they come.
       const std::vector<std::string> known{config.get_string("csv.device_id")};
-      const std::uint32_t shards = wns::dds::dds_options(config).shards;
+      const std::uint32_t shards = dds_options.shards;
       wns::dds::WearerWriters imu(participant, wns::dds::topic::kImu, wns::dds::imu_type(), "imu_writer", shards,
                                   known);
       wns::dds::WearerWriters steps(participant, wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer", shards,

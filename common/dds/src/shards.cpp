@@ -7,7 +7,6 @@
 namespace wns::dds {
 
 namespace fdds = eprosima::fastdds::dds;
-using eprosima::fastrtps::types::ReturnCode_t;
 
 std::string shard_partition(std::uint32_t shard) { return "wns.shard." + std::to_string(shard); }
 
@@ -50,15 +49,6 @@ int WearerWriters::matched_readers() const {
     n += st.current_count;
   }
   return n;
-}
-
-bool WearerWriters::wait_for_acknowledgments(double timeout_s) const {
-  bool all_acknowledged = true;
-  for (fdds::DataWriter* w : all()) {
-    all_acknowledged &= w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
-                        ReturnCode_t::RETCODE_OK;
-  }
-  return all_acknowledged;
 }
 
 }  // namespace wns::dds

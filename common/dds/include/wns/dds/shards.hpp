@@ -31,8 +31,6 @@ class WearerWriters {
   std::vector<eprosima::fastdds::dds::DataWriter*> all() const;
   /// The readers matched, summed over the writers.
   int matched_readers() const;
-  /// Waits for every writer's readers to acknowledge; false when one timed out.
-  bool wait_for_acknowledgments(double timeout_s) const;
 
  private:
   Participant& participant_;

@@ -57,7 +57,6 @@ class Membership {
   const std::string& shard_owner(std::uint32_t shard) const;
   /// The shards this instance owns, ascending (empty when shards is 0).
   std::vector<std::uint32_t> owned_shards() const;
-  std::uint32_t shards() const { return shards_; }
 
  private:
   std::string self_;
