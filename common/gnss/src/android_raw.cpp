@@ -216,7 +216,9 @@ AndroidPseudorange android_pseudorange(const AndroidRaw& raw) {
   if (!raw.has_full_bias || raw.full_bias_nanos >= 0) return p;
   // (1)-(3) in integer ns: GPS time of reception (without the fractional
   // BiasNanos and TimeOffsetNanos) and its week.
-  const std::int64_t t_rx_total_ns = raw.time_nanos - raw.full_bias_nanos;
+  // Values whose difference does not fit in 64 bits are no clock reading: no pseudorange.
+  std::int64_t t_rx_total_ns = 0;
+  if (__builtin_sub_overflow(raw.time_nanos, raw.full_bias_nanos, &t_rx_total_ns)) return p;
   const std::int64_t week = floor_div(t_rx_total_ns, kWeek_ns);
   // A reception time that is not a GPS time (week outside [0, 9999]), or a BiasNanos of a second or more (it is
   // the sub-nanosecond part of the clock's bias, FullBiasNanos the rest), gives no pseudorange.
@@ -226,7 +228,8 @@ AndroidPseudorange android_pseudorange(const AndroidRaw& raw) {
   // (4) travel time; a reception just after the week's start and a
   // transmission just before it differ by about one week (gps-measurement-tools
   // CheckGpsWeekRollover).
-  std::int64_t dt_ns = t_rx_tow_ns - raw.received_sv_time_nanos;
+  std::int64_t dt_ns = 0;
+  if (__builtin_sub_overflow(t_rx_tow_ns, raw.received_sv_time_nanos, &dt_ns)) return p;
   if (dt_ns > kWeek_ns / 2) {
     dt_ns -= kWeek_ns;
     p.week_rollover = true;
