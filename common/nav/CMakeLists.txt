@@ -7,6 +7,8 @@ add_library(wns_nav
   src/measurement_model.cpp
   src/mechanization.cpp
   src/range_model.cpp
+  src/smoother.cpp
+  src/smoother_file.cpp
   src/point_solver.cpp
   src/spp.cpp)
 target_include_directories(wns_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

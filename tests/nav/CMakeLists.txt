@@ -5,6 +5,7 @@ add_executable(test_nav
   test_geodesy.cpp
   test_mechanization.cpp
   test_point_solver.cpp
-  test_range_model.cpp)
+  test_range_model.cpp
+  test_smoother.cpp)
 target_link_libraries(test_nav PRIVATE wns_nav wns_test_support wns_warnings)
 gtest_discover_tests(test_nav)

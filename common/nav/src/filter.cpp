@@ -174,6 +174,8 @@ StepReport WnsGpsFilter::on_step(const StepEvent& step) {
     return report;
   }
   const WnsNominal before = nominal_;
+  SmootherNode filtered;
+  if (smoother_store_) filtered = node();
   nominal_ = mechanize_step(nominal_, step);
   const StepMotion motion = step_motion(before, nominal_);
   const ProcessNoise noise = step_noise(step);
@@ -186,8 +188,12 @@ StepReport WnsGpsFilter::on_step(const StepEvent& step) {
   }
   // (16) discretized: P_k = Phi P Phi^T + Qd.
   p_ = phi * p_ * phi.transpose() + qd;
-  p_ = 0.5 * (p_ + p_.transpose());
-  propagate_augmented(phi, motion.dt_s);
+  p_ = (0.5 * (p_ + p_.transpose())).eval();
+  const Eigen::VectorXd a = propagate_augmented(phi, motion.dt_s);
+  if (smoother_store_) {
+    const std::string error = smoother_store_->push(transition_record(filtered, phi, a, node()));
+    if (!error.empty()) report.warnings.push_back("step " + std::to_string(step.index) + ": " + error);
+  }
 
   // Epochs held for this step: those at or before its time.
   std::vector<GnssEpoch> still_held;
@@ -215,9 +221,9 @@ ProcessNoise WnsGpsFilter::step_noise(const StepEvent& step) const {
   return q;
 }
 
-void WnsGpsFilter::propagate_augmented(const Mat9& phi, double dt_s) {
+Eigen::VectorXd WnsGpsFilter::propagate_augmented(const Mat9& phi, double dt_s) {
   const Eigen::Index k = mp_m_.size();
-  if (k == 0) return;
+  if (k == 0) return Eigen::VectorXd();
   // x_k = a x_{k-1} + w per state:
   //   multipath:           a = exp(-dt / tau), var(w) = sigma^2 (1 - a^2);
   //   inter-system bias:   a = 1, var(w) = psd dt (random walk);
@@ -239,6 +245,7 @@ void WnsGpsFilter::propagate_augmented(const Mat9& phi, double dt_s) {
   p_bm_ = phi * p_bm_ * a.asDiagonal();
   p_mm_ = a.asDiagonal() * p_mm_ * a.asDiagonal();
   p_mm_.diagonal() += q;
+  return a;
 }
 
 UpdateReport WnsGpsFilter::on_epoch(const GnssEpoch& epoch) {
@@ -445,7 +452,7 @@ void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<Augm
   const Eigen::VectorXd dx = k * z;
   const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(nb + nm, nb + nm) - k * hf;
   p = ikh * p * ikh.transpose() + k * r_diag.asDiagonal() * k.transpose();
-  p = 0.5 * (p + p.transpose());
+  p = (0.5 * (p + p.transpose())).eval();
   p_ = p.topLeftCorner(nb, nb);
   p_bm_ = p.topRightCorner(nb, nm);
   p_mm_ = p.bottomRightCorner(nm, nm);
@@ -498,23 +505,27 @@ void WnsGpsFilter::joseph_update(const MatH& h, const VecZ& z, const VecZ& r_dia
   // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T.
   const Mat9 ikh = Mat9::Identity() - k * h;
   p_ = ikh * p_ * ikh.transpose() + k * r_diag.asDiagonal() * k.transpose();
-  p_ = 0.5 * (p_ + p_.transpose());
+  p_ = (0.5 * (p_ + p_.transpose())).eval();
   report.used += m;
   report.nis = z.dot(llt.solve(z));
   report.nis_dof = m;
   correct(dx);
 }
 
-void WnsGpsFilter::correct(const Vec9& dx) {
-  // Closed loop: nominal minus error, the residual gyro bias added to the compensated one.
-  nominal_.d_ne_m -= dx.segment<2>(kDn);
-  nominal_.v_ne_mps -= dx.segment<2>(kVn);
-  nominal_.heading_rad -= dx(kPsi);
-  nominal_.step_length_correction_m += dx(kL);
-  nominal_.step_length_m -= dx(kL);
-  nominal_.gyro_bias_radps += dx(kEps);
-  nominal_.clock_bias_m -= dx(kCb);
-  nominal_.clock_drift_mps -= dx(kCd);
+void WnsGpsFilter::correct(const Vec9& dx) { correct_nominal(nominal_, dx); }
+
+SmootherNode WnsGpsFilter::node() const {
+  SmootherNode n;
+  n.nominal = nominal_;
+  n.augmented = mp_m_;
+  const Eigen::Index k = mp_m_.size();
+  n.covariance.resize(kStateSize + k, kStateSize + k);
+  n.covariance.topLeftCorner<kStateSize, kStateSize>() = p_;
+  if (k == 0) return n;
+  n.covariance.topRightCorner(kStateSize, k) = p_bm_;
+  n.covariance.bottomLeftCorner(k, kStateSize) = p_bm_.transpose();
+  n.covariance.bottomRightCorner(k, k) = p_mm_;
+  return n;
 }
 
 NavSolution WnsGpsFilter::solution() const {

@@ -147,7 +147,7 @@ void paper_discrete_transition(const StepMotion& m, const ProcessNoise& q, Mat9&
   // The clock block runs over the time between steps, integrated exactly.
   phi(kCb, kCd) = m.dt_s;
   qd.block<2, 2>(kCb, kCb) = clock_process_noise(q, m.dt_s);
-  qd = 0.5 * (qd + qd.transpose());
+  qd = (0.5 * (qd + qd.transpose())).eval();
 }
 
 void exact_step_transition(const StepMotion& m, const ProcessNoise& q, Mat9& phi, Mat9& qd) {
@@ -197,7 +197,7 @@ void exact_step_transition(const StepMotion& m, const ProcessNoise& q, Mat9& phi
       sigma_f_hz * sigma_f_hz, var_lb, q.gyro_bias_psd_rad2_per_s3 * t;
   qd = g * var.asDiagonal() * g.transpose();
   qd.block<2, 2>(kCb, kCb) = clock_process_noise(q, m.dt_s);
-  qd = 0.5 * (qd + qd.transpose());
+  qd = (0.5 * (qd + qd.transpose())).eval();
 }
 
 }  // namespace wns::nav

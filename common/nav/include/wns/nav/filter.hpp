@@ -6,6 +6,7 @@
 
 #include "wns/nav/geodesy.hpp"
 #include "wns/nav/mechanization.hpp"
+#include "wns/nav/smoother.hpp"
 #include "wns/nav/state_index.hpp"
 #include "wns/nav/types.hpp"
 
@@ -196,6 +197,12 @@ class WnsGpsFilter {
   UpdateReport on_position_fix(double t_s, const Vec2& d_ne_m, const Mat2& covariance_m2, double gate_alpha);
 
   NavSolution solution() const;
+  /// Every step from now on leaves its SmootherRecord in store (nullptr: none); a
+  /// record the store fails to keep is a warning of that step.
+  void record_for_smoothing(SmootherStore* store) { smoother_store_ = store; }
+  /// The nominal, the augmented estimates and the covariance over all states:
+  /// the node smooth() starts from.
+  SmootherNode node() const;
   const WnsNominal& nominal() const { return nominal_; }
   const Mat9& covariance() const { return p_; }
   const LocalFrame& frame() const { return frame_; }
@@ -210,7 +217,8 @@ class WnsGpsFilter {
 
   UpdateReport apply_epoch(const GnssEpoch& epoch);
   ProcessNoise step_noise(const StepEvent& step) const;
-  void propagate_augmented(const Mat9& phi, double dt_s);
+  /// Returns each augmented state's transition a_i (x_i <- a_i x_i + w_i).
+  Eigen::VectorXd propagate_augmented(const Mat9& phi, double dt_s);
   double pseudorange_variance(const SatelliteMeasurement& sat, double elevation_rad) const;
   AugmentedRow pseudorange_augmentation(const SatelliteMeasurement& sat, double elevation_rad);
   /// Time from the state to a measurement and whether the velocity carries the position there.
@@ -237,6 +245,7 @@ class WnsGpsFilter {
   Eigen::MatrixXd p_bm_;
   Eigen::MatrixXd p_mm_;
   std::vector<double> mp_prior_var_;  ///< per augmented state: its prior (multipath: steady-state) variance
+  SmootherStore* smoother_store_ = nullptr;
 };
 
 }  // namespace wns::nav

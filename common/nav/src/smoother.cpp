@@ -1,0 +1,122 @@
+#include "wns/nav/smoother.hpp"
+
+#include "wns/nav/geodesy.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wns::nav {
+
+namespace {
+
+/// Solves P X = B for a symmetric positive (semi)definite P, on P scaled to a unit
+/// diagonal (its entries span clock variances of 1e10 m^2 and gyro bias ones of 1e-10).
+Eigen::MatrixXd solve_spd(const Eigen::MatrixXd& p, const Eigen::MatrixXd& b) {
+  const Eigen::VectorXd d = p.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd ps = d.asDiagonal() * p * d.asDiagonal();
+  const Eigen::MatrixXd bs = d.asDiagonal() * b;
+  const Eigen::LLT<Eigen::MatrixXd> llt(ps);
+  if (llt.info() == Eigen::Success) return d.asDiagonal() * llt.solve(bs);
+  return d.asDiagonal() * ps.completeOrthogonalDecomposition().solve(bs);
+}
+
+}  // namespace
+
+SmootherRecord transition_record(const SmootherNode& filtered, const Mat9& phi, const Eigen::VectorXd& a,
+                                 const SmootherNode& predicted) {
+  const Eigen::Index n = filtered.covariance.rows();
+  // Phi over every state: the WNS block, then a_i on the diagonal.
+  Eigen::MatrixXd phi_full = Eigen::MatrixXd::Zero(n, n);
+  phi_full.topLeftCorner<kStateSize, kStateSize>() = phi;
+  phi_full.bottomRightCorner(n - kStateSize, n - kStateSize) = a.asDiagonal();
+  SmootherRecord r;
+  r.filtered = filtered.nominal;
+  r.augmented_filtered = filtered.augmented;
+  r.predicted = predicted.nominal;
+  r.augmented_predicted = predicted.augmented;
+  // (R1) C = P_k|k Phi^T P_k+1|k^-1, as C^T = P_k+1|k^-1 (Phi P_k|k).
+  r.gain = solve_spd(predicted.covariance, phi_full * filtered.covariance).transpose();
+  // (R2) M = P_k|k - C P_k+1|k C^T.
+  r.conditional = filtered.covariance - r.gain * predicted.covariance * r.gain.transpose();
+  r.conditional = (0.5 * (r.conditional + r.conditional.transpose())).eval();
+  return r;
+}
+
+Eigen::VectorXd error_between(const WnsNominal& x, const Eigen::VectorXd& xa, const WnsNominal& y,
+                              const Eigen::VectorXd& ya) {
+  const Eigen::Index k = std::min(xa.size(), ya.size());
+  Eigen::VectorXd e(kStateSize + k);
+  // The inverse of correct_nominal(): nominal minus corrected, the compensations the other way.
+  e.segment<2>(kDn) = x.d_ne_m - y.d_ne_m;
+  e.segment<2>(kVn) = x.v_ne_mps - y.v_ne_mps;
+  e(kPsi) = std::remainder(x.heading_rad - y.heading_rad, 2.0 * kPi);
+  e(kL) = y.step_length_correction_m - x.step_length_correction_m;
+  e(kEps) = y.gyro_bias_radps - x.gyro_bias_radps;
+  e(kCb) = x.clock_bias_m - y.clock_bias_m;
+  e(kCd) = x.clock_drift_mps - y.clock_drift_mps;
+  e.tail(k) = xa.head(k) - ya.head(k);
+  return e;
+}
+
+void correct_nominal(WnsNominal& x, const Vec9& dx) {
+  x.d_ne_m -= dx.segment<2>(kDn);
+  x.v_ne_mps -= dx.segment<2>(kVn);
+  x.heading_rad -= dx(kPsi);
+  x.step_length_correction_m += dx(kL);
+  x.step_length_m -= dx(kL);
+  x.gyro_bias_radps += dx(kEps);
+  x.clock_bias_m -= dx(kCb);
+  x.clock_drift_mps -= dx(kCd);
+}
+
+std::string MemorySmootherStore::push(const SmootherRecord& record) {
+  records_.push_back(record);
+  return {};
+}
+
+std::string MemorySmootherStore::read(std::size_t k, SmootherRecord& record) {
+  if (k >= records_.size()) return "smoother record " + std::to_string(k) + " not stored";
+  record = records_[k];
+  return {};
+}
+
+SmootherRun smooth(SmootherStore& store, const SmootherNode& last,
+                   const std::function<void(const SmoothedNode&)>& emit) {
+  SmootherRun run;
+  SmoothedNode s;
+  s.index = store.size();
+  s.node = last;
+  emit(s);
+  run.nodes = 1;
+  SmootherRecord r;
+  for (std::size_t k = store.size(); k-- > 0;) {
+    run.error = store.read(k, r);
+    if (!run.error.empty()) return run;
+    const Eigen::Index n = r.gain.rows();
+    if (r.augmented_filtered.size() != n - kStateSize || r.augmented_predicted.size() != n - kStateSize ||
+        s.node.covariance.rows() < n || s.node.augmented.size() < n - kStateSize) {
+      run.error = "smoother record " + std::to_string(k) + ": its state size disagrees with the next node's";
+      return run;
+    }
+    // (R3) e_k = C_k e_k+1, e_k+1 = x_k+1|k [-] x_k+1|N over node k's states.
+    const Eigen::VectorXd e = r.gain * error_between(r.predicted, r.augmented_predicted, s.node.nominal,
+                                                     s.node.augmented.head(n - kStateSize));
+    s.node.nominal = r.filtered;
+    correct_nominal(s.node.nominal, e.head<kStateSize>());
+    s.node.augmented = r.augmented_filtered - e.tail(n - kStateSize);
+    // (R4) P_k|N = M_k + C_k P_k+1|N C_k^T.
+    const Eigen::MatrixXd p_next = s.node.covariance.topLeftCorner(n, n);
+    s.node.covariance = r.conditional + r.gain * p_next * r.gain.transpose();
+    s.node.covariance = (0.5 * (s.node.covariance + s.node.covariance.transpose())).eval();
+    s.index = k;
+    emit(s);
+    ++run.nodes;
+  }
+  run.ok = true;
+  return run;
+}
+
+}  // namespace wns::nav
