@@ -38,6 +38,10 @@ void declare_keys(Config& c) {
                check_systems);
   c.add_double("fuse.elevation_mask_deg", 10.0, 0.0, 89.999, "deg", "elevation mask");
   c.add_bool("filter.doppler", false, "Doppler measurements too");
+  c.add_bool("fuse.smooth", false,
+             "write the fixed-interval smoothed (RTS) track and poses, and score it beside the forward filter's");
+  c.add_string("fuse.smoother_directory", "",
+               "where the smoother's per-step records are spilled, in an unnamed file (empty: $TMPDIR or /tmp)");
   c.add_double("outage.start_s", 0.0, 0.0, 1e9, "s",
                "the outage experiment (--outage START_S DURATION_S N_SATS_KEPT): its start after the first epoch");
   c.add_double("outage.duration_s", 0.0, 0.0, 1e9, "s", "its length; > 0 enables it");
@@ -50,7 +54,7 @@ wns::service::CliSpec spec() {
   s.summary = "The whole tightly coupled WNS/GPS filter offline on a u-blox log and its IMU file:\n"
               "  wns-fuse --ubx FILE --imu FILE --imu-format longmont-imu --out TRACK.pos\n"
               "           [--outage START_S DURATION_S N_SATS_KEPT] [--systems G,E,C] [--reference REF.pos]\n"
-              "           [--imu-time-offset S] [--elevation-mask DEG] [--doppler] [--poses POSES.json]\n"
+              "           [--imu-time-offset S] [--elevation-mask DEG] [--doppler] [--poses POSES.json] [--smooth]\n"
               "--outage keeps only N satellites from START_S after the first epoch, for DURATION_S.";
   s.flag_keys = {{"--ubx", "input.ubx"},
                  {"--imu", "input.imu"},
@@ -62,7 +66,7 @@ wns::service::CliSpec spec() {
                  {"--systems", "fuse.systems"},
                  {"--elevation-mask", "fuse.elevation_mask_deg"}};
   s.multi_value_flags = {{"--outage", {{"outage.start_s", "outage.duration_s", "outage.satellites_kept"}, "", ""}}};
-  s.switch_flags = {{"--doppler", "filter.doppler"}};
+  s.switch_flags = {{"--doppler", "filter.doppler"}, {"--smooth", "fuse.smooth"}};
   return s;
 }
 
@@ -90,6 +94,8 @@ FuseOptions options_from(const Config& c) {
       wns::gnss::system_letters(c.get_string("fuse.systems"), kSystems, unused).value_or("");  // checked at load
   o.elevation_mask_deg = c.get_double("fuse.elevation_mask_deg");
   o.filter.use_doppler = c.get_bool("filter.doppler");
+  o.smooth = c.get_bool("fuse.smooth");
+  o.smoother_directory = c.get_string("fuse.smoother_directory");
   o.outage.start_s = c.get_double("outage.start_s");
   o.outage.duration_s = c.get_double("outage.duration_s");
   o.outage.satellites_kept = static_cast<int>(c.get_int("outage.satellites_kept"));

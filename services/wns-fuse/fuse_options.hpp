@@ -36,6 +36,8 @@ struct FuseOptions {
   double elevation_mask_deg = 10.0;
   wns::fusion::WalkStartOptions walk_start;  ///< the start from the data, as wns-fusion's wearers start
   double weinberg_k = 0.48;
+  bool smooth = false;             ///< also the fixed-interval smoothed track (wns/nav/smoother.hpp)
+  std::string smoother_directory;  ///< where its records are spilled (empty: $TMPDIR or /tmp)
   wns::nav::FilterOptions filter;  ///< the best variant with the handheld tuning below
 };
 

@@ -1,7 +1,9 @@
 #include "fuse_run.hpp"
 
+#include <wns/fusion/smoothing.hpp>
 #include <wns/gnss/log_epochs.hpp>
 #include <wns/nav/filter.hpp>
+#include <wns/nav/smoother_file.hpp>
 #include <wns/pdr/front_end.hpp>
 #include <wns/pdr/io/imu_readers.hpp>
 
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace wns::fuse {
 
@@ -91,16 +94,38 @@ std::vector<wns::fusion::Input> merged_inputs(const std::vector<wns::nav::StepEv
 }
 
 // Track point at the epoch: the last step's position carried on at its velocity for at most one step.
-FusePoint track_point(const GpsTime& t, const wns::nav::GnssEpoch& epoch, const wns::nav::WnsGpsFilter& filter) {
-  const wns::nav::WnsNominal& x = filter.nominal();
+FusePoint track_point(const GpsTime& t, const wns::nav::WnsNominal& x, const wns::nav::Mat9& covariance,
+                      const wns::nav::LocalFrame& frame, double protection_level_risk) {
   const double dt_s = std::clamp(t.tow_s - x.t_s, 0.0, x.step_duration_s);
   FusePoint p;
   p.time = t;
-  p.position = filter.frame().geodetic_from_moved(x.d_ne_m + x.v_ne_mps * dt_s);
-  p.covariance_ne_m2 = filter.covariance().topLeftCorner<2, 2>();
-  p.protection_level_m = filter.solution().protection_level_m;
-  p.satellites = static_cast<int>(epoch.satellites.size());
+  p.position = frame.geodetic_from_moved(x.d_ne_m + x.v_ne_mps * dt_s);
+  p.covariance_ne_m2 = covariance.topLeftCorner<2, 2>();
+  p.protection_level_m = wns::nav::protection_level_m(p.covariance_ne_m2, protection_level_risk);
   return p;
+}
+
+/// The smoothed track and poses: each track point from its node's smoothed state.
+void smooth_track(const FuseOptions& o, const wns::fusion::Wearer& wearer, wns::nav::SmootherStore& store,
+                  FuseResult& r) {
+  const wns::fusion::SmoothedWalk walk = wns::fusion::smooth_walk(*wearer.filter(), store);
+  if (!walk.ok) {
+    r.error = "smoothing: " + walk.error;
+    return;
+  }
+  const wns::nav::LocalFrame& frame = wearer.filter()->frame();
+  for (const FusePoint& p : r.track) {
+    FusePoint s =
+        track_point(p.time, walk.nominal[p.node], walk.covariance[p.node], frame, o.filter.protection_level_risk);
+    s.satellites = p.satellites;
+    s.in_outage = p.in_outage;
+    s.node = p.node;
+    r.smoothed_track.push_back(s);
+  }
+  int left_out = 0;
+  r.smoothed_poses = wns::fusion::smoothed_poses(r.poses, walk, frame, o.filter.protection_level_risk, left_out);
+  if (left_out > 0)
+    r.notes.push_back("smoothing: " + std::to_string(left_out) + " poses before the filter's start left out");
 }
 
 /// The inputs through one wearer of the fusion engine: its poses and a track point per epoch.
@@ -110,11 +135,23 @@ void run_wearer(const FuseOptions& o, const std::vector<wns::fusion::Input>& inp
   eo.unknown_start = wns::fusion::StartMethod::kWalk;
   eo.walk_start = o.walk_start;
   wns::fusion::Wearer wearer("wns-fuse", eo);
+  std::optional<wns::nav::FileSmootherStore> store;
+  if (o.smooth) {
+    store.emplace(o.smoother_directory);
+    if (!store->ok()) {
+      r.error = store->open_error();
+      return;
+    }
+    wearer.record_for_smoothing(&*store);
+  }
   wearer.set_epoch_observer(
       [&](const wns::nav::GnssEpoch& e, const wns::nav::UpdateReport&, const wns::nav::WnsGpsFilter& filter) {
         ++r.counters.epochs;
-        FusePoint p = track_point(GpsTime{r.gps_week, e.t_s}, e, filter);
+        FusePoint p = track_point(GpsTime{r.gps_week, e.t_s}, filter.nominal(), filter.covariance(), filter.frame(),
+                                  o.filter.protection_level_risk);
+        p.satellites = static_cast<int>(e.satellites.size());
         p.in_outage = in_outage(o.outage, e.t_s - t_first_s);
+        p.node = store ? store->size() : 0;
         r.track.push_back(p);
       });
   const auto keep = [&](std::vector<wns::fusion::Pose> poses) {
@@ -135,6 +172,11 @@ void run_wearer(const FuseOptions& o, const std::vector<wns::fusion::Input>& inp
   const wns::nav::NavSolution sol = wearer.filter()->solution();
   r.step_length_correction_m = sol.step_length_correction_m;
   r.gyro_bias_dps = sol.gyro_bias_radps * wns::nav::kRadToDeg;
+  if (o.smooth) {
+    smooth_track(o, wearer, *store, r);
+    r.smoother_bytes = store->bytes();
+    if (!r.error.empty()) return;
+  }
   r.ok = true;
 }
 
@@ -215,6 +257,13 @@ FuseScore::Consistency consistency(const FuseResult& r, const std::vector<wns::g
 }
 
 }  // namespace
+
+FuseScore score_smoothed(const FuseResult& r, const std::vector<wns::gnss::PosEpoch>& reference) {
+  FuseResult smoothed;
+  smoothed.track = r.smoothed_track;
+  smoothed.spp = r.spp;
+  return score_fuse(smoothed, reference);
+}
 
 FuseScore score_fuse(const FuseResult& r, const std::vector<wns::gnss::PosEpoch>& reference) {
   FuseScore s;

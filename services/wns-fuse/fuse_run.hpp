@@ -26,6 +26,7 @@ struct FusePoint {
   double protection_level_m = 0.0;  ///< horizontal, at the filter's protection_level_risk
   int satellites = 0;               ///< satellites given to the filter at this epoch
   bool in_outage = false;
+  std::size_t node = 0;  ///< the filter's node then: the steps it had taken since it started
 };
 
 struct FuseCounters {
@@ -67,6 +68,10 @@ struct FuseResult {
   double mean_model_step_m = 0.0;         ///< mean step length of the uncorrected step model
   double step_length_correction_m = 0.0;  ///< the filter's final step-length correction (subtracted)
   double gyro_bias_dps = 0.0;
+  /// With FuseOptions::smooth: the same track and poses from the smoothed states.
+  std::vector<FusePoint> smoothed_track;
+  std::vector<wns::fusion::Pose> smoothed_poses;
+  std::uint64_t smoother_bytes = 0;  ///< of records spilled to the smoother's file
 };
 
 FuseResult run_fuse(const FuseOptions& options);
@@ -93,6 +98,8 @@ struct FuseScore {
   Consistency outage_consistency;
 };
 FuseScore score_fuse(const FuseResult& r, const std::vector<wns::gnss::PosEpoch>& reference);
+/// The same for the smoothed track (FuseOptions::smooth).
+FuseScore score_smoothed(const FuseResult& r, const std::vector<wns::gnss::PosEpoch>& reference);
 
 /// Where the log's own ionosphere-free code ranges, of every system with a
 /// pair (G, E, C), put the receiver against the reference: its constant

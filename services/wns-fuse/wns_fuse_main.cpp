@@ -37,14 +37,27 @@ void print_consistency(const char* what, const wns::fuse::FuseScore& s) {
               100.0 * s.consistency.hpl_bound_fraction, s.consistency.hpl_median_m);
 }
 
+void print_score(const char* what, const wns::fuse::FuseOptions& o, const wns::fuse::FuseScore& s) {
+  std::printf("horizontal RMS against Q = 1: %s %.2f m (median %.2f, max %.2f, %d epochs); "
+              "single point, same corrections: %.2f m (%d epochs)\n",
+              what, s.all.horizontal_rms_m, s.all.horizontal_median_m, s.all.horizontal_max_m, s.all.epochs,
+              s.spp.horizontal_rms_m, s.spp.epochs);
+  if (!o.outage.enabled) return;
+  std::printf("%s, outage (%d satellites kept, %.0f s): RMS %.2f m, max %.2f m over %d epochs; error %.2f m at its "
+              "start, %.2f m at its end; single point has no solution there\n",
+              what, o.outage.satellites_kept, o.outage.duration_s, s.outage.horizontal_rms_m, s.outage.horizontal_max_m,
+              s.outage.epochs, s.outage_error_at_start_m, s.outage_error_at_end_m);
+}
+
 /// The reference itself checked by the log's ranges, and the figures against it moved by what they show.
-void print_reference_check(const wns::fuse::FuseResult& r, const std::vector<wns::gnss::PosEpoch>& truth,
-                           const wns::fuse::FuseScore& against_truth) {
+wns::gnss::ReferenceOffset print_reference_check(const wns::fuse::FuseResult& r,
+                                                 const std::vector<wns::gnss::PosEpoch>& truth,
+                                                 const wns::fuse::FuseScore& against_truth) {
   print_consistency("against Q = 1", against_truth);
   const wns::gnss::ReferenceOffset c = wns::fuse::reference_check(r, truth);
   if (!c.solved) {
     std::printf("reference check: too few satellites with an ionosphere-free code pair\n");
-    return;
+    return c;
   }
   std::printf(
       "reference check: the ionosphere-free code ranges (%d satellites) put the receiver N %.2f E %.2f U %.2f m "
@@ -54,6 +67,19 @@ void print_reference_check(const wns::fuse::FuseResult& r, const std::vector<wns
   std::printf("against the reference moved by it: WNS/GPS %.2f m RMS (max %.2f), single point %.2f m\n",
               m.all.horizontal_rms_m, m.all.horizontal_max_m, m.spp.horizontal_rms_m);
   print_consistency("against the moved reference", m);
+  return c;
+}
+
+/// The smoothed track's figures against the reference, and against it moved by the reference check.
+void print_smoothed(const wns::fuse::FuseResult& r, const wns::fuse::FuseOptions& o,
+                    const std::vector<wns::gnss::PosEpoch>& truth, const wns::gnss::ReferenceOffset& offset) {
+  const wns::fuse::FuseScore s = wns::fuse::score_smoothed(r, truth);
+  print_score("smoothed", o, s);
+  print_consistency("smoothed, against Q = 1", s);
+  if (!offset.solved) return;
+  const wns::fuse::FuseScore m = wns::fuse::score_smoothed(r, wns::gnss::moved_reference(truth, offset.neu_m));
+  print_score("smoothed, against the moved reference", o, m);
+  print_consistency("smoothed, against the moved reference", m);
 }
 
 }  // namespace
@@ -79,12 +105,12 @@ int main(int argc, char** argv) {
   wns::gnss::PosHeader h;
   h.program = "wns-fuse";
   h.inputs = {opt->ubx_path, opt->imu_path};
-  h.mode = "WNS/GPS tightly coupled";
+  h.mode = opt->smooth ? "WNS/GPS tightly coupled, fixed-interval smoothed (RTS)" : "WNS/GPS tightly coupled";
   h.elevation_mask_deg = opt->elevation_mask_deg;
   h.ionosphere = "dual-frequency code";
   h.systems = opt->systems;
   wns::gnss::write_pos_header(out, h);
-  for (const FusePoint& p : r.track) {
+  for (const FusePoint& p : opt->smooth ? r.smoothed_track : r.track) {
     wns::gnss::PosRecord rec;
     rec.time = p.time;
     rec.r_ecef_m = wns::nav::ecef_from_geodetic(p.position);
@@ -95,13 +121,17 @@ int main(int argc, char** argv) {
   }
   if (!opt->poses_path.empty()) {
     std::ofstream poses(opt->poses_path);
-    for (const wns::fusion::Pose& p : r.poses) poses << wns::fusion::pose_json_line(p, r.gps_week);
+    for (const wns::fusion::Pose& p : opt->smooth ? r.smoothed_poses : r.poses)
+      poses << wns::fusion::pose_json_line(p, r.gps_week);
     if (!poses) {
       std::cerr << "wns-fuse: cannot write " << opt->poses_path << "\n";
       return 1;
     }
   }
   print_summary(r);
+  if (opt->smooth)
+    std::printf("smoothed: %zu track points, %zu poses; %.1f MB of records spilled\n", r.smoothed_track.size(),
+                r.smoothed_poses.size(), static_cast<double>(r.smoother_bytes) / 1e6);
   if (!opt->reference_path.empty()) {
     const wns::gnss::PosFile ref = wns::gnss::read_pos(opt->reference_path);
     const std::vector<wns::gnss::PosEpoch> truth = wns::gnss::epochs_with_quality(ref, 1);
@@ -110,17 +140,9 @@ int main(int argc, char** argv) {
       return wns::service::kExitInput;
     }
     const FuseScore s = score_fuse(r, truth);
-    std::printf("horizontal RMS against Q = 1: WNS/GPS %.2f m (median %.2f, max %.2f, %d epochs); "
-                "single point, same corrections: %.2f m (%d epochs)\n",
-                s.all.horizontal_rms_m, s.all.horizontal_median_m, s.all.horizontal_max_m, s.all.epochs,
-                s.spp.horizontal_rms_m, s.spp.epochs);
-    if (opt->outage.enabled) {
-      std::printf("outage (%d satellites kept, %.0f s): RMS %.2f m, max %.2f m over %d epochs; error %.2f m at its "
-                  "start, %.2f m at its end; single point has no solution there\n",
-                  opt->outage.satellites_kept, opt->outage.duration_s, s.outage.horizontal_rms_m,
-                  s.outage.horizontal_max_m, s.outage.epochs, s.outage_error_at_start_m, s.outage_error_at_end_m);
-    }
-    print_reference_check(r, truth, s);
+    print_score("WNS/GPS", *opt, s);
+    const wns::gnss::ReferenceOffset offset = print_reference_check(r, truth, s);
+    if (opt->smooth) print_smoothed(r, *opt, truth, offset);
   }
   return 0;
 }

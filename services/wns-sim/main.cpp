@@ -20,7 +20,7 @@
 namespace {
 
 constexpr const char* kSummary =
-    "wns-sim --scenario FILE [--runs N] [--seed S] [--threads T] [--raw-imu] --report OUT.json [--plot OUT.png]\n"
+    "wns-sim --scenario FILE [--runs N] [--seed S] [--threads T] [--raw-imu] [--smooth] --report OUT.json [--plot OUT.png]\n"
     "wns-sim --scenario FILE --compare POSES.jsonl [--filter NAME] [--first-run K] [--seed S] [--plot OUT.png]\n"
     "\n"
     "Runs N Monte Carlo runs (default: the scenario's monte_carlo.runs) of the walk in FILE\n"
@@ -55,6 +55,8 @@ void declare_keys(wns::service::Config& config) {
   config.add_int("sim.runs", 0, 1, 1000000, "", "Monte Carlo runs (not set: the scenario's monte_carlo.runs)");
   config.add_int("sim.seed", 0, 0, 9223372036854774784LL, "", "random seed (not set: the scenario's seed)");
   config.add_int("sim.threads", 0, 1, 256, "", "worker threads (not set: one per hardware thread)");
+  config.add_bool("sim.smooth", false,
+                  "also smooth every run (fixed-interval RTS) and report each filter's smoothed track as \"smoothed\"");
   config.add_bool("sim.raw_imu", false,
                   "run every walk through synthesized waist IMU samples and the WNS front end before the filters");
 }
@@ -101,8 +103,10 @@ int simulate(const wns::sim::Scenario& scenario, const wns::service::Config& con
       return wns::sim::with_front_end_steps(scenario, run, r, raw);
     };
   }
-  const wns::sim::MonteCarloResult result = wns::sim::run_monte_carlo(scenario, wns::sim::default_filters(scenario),
-                                                                      runs, seed, threads, progress, transform);
+  std::vector<wns::sim::FilterSetup> filters = wns::sim::default_filters(scenario);
+  for (wns::sim::FilterSetup& f : filters) f.smooth = config.get_bool("sim.smooth");
+  const wns::sim::MonteCarloResult result =
+      wns::sim::run_monte_carlo(scenario, filters, runs, seed, threads, progress, transform);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
   std::cout << wns::sim::summary_table(result);
@@ -136,7 +140,7 @@ int main(int argc, char** argv) {
   spec.flag_keys = {{"--scenario", "sim.scenario"}, {"--report", "sim.report"}, {"--plot", "sim.plot"},
                     {"--compare", "sim.compare"},   {"--filter", "sim.filter"}, {"--first-run", "sim.first_run"},
                     {"--runs", "sim.runs"},         {"--seed", "sim.seed"},     {"--threads", "sim.threads"}};
-  spec.switch_flags = {{"--raw-imu", "sim.raw_imu"}};
+  spec.switch_flags = {{"--raw-imu", "sim.raw_imu"}, {"--smooth", "sim.smooth"}};
   if (const int status = wns::service::parse_command_line(argc, argv, spec, config, missing_key); status >= 0)
     return status;
   wns::sim::Scenario scenario;

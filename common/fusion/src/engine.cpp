@@ -72,6 +72,11 @@ Wearer::Wearer(std::string device_id, std::shared_ptr<const EngineOptions> optio
   counters_.device_id = device_id_;
 }
 
+void Wearer::record_for_smoothing(nav::SmootherStore* store) {
+  smoother_store_ = store;
+  if (filter_) filter_->record_for_smoothing(store);
+}
+
 Wearer::Wearer(std::string device_id, const EngineOptions& options)
     : Wearer(std::move(device_id), std::make_shared<const EngineOptions>(options)) {}
 
@@ -203,6 +208,7 @@ void Wearer::try_initialize(const nav::GnssEpoch& epoch) {
     start.clock_bias_m = fix.clock_bias_m;
   }
   filter_ = std::make_unique<nav::WnsGpsFilter>(options_->filter, nav::LocalFrame(origin), start);
+  filter_->record_for_smoothing(smoother_store_);
 }
 
 void Wearer::account(const nav::UpdateReport& r) {
@@ -280,6 +286,7 @@ void Wearer::start_from_walk(std::vector<Pose>& out) {
   fs.clock_bias_m = ws.clock_bias_m;
   fs.clock_drift_mps = ws.clock_drift_mps;
   filter_ = std::make_unique<nav::WnsGpsFilter>(options_->filter, nav::LocalFrame(ws.p0), fs);
+  filter_->record_for_smoothing(smoother_store_);
   walk_start_ = ws;
   const std::deque<Input> held = std::move(start_hold_.inputs);
   start_hold_ = StartHold{};

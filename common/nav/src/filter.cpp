@@ -528,21 +528,26 @@ SmootherNode WnsGpsFilter::node() const {
   return n;
 }
 
-NavSolution WnsGpsFilter::solution() const {
+NavSolution solution_of(const WnsNominal& x, const Mat9& covariance, const LocalFrame& frame,
+                        double protection_level_risk) {
   NavSolution s;
-  s.t_s = nominal_.t_s;
-  s.d_ne_m = nominal_.d_ne_m;
-  s.position = frame_.geodetic_from_moved(nominal_.d_ne_m);
-  s.v_ne_mps = nominal_.v_ne_mps;
-  s.heading_rad = nominal_.heading_rad;
-  s.step_length_m = nominal_.step_length_m;
-  s.step_length_correction_m = nominal_.step_length_correction_m;
-  s.gyro_bias_radps = nominal_.gyro_bias_radps;
-  s.clock_bias_m = nominal_.clock_bias_m;
-  s.clock_drift_mps = nominal_.clock_drift_mps;
-  s.covariance = p_;
-  s.protection_level_m = protection_level_m(p_.block<2, 2>(kDn, kDn), options_.protection_level_risk);
+  s.t_s = x.t_s;
+  s.d_ne_m = x.d_ne_m;
+  s.position = frame.geodetic_from_moved(x.d_ne_m);
+  s.v_ne_mps = x.v_ne_mps;
+  s.heading_rad = x.heading_rad;
+  s.step_length_m = x.step_length_m;
+  s.step_length_correction_m = x.step_length_correction_m;
+  s.gyro_bias_radps = x.gyro_bias_radps;
+  s.clock_bias_m = x.clock_bias_m;
+  s.clock_drift_mps = x.clock_drift_mps;
+  s.covariance = covariance;
+  s.protection_level_m = protection_level_m(covariance.block<2, 2>(kDn, kDn), protection_level_risk);
   return s;
+}
+
+NavSolution WnsGpsFilter::solution() const {
+  return solution_of(nominal_, p_, frame_, options_.protection_level_risk);
 }
 
 }  // namespace wns::nav

@@ -28,19 +28,21 @@ Eigen::MatrixXd solve_spd(const Eigen::MatrixXd& p, const Eigen::MatrixXd& b) {
 SmootherRecord transition_record(const SmootherNode& filtered, const Mat9& phi, const Eigen::VectorXd& a,
                                  const SmootherNode& predicted) {
   const Eigen::Index n = filtered.covariance.rows();
-  // Phi over every state: the WNS block, then a_i on the diagonal.
-  Eigen::MatrixXd phi_full = Eigen::MatrixXd::Zero(n, n);
-  phi_full.topLeftCorner<kStateSize, kStateSize>() = phi;
-  phi_full.bottomRightCorner(n - kStateSize, n - kStateSize) = a.asDiagonal();
+  const Eigen::Index k = n - kStateSize;
+  // Phi P_k|k with Phi = diag(Phi_WNS, a): the WNS rows through Phi, each augmented row scaled by its a_i.
+  Eigen::MatrixXd phi_p(n, n);
+  phi_p.topRows<kStateSize>().noalias() = phi * filtered.covariance.topRows<kStateSize>();
+  phi_p.bottomRows(k) = a.asDiagonal() * filtered.covariance.bottomRows(k);
   SmootherRecord r;
   r.filtered = filtered.nominal;
   r.augmented_filtered = filtered.augmented;
   r.predicted = predicted.nominal;
   r.augmented_predicted = predicted.augmented;
   // (R1) C = P_k|k Phi^T P_k+1|k^-1, as C^T = P_k+1|k^-1 (Phi P_k|k).
-  r.gain = solve_spd(predicted.covariance, phi_full * filtered.covariance).transpose();
-  // (R2) M = P_k|k - C P_k+1|k C^T.
-  r.conditional = filtered.covariance - r.gain * predicted.covariance * r.gain.transpose();
+  r.gain = solve_spd(predicted.covariance, phi_p).transpose();
+  // (R2) M = P_k|k - C P_k+1|k C^T = P_k|k - C (Phi P_k|k), since P_k+1|k C^T = Phi P_k|k.
+  r.conditional = filtered.covariance;
+  r.conditional.noalias() -= r.gain * phi_p;
   r.conditional = (0.5 * (r.conditional + r.conditional.transpose())).eval();
   return r;
 }
@@ -108,8 +110,9 @@ SmootherRun smooth(SmootherStore& store, const SmootherNode& last,
     correct_nominal(s.node.nominal, e.head<kStateSize>());
     s.node.augmented = r.augmented_filtered - e.tail(n - kStateSize);
     // (R4) P_k|N = M_k + C_k P_k+1|N C_k^T.
-    const Eigen::MatrixXd p_next = s.node.covariance.topLeftCorner(n, n);
-    s.node.covariance = r.conditional + r.gain * p_next * r.gain.transpose();
+    const Eigen::MatrixXd gp = r.gain * s.node.covariance.topLeftCorner(n, n);
+    s.node.covariance = r.conditional;
+    s.node.covariance.noalias() += gp * r.gain.transpose();
     s.node.covariance = (0.5 * (s.node.covariance + s.node.covariance.transpose())).eval();
     s.index = k;
     emit(s);

@@ -1,5 +1,6 @@
 #include "wns/sim/runner.hpp"
 
+#include "wns/nav/smoother.hpp"
 #include "wns/nav/spp.hpp"
 
 #include <boost/math/distributions/chi_squared.hpp>
@@ -10,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 namespace wns::sim {
@@ -116,9 +118,8 @@ std::vector<FilterSetup> default_filters(const Scenario& s) {
 
 namespace {
 // The errors of the filter against the truth at step k, their NEES and the protection level.
-void score_step(const nav::WnsGpsFilter& filter, const RunData& data, std::size_t k, double protection_level_risk,
-                RunScore& score) {
-  const nav::WnsNominal& x = filter.nominal();
+void score_step(const nav::WnsNominal& x, const nav::Mat9& covariance, const RunData& data, std::size_t k,
+                double protection_level_risk, RunScore& score) {
   const TruthStep& truth = data.truth[k];
   Eigen::Matrix<double, 7, 1> err;
   err << x.d_ne_m - truth.d_ne_m, wrap_pi(x.heading_rad - truth.heading_rad),
@@ -134,20 +135,46 @@ void score_step(const nav::WnsGpsFilter& filter, const RunData& data, std::size_
   const int n = score.nees_dof;
   Eigen::MatrixXd p(n, n);
   for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b) p(a, b) = filter.covariance()(kIdx[a], kIdx[b]);
+    for (int b = 0; b < n; ++b) p(a, b) = covariance(kIdx[a], kIdx[b]);
   const Eigen::VectorXd e = err.head(n);
   score.nees.push_back(e.dot(p.ldlt().solve(e)));
-  const nav::Mat2 p_pos = filter.covariance().block<2, 2>(nav::kDn, nav::kDn);
+  const nav::Mat2 p_pos = covariance.block<2, 2>(nav::kDn, nav::kDn);
   score.nees_position.push_back(err.head<2>().dot(p_pos.ldlt().solve(nav::Vec2(err.head<2>()))));
   score.protection_level_m.push_back(nav::protection_level_m(p_pos, protection_level_risk));
 }
 }  // namespace
 
-RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::LocalFrame& frame, const RunData& data) {
+namespace {
+
+/// The smoothed track scored as the forward one: node_of_step[k] is the node step k left.
+void score_smoothed(const nav::WnsGpsFilter& filter, nav::SmootherStore& store,
+                    const std::vector<std::size_t>& node_of_step, const RunData& data, double protection_level_risk,
+                    const RunScore& forward, RunScore& score) {
+  std::vector<nav::SmootherNode> nodes(store.size() + 1);
+  const nav::SmootherRun run =
+      nav::smooth(store, filter.node(), [&](const nav::SmoothedNode& n) { nodes[n.index] = n.node; });
+  score = RunScore();
+  score.nees_dof = forward.nees_dof;
+  if (!run.ok) throw std::runtime_error("smoothing: " + run.error);
+  for (std::size_t k = 0; k < node_of_step.size(); ++k) {
+    const nav::SmootherNode& n = nodes[node_of_step[k]];
+    score_step(n.nominal, n.covariance.topLeftCorner<nav::kStateSize, nav::kStateSize>(), data, k,
+               protection_level_risk, score);
+  }
+}
+
+}  // namespace
+
+RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::LocalFrame& frame, const RunData& data,
+                    RunScore* smoothed) {
   nav::FilterStart start;
   start.t_s = s.gps_tow_s;
   start.heading_rad = data.start_heading_rad;
   nav::WnsGpsFilter filter(setup.options, frame, start);
+  nav::MemorySmootherStore store;
+  std::vector<std::size_t> node_of_step;
+  const bool smoothing = setup.smooth && smoothed;
+  if (smoothing) filter.record_for_smoothing(&store);
 
   RunScore score;
   const bool clock_estimated = setup.aiding == Aiding::kPseudoranges;
@@ -203,8 +230,11 @@ RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::Loca
     score.warnings += static_cast<int>(step_report.warnings.size());
     for (const nav::UpdateReport& r : step_report.updates) account(r);
 
-    score_step(filter, data, k, setup.options.protection_level_risk, score);
+    score_step(filter.nominal(), filter.covariance(), data, k, setup.options.protection_level_risk, score);
+    node_of_step.push_back(store.size());
   }
+  if (smoothing)
+    score_smoothed(filter, store, node_of_step, data, setup.options.protection_level_risk, score, *smoothed);
   return score;
 }
 
@@ -247,8 +277,9 @@ using Scores = std::vector<std::vector<RunScore>>;  ///< [run][filter]
 /// Every run through every filter on threads; run 0's gyro bias and visible satellites per step into result.
 Scores score_runs(const Scenario& s, const nav::LocalFrame& frame, const std::vector<FilterSetup>& filters, int runs,
                   std::uint64_t seed, int threads, const Progress& progress, const RunTransform& transform,
-                  MonteCarloResult& result) {
+                  MonteCarloResult& result, Scores& smoothed) {
   Scores scores(static_cast<std::size_t>(runs));
+  smoothed.assign(static_cast<std::size_t>(runs), std::vector<RunScore>(filters.size()));
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
@@ -256,7 +287,8 @@ Scores score_runs(const Scenario& s, const nav::LocalFrame& frame, const std::ve
     for (int r = next++; r < runs; r = next++) {
       const RunData data = transform ? transform(generate_run(s, frame, r, seed), r) : generate_run(s, frame, r, seed);
       std::vector<RunScore>& row = scores[static_cast<std::size_t>(r)];
-      for (const FilterSetup& f : filters) row.push_back(run_filter(f, s, frame, data));
+      for (std::size_t fi = 0; fi < filters.size(); ++fi)
+        row.push_back(run_filter(filters[fi], s, frame, data, &smoothed[static_cast<std::size_t>(r)][fi]));
       if (r == 0) {
         result.example_gyro_bias_true_dps = data.gyro_bias_radps * kRadToDeg;
         std::size_t j = 0;
@@ -386,16 +418,30 @@ MonteCarloResult run_monte_carlo(const Scenario& s, const std::vector<FilterSetu
   result.scenario = s.name;
   result.runs = runs;
   result.seed = seed;
-  const Scores scores = score_runs(s, frame, filters, runs, seed, threads, progress, transform, result);
+  Scores smoothed;
+  const Scores scores = score_runs(s, frame, filters, runs, seed, threads, progress, transform, result, smoothed);
   std::size_t n_steps = scores.front().front().horizontal_error_m.size();
   for (const auto& row : scores) n_steps = std::min(n_steps, row.front().horizontal_error_m.size());
-  for (std::size_t fi = 0; fi < filters.size(); ++fi) {
+  const auto summary = [&](const Scores& sc, std::size_t fi) {
     FilterSummary sum;
     sum.name = filters[fi].name;
-    per_step_statistics(scores, fi, n_steps, sum);
-    final_statistics(scores, fi, filters[fi].aiding, sum);
-    score_consistency(scores, fi, sum);
+    per_step_statistics(sc, fi, n_steps, sum);
+    final_statistics(sc, fi, filters[fi].aiding, sum);
+    score_consistency(sc, fi, sum);
     if (filters[fi].aiding != Aiding::kNone) nis_statistics(scores, fi, sum);
+    return sum;
+  };
+  for (std::size_t fi = 0; fi < filters.size(); ++fi) {
+    FilterSummary sum = summary(scores, fi);
+    if (filters[fi].smooth) {
+      auto smooth_sum = std::make_shared<FilterSummary>(summary(smoothed, fi));
+      // The updates are the forward filter's.
+      smooth_sum->updates = sum.updates;
+      smooth_sum->measurements_used = sum.measurements_used;
+      smooth_sum->measurements_rejected = sum.measurements_rejected;
+      smooth_sum->epochs_without_update = sum.epochs_without_update;
+      sum.smoothed = std::move(smooth_sum);
+    }
     result.filters.push_back(std::move(sum));
   }
   return result;

@@ -160,6 +160,9 @@ class Wearer {
   bool initialized() const { return filter_ != nullptr; }
   const nav::WnsGpsFilter* filter() const { return filter_.get(); }
   void set_epoch_observer(EpochObserver observer) { observer_ = std::move(observer); }
+  /// The filter, now or once it starts, leaves a smoother record per step in store
+  /// (wns/nav/smoother.hpp; nullptr: none). The store must outlive the wearer's filter.
+  void record_for_smoothing(nav::SmootherStore* store);
   /// The start estimated from the walk (StartMethod::kWalk), once there is one.
   const std::optional<WalkStart>& walk_start() const { return walk_start_; }
 
@@ -192,6 +195,7 @@ class Wearer {
   std::string device_id_;
   std::shared_ptr<const EngineOptions> options_;
   std::unique_ptr<nav::WnsGpsFilter> filter_;
+  nav::SmootherStore* smoother_store_ = nullptr;
   std::deque<Input> queue_;  ///< sorted by time
   // Times of the newest inputs, s; none before the first.
   std::optional<double> newest_t_s_;

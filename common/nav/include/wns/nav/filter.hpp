@@ -146,6 +146,10 @@ struct NavSolution {
 /// faults the gate would pass are handled by the robust weighting's inflated R).
 double protection_level_m(const Mat2& covariance_ne_m2, double risk);
 
+/// The solution of a nominal state with its WNS covariance (a filtered or a smoothed node).
+NavSolution solution_of(const WnsNominal& x, const Mat9& covariance, const LocalFrame& frame,
+                        double protection_level_risk);
+
 /// The initial WNS state.
 struct FilterStart {
   double t_s = 0.0;

@@ -6,6 +6,7 @@
 #include "wns/sim/scenario.hpp"
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ struct FilterSetup {
   std::string name;
   Aiding aiding = Aiding::kPseudoranges;
   nav::FilterOptions options;
+  /// Also score the fixed-interval smoothed track of each run (wns/nav/smoother.hpp).
+  bool smooth = false;
 };
 
 /// The filter options the scenario's own error statistics imply (the paper's design).
@@ -49,7 +52,9 @@ struct RunScore {
   int warnings = 0;
 };
 
-RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::LocalFrame& frame, const RunData& data);
+/// The forward filter's score; with setup.smooth and `smoothed`, the smoothed track's score there too.
+RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::LocalFrame& frame, const RunData& data,
+                    RunScore* smoothed = nullptr);
 
 struct FilterSummary {
   std::string name;
@@ -78,6 +83,9 @@ struct FilterSummary {
   std::vector<double> mean_abs_heading_error_deg;
   std::vector<double> rms_gyro_bias_error_dps;
   std::vector<double> example_gyro_bias_estimate_dps;  ///< run 0
+  /// With FilterSetup::smooth: the same figures for the smoothed track (the update and NIS figures are the forward
+  /// filter's).
+  std::shared_ptr<const FilterSummary> smoothed;
 };
 
 struct MonteCarloResult {
