@@ -33,21 +33,46 @@ void add_keys(wns::service::Config& c) {
                "wait this long for a reader of every replayed topic before the first sample");
   c.add_bool("replay.offline", false, "run the fusion over the recording instead of publishing it");
   c.add_string("replay.out", "-", "offline: where the poses go as JSON lines (-: standard output)");
+  c.add_bool("replay.smooth", false,
+             "offline: write each wearer's fixed-interval smoothed (RTS) poses instead of the forward filter's");
+  c.add_string("replay.smoother_directory", "",
+               "offline: where the smoother's per-step records are spilled (empty: $TMPDIR or /tmp)");
 }
 
 // --offline: the fusion over the recording, the poses as JSON lines to out_path (-: standard output).
 int run_offline_to(const std::string& out_path, const wns::replay::Recording& recording,
-                   const wns::fusion::EngineOptions& engine_options) {
+                   const wns::fusion::EngineOptions& engine_options, const wns::replay::OfflineOptions& offline) {
   std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "w");
   if (out == nullptr) {
     wns::service::log_error("cannot create " + out_path);
     return wns::service::kExitInput;
   }
-  const wns::replay::OfflineReport r = wns::replay::run_offline(recording, engine_options, out);
+  const wns::replay::OfflineReport r = wns::replay::run_offline(recording, engine_options, out, offline);
   if (out != stdout) std::fclose(out);
   log_info("offline: steps " + std::to_string(r.steps) + ", epochs " + std::to_string(r.epochs) + ", rejected " +
-           std::to_string(r.rejected) + ", poses " + std::to_string(r.poses));
+           std::to_string(r.rejected) + ", poses " + std::to_string(r.poses) +
+           (offline.smooth ? ", smoothed poses " + std::to_string(r.smoothed_poses) : std::string()));
+  if (r.smoothing_failures > 0) return wns::service::kExitInput;
   return wns::service::kExitOk;
+}
+
+/// The recording the replay.* keys select; false (the error logged) when it does not load.
+bool load(const wns::service::Config& config, wns::replay::Recording& recording) {
+  wns::replay::LoadOptions load;
+  load.allow = config.get_string("replay.topics");
+  load.deny = config.get_string("replay.exclude");
+  load.start_s = config.get_double("replay.start_s");
+  load.end_s = config.get_double("replay.end_s");
+  try {
+    recording = wns::replay::load_recording(config.get_string("replay.input"), load);
+  } catch (const wns::mcap::McapError& e) {
+    wns::service::log_error(e.what());
+    return false;
+  }
+  for (const std::string& w : recording.warnings) log_warn(w);
+  log_info(std::to_string(recording.entries.size()) + " messages to replay, " + std::to_string(recording.skipped) +
+           " skipped");
+  return true;
 }
 
 }  // namespace
@@ -73,7 +98,7 @@ int main(int argc, char** argv) {
        {"--out", "replay.out"},
        {"--scenario", "scenario"},
        {"--variant", "filter.variant"}}};
-  spec.switch_flags = {{"--loop", "replay.loop"}, {"--offline", "replay.offline"}};
+  spec.switch_flags = {{"--loop", "replay.loop"}, {"--offline", "replay.offline"}, {"--smooth", "replay.smooth"}};
   spec.positional_key = "replay.input";  // wns-replay FILE
   spec.positional_most = 1;
   const int parsed = wns::service::parse_command_line(argc, argv, spec, config);
@@ -83,6 +108,10 @@ int main(int argc, char** argv) {
     return wns::service::kExitUsage;
   }
   const bool offline = config.get_bool("replay.offline");
+  if (config.get_bool("replay.smooth") && !offline) {
+    std::cerr << "wns-replay: --smooth (replay.smooth) smooths an offline run: give --offline too; see --help\n";
+    return wns::service::kExitUsage;
+  }
   wns::fusion::EngineOptions engine_options;
   if (offline) {
     try {
@@ -98,23 +127,14 @@ int main(int argc, char** argv) {
     log_info("signal " + std::to_string(sig) + ": stopping");
     if (player) player->stop();
   });
-  wns::replay::LoadOptions load;
-  load.allow = config.get_string("replay.topics");
-  load.deny = config.get_string("replay.exclude");
-  load.start_s = config.get_double("replay.start_s");
-  load.end_s = config.get_double("replay.end_s");
   wns::replay::Recording recording;
-  try {
-    recording = wns::replay::load_recording(config.get_string("replay.input"), load);
-  } catch (const wns::mcap::McapError& e) {
-    wns::service::log_error(e.what());
-    return wns::service::kExitInput;
-  }
-  for (const std::string& w : recording.warnings) log_warn(w);
-  log_info(std::to_string(recording.entries.size()) + " messages to replay, " + std::to_string(recording.skipped) +
-           " skipped");
+  if (!load(config, recording)) return wns::service::kExitInput;
 
-  if (offline) return run_offline_to(config.get_string("replay.out"), recording, engine_options);
+  if (offline) {
+    const wns::replay::OfflineOptions o{config.get_bool("replay.smooth"),
+                                        config.get_string("replay.smoother_directory")};
+    return run_offline_to(config.get_string("replay.out"), recording, engine_options, o);
+  }
   try {
     player = std::make_unique<wns::replay::Player>(wns::dds::dds_options(config), recording);
   } catch (const wns::dds::DdsError& e) {

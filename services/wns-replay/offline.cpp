@@ -1,13 +1,17 @@
 #include "offline.hpp"
 
 #include "wns/dds/convert.hpp"
+#include "wns/fusion/smoothing.hpp"
+#include "wns/nav/smoother_file.hpp"
 #include "wns/service/log.hpp"
 
 #include "wnsPubSubTypes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <memory>
 
 namespace wns::replay {
 
@@ -52,16 +56,62 @@ void print_pose_json(std::FILE* out, const msg::NavPose& p) {
                p.satellites_used(), p.satellites_rejected(), mode_text(p.mode()));
 }
 
+/// Each wearer's smoothed poses, all of them in time order (a wearer whose records failed is named and left out).
+void print_smoothed(const fusion::Engine& engine, const std::map<std::string, std::vector<fusion::Pose>>& poses,
+                    std::map<std::string, std::unique_ptr<nav::FileSmootherStore>>& stores,
+                    const std::map<std::string, std::uint16_t>& week, double risk, std::FILE* out,
+                    OfflineReport& report) {
+  std::vector<std::pair<fusion::Pose, std::uint16_t>> all;
+  for (const auto& [id, forward] : poses) {
+    const fusion::Wearer* w = engine.find(id);
+    nav::FileSmootherStore* store = stores.count(id) > 0 ? stores.at(id).get() : nullptr;
+    if (!w || !w->filter() || !store) continue;
+    const fusion::SmoothedWalk walk = fusion::smooth_walk(*w->filter(), *store);
+    if (!walk.ok) {
+      ++report.smoothing_failures;
+      service::log_error(id + ": smoothing failed: " + walk.error + "; its poses are left out");
+      continue;
+    }
+    int left_out = 0;
+    for (fusion::Pose& p : fusion::smoothed_poses(forward, walk, w->filter()->frame(), risk, left_out))
+      all.emplace_back(std::move(p), week.at(id));
+    if (left_out > 0) service::log_info(id + ": " + std::to_string(left_out) + " poses before its filter started");
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& a, const auto& b) { return a.first.solution.t_s < b.first.solution.t_s; });
+  for (const auto& [p, w] : all) print_pose_json(out, wns::dds::to_msg(w, p));
+  report.smoothed_poses = all.size();
+}
+
 }  // namespace
 
-OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, std::FILE* out) {
+OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, std::FILE* out,
+                          const OfflineOptions& offline) {
+  const double risk = options.filter.protection_level_risk;
   fusion::Engine engine(std::move(options));
   std::map<std::string, std::uint16_t> week;
+  std::map<std::string, std::unique_ptr<nav::FileSmootherStore>> stores;
+  std::map<std::string, std::vector<fusion::Pose>> forward;
   OfflineReport report;
+  if (offline.smooth) {
+    engine.record_for_smoothing([&](const std::string& id) -> nav::SmootherStore* {
+      auto store = std::make_unique<nav::FileSmootherStore>(offline.smoother_directory);
+      if (!store->ok()) {
+        ++report.smoothing_failures;
+        service::log_error(id + ": " + store->open_error() + "; its walk is not smoothed");
+        return nullptr;
+      }
+      return (stores[id] = std::move(store)).get();
+    });
+  }
   const auto emit = [&](const std::vector<fusion::Pose>& poses) {
     for (const fusion::Pose& p : poses) {
-      print_pose_json(out, wns::dds::to_msg(week[p.device_id], p));
       ++report.poses;
+      if (offline.smooth) {
+        forward[p.device_id].push_back(p);
+      } else {
+        print_pose_json(out, wns::dds::to_msg(week[p.device_id], p));
+      }
     }
   };
   std::uint64_t index = 0;
@@ -108,6 +158,7 @@ OfflineReport run_offline(const Recording& recording, fusion::EngineOptions opti
     }
   }
   emit(engine.flush());
+  if (offline.smooth) print_smoothed(engine, forward, stores, week, risk, out, report);
   return report;
 }
 

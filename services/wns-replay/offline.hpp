@@ -8,6 +8,7 @@
 #include "wns/fusion/engine.hpp"
 
 #include <cstdio>
+#include <string>
 
 namespace wns::replay {
 
@@ -16,8 +17,17 @@ struct OfflineReport {
   std::uint64_t epochs = 0;
   std::uint64_t rejected = 0;  ///< did not decode or did not convert
   std::uint64_t poses = 0;
+  std::uint64_t smoothed_poses = 0;
+  std::uint64_t smoothing_failures = 0;  ///< wearers whose records could not be kept or read (named in the log)
 };
 
-OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, std::FILE* out);
+struct OfflineOptions {
+  /// Write each wearer's fixed-interval smoothed poses (wns/fusion/smoothing.hpp) instead of the forward ones.
+  bool smooth = false;
+  std::string smoother_directory;  ///< where the smoother's records are spilled (empty: $TMPDIR or /tmp)
+};
+
+OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, std::FILE* out,
+                          const OfflineOptions& offline = {});
 
 }  // namespace wns::replay

@@ -88,4 +88,14 @@ worst=$(paste -d ' ' "$WORK/live_fields.txt" "$WORK/offline_fields.txt" | awk '
 echo "offline against live: $identical of $n_offline poses identical, largest difference $worst (m, deg)"
 awk -v w="$worst" -v i="$identical" -v n="$n_offline" 'BEGIN { split(w, a, " "); exit !(a[1] <= 0.1 && a[2] <= 0.5 && i >= 0.99 * n) }' ||
   fail "offline poses: $identical of $n_offline identical, largest difference $worst (m, deg; limits 99%, 0.1 m, 0.5 deg)"
-echo "PASS: round trip identical on 5 topics, replay p99 $p99 ms (--rate 1) and $p99_fast ms (--rate 10), $identical of $n_offline offline poses identical to the live ones"
+# Offline and smoothed: a pose for every step, closer to the simulated truth than the forward filter run offline.
+"$BIN/wns-replay" "$WORK/live.mcap" --offline --smooth --scenario "$S" $WINDOW --out "$WORK/smoothed.jsonl" \
+  2> "$WORK/smoothed.log" || fail "wns-replay --offline --smooth failed"
+n_smoothed=$(wc -l < "$WORK/smoothed.jsonl")
+[ "$n_smoothed" -eq "$n_offline" ] || fail "$n_smoothed smoothed poses, $n_offline offline"
+"$BIN/wns-sim" --scenario "$S" --compare "$WORK/smoothed.jsonl" > "$WORK/compare_smoothed.txt" || fail "compare failed"
+cat "$WORK/compare_smoothed.txt"
+smoothed_ratio=$(sed -n 's/.*ratio \([0-9.]*\).*/\1/p' "$WORK/compare_smoothed.txt")
+awk -v r="$smoothed_ratio" 'BEGIN { exit !(r <= 0.9) }' ||
+  fail "smoothed rms is $smoothed_ratio times the forward filter's offline (limit 0.9)"
+echo "PASS: round trip identical on 5 topics, replay p99 $p99 ms (--rate 1) and $p99_fast ms (--rate 10), $identical of $n_offline offline poses identical to the live ones, smoothed rms $smoothed_ratio times the forward filter's"

@@ -397,7 +397,9 @@ Wearer* Engine::wearer(const std::string& device_id) {
     ++refused_;
     return nullptr;
   }
-  return wearers_.emplace(device_id, std::make_unique<Wearer>(device_id, options_)).first->second.get();
+  Wearer* w = wearers_.emplace(device_id, std::make_unique<Wearer>(device_id, options_)).first->second.get();
+  if (smoother_stores_) w->record_for_smoothing(smoother_stores_(device_id));
+  return w;
 }
 
 bool Engine::held_elsewhere(const std::string& device_id) const {
@@ -539,6 +541,7 @@ std::vector<Pose> Engine::take_over(const std::string& device_id, Standby standb
                               : std::make_unique<Wearer>(device_id, options_);
   if (standby.checkpoint) resumed_[device_id] = Resumed{standby.checkpoint->t_s()};
   Wearer* wearer = wearers_.emplace(device_id, std::move(w)).first->second.get();
+  if (smoother_stores_) wearer->record_for_smoothing(smoother_stores_(device_id));
   std::vector<Pose> out;
   for (const Input& in : standby.inputs) {
     std::vector<Pose> p = wearer->add(in);

@@ -546,8 +546,6 @@ NavSolution solution_of(const WnsNominal& x, const Mat9& covariance, const Local
   return s;
 }
 
-NavSolution WnsGpsFilter::solution() const {
-  return solution_of(nominal_, p_, frame_, options_.protection_level_risk);
-}
+NavSolution WnsGpsFilter::solution() const { return solution_of(nominal_, p_, frame_, options_.protection_level_risk); }
 
 }  // namespace wns::nav

@@ -278,6 +278,10 @@ class Engine {
   bool warn_missing(const std::string& device_id, Stream stream, const std::string& why);
   std::size_t wearers() const { return wearers_.size(); }
   const Wearer* find(const std::string& device_id) const;
+  /// Every wearer made from now on records for smoothing into the store `stores` gives it
+  /// (nullptr: none; Wearer::record_for_smoothing). The stores must outlive the engine's filters.
+  using SmootherStores = std::function<nav::SmootherStore*(const std::string& device_id)>;
+  void record_for_smoothing(SmootherStores stores) { smoother_stores_ = std::move(stores); }
   /// Inputs refused because max_wearers was reached.
   std::uint64_t refused() const { return refused_; }
 
@@ -327,6 +331,7 @@ class Engine {
   };
   std::map<std::string, Posed> posed_;
   std::uint64_t repeats_suppressed_ = 0;
+  SmootherStores smoother_stores_;
 };
 
 }  // namespace wns::fusion
