@@ -49,6 +49,9 @@ void declare_keys(Config& c) {
                "the broadcast ionosphere model)",
                check_frequencies);
   c.add_double("solver.elevation_mask_deg", 10.0, 0.0, 89.999, "deg", "elevation mask");
+  c.add_bool("solver.smooth", false,
+             "--mode filter: write the fixed-interval smoothed (RTS) solutions, each stretch between the filter's "
+             "(re)starts on its own");
   c.add_bool("solver.keep_failed_chi2", false,
              "keep single point solutions whose chi-square test fails after exclusions");
   c.add_double("truth.lat_deg", 0.0, -90.0, 90.0, "deg", "accuracy statistics against this fixed position");
@@ -74,7 +77,7 @@ wns::service::CliSpec spec() {
   s.multi_value_flags = {{"--rinex", {{"input.obs", "input.nav"}, "", ""}},
                          {"--android", {{"input.android", "input.nav"}, "", ""}},
                          {"--truth", {{"truth.lat_deg", "truth.lon_deg", "truth.height_m"}, "header", "truth.header"}}};
-  s.switch_flags = {{"--keep-failed-chi2", "solver.keep_failed_chi2"}};
+  s.switch_flags = {{"--keep-failed-chi2", "solver.keep_failed_chi2"}, {"--smooth", "solver.smooth"}};
   return s;
 }
 
@@ -86,6 +89,7 @@ std::string check_complete(const Options& o) {
   if (o.truth_from_header && o.obs_path.empty())
     return "--truth header: only a RINEX observation file has a header position";
   if (o.out_path.empty()) return "--out is required";
+  if (o.smooth && o.mode != "filter") return "--smooth smooths the GNSS-only filter: give --mode filter too";
   return "";
 }
 
@@ -103,6 +107,7 @@ Options options_from(const Config& c) {
   o.max_frequencies = f == "all" ? 0 : std::atoi(f.c_str());
   o.elevation_mask_deg = c.get_double("solver.elevation_mask_deg");
   o.keep_failed_chi2 = c.get_bool("solver.keep_failed_chi2");
+  o.smooth = c.get_bool("solver.smooth");
   o.has_truth = c.is_set("truth.lat_deg") || c.is_set("truth.lon_deg") || c.is_set("truth.height_m");
   o.truth_lat_deg = c.get_double("truth.lat_deg");
   o.truth_lon_deg = c.get_double("truth.lon_deg");

@@ -13,6 +13,7 @@ struct Options {
   std::string ubx_path;
   std::string android_path;  ///< GnssLogger text log (Raw records), with nav_path the RINEX navigation file
   std::string mode = "spp";
+  bool smooth = false;           ///< --mode filter: the smoothed solutions
   std::string systems = "GECJ";  ///< every constellation with a broadcast orbit decoder
   int max_frequencies = 0;       ///< bands per satellite; 0: every band
   std::string out_path;

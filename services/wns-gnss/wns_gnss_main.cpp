@@ -47,7 +47,7 @@ class Solver {
   bool any_epoch() const { return spp_ || filter_; }
 
   /// The solutions as .pos records, and prints the run's counters.
-  std::vector<PosRecord> records() const {
+  std::vector<PosRecord> records() {
     std::vector<PosRecord> out;
     if (spp_) {
       const SppRunSummary& s = spp_->summary();
@@ -63,8 +63,9 @@ class Solver {
                   s.solved, s.failed, s.rejected_chi2, s.exclusions);
     }
     if (filter_) {
+      filter_->finish();
       const GnssFilterSummary& s = filter_->summary();
-      for (const GnssFilterSolution& e : s.solutions) {
+      for (const GnssFilterSolution& e : opt_.smooth ? s.smoothed : s.solutions) {
         PosRecord rec;
         rec.time = e.time;
         rec.r_ecef_m = e.r_ecef_m;
@@ -100,6 +101,7 @@ class Solver {
     run.start.elevation_mask_rad = opt_.elevation_mask_deg * wns::nav::kDegToRad;
     run.epoch.elevation_mask_rad = run.start.elevation_mask_rad;
     run.filter.systems = opt_.systems;
+    run.smooth = opt_.smooth;
     return run;
   }
 
@@ -198,7 +200,9 @@ int main(int argc, char** argv) {
   }
   PosHeader header;
   header.inputs = inputs;
-  header.mode = opt->mode == "filter" ? "gnss-only filter" : "single";
+  header.mode = opt->mode == "filter"
+                    ? (opt->smooth ? "gnss-only filter, fixed-interval smoothed (RTS)" : "gnss-only filter")
+                    : "single";
   header.elevation_mask_deg = opt->elevation_mask_deg;
   header.systems = opt->systems;
   write_pos_header(out, header);

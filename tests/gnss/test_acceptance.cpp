@@ -249,6 +249,36 @@ TEST(Acceptance, AndroidStaticGnssOnlyFilterSolvesEveryEpochAndBeatsSinglePoint)
   EXPECT_LE(fst.horizontal_median_m, 3.5);  // measured 3.336 m (RMS 4.198 m) against 9.386 m single point
 }
 
+// The same log smoothed (wns-gnss --mode filter --smooth): a smoothed solution for every solution, at the same
+// times, through the 154 receiver clock steps the filter takes in; closer to the point than the forward filter.
+TEST(Acceptance, AndroidStaticGnssOnlySmoothedGivesEveryEpochCloserThanTheFilter) {
+  const AndroidLog log = read_android_log(real_data("android-static-2016/pseudoranges_log_2016_06_30_21_26_07.txt"));
+  const NavFile nav = read_rinex_nav(real_data("android-static-2016/hour1820.16n"));
+  const Eigen::Vector3d truth = wns::nav::ecef_from_geodetic(
+      wns::nav::Geodetic{37.422578 * wns::nav::kDegToRad, -122.081678 * wns::nav::kDegToRad, -28.0});
+  GnssFilterRunOptions fo;
+  fo.smooth = true;
+  const GnssFilterSummary f = run_gnss_filter(log.obs, nav, fo);
+  ASSERT_EQ(f.smoothed.size(), f.solutions.size());
+  std::vector<Eigen::Vector3d> pf, psm;
+  for (std::size_t i = 0; i < f.solutions.size(); ++i) {
+    EXPECT_EQ(f.smoothed[i].time.tow_s, f.solutions[i].time.tow_s);
+    pf.push_back(f.solutions[i].r_ecef_m);
+    psm.push_back(f.smoothed[i].r_ecef_m);
+  }
+  // The last epoch's smoothed solution is the filtered one.
+  EXPECT_LT((psm.back() - pf.back()).norm(), 1e-6);
+  const AccuracyStats fst = accuracy_against(pf, truth);
+  const AccuracyStats sst = accuracy_against(psm, truth);
+  std::printf("Android static 2016, GNSS-only filter smoothed: median %.3f m, RMS %.3f m (forward %.3f / %.3f m), "
+              "%d clock jumps\n",
+              sst.horizontal_median_m, sst.horizontal_rms_m, fst.horizontal_median_m, fst.horizontal_rms_m,
+              f.clock_jumps);
+  EXPECT_GT(f.clock_jumps, 100);
+  EXPECT_LT(sst.horizontal_median_m, 0.8 * fst.horizontal_median_m);  // measured 2.319 m against 3.342 m
+  EXPECT_LT(sst.horizontal_rms_m, fst.horizontal_rms_m);              // measured 3.051 m against 4.198 m
+}
+
 // Nagoya static with the GNSS-only filter: every epoch solved, no worse than single point.
 TEST(Acceptance, NagoyaGnssOnlyFilterIsNoWorseThanSinglePoint) {
   const ObsFile obs = read_rinex_obs(real_data("rinex-nagoya-static-2024/rover.obs"));

@@ -393,4 +393,48 @@ TEST(GnssOnlyFilter, BadMultiFrequencyOptionsAreNamed) {
   EXPECT_NE(validate(o).find("iono_psd"), std::string::npos);
 }
 
+// The smoothed track of the same Monte Carlo (smoother.hpp on the GNSS-only filter): its
+// position-velocity NEES in the same band, and its error below the forward filter's.
+TEST(GnssOnlyFilter, MonteCarloSmoothedNeesIsInItsChiSquareBandAndItsErrorBelowTheFilters) {
+  constexpr int kRuns = 50;
+  constexpr int kEpochs = 100;
+  GnssOnlyOptions o;
+  double sum = 0.0;
+  double sq_smoothed = 0.0;
+  double sq_forward = 0.0;
+  int count = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    Simulation sim{o, Eigen::VectorXd(), std::mt19937_64(1000 + run)};
+    F f(o);
+    std::vector<VectorSmootherRecord> records;
+    f.record_for_smoothing(&records);
+    f.start(0.0, ecef_from_geodetic(kSite), Eigen::Matrix3d::Identity() * 9.0, "G",
+            Eigen::VectorXd::Constant(1, 5000.0), 3.0);
+    sim.truth = f.state() + gaussian(f.covariance(), sim.rng);
+    const F model = f;
+    std::vector<Eigen::VectorXd> truth{sim.truth};
+    for (int k = 1; k <= kEpochs; ++k) {
+      sim.truth = model.transition(1.0) * sim.truth + gaussian(model.process_noise(1.0), sim.rng);
+      ASSERT_FALSE(f.on_epoch(k, sim.epoch(k, six_satellites())).restart_needed);
+      truth.push_back(sim.truth);
+      if (k > 10) sq_forward += (f.position_ecef_m() - sim.truth.segment<3>(F::kRx)).squaredNorm();
+    }
+    ASSERT_EQ(records.size(), static_cast<std::size_t>(kEpochs));
+    const SmootherRun sr = smooth_vector(records, f.state(), f.covariance(), [&](const VectorSmoothedNode& n) {
+      if (n.index <= 10) return;
+      const Eigen::VectorXd e = (n.x - truth[n.index]).head<6>();
+      sum += e.dot(n.covariance.topLeftCorner<6, 6>().ldlt().solve(e));
+      sq_smoothed += e.head<3>().squaredNorm();
+      ++count;
+    });
+    ASSERT_TRUE(sr.ok) << sr.error;
+  }
+  const double mean = sum / count;
+  std::printf("GNSS-only smoothed mean position-velocity NEES %.3f over %d runs; rms position %.3f m (filter %.3f m)\n",
+              mean, kRuns, std::sqrt(sq_smoothed / count), std::sqrt(sq_forward / count));
+  EXPECT_GT(mean, 5.08);
+  EXPECT_LT(mean, 7.00);
+  EXPECT_LT(sq_smoothed, 0.8 * sq_forward);
+}
+
 }  // namespace wns::nav

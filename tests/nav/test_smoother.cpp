@@ -187,3 +187,37 @@ TEST(Smoother, ARecordOfAnotherStateSizeIsAnErrorNamingIt) {
   EXPECT_FALSE(run.ok);
   EXPECT_NE(run.error.find("smoother record 2"), std::string::npos) << run.error;
 }
+
+TEST(Smoother, AVectorStateGivesTheBatchSolutionToo) {
+  std::mt19937_64 rng(11);
+  const LinearWalk w = make_walk(20, rng);
+  std::vector<VectorSmootherRecord> records;
+  VecN x = w.m0;
+  MatN p = w.p0;
+  for (const Eigen::Vector3d& z : w.z) {
+    const VecN xf = x;
+    const MatN pf = p;
+    x = w.phi * x;
+    p = w.phi * p * w.phi.transpose() + w.q;
+    records.push_back(vector_transition_record(xf, pf, w.phi, x, p));
+    const Eigen::Matrix3d s = w.h * p * w.h.transpose() + w.r;
+    const Eigen::Matrix<double, kN, 3> k = p * w.h.transpose() * s.inverse();
+    x += k * (z - w.h * x);
+    p = (MatN::Identity() - k * w.h) * p;
+    p = (0.5 * (p + p.transpose())).eval();
+  }
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd cov;
+  batch(w, mean, cov);
+  int nodes = 0;
+  const SmootherRun run = smooth_vector(records, x, p, [&](const VectorSmoothedNode& s) {
+    const auto k = static_cast<Eigen::Index>(s.index);
+    const VecN expected = mean.segment<kN>(k * kN);
+    const MatN expected_cov = cov.block<kN, kN>(k * kN, k * kN);
+    EXPECT_LT((s.x - expected).norm(), 1e-8 * (1.0 + expected.norm())) << "node " << k;
+    EXPECT_LT((s.covariance - expected_cov).norm(), 1e-8 * expected_cov.norm()) << "node " << k;
+    ++nodes;
+  });
+  ASSERT_TRUE(run.ok) << run.error;
+  EXPECT_EQ(nodes, 21);
+}

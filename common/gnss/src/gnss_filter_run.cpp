@@ -39,6 +39,7 @@ GnssFilterRunner::GnssFilterRunner(const NavFile& nav, const GnssFilterRunOption
       guess_(first_guess_ecef_m),
       filter_(with_ionosphere(options.filter, options.start, nav.klobuchar_gps)) {
   options_.measurements.systems = options.filter.systems;
+  if (options_.smooth) filter_.record_for_smoothing(&records_);
 }
 
 bool GnssFilterRunner::start(const ObsEpoch& epoch, const CandidateSet& cs) {
@@ -65,7 +66,48 @@ void GnssFilterRunner::record(const GpsTime& t, int used, bool started_here) {
   s.satellites_used = used;
   s.started_here = started_here;
   ++summary_.solved;
+  if (options_.smooth) {
+    // A stretch starts at its first solution: the records before it led to a node that was given up.
+    if (!stretch_open_) {
+      records_.clear();
+      stretch_open_ = true;
+      stretch_first_ = summary_.solutions.size();
+    }
+    last_x_ = filter_.state();
+    last_p_ = filter_.covariance();
+  }
   summary_.solutions.push_back(s);
+}
+
+void GnssFilterRunner::close_stretch() {
+  if (!stretch_open_) return;
+  stretch_open_ = false;
+  summary_.smoothed.resize(summary_.solutions.size());
+  const wns::nav::SmootherRun run =
+      wns::nav::smooth_vector(records_, last_x_, last_p_, [&](const wns::nav::VectorSmoothedNode& n) {
+        GnssFilterSolution& out = summary_.smoothed[stretch_first_ + n.index];
+        out = summary_.solutions[stretch_first_ + n.index];
+        out.r_ecef_m = n.x.segment<3>(wns::nav::GnssOnlyFilter::kRx);
+        out.v_ecef_mps = n.x.segment<3>(wns::nav::GnssOnlyFilter::kVx);
+        const Eigen::Matrix3d ned =
+            wns::nav::LocalFrame::ned_from_ecef_rotation(wns::nav::geodetic_from_ecef(out.r_ecef_m));
+        out.covariance_ned_m2 = ned *
+                                n.covariance.block<3, 3>(wns::nav::GnssOnlyFilter::kRx, wns::nav::GnssOnlyFilter::kRx) *
+                                ned.transpose();
+      });
+  if (!run.ok) summary_.warnings.push_back("smoothing: " + run.error);
+  records_.clear();
+}
+
+void GnssFilterRunner::finish() {
+  if (!options_.smooth) return;
+  close_stretch();
+  summary_.smoothed.resize(summary_.solutions.size());
+}
+
+GnssFilterSummary GnssFilterRunner::take_summary() {
+  finish();
+  return std::move(summary_);
 }
 
 static bool single_frequency(const CandidateSet& cs) {
@@ -117,6 +159,7 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
     if (!start(epoch, cs)) ++summary_.no_solution;
     return;
   }
+  const std::size_t records_before = records_.size();
   const wns::nav::GnssOnlyReport rep = single_frequency(cs)
                                            ? single_frequency_update(epoch, cs)
                                            : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs));
@@ -126,6 +169,10 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
   summary_.rates_rejected += rep.rates_rejected;
   if (rep.restart_needed) {
     for (const std::string& w : rep.warnings) summary_.warnings.push_back(at(epoch.time) + w + "; restarted");
+    if (options_.smooth) {
+      records_.resize(records_before);  // this epoch's node is given up
+      close_stretch();
+    }
     if (!start(epoch, cs)) ++summary_.no_solution;
     return;
   }

@@ -272,9 +272,22 @@ bool GnssOnlyFilter::check_start(double t_s, GnssOnlyReport& rep) {
     rep.warnings.push_back("gap of " + std::to_string(dt) + " s since the last epoch");
     return false;
   }
+  if (records_) {
+    smoother_x_ = x_;
+    smoother_p_ = p_;
+    smoother_dt_s_ = dt;
+  }
   predict(dt);
   t_s_ = t_s;
   return true;
+}
+
+void GnssOnlyFilter::push_record() {
+  if (!records_) return;
+  const Eigen::Index n = smoother_x_.size();
+  const Eigen::MatrixXd phi = smoother_dt_s_ > 0.0 ? transition(smoother_dt_s_).topLeftCorner(n, n).eval()
+                                                   : Eigen::MatrixXd::Identity(n, n);
+  records_->push_back(vector_transition_record(smoother_x_, smoother_p_, phi, x_.head(n), p_.topLeftCorner(n, n)));
 }
 
 void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep) {
@@ -310,6 +323,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
   GnssOnlyReport rep;
   if (!check_start(t_s, rep)) return rep;
   absorb_clock_jump(epoch, rep);
+  push_record();
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
     if (b < 0) {
@@ -402,6 +416,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
   }
   const Eigen::VectorXd x_before_jump = x_;
   absorb_clock_jump(std::move(v), s, rep);
+  push_record();
   // A jump moved only clock states, whose rows are 1: the linearization point moves with it.
   const Eigen::VectorXd x0 = x_before_jump;
   for (Prepared& b : blocks) {

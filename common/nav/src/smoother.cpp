@@ -23,7 +23,61 @@ Eigen::MatrixXd solve_spd(const Eigen::MatrixXd& p, const Eigen::MatrixXd& b) {
   return d.asDiagonal() * ps.completeOrthogonalDecomposition().solve(bs);
 }
 
+/// (R1) C = P_k|k Phi^T P_k+1|k^-1, as C^T = P_k+1|k^-1 (Phi P_k|k), and
+/// (R2) M = P_k|k - C P_k+1|k C^T = P_k|k - C (Phi P_k|k), since P_k+1|k C^T = Phi P_k|k.
+void gain_and_conditional(const Eigen::MatrixXd& p_filtered, const Eigen::MatrixXd& phi_p,
+                          const Eigen::MatrixXd& p_predicted, Eigen::MatrixXd& gain, Eigen::MatrixXd& conditional) {
+  gain = solve_spd(p_predicted, phi_p).transpose();
+  conditional = p_filtered;
+  conditional.noalias() -= gain * phi_p;
+  conditional = (0.5 * (conditional + conditional.transpose())).eval();
+}
+
+/// (R4) P_k|N = M_k + C_k P_k+1|N C_k^T over node k's n states.
+Eigen::MatrixXd smoothed_covariance(const Eigen::MatrixXd& gain, const Eigen::MatrixXd& conditional,
+                                    const Eigen::MatrixXd& p_next) {
+  const Eigen::Index n = gain.rows();
+  const Eigen::MatrixXd gp = gain * p_next.topLeftCorner(n, n);
+  Eigen::MatrixXd p = conditional;
+  p.noalias() += gp * gain.transpose();
+  return (0.5 * (p + p.transpose())).eval();
+}
+
 }  // namespace
+
+VectorSmootherRecord vector_transition_record(const Eigen::VectorXd& x_filtered, const Eigen::MatrixXd& p_filtered,
+                                              const Eigen::MatrixXd& phi, const Eigen::VectorXd& x_predicted,
+                                              const Eigen::MatrixXd& p_predicted) {
+  VectorSmootherRecord r;
+  r.filtered = x_filtered;
+  r.predicted = x_predicted;
+  gain_and_conditional(p_filtered, phi * p_filtered, p_predicted, r.gain, r.conditional);
+  return r;
+}
+
+SmootherRun smooth_vector(const std::vector<VectorSmootherRecord>& records, const Eigen::VectorXd& x_last,
+                          const Eigen::MatrixXd& p_last, const std::function<void(const VectorSmoothedNode&)>& emit) {
+  SmootherRun run;
+  VectorSmoothedNode s{records.size(), x_last, p_last};
+  emit(s);
+  run.nodes = 1;
+  for (std::size_t k = records.size(); k-- > 0;) {
+    const VectorSmootherRecord& r = records[k];
+    const Eigen::Index n = r.gain.rows();
+    if (r.filtered.size() != n || r.predicted.size() != n || s.x.size() < n) {
+      run.error = "smoother record " + std::to_string(k) + ": its state size disagrees with the next node's";
+      return run;
+    }
+    // (R3) e_k = C_k (x_k+1|k - x_k+1|N), x_k|N = x_k|k - e_k.
+    s.x = r.filtered - r.gain * (r.predicted - s.x.head(n));
+    s.covariance = smoothed_covariance(r.gain, r.conditional, s.covariance);
+    s.index = k;
+    emit(s);
+    ++run.nodes;
+  }
+  run.ok = true;
+  return run;
+}
 
 SmootherRecord transition_record(const SmootherNode& filtered, const Mat9& phi, const Eigen::VectorXd& a,
                                  const SmootherNode& predicted) {
@@ -38,12 +92,7 @@ SmootherRecord transition_record(const SmootherNode& filtered, const Mat9& phi, 
   r.augmented_filtered = filtered.augmented;
   r.predicted = predicted.nominal;
   r.augmented_predicted = predicted.augmented;
-  // (R1) C = P_k|k Phi^T P_k+1|k^-1, as C^T = P_k+1|k^-1 (Phi P_k|k).
-  r.gain = solve_spd(predicted.covariance, phi_p).transpose();
-  // (R2) M = P_k|k - C P_k+1|k C^T = P_k|k - C (Phi P_k|k), since P_k+1|k C^T = Phi P_k|k.
-  r.conditional = filtered.covariance;
-  r.conditional.noalias() -= r.gain * phi_p;
-  r.conditional = (0.5 * (r.conditional + r.conditional.transpose())).eval();
+  gain_and_conditional(filtered.covariance, phi_p, predicted.covariance, r.gain, r.conditional);
   return r;
 }
 
@@ -109,11 +158,7 @@ SmootherRun smooth(SmootherStore& store, const SmootherNode& last,
     s.node.nominal = r.filtered;
     correct_nominal(s.node.nominal, e.head<kStateSize>());
     s.node.augmented = r.augmented_filtered - e.tail(n - kStateSize);
-    // (R4) P_k|N = M_k + C_k P_k+1|N C_k^T.
-    const Eigen::MatrixXd gp = r.gain * s.node.covariance.topLeftCorner(n, n);
-    s.node.covariance = r.conditional;
-    s.node.covariance.noalias() += gp * r.gain.transpose();
-    s.node.covariance = (0.5 * (s.node.covariance + s.node.covariance.transpose())).eval();
+    s.node.covariance = smoothed_covariance(r.gain, r.conditional, s.node.covariance);
     s.index = k;
     emit(s);
     ++run.nodes;

@@ -29,6 +29,8 @@ struct GnssFilterRunOptions {
   SppFdeOptions start;       ///< the single point solutions that start the filter
   FilterEpochOptions epoch;  ///< mask and atmosphere of the filter's measurements
   wns::nav::GnssOnlyOptions filter;
+  /// Also the fixed-interval smoothed solutions (wns/nav/smoother.hpp), each stretch between (re)starts on its own.
+  bool smooth = false;
 };
 
 struct GnssFilterSolution {
@@ -52,6 +54,7 @@ struct GnssFilterSummary {
   int rates_rejected = 0;
   std::vector<std::string> warnings;  ///< the reasons of every restart, with the epoch time
   std::vector<GnssFilterSolution> solutions;
+  std::vector<GnssFilterSolution> smoothed;  ///< with GnssFilterRunOptions::smooth: one per solution, in order
 };
 
 class GnssFilterRunner {
@@ -61,11 +64,16 @@ class GnssFilterRunner {
 
   void add(const ObsEpoch& epoch);
   const GnssFilterSummary& summary() const { return summary_; }
-  GnssFilterSummary take_summary() { return std::move(summary_); }
+  /// After the last epoch: smooths the last stretch (GnssFilterRunOptions::smooth; nothing otherwise).
+  void finish();
+  /// finish(), then the summary.
+  GnssFilterSummary take_summary();
 
  private:
   bool start(const ObsEpoch& epoch, const CandidateSet& cs);
   void record(const GpsTime& t, int used, bool started_here);
+  /// Smooths the stretch since its first solution, ending at the last good node, into summary_.smoothed.
+  void close_stretch();
   wns::nav::MultiFrequencyEpoch multi_frequency_epoch(const CandidateSet& cs) const;
   wns::nav::GnssOnlyReport single_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs);
 
@@ -74,6 +82,12 @@ class GnssFilterRunner {
   Eigen::Vector3d guess_;
   wns::nav::GnssOnlyFilter filter_;
   GnssFilterSummary summary_;
+  // Smoothing: the records of the open stretch, its first solution, and its last good node.
+  std::vector<wns::nav::VectorSmootherRecord> records_;
+  bool stretch_open_ = false;
+  std::size_t stretch_first_ = 0;
+  Eigen::VectorXd last_x_;
+  Eigen::MatrixXd last_p_;
 };
 
 GnssFilterSummary run_gnss_filter(const ObsFile& obs, const NavFile& nav, const GnssFilterRunOptions& options);

@@ -21,6 +21,7 @@
 #pragma once
 
 #include "wns/nav/point_solver.hpp"
+#include "wns/nav/smoother.hpp"
 #include "wns/nav/state_index.hpp"
 #include "wns/nav/types.hpp"
 
@@ -109,6 +110,10 @@ class GnssOnlyFilter {
   /// The same with every band of every satellite (see the header).
   GnssOnlyReport on_epoch(double t_s, const MultiFrequencyEpoch& epoch);
 
+  /// Every epoch from now on leaves its smoother record in records (nullptr: none), after
+  /// its prediction and any clock jump (smoother.hpp, VectorSmootherRecord); start() leaves none.
+  void record_for_smoothing(std::vector<VectorSmootherRecord>* records) { records_ = records; }
+
   bool started() const { return started_; }
   Vec3 position_ecef_m() const { return x_.segment<3>(kRx); }
   Vec3 velocity_ecef_mps() const { return x_.segment<3>(kVx); }
@@ -182,6 +187,12 @@ class GnssOnlyFilter {
   Eigen::VectorXd k_;
   Eigen::VectorXd saved_x_;  ///< the state before a block, restored when the block is rejected
   Eigen::MatrixXd saved_p_;
+  std::vector<VectorSmootherRecord>* records_ = nullptr;
+  Eigen::VectorXd smoother_x_;  ///< node k as filtered, kept by check_start for the epoch's record
+  Eigen::MatrixXd smoother_p_;
+  double smoother_dt_s_ = 0.0;
+  /// The epoch's record from node k to the predicted state now (its first states: those node k had).
+  void push_record();
 };
 
 }  // namespace wns::nav

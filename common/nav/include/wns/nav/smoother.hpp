@@ -123,4 +123,30 @@ struct SmootherRun {
 SmootherRun smooth(SmootherStore& store, const SmootherNode& last,
                    const std::function<void(const SmoothedNode&)>& emit);
 
+/// The same smoother for a filter whose state is a plain vector estimated as a
+/// whole (the GNSS-only filter, gnss_only_filter.hpp): e_k+1 = x_k+1|k - x_k+1|N
+/// and x_k|N = x_k|k - e_k.
+struct VectorSmootherRecord {
+  Eigen::VectorXd filtered;     ///< x_k|k
+  Eigen::VectorXd predicted;    ///< x_k+1|k, over node k's states
+  Eigen::MatrixXd gain;         ///< (R1)
+  Eigen::MatrixXd conditional;  ///< (R2)
+};
+
+/// (R1), (R2) from x_k|k, P_k|k, the transition Phi and P_k+1|k (node k's states).
+VectorSmootherRecord vector_transition_record(const Eigen::VectorXd& x_filtered, const Eigen::MatrixXd& p_filtered,
+                                              const Eigen::MatrixXd& phi, const Eigen::VectorXd& x_predicted,
+                                              const Eigen::MatrixXd& p_predicted);
+
+struct VectorSmoothedNode {
+  std::size_t index = 0;
+  Eigen::VectorXd x;
+  Eigen::MatrixXd covariance;
+};
+
+/// The backward pass over records, from the last node (x_last, p_last; it may carry states added after the
+/// last record, at its end).
+SmootherRun smooth_vector(const std::vector<VectorSmootherRecord>& records, const Eigen::VectorXd& x_last,
+                          const Eigen::MatrixXd& p_last, const std::function<void(const VectorSmoothedNode&)>& emit);
+
 }  // namespace wns::nav
