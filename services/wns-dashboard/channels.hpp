@@ -15,9 +15,11 @@ enum ChannelId : std::uint32_t {
   kStatusChannel = 3,       ///< wns_fusion_status, schema wns.msg.FusionStatus
   kStepChannel = 4,         ///< wns_step_event, schema wns.msg.StepEvent
   kGnssChannel = 5,         ///< wns_gnss_epoch, schema wns.dashboard.GnssEpochSummary
+  kHistoryChannel = 6,      ///< wns_track_history, schema wns.dashboard.TrackHistory (sent on subscribe)
 };
 
 constexpr const char* kLocationFixTopic = "wns_location_fix";
+constexpr const char* kHistoryTopic = "wns_track_history";
 
 std::vector<Channel> dashboard_channels(bool with_steps, bool with_gnss_epochs);
 

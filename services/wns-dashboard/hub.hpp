@@ -7,6 +7,8 @@
 #include <atomic>
 #include <map>
 #include <mutex>
+#include <string>
+#include <vector>
 
 namespace wns::dashboard {
 
@@ -16,6 +18,18 @@ struct LatestMessage {
   std::string payload;
   std::uint64_t receive_time_ns = 0;
 };
+
+/// One key's decimated history (Server::add_history).
+struct TrackHistory {
+  std::vector<std::string> points;
+  std::uint64_t seen = 0;
+  std::uint64_t stride = 1;
+  std::uint64_t receive_time_ns = 0;  ///< of the newest point
+  void add(const std::string& point_json, std::uint64_t receive_time_ns, std::size_t limit);
+};
+
+/// The history frame's payload of one key.
+std::string history_frame_json(const std::string& key, const TrackHistory& h);
 
 struct Server::Hub {
   ServerOptions options;
@@ -35,6 +49,7 @@ struct Server::Hub {
   std::mutex mutex;
   std::vector<std::weak_ptr<WsSession>> sessions;
   std::map<std::uint32_t, std::map<std::string, LatestMessage>> latest;  // channel -> key -> message
+  std::map<std::string, TrackHistory> history;                           // key -> history (guarded by mutex)
 
   std::vector<std::uint32_t> channel_ids() const;
   ServerStats stats() const;

@@ -185,6 +185,31 @@ const std::string& location_fix_schema() {
   return s;
 }
 
+json pose_history_point(const wns::msg::NavPose& p) {
+  return json{{"step", p.step_index()},       {"t_s", p.t_s()},
+              {"north_m", p.moved_north_m()}, {"east_m", p.moved_east_m()},
+              {"lat_deg", p.latitude_deg()},  {"lon_deg", p.longitude_deg()},
+              {"mode", mode_name(p.mode())}};
+}
+
+const std::string& track_history_schema() {
+  static const std::string s =
+      object_schema("wns.dashboard.TrackHistory",
+                    {{"device_id", "string"},
+                     {"points_seen", "integer"},
+                     {"stride", "integer"},
+                     {"points", json{{"type", "array"},
+                                     {"items", object_schema("wns.dashboard.TrackPoint", {{"step", "integer"},
+                                                                                          {"t_s", "number"},
+                                                                                          {"north_m", "number"},
+                                                                                          {"east_m", "number"},
+                                                                                          {"lat_deg", "number"},
+                                                                                          {"lon_deg", "number"},
+                                                                                          {"mode", mode_enum()}})}}}})
+          .dump();
+  return s;
+}
+
 const std::string& status_schema() {
   static const std::string s = object_schema("wns.msg.FusionStatus", {{"device_id", "string"},
                                                                       {"t_s", "number"},

@@ -43,11 +43,17 @@ nlohmann::json step_to_json(const wns::msg::StepEvent& step);
 /// elevation and whether Doppler came with it.
 nlohmann::json gnss_epoch_to_json(const wns::msg::GnssEpoch& epoch);
 
+/// One point of a wearer's track history (Server::add_history): step, time, the
+/// moved distance from the start point P0 (north_m, east_m), latitude, longitude and mode.
+nlohmann::json pose_history_point(const wns::msg::NavPose& pose);
+
 /// JSON Schema (draft 2020-12 subset) texts for the channels' advertise.
 const std::string& pose_schema();
 const std::string& location_fix_schema();
 const std::string& status_schema();
 const std::string& step_schema();
 const std::string& gnss_epoch_schema();
+/// wns.dashboard.TrackHistory: {device_id, points_seen, stride, points: [pose_history_point...]}.
+const std::string& track_history_schema();
 
 }  // namespace wns::dashboard

@@ -65,6 +65,7 @@ class Bridge {
       waitset_.wait(active, eprosima::fastrtps::Duration_t(0.2));
       drain<wns::msg::NavPose>(poses_, [this](const wns::msg::NavPose& p, std::uint64_t t) {
         server_.publish(dashboard::kPoseChannel, p.device_id().to_string(), dashboard::pose_to_json(p).dump(), t);
+        server_.add_history(p.device_id().to_string(), dashboard::pose_history_point(p).dump(), t);
         server_.publish(dashboard::kLocationFixChannel, p.device_id().to_string(),
                         dashboard::pose_to_location_fix(p, options_.leap_seconds, options_.up_variance_m2).dump(), t);
       });

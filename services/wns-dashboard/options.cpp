@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include "channels.hpp"
+
 namespace wns::dashboard {
 
 void add_keys(service::Config& c) {
@@ -11,6 +13,9 @@ void add_keys(service::Config& c) {
   c.add_int("dashboard.leap_seconds", 18, 0, 100, "s", "GPS - UTC offset used for the LocationFix timestamps");
   c.add_double("dashboard.up_variance_m2", 0.0, 0.0, 1e12, "m^2",
                "LocationFix up variance (the filter holds the height at the start point's)");
+  c.add_int("dashboard.history_points", 2000, 0, 10000000, "points",
+            "each wearer's track kept for a page or client that joins late (wns_track_history): every pose up to "
+            "this many, then every 2nd, 4th, ... (0: none)");
   c.add_bool("dashboard.steps", true, "also bridge wns_step_event");
   c.add_bool("dashboard.gnss_epochs", true, "also bridge wns_gnss_epoch (satellite ids, C/N0, elevation)");
   c.add_double("dashboard.exit_after_s", 0.0, 0.0, 1e7, "s", "leave after this long (0: on SIGINT or SIGTERM)");
@@ -21,6 +26,8 @@ ServerOptions server_options(const service::Config& c) {
   o.address = c.get_string("dashboard.address");
   o.port = static_cast<unsigned short>(c.get_int("dashboard.port"));
   o.client_queue_frames = static_cast<std::size_t>(c.get_int("dashboard.client_queue_frames"));
+  o.history_channel = kHistoryChannel;
+  o.history_points = static_cast<std::size_t>(c.get_int("dashboard.history_points"));
   return o;
 }
 

@@ -9,6 +9,8 @@
 #include <boost/asio/strand.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -206,6 +208,41 @@ void Server::publish(std::uint32_t channel_id, const std::string& key, const std
       it = sessions.erase(it);
     }
   }
+}
+
+void TrackHistory::add(const std::string& point_json, std::uint64_t t_ns, std::size_t limit) {
+  const std::uint64_t index = seen++;
+  receive_time_ns = t_ns;
+  if (index % stride != 0) return;
+  points.push_back(point_json);
+  if (points.size() <= std::max<std::size_t>(limit, 2)) return;
+  // Full: keep the points at even positions (every 2 stride-th since the first), double the stride.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); i += 2, ++kept) {
+    if (kept != i) points[kept] = std::move(points[i]);
+  }
+  points.resize(kept);
+  stride *= 2;
+}
+
+std::string history_frame_json(const std::string& key, const TrackHistory& h) {
+  nlohmann::json head = {{"device_id", key}, {"points_seen", h.seen}, {"stride", h.stride}};
+  std::string out = head.dump();
+  out.pop_back();  // the closing brace: the points follow as they were given
+  out += ",\"points\":[";
+  for (std::size_t i = 0; i < h.points.size(); ++i) {
+    if (i > 0) out += ',';
+    out += h.points[i];
+  }
+  out += "]}";
+  return out;
+}
+
+void Server::add_history(const std::string& key, const std::string& point_json, std::uint64_t receive_time_ns) {
+  Hub& hub = *impl_->hub;
+  if (hub.options.history_channel == 0 || hub.options.history_points == 0) return;
+  std::lock_guard<std::mutex> lock(hub.mutex);
+  hub.history[key].add(point_json, receive_time_ns, hub.options.history_points);
 }
 
 ServerStats Server::stats() const { return impl_->hub->stats(); }

@@ -31,8 +31,29 @@ for attempt in 1 2 3 4 5; do
   echo "dump $attempt: $rows of the 3 wearers in the page"
   sleep 1
 done
-browse --virtual-time-budget=8000 --window-size=1200,800 --screenshot="$SHOT" "http://127.0.0.1:$PORT/" \
+browse --virtual-time-budget=8000 --window-size=1400,800 --screenshot="$SHOT" "http://127.0.0.1:$PORT/" \
   > /dev/null 2> "$WORK/chromium-shot.log" || fail "chromium --screenshot failed"
+# A page opened late (the walks at step 300 or later) gets, within 2 s of virtual time, each wearer's track from
+# step 1 (the dashboard's history), and its table fits a 1400-pixel window.
+while [ "$(date +%s)" -lt $((T0 + 17)) ]; do sleep 0.2; done  # 500 steps at 10 times real time: step 300 near 17 s
+browse --virtual-time-budget=2000 --window-size=1400,900 --dump-dom "http://127.0.0.1:$PORT/" > "$WORK/late.html" \
+  2> "$WORK/chromium-late.log" || fail "chromium --dump-dom (late) failed"
+python3 - "$WORK/late.html" <<'PY' || fail "the late page: see above"
+import re, sys
+html = open(sys.argv[1]).read()
+width = re.search(r'<body[^>]*data-table-width="(\d+)"', html)
+print("late page: table", width.group(1) if width else "?", "px wide")
+ok = bool(width) and int(width.group(1)) <= 1400
+for d in ("wearer-000", "wearer-001", "wearer-002"):
+    panel = html.split('data-device="%s">' % d)
+    m = re.search(r'class="history" data-first-step="(\d+)">([^<]*)<', panel[-1]) if len(panel) > 1 else None
+    if not m:
+        print(d, ": no track history in the late page"); ok = False; continue
+    last = re.search(r"steps \d+ to (\d+)", m.group(2))
+    print(d, "late:", m.group(2))
+    ok = ok and m.group(1) == "1" and last is not None and int(last.group(1)) >= 250
+sys.exit(0 if ok else 1)
+PY
 wait "$PID_sensor" "$PID_gnss" "$PID_fusion" || fail "a pipeline service failed"
 for d in wearer-000 wearer-001 wearer-002; do
   row=$(grep -o "<tr id=\"row-$d\"[^>]*>.*</tr>" "$WORK/dom.html" | sed 's#</tr>.*##') || fail "no table row for $d"
@@ -45,4 +66,5 @@ for d in wearer-000 wearer-001 wearer-002; do
   [ -n "$lat" ] || fail "$d: no latitude shown"
 done
 [ -s "$SHOT" ] || fail "no screenshot"
-echo "PASS: the page shows the 3 wearers; screenshot $SHOT"
+
+echo "PASS: the page shows the 3 wearers, and opened late each one's track from step 1; screenshot $SHOT"

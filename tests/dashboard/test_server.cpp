@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <map>
 #include <thread>
 
 namespace wd = wns::dashboard;
@@ -179,4 +180,45 @@ TEST(DashboardServer, StalledClientDropsItsOldestFramesWhileOthersAndPublishCarr
   EXPECT_TRUE(got_last) << "the reading client never got the newest message";
   EXPECT_GT(server.stats().frames_dropped, 0u) << "the stalled client's queue never overflowed";
   EXPECT_LT(publish_s, 5.0) << "publish() waited for a client";
+}
+
+// A client that joins late gets each wearer's track so far on the history channel: one frame per wearer, from the
+// first point on, thinned to every stride-th point once more than history_points came.
+TEST(DashboardServer, ALateSubscriberGetsEachKeysHistoryFromItsFirstPointThinnedByAStride) {
+  wd::ServerOptions o = test_options(64);
+  o.history_channel = 3;
+  o.history_points = 100;
+  std::vector<wd::Channel> channels = test_channels();
+  channels.push_back({3, "history", "json", "test.History", "{}", "jsonschema"});
+  wd::Server server(o, channels, "");
+  server.start();
+  for (int step = 1; step <= 1000; ++step) server.add_history("w1", json{{"step", step}}.dump(), 10u * step);
+  for (int step = 1; step <= 10; ++step) server.add_history("w2", json{{"step", step}}.dump(), 10u * step);
+  FoxgloveClient c("127.0.0.1", server.port());
+  next_text(c);  // serverInfo
+  next_text(c);  // advertise
+  c.send_text(R"({"op":"subscribe","subscriptions":[{"id":9,"channelId":3}]})");
+  std::map<std::string, json> got;
+  for (int i = 0; i < 2; ++i) {
+    const wd::test::DataFrame f = next_data(c);
+    EXPECT_EQ(f.subscription_id, 9u);
+    const json h = json::parse(f.payload);
+    got[h.at("device_id").get<std::string>()] = h;
+  }
+  ASSERT_EQ(got.count("w1"), 1u);
+  ASSERT_EQ(got.count("w2"), 1u);
+  const json& w1 = got["w1"];
+  const int stride = w1.at("stride").get<int>();
+  EXPECT_EQ(w1.at("points_seen"), 1000);
+  EXPECT_EQ(stride, 16);  // 1000 points into at most 100: 1, 2, 4, 8, 16
+  const json& points = w1.at("points");
+  ASSERT_EQ(points.size(), static_cast<std::size_t>((1000 + stride - 1) / stride));
+  EXPECT_LE(points.size(), 100u);
+  for (std::size_t i = 0; i < points.size(); ++i) EXPECT_EQ(points[i].at("step"), 1 + static_cast<int>(i) * stride);
+  EXPECT_EQ(got["w2"].at("stride"), 1);
+  EXPECT_EQ(got["w2"].at("points").size(), 10u);
+  EXPECT_EQ(got["w2"].at("points").front().at("step"), 1);
+  // The history is sent on subscribe only; live points go on the pose channel.
+  server.add_history("w1", json{{"step", 1001}}.dump(), 10010);
+  EXPECT_FALSE(c.read(0.3)) << "a history frame came without a subscribe";
 }
