@@ -32,7 +32,9 @@ void add_keys(wns::service::Config& c) {
   c.add_double("replay.wait_for_readers_s", 5.0, 0.0, 3600.0, "s",
                "wait this long for a reader of every replayed topic before the first sample");
   c.add_bool("replay.offline", false, "run the fusion over the recording instead of publishing it");
-  c.add_string("replay.out", "-", "offline: where the poses go as JSON lines (-: standard output)");
+  c.add_string("replay.out", "-",
+               "offline: where the poses go: JSON lines (-: standard output), or a new MCAP recording of "
+               "wns_nav_pose when the name ends in .mcap");
   c.add_bool("replay.smooth", false,
              "offline: write each wearer's fixed-interval smoothed (RTS) poses instead of the forward filter's");
   c.add_string("replay.smoother_directory", "",
@@ -42,13 +44,18 @@ void add_keys(wns::service::Config& c) {
 // --offline: the fusion over the recording, the poses as JSON lines to out_path (-: standard output).
 int run_offline_to(const std::string& out_path, const wns::replay::Recording& recording,
                    const wns::fusion::EngineOptions& engine_options, const wns::replay::OfflineOptions& offline) {
-  std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "w");
-  if (out == nullptr) {
-    wns::service::log_error("cannot create " + out_path);
+  std::unique_ptr<wns::replay::PoseSink> out;
+  try {
+    out = std::make_unique<wns::replay::PoseSink>(out_path);
+  } catch (const std::exception& e) {
+    wns::service::log_error(e.what());
     return wns::service::kExitInput;
   }
-  const wns::replay::OfflineReport r = wns::replay::run_offline(recording, engine_options, out, offline);
-  if (out != stdout) std::fclose(out);
+  const wns::replay::OfflineReport r = wns::replay::run_offline(recording, engine_options, *out, offline);
+  if (const std::string error = out->close(); !error.empty()) {
+    wns::service::log_error(error);
+    return wns::service::kExitInput;
+  }
   log_info("offline: steps " + std::to_string(r.steps) + ", epochs " + std::to_string(r.epochs) + ", rejected " +
            std::to_string(r.rejected) + ", poses " + std::to_string(r.poses) +
            (offline.smooth ? ", smoothed poses " + std::to_string(r.smoothed_poses) : std::string()));

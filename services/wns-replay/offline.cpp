@@ -32,35 +32,12 @@ bool decode(const std::vector<std::uint8_t>& bytes, Msg& out) {
   }
 }
 
-const char* mode_text(msg::NavMode m) {
-  switch (m) {
-    case msg::NAV_INITIALIZING: return "initializing";
-    case msg::NAV_TIGHTLY_COUPLED: return "tightly_coupled";
-    default: return "dead_reckoning";
-  }
-}
-
-// The line wns-echo --format json prints for a pose.
-void print_pose_json(std::FILE* out, const msg::NavPose& p) {
-  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-  const double sigma_n = std::sqrt(std::max(p.position_covariance_m2()[0], 0.0));
-  const double sigma_e = std::sqrt(std::max(p.position_covariance_m2()[3], 0.0));
-  std::fprintf(out,
-               "{\"device_id\": \"%s\", \"gps_week\": %u, \"t_s\": %.3f, \"step\": %llu, \"lat_deg\": %.9f, "
-               "\"lon_deg\": %.9f, \"height_m\": %.3f, \"north_m\": %.4f, \"east_m\": %.4f, \"heading_deg\": %.4f, "
-               "\"step_length_m\": %.4f, \"gyro_bias_dps\": %.6f, \"sigma_north_m\": %.4f, \"sigma_east_m\": %.4f, "
-               "\"satellites_used\": %u, \"satellites_rejected\": %u, \"mode\": \"%s\"}\n",
-               p.device_id().c_str(), p.gps_week(), p.t_s(), static_cast<unsigned long long>(p.step_index()),
-               p.latitude_deg(), p.longitude_deg(), p.height_m(), p.moved_north_m(), p.moved_east_m(),
-               p.heading_rad() * kRadToDeg, p.step_length_m(), p.gyro_bias_radps() * kRadToDeg, sigma_n, sigma_e,
-               p.satellites_used(), p.satellites_rejected(), mode_text(p.mode()));
-}
-
 /// Each wearer's smoothed poses, all of them in time order (a wearer whose records failed is named and left out).
 void print_smoothed(const fusion::Engine& engine, const std::map<std::string, std::vector<fusion::Pose>>& poses,
                     std::map<std::string, std::unique_ptr<nav::FileSmootherStore>>& stores,
-                    const std::map<std::string, std::uint16_t>& week, double risk, std::FILE* out,
-                    OfflineReport& report) {
+                    const std::map<std::string, std::uint16_t>& week,
+                    const std::map<std::pair<std::string, std::uint64_t>, std::uint64_t>& log_time, double risk,
+                    PoseSink& out, OfflineReport& report) {
   std::vector<std::pair<fusion::Pose, std::uint16_t>> all;
   for (const auto& [id, forward] : poses) {
     const fusion::Wearer* w = engine.find(id);
@@ -79,14 +56,19 @@ void print_smoothed(const fusion::Engine& engine, const std::map<std::string, st
   }
   std::stable_sort(all.begin(), all.end(),
                    [](const auto& a, const auto& b) { return a.first.solution.t_s < b.first.solution.t_s; });
-  for (const auto& [p, w] : all) print_pose_json(out, wns::dds::to_msg(w, p));
+  for (const auto& [p, w] : all) {
+    const auto t = log_time.find({p.device_id, p.step_index});
+    out.put(wns::dds::to_msg(w, p), t == log_time.end() ? 0 : t->second);
+  }
   report.smoothed_poses = all.size();
 }
 
 }  // namespace
 
-OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, std::FILE* out,
+OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, PoseSink& out,
                           const OfflineOptions& offline) {
+  std::map<std::pair<std::string, std::uint64_t>, std::uint64_t> log_time;  // (device, step) -> its input's log time
+  std::uint64_t now_ns = 0;                                                 // the log time of the input being processed
   const double risk = options.filter.protection_level_risk;
   fusion::Engine engine(std::move(options));
   std::map<std::string, std::uint16_t> week;
@@ -109,14 +91,16 @@ OfflineReport run_offline(const Recording& recording, fusion::EngineOptions opti
       ++report.poses;
       if (offline.smooth) {
         forward[p.device_id].push_back(p);
+        log_time[{p.device_id, p.step_index}] = now_ns;
       } else {
-        print_pose_json(out, wns::dds::to_msg(week[p.device_id], p));
+        out.put(wns::dds::to_msg(week[p.device_id], p), now_ns);
       }
     }
   };
   std::uint64_t index = 0;
   for (const Entry& e : recording.entries) {
     ++index;
+    now_ns = e.log_time_ns;
     const std::string where = e.topic->topic + " message " + std::to_string(index) + " (log time " +
                               std::to_string(e.log_time_ns) + " ns)";
     if (e.topic->topic == wns::dds::topic::kSteps) {
@@ -158,7 +142,7 @@ OfflineReport run_offline(const Recording& recording, fusion::EngineOptions opti
     }
   }
   emit(engine.flush());
-  if (offline.smooth) print_smoothed(engine, forward, stores, week, risk, out, report);
+  if (offline.smooth) print_smoothed(engine, forward, stores, week, log_time, risk, out, report);
   return report;
 }
 

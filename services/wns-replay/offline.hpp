@@ -1,8 +1,9 @@
 // Offline reprocessing: the step and GNSS messages of a recording through
-// the fusion engine as fast as they decode, poses written as wns-echo's
-// JSON lines (so the same tools compare them).
+// the fusion engine as fast as they decode, the poses to a PoseSink (JSON
+// lines or a new MCAP recording).
 #pragma once
 
+#include "pose_sink.hpp"
 #include "recording.hpp"
 
 #include "wns/fusion/engine.hpp"
@@ -27,7 +28,7 @@ struct OfflineOptions {
   std::string smoother_directory;  ///< where the smoother's records are spilled (empty: $TMPDIR or /tmp)
 };
 
-OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, std::FILE* out,
+OfflineReport run_offline(const Recording& recording, fusion::EngineOptions options, PoseSink& out,
                           const OfflineOptions& offline = {});
 
 }  // namespace wns::replay

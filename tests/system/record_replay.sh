@@ -98,4 +98,12 @@ cat "$WORK/compare_smoothed.txt"
 smoothed_ratio=$(sed -n 's/.*ratio \([0-9.]*\).*/\1/p' "$WORK/compare_smoothed.txt")
 awk -v r="$smoothed_ratio" 'BEGIN { exit !(r <= 0.9) }' ||
   fail "smoothed rms is $smoothed_ratio times the forward filter's offline (limit 0.9)"
+# The same smoothed run as a new recording: wns-info opens it, wns-export turns it into a track of every step.
+"$BIN/wns-replay" "$WORK/live.mcap" --offline --smooth --scenario "$S" $WINDOW --out "$WORK/smoothed.mcap" \
+  2> "$WORK/smoothed_mcap.log" || fail "wns-replay --offline --smooth --out X.mcap failed"
+"$BIN/wns-info" "$WORK/smoothed.mcap" > "$WORK/info_smoothed.txt" || fail "wns-info refused the smoothed recording"
+"$BIN/wns-export" "$WORK/smoothed.mcap" --format csv --out "$WORK/smoothed.csv" 2> "$WORK/export_smoothed.log" ||
+  fail "wns-export of the smoothed recording failed"
+n_csv=$(grep -c '^wearer' "$WORK/smoothed.csv" || true)
+[ "$n_csv" -eq "$n_smoothed" ] || fail "the smoothed recording exported $n_csv poses, not $n_smoothed"
 echo "PASS: round trip identical on 5 topics, replay p99 $p99 ms (--rate 1) and $p99_fast ms (--rate 10), $identical of $n_offline offline poses identical to the live ones, smoothed rms $smoothed_ratio times the forward filter's"
