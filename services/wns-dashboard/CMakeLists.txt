@@ -19,8 +19,8 @@ target_link_libraries(wns_dashboard_core PUBLIC wns_idl wns_dds wns_service nloh
   PRIVATE wns_warnings)
 
 # The HTTP and WebSocket server (Boost.Beast).
-add_library(wns_dashboard_server server.cpp ws_session.cpp)
-target_link_libraries(wns_dashboard_server PUBLIC wns_dashboard_core Boost::headers Boost::system Threads::Threads
+add_library(wns_dashboard_server server.cpp ws_session.cpp smoothed_track.cpp)
+target_link_libraries(wns_dashboard_server PUBLIC wns_dashboard_core wns_mcap Boost::headers Boost::system Threads::Threads
   PRIVATE wns_warnings)
 
 add_executable(wns-dashboard main.cpp)

@@ -12,6 +12,7 @@ std::vector<Channel> dashboard_channels(bool with_steps, bool with_gnss_epochs) 
       {kLocationFixChannel, kLocationFixTopic, "json", "foxglove.LocationFix", location_fix_schema(), "jsonschema"},
       {kStatusChannel, wns::dds::topic::kStatus, "json", "wns.msg.FusionStatus", status_schema(), "jsonschema"},
       {kHistoryChannel, kHistoryTopic, "json", "wns.dashboard.TrackHistory", track_history_schema(), "jsonschema"},
+      {kSmoothedChannel, kSmoothedTopic, "json", "wns.dashboard.TrackHistory", track_history_schema(), "jsonschema"},
   };
   if (with_steps)
     c.push_back({kStepChannel, wns::dds::topic::kSteps, "json", "wns.msg.StepEvent", step_schema(), "jsonschema"});

@@ -16,10 +16,12 @@ enum ChannelId : std::uint32_t {
   kStepChannel = 4,         ///< wns_step_event, schema wns.msg.StepEvent
   kGnssChannel = 5,         ///< wns_gnss_epoch, schema wns.dashboard.GnssEpochSummary
   kHistoryChannel = 6,      ///< wns_track_history, schema wns.dashboard.TrackHistory (sent on subscribe)
+  kSmoothedChannel = 7,     ///< wns_smoothed_track: the same for a smoothed recording's tracks
 };
 
 constexpr const char* kLocationFixTopic = "wns_location_fix";
 constexpr const char* kHistoryTopic = "wns_track_history";
+constexpr const char* kSmoothedTopic = "wns_smoothed_track";
 
 std::vector<Channel> dashboard_channels(bool with_steps, bool with_gnss_epochs);
 

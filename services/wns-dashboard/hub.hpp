@@ -49,9 +49,10 @@ struct Server::Hub {
   std::mutex mutex;
   std::vector<std::weak_ptr<WsSession>> sessions;
   std::map<std::uint32_t, std::map<std::string, LatestMessage>> latest;  // channel -> key -> message
-  std::map<std::string, TrackHistory> history;                           // key -> history (guarded by mutex)
+  std::map<std::uint32_t, std::map<std::string, TrackHistory>> history;  // channel -> key -> history
 
   std::vector<std::uint32_t> channel_ids() const;
+  bool is_history_channel(std::uint32_t channel_id) const;
   ServerStats stats() const;
 };
 

@@ -7,6 +7,7 @@
 #include "options.hpp"
 #include "page_asset.hpp"
 #include "server.hpp"
+#include "smoothed_track.hpp"
 
 #include "wns/dds/participant.hpp"
 #include "wns/service/cli.hpp"
@@ -65,7 +66,8 @@ class Bridge {
       waitset_.wait(active, eprosima::fastrtps::Duration_t(0.2));
       drain<wns::msg::NavPose>(poses_, [this](const wns::msg::NavPose& p, std::uint64_t t) {
         server_.publish(dashboard::kPoseChannel, p.device_id().to_string(), dashboard::pose_to_json(p).dump(), t);
-        server_.add_history(p.device_id().to_string(), dashboard::pose_history_point(p).dump(), t);
+        server_.add_history(dashboard::kHistoryChannel, p.device_id().to_string(),
+                            dashboard::pose_history_point(p).dump(), t);
         server_.publish(dashboard::kLocationFixChannel, p.device_id().to_string(),
                         dashboard::pose_to_location_fix(p, options_.leap_seconds, options_.up_variance_m2).dump(), t);
       });
@@ -107,6 +109,16 @@ class Bridge {
   fdds::GuardCondition stop_;
 };
 
+/// The smoothed recording's tracks onto wns_smoothed_track; a bad file is logged and the dashboard serves on.
+void load_smoothed(const std::string& path, dashboard::Server& server) {
+  if (path.empty()) return;
+  const dashboard::SmoothedLoad load = dashboard::load_smoothed_recording(path, server, dashboard::kSmoothedChannel);
+  for (const std::string& p : load.problems) service::log_error(p);
+  service::log_info(path + ": " + std::to_string(load.poses) + " smoothed poses for the page, " +
+                    std::to_string(load.rejected) + " rejected" +
+                    (load.ok ? "" : "; the file was not read to its end"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,7 +130,10 @@ int main(int argc, char** argv) {
       "Bridges the poses, fusion status, steps and GNSS epochs from DDS to the Foxglove WebSocket protocol "
       "(subprotocol foxglove.websocket.v1, JSON messages, poses also as foxglove.LocationFix) and serves a "
       "built-in page (GET /) that draws every wearer's track; GET /stats gives the counters.",
-      {{"--port", "dashboard.port"}, {"--address", "dashboard.address"}, {"--exit-after", "dashboard.exit_after_s"}}};
+      {{"--port", "dashboard.port"},
+       {"--address", "dashboard.address"},
+       {"--exit-after", "dashboard.exit_after_s"},
+       {"--smoothed", "dashboard.smoothed_recording"}}};
   const int parsed = service::parse_command_line(argc, argv, spec, config);
   if (parsed >= 0) return parsed;
   const dashboard::BridgeOptions bridge_options = dashboard::bridge_options(config);
@@ -137,6 +152,7 @@ int main(int argc, char** argv) {
     service::log_error(e.what());
     return service::kExitConfig;
   }
+  load_smoothed(config.get_string("dashboard.smoothed_recording"), server);
   try {
     bridge = std::make_unique<Bridge>(wns::dds::dds_options(config), bridge_options, server);
   } catch (const wns::dds::DdsError& e) {

@@ -16,6 +16,9 @@ void add_keys(service::Config& c) {
   c.add_int("dashboard.history_points", 2000, 0, 10000000, "points",
             "each wearer's track kept for a page or client that joins late (wns_track_history): every pose up to "
             "this many, then every 2nd, 4th, ... (0: none)");
+  c.add_string("dashboard.smoothed_recording", "",
+               "an MCAP recording of smoothed poses (wns-replay --offline --smooth --out X.mcap) whose tracks the "
+               "page draws beside the live ones (wns_smoothed_track; empty: none)");
   c.add_bool("dashboard.steps", true, "also bridge wns_step_event");
   c.add_bool("dashboard.gnss_epochs", true, "also bridge wns_gnss_epoch (satellite ids, C/N0, elevation)");
   c.add_double("dashboard.exit_after_s", 0.0, 0.0, 1e7, "s", "leave after this long (0: on SIGINT or SIGTERM)");
@@ -26,7 +29,7 @@ ServerOptions server_options(const service::Config& c) {
   o.address = c.get_string("dashboard.address");
   o.port = static_cast<unsigned short>(c.get_int("dashboard.port"));
   o.client_queue_frames = static_cast<std::size_t>(c.get_int("dashboard.client_queue_frames"));
-  o.history_channel = kHistoryChannel;
+  o.history_channels = {kHistoryChannel, kSmoothedChannel};
   o.history_points = static_cast<std::size_t>(c.get_int("dashboard.history_points"));
   return o;
 }

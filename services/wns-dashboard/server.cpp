@@ -238,11 +238,17 @@ std::string history_frame_json(const std::string& key, const TrackHistory& h) {
   return out;
 }
 
-void Server::add_history(const std::string& key, const std::string& point_json, std::uint64_t receive_time_ns) {
+bool Server::Hub::is_history_channel(std::uint32_t channel_id) const {
+  const auto& h = options.history_channels;
+  return std::find(h.begin(), h.end(), channel_id) != h.end();
+}
+
+void Server::add_history(std::uint32_t channel_id, const std::string& key, const std::string& point_json,
+                         std::uint64_t receive_time_ns) {
   Hub& hub = *impl_->hub;
-  if (hub.options.history_channel == 0 || hub.options.history_points == 0) return;
+  if (!hub.is_history_channel(channel_id) || hub.options.history_points == 0) return;
   std::lock_guard<std::mutex> lock(hub.mutex);
-  hub.history[key].add(point_json, receive_time_ns, hub.options.history_points);
+  hub.history[channel_id][key].add(point_json, receive_time_ns, hub.options.history_points);
 }
 
 ServerStats Server::stats() const { return impl_->hub->stats(); }

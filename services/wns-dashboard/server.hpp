@@ -19,8 +19,8 @@ struct ServerOptions {
   unsigned short port = 8765;             ///< 0: an ephemeral port (see Server::port())
   std::size_t client_queue_frames = 512;  ///< data frames queued per client before dropping the oldest
   std::string name = "wns-dashboard";
-  /// The channel whose new subscribers get each key's whole history (add_history), one frame per key; 0: none.
-  std::uint32_t history_channel = 0;
+  /// The channels whose new subscribers get each key's whole history (add_history), one frame per key.
+  std::vector<std::uint32_t> history_channels;
   std::size_t history_points = 2000;  ///< kept per key; beyond, every other point goes and the stride doubles
 };
 
@@ -51,11 +51,13 @@ class Server {
   /// the topics' transient-local durability does for a late DDS reader.
   void publish(std::uint32_t channel_id, const std::string& key, const std::string& payload,
                std::uint64_t receive_time_ns);
-  /// Thread-safe. Adds a point (a JSON value's text) to key's history: every point while
-  /// fewer than history_points came, then every stride-th (1, 2, 4, ... as it fills), the
-  /// first always kept. A new subscriber of history_channel gets, per key, one frame
-  /// {"device_id": key, "points_seen": N, "stride": S, "points": [...]} (history_frame_json()).
-  void add_history(const std::string& key, const std::string& point_json, std::uint64_t receive_time_ns);
+  /// Thread-safe. Adds a point (a JSON value's text) to key's history on a history channel:
+  /// every point while fewer than history_points came, then every stride-th (1, 2, 4, ... as
+  /// it fills), the first always kept. A new subscriber of the channel gets, per key, one
+  /// frame {"device_id": key, "points_seen": N, "stride": S, "points": [...]}
+  /// (history_frame_json()). A channel not in history_channels is ignored.
+  void add_history(std::uint32_t channel_id, const std::string& key, const std::string& point_json,
+                   std::uint64_t receive_time_ns);
   ServerStats stats() const;
 
   struct Hub;

@@ -75,8 +75,8 @@ void WsSession::on_read(beast::error_code ec, std::size_t bytes) {
     for (std::string& reply : out.replies) queue_.push_control(std::move(reply));
     for (std::uint32_t id : out.unsubscribed) queue_.remove_subscription(id);
     for (const auto& [id, channel] : out.subscribed) {
-      if (channel == hub_->options.history_channel) {
-        for (const auto& [key, h] : hub_->history) {
+      if (hub_->is_history_channel(channel)) {
+        for (const auto& [key, h] : hub_->history[channel]) {
           if (queue_.push_data(id, message_data_frame(id, h.receive_time_ns, history_frame_json(key, h))))
             ++hub_->frames_dropped;
         }

@@ -15,6 +15,7 @@ start dashboard "$BIN/wns-dashboard" --port "$PORT"
 for _ in $(seq 100); do grep -q listening "$WORK/dashboard.out" && break; sleep 0.1; done
 grep -q listening "$WORK/dashboard.out" || fail "dashboard did not start"
 T0=$(start_at 4)
+start rec "$BIN/wns-record" --output "$WORK/walk.mcap" --topics wns_step_event,wns_gnss_epoch --exit-after-idle 5
 start fusion "$BIN/wns-fusion" --scenario "$S" --exit-after-idle 3
 start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 3 --rate 10 --start-at "$T0"
 start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 3 --rate 10 --start-at "$T0"
@@ -46,12 +47,13 @@ print("late page: table", width.group(1) if width else "?", "px wide")
 ok = bool(width) and int(width.group(1)) <= 1400
 for d in ("wearer-000", "wearer-001", "wearer-002"):
     panel = html.split('data-device="%s">' % d)
-    m = re.search(r'class="history" data-first-step="(\d+)">([^<]*)<', panel[-1]) if len(panel) > 1 else None
-    if not m:
+    m = re.search(r'<div class="history"([^>]*)>([^<]*)<', panel[-1]) if len(panel) > 1 else None
+    first = re.search(r'data-first-step="(\d+)"', m.group(1)) if m else None
+    if not first:
         print(d, ": no track history in the late page"); ok = False; continue
     last = re.search(r"steps \d+ to (\d+)", m.group(2))
     print(d, "late:", m.group(2))
-    ok = ok and m.group(1) == "1" and last is not None and int(last.group(1)) >= 250
+    ok = ok and first.group(1) == "1" and last is not None and int(last.group(1)) >= 250
 sys.exit(0 if ok else 1)
 PY
 wait "$PID_sensor" "$PID_gnss" "$PID_fusion" || fail "a pipeline service failed"
@@ -67,4 +69,24 @@ for d in wearer-000 wearer-001 wearer-002; do
 done
 [ -s "$SHOT" ] || fail "no screenshot"
 
-echo "PASS: the page shows the 3 wearers, and opened late each one's track from step 1; screenshot $SHOT"
+# The recorded walk smoothed offline, served by a dashboard started with it: the page has each wearer's smoothed
+# track to draw beside the live one.
+wait "$PID_rec" || fail "wns-record failed"
+"$BIN/wns-replay" "$WORK/walk.mcap" --offline --smooth --scenario "$S" --out "$WORK/smoothed.mcap" \
+  2> "$WORK/smoothed.log" || fail "wns-replay --offline --smooth failed"
+kill -TERM "$PID_dashboard"
+wait "$PID_dashboard" || fail "the first dashboard exited with $?"
+start dashboard2 "$BIN/wns-dashboard" --port "$PORT" --smoothed "$WORK/smoothed.mcap"
+for _ in $(seq 100); do grep -q listening "$WORK/dashboard2.out" && break; sleep 0.1; done
+grep -q listening "$WORK/dashboard2.out" || fail "the second dashboard did not start"
+browse --virtual-time-budget=2000 --window-size=1400,900 --dump-dom "http://127.0.0.1:$PORT/" > "$WORK/smoothed.html" \
+  2> "$WORK/chromium-smoothed.log" || fail "chromium --dump-dom (smoothed) failed"
+for d in wearer-000 wearer-001 wearer-002; do
+  n=$(python3 -c 'import re, sys; html = open(sys.argv[1]).read().split("data-device=\"%s\">" % sys.argv[2])
+m = re.search(r"data-smoothed-points=\"(\d+)\"", html[-1]) if len(html) > 1 else None
+print(m.group(1) if m else 0)' "$WORK/smoothed.html" "$d")
+  echo "$d: $n smoothed points in the page"
+  [ "$n" -ge 400 ] || fail "$d: $n smoothed points in the page (the walk has 500 steps)"
+done
+
+echo "PASS: the page shows the 3 wearers, opened late each one's track from step 1, and a smoothed recording's tracks; screenshot $SHOT"

@@ -139,6 +139,6 @@ TEST(DashboardJson, ChannelsAdvertiseThePosesTwiceOnceAsLocationFix) {
   }
   EXPECT_EQ(ids.size(), channels.size());
   EXPECT_EQ(fixes, 1);
-  // Poses, fixes, status and the track history stay without the step and epoch channels.
-  EXPECT_EQ(wd::dashboard_channels(false, false).size(), 4u);
+  // Poses, fixes, status, the track history and the smoothed tracks stay without the step and epoch channels.
+  EXPECT_EQ(wd::dashboard_channels(false, false).size(), 5u);
 }

@@ -4,6 +4,11 @@
 // unsubscribe), and a stalled client that overflows without holding up publish().
 #include "foxglove_client.hpp"
 #include "server.hpp"
+#include "smoothed_track.hpp"
+
+#include "wns/mcap/writer.hpp"
+
+#include "wnsPubSubTypes.h"
 
 #include <boost/beast/http.hpp>
 #include <gtest/gtest.h>
@@ -186,14 +191,14 @@ TEST(DashboardServer, StalledClientDropsItsOldestFramesWhileOthersAndPublishCarr
 // first point on, thinned to every stride-th point once more than history_points came.
 TEST(DashboardServer, ALateSubscriberGetsEachKeysHistoryFromItsFirstPointThinnedByAStride) {
   wd::ServerOptions o = test_options(64);
-  o.history_channel = 3;
+  o.history_channels = {3};
   o.history_points = 100;
   std::vector<wd::Channel> channels = test_channels();
   channels.push_back({3, "history", "json", "test.History", "{}", "jsonschema"});
   wd::Server server(o, channels, "");
   server.start();
-  for (int step = 1; step <= 1000; ++step) server.add_history("w1", json{{"step", step}}.dump(), 10u * step);
-  for (int step = 1; step <= 10; ++step) server.add_history("w2", json{{"step", step}}.dump(), 10u * step);
+  for (int step = 1; step <= 1000; ++step) server.add_history(3, "w1", json{{"step", step}}.dump(), 10u * step);
+  for (int step = 1; step <= 10; ++step) server.add_history(3, "w2", json{{"step", step}}.dump(), 10u * step);
   FoxgloveClient c("127.0.0.1", server.port());
   next_text(c);  // serverInfo
   next_text(c);  // advertise
@@ -219,6 +224,60 @@ TEST(DashboardServer, ALateSubscriberGetsEachKeysHistoryFromItsFirstPointThinned
   EXPECT_EQ(got["w2"].at("points").size(), 10u);
   EXPECT_EQ(got["w2"].at("points").front().at("step"), 1);
   // The history is sent on subscribe only; live points go on the pose channel.
-  server.add_history("w1", json{{"step", 1001}}.dump(), 10010);
+  server.add_history(3, "w1", json{{"step", 1001}}.dump(), 10010);
   EXPECT_FALSE(c.read(0.3)) << "a history frame came without a subscribe";
+}
+
+// A smoothed recording (wns-replay --offline --smooth --out X.mcap) for the page: its poses become each wearer's
+// track on the smoothed channel; a message that does not decode is counted and named, the rest kept.
+TEST(DashboardServer, ASmoothedRecordingsPosesBecomeEachWearersSmoothedTrack) {
+  const std::string path = ::testing::TempDir() + "/smoothed_poses.mcap";
+  {
+    wns::mcap::Writer w(path, wns::mcap::WriterOptions{});
+    const std::uint16_t schema = w.add_schema("wns::msg::NavPose", "omgidl", "module wns {};");
+    const std::uint16_t ch = w.add_channel(schema, "wns_nav_pose", "cdr");
+    std::uint32_t seq = 0;
+    for (int step = 1; step <= 30; ++step) {
+      for (const char* id : {"wearer-a", "wearer-b"}) {
+        wns::msg::NavPose p;
+        p.device_id(id);
+        p.step_index(static_cast<unsigned long long>(step));
+        p.moved_north_m(0.7 * step);
+        wns::msg::NavPosePubSubType type;
+        eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
+        type.serialize(&p, &payload);
+        w.write(ch, seq++, 1000u * step, 1000u * step, payload.data, payload.length);
+      }
+    }
+    const std::uint8_t garbage[3] = {1, 2, 3};
+    w.write(ch, seq++, 99999, 99999, garbage, sizeof garbage);
+    w.close();
+  }
+  wd::ServerOptions o = test_options(64);
+  o.history_channels = {7};
+  std::vector<wd::Channel> channels = test_channels();
+  channels.push_back({7, "wns_smoothed_track", "json", "wns.dashboard.TrackHistory", "{}", "jsonschema"});
+  wd::Server server(o, channels, "");
+  server.start();
+  const wd::SmoothedLoad load = wd::load_smoothed_recording(path, server, 7);
+  EXPECT_TRUE(load.ok);
+  EXPECT_EQ(load.poses, 60u);
+  EXPECT_EQ(load.rejected, 1u);
+  ASSERT_EQ(load.problems.size(), 1u);
+  EXPECT_NE(load.problems.front().find("message 61"), std::string::npos) << load.problems.front();
+  FoxgloveClient c("127.0.0.1", server.port());
+  next_text(c);
+  next_text(c);
+  c.send_text(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":7}]})");
+  for (int i = 0; i < 2; ++i) {
+    const json h = json::parse(next_data(c).payload);
+    const json& points = h.at("points");
+    ASSERT_EQ(points.size(), 30u) << h.at("device_id");
+    EXPECT_EQ(points.front().at("step"), 1);
+    EXPECT_NEAR(points.back().at("north_m").get<double>(), 21.0, 1e-9);
+  }
+  const wd::SmoothedLoad missing = wd::load_smoothed_recording(path + ".missing", server, 7);
+  EXPECT_FALSE(missing.ok);
+  ASSERT_FALSE(missing.problems.empty());
+  EXPECT_NE(missing.problems.front().find(".missing"), std::string::npos);
 }
