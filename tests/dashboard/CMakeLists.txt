@@ -22,3 +22,13 @@ foreach(name dashboard_pipeline dashboard_chromium)
             ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(system.${name} PROPERTIES TIMEOUT 180)
 endforeach()
+
+# The track channels through the Foxglove protocol's reference client (npm @foxglove/ws-protocol): needs npm.
+find_program(NODE node)
+find_program(NPM npm)
+if(NODE AND NPM)
+  add_test(NAME system.dashboard_reference_client
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/foxglove_reference_client_outer.sh ${CMAKE_BINARY_DIR}/dashboard-node
+            ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(system.dashboard_reference_client PROPERTIES TIMEOUT 300 LABELS "network")
+endif()
