@@ -23,14 +23,29 @@ Eigen::MatrixXd solve_spd(const Eigen::MatrixXd& p, const Eigen::MatrixXd& b) {
   return d.asDiagonal() * ps.completeOrthogonalDecomposition().solve(bs);
 }
 
-/// (R1) C = P_k|k Phi^T P_k+1|k^-1, as C^T = P_k+1|k^-1 (Phi P_k|k), and
-/// (R2) M = P_k|k - C P_k+1|k C^T = P_k|k - C (Phi P_k|k), since P_k+1|k C^T = Phi P_k|k.
+/// (R1) C = P_k|k Phi^T P_k+1|k^-1 and (R2) M = P_k|k - C P_k+1|k C^T = P_k|k - C (Phi P_k|k)
+/// (P_k+1|k C^T = Phi P_k|k), through the Cholesky factor of P_k+1|k scaled to a unit diagonal,
+/// D P_k+1|k D = L L^T: with W = L^-1 D (Phi P_k|k),
+///   M = P_k|k - W^T W   and   C^T = D L^-T W.
 void gain_and_conditional(const Eigen::MatrixXd& p_filtered, const Eigen::MatrixXd& phi_p,
                           const Eigen::MatrixXd& p_predicted, Eigen::MatrixXd& gain, Eigen::MatrixXd& conditional) {
-  gain = solve_spd(p_predicted, phi_p).transpose();
+  const Eigen::VectorXd d = p_predicted.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+  const Eigen::LLT<Eigen::MatrixXd> llt(d.asDiagonal() * p_predicted * d.asDiagonal());
+  if (llt.info() != Eigen::Success) {  // not positive definite: the general solve
+    gain = solve_spd(p_predicted, phi_p).transpose();
+    conditional = p_filtered;
+    conditional.noalias() -= gain * phi_p;
+    conditional = (0.5 * (conditional + conditional.transpose())).eval();
+    return;
+  }
+  Eigen::MatrixXd w = d.asDiagonal() * phi_p;
+  llt.matrixL().solveInPlace(w);
   conditional = p_filtered;
-  conditional.noalias() -= gain * phi_p;
-  conditional = (0.5 * (conditional + conditional.transpose())).eval();
+  conditional.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
+  const Eigen::MatrixXd lower_filled = conditional.selfadjointView<Eigen::Lower>();
+  conditional = lower_filled;
+  llt.matrixU().solveInPlace(w);
+  gain = (d.asDiagonal() * w).transpose();
 }
 
 /// (R4) P_k|N = M_k + C_k P_k+1|N C_k^T over node k's n states.
