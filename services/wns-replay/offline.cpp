@@ -33,7 +33,7 @@ bool decode(const std::vector<std::uint8_t>& bytes, Msg& out) {
 }
 
 /// Each wearer's smoothed poses, all of them in time order (a wearer whose records failed is named and left out).
-void print_smoothed(const fusion::Engine& engine, const std::map<std::string, std::vector<fusion::Pose>>& poses,
+void write_smoothed(const fusion::Engine& engine, const std::map<std::string, std::vector<fusion::Pose>>& poses,
                     std::map<std::string, std::unique_ptr<nav::FileSmootherStore>>& stores,
                     const std::map<std::string, std::uint16_t>& week,
                     const std::map<std::pair<std::string, std::uint64_t>, std::uint64_t>& log_time, double risk,
@@ -142,7 +142,7 @@ OfflineReport run_offline(const Recording& recording, fusion::EngineOptions opti
     }
   }
   emit(engine.flush());
-  if (offline.smooth) print_smoothed(engine, forward, stores, week, log_time, risk, out, report);
+  if (offline.smooth) write_smoothed(engine, forward, stores, week, log_time, risk, out, report);
   return report;
 }
 

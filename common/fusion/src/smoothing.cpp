@@ -5,20 +5,7 @@
 namespace wns::fusion {
 
 SmoothedWalk smooth_walk(const nav::WnsGpsFilter& filter, nav::SmootherStore& store) {
-  SmoothedWalk w;
-  w.nominal.resize(store.size() + 1);
-  w.covariance.resize(store.size() + 1);
-  const nav::SmootherRun run = nav::smooth(store, filter.node(), [&](const nav::SmoothedNode& n) {
-    w.nominal[n.index] = n.node.nominal;
-    w.covariance[n.index] = n.node.covariance.topLeftCorner<nav::kStateSize, nav::kStateSize>();
-  });
-  w.ok = run.ok;
-  w.error = run.error;
-  if (!w.ok) {
-    w.nominal.clear();
-    w.covariance.clear();
-  }
-  return w;
+  return nav::smooth_walk(store, filter.node());
 }
 
 std::optional<std::size_t> node_at(const SmoothedWalk& walk, double t_s) {

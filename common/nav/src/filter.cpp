@@ -433,8 +433,7 @@ void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<Augm
   const Eigen::Index nb = kStateSize;
   const Eigen::Index nm = mp_m_.size();
   const Eigen::Index m = h.rows();
-  Eigen::MatrixXd p(nb + nm, nb + nm);
-  p << p_, p_bm_, p_bm_.transpose(), p_mm_;
+  Eigen::MatrixXd p = full_covariance();
   Eigen::MatrixXd hf = Eigen::MatrixXd::Zero(m, nb + nm);
   hf.leftCols(nb) = h;
   for (Eigen::Index i = 0; i < m; ++i) {
@@ -514,19 +513,18 @@ void WnsGpsFilter::joseph_update(const MatH& h, const VecZ& z, const VecZ& r_dia
 
 void WnsGpsFilter::correct(const Vec9& dx) { correct_nominal(nominal_, dx); }
 
-SmootherNode WnsGpsFilter::node() const {
-  SmootherNode n;
-  n.nominal = nominal_;
-  n.augmented = mp_m_;
+Eigen::MatrixXd WnsGpsFilter::full_covariance() const {
   const Eigen::Index k = mp_m_.size();
-  n.covariance.resize(kStateSize + k, kStateSize + k);
-  n.covariance.topLeftCorner<kStateSize, kStateSize>() = p_;
-  if (k == 0) return n;
-  n.covariance.topRightCorner(kStateSize, k) = p_bm_;
-  n.covariance.bottomLeftCorner(k, kStateSize) = p_bm_.transpose();
-  n.covariance.bottomRightCorner(k, k) = p_mm_;
-  return n;
+  Eigen::MatrixXd p(kStateSize + k, kStateSize + k);
+  p.topLeftCorner<kStateSize, kStateSize>() = p_;
+  if (k == 0) return p;
+  p.topRightCorner(kStateSize, k) = p_bm_;
+  p.bottomLeftCorner(k, kStateSize) = p_bm_.transpose();
+  p.bottomRightCorner(k, k) = p_mm_;
+  return p;
 }
+
+SmootherNode WnsGpsFilter::node() const { return SmootherNode{nominal_, mp_m_, full_covariance()}; }
 
 NavSolution solution_of(const WnsNominal& x, const Mat9& covariance, const LocalFrame& frame,
                         double protection_level_risk) {

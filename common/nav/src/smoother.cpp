@@ -12,27 +12,19 @@ namespace wns::nav {
 
 namespace {
 
-/// Solves P X = B for a symmetric positive (semi)definite P, on P scaled to a unit
-/// diagonal (its entries span clock variances of 1e10 m^2 and gyro bias ones of 1e-10).
-Eigen::MatrixXd solve_spd(const Eigen::MatrixXd& p, const Eigen::MatrixXd& b) {
-  const Eigen::VectorXd d = p.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd ps = d.asDiagonal() * p * d.asDiagonal();
-  const Eigen::MatrixXd bs = d.asDiagonal() * b;
-  const Eigen::LLT<Eigen::MatrixXd> llt(ps);
-  if (llt.info() == Eigen::Success) return d.asDiagonal() * llt.solve(bs);
-  return d.asDiagonal() * ps.completeOrthogonalDecomposition().solve(bs);
-}
-
 /// (R1) C = P_k|k Phi^T P_k+1|k^-1 and (R2) M = P_k|k - C P_k+1|k C^T = P_k|k - C (Phi P_k|k)
 /// (P_k+1|k C^T = Phi P_k|k), through the Cholesky factor of P_k+1|k scaled to a unit diagonal,
 /// D P_k+1|k D = L L^T: with W = L^-1 D (Phi P_k|k),
 ///   M = P_k|k - W^T W   and   C^T = D L^-T W.
 void gain_and_conditional(const Eigen::MatrixXd& p_filtered, const Eigen::MatrixXd& phi_p,
                           const Eigen::MatrixXd& p_predicted, Eigen::MatrixXd& gain, Eigen::MatrixXd& conditional) {
+  // The scaling matters: the entries span clock variances of 1e10 m^2 and gyro bias ones of 1e-10.
   const Eigen::VectorXd d = p_predicted.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
-  const Eigen::LLT<Eigen::MatrixXd> llt(d.asDiagonal() * p_predicted * d.asDiagonal());
-  if (llt.info() != Eigen::Success) {  // not positive definite: the general solve
-    gain = solve_spd(p_predicted, phi_p).transpose();
+  const Eigen::MatrixXd scaled = d.asDiagonal() * p_predicted * d.asDiagonal();
+  const Eigen::LLT<Eigen::MatrixXd> llt(scaled);
+  if (llt.info() !=
+      Eigen::Success) {  // not positive definite: C^T = D S^+ D (Phi P) by a complete orthogonal decomposition
+    gain = (d.asDiagonal() * scaled.completeOrthogonalDecomposition().solve(d.asDiagonal() * phi_p)).transpose();
     conditional = p_filtered;
     conditional.noalias() -= gain * phi_p;
     conditional = (0.5 * (conditional + conditional.transpose())).eval();
@@ -59,6 +51,23 @@ Eigen::MatrixXd smoothed_covariance(const Eigen::MatrixXd& gain, const Eigen::Ma
 }
 
 }  // namespace
+
+SmoothedWalk smooth_walk(SmootherStore& store, const SmootherNode& last) {
+  SmoothedWalk w;
+  w.nominal.resize(store.size() + 1);
+  w.covariance.resize(store.size() + 1);
+  const SmootherRun run = smooth(store, last, [&](const SmoothedNode& n) {
+    w.nominal[n.index] = n.node.nominal;
+    w.covariance[n.index] = n.node.covariance.topLeftCorner<kStateSize, kStateSize>();
+  });
+  w.ok = run.ok;
+  w.error = run.error;
+  if (!w.ok) {
+    w.nominal.clear();
+    w.covariance.clear();
+  }
+  return w;
+}
 
 VectorSmootherRecord vector_transition_record(const Eigen::VectorXd& x_filtered, const Eigen::MatrixXd& p_filtered,
                                               const Eigen::MatrixXd& phi, const Eigen::VectorXd& x_predicted,

@@ -150,16 +150,12 @@ namespace {
 void score_smoothed(const nav::WnsGpsFilter& filter, nav::SmootherStore& store,
                     const std::vector<std::size_t>& node_of_step, const RunData& data, double protection_level_risk,
                     const RunScore& forward, RunScore& score) {
-  std::vector<nav::SmootherNode> nodes(store.size() + 1);
-  const nav::SmootherRun run =
-      nav::smooth(store, filter.node(), [&](const nav::SmoothedNode& n) { nodes[n.index] = n.node; });
+  const nav::SmoothedWalk walk = nav::smooth_walk(store, filter.node());
   score = RunScore();
   score.nees_dof = forward.nees_dof;
-  if (!run.ok) throw std::runtime_error("smoothing: " + run.error);
+  if (!walk.ok) throw std::runtime_error("smoothing: " + walk.error);
   for (std::size_t k = 0; k < node_of_step.size(); ++k) {
-    const nav::SmootherNode& n = nodes[node_of_step[k]];
-    score_step(n.nominal, n.covariance.topLeftCorner<nav::kStateSize, nav::kStateSize>(), data, k,
-               protection_level_risk, score);
+    score_step(walk.nominal[node_of_step[k]], walk.covariance[node_of_step[k]], data, k, protection_level_risk, score);
   }
 }
 

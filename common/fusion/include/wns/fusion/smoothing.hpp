@@ -13,13 +13,7 @@
 
 namespace wns::fusion {
 
-/// The smoothed node of every step, in order: index 0 is the filter's start.
-struct SmoothedWalk {
-  bool ok = false;
-  std::string error;
-  std::vector<nav::WnsNominal> nominal;
-  std::vector<nav::Mat9> covariance;  ///< over the 9 WNS states
-};
+using nav::SmoothedWalk;
 
 /// Smooths what `store` holds of `filter` (the wearer's, which recorded into it since it started).
 SmoothedWalk smooth_walk(const nav::WnsGpsFilter& filter, nav::SmootherStore& store);

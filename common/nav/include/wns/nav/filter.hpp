@@ -232,6 +232,8 @@ class WnsGpsFilter {
   /// The same update over the state augmented with the further states.
   void joseph_update_augmented(const MatH& h, const std::vector<AugmentedRow>& aug, const VecZ& z, const VecZ& r_diag,
                                UpdateReport& report);
+  /// The covariance over the 9 WNS states and the augmented ones, in that order.
+  Eigen::MatrixXd full_covariance() const;
   /// The augmented state with this key, created at its prior when first needed.
   int augmented_index(int key, double prior_sigma);
 

@@ -123,6 +123,17 @@ struct SmootherRun {
 SmootherRun smooth(SmootherStore& store, const SmootherNode& last,
                    const std::function<void(const SmoothedNode&)>& emit);
 
+/// Every node's smoothed nominal and WNS covariance, by index (0: the start); empty when the pass failed.
+struct SmoothedWalk {
+  bool ok = false;
+  std::string error;
+  std::vector<WnsNominal> nominal;
+  std::vector<Mat9> covariance;  ///< over the 9 WNS states
+};
+
+/// smooth() over the store from `last`, kept by node index.
+SmoothedWalk smooth_walk(SmootherStore& store, const SmootherNode& last);
+
 /// The same smoother for a filter whose state is a plain vector estimated as a
 /// whole (the GNSS-only filter, gnss_only_filter.hpp): e_k+1 = x_k+1|k - x_k+1|N
 /// and x_k|N = x_k|k - e_k.
