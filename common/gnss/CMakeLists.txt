@@ -10,6 +10,7 @@ add_library(wns_gnss
   src/corrections.cpp
   src/signals.cpp
   src/group_delay.cpp
+  src/carrier_phase.cpp
   src/measurements.cpp
   src/iono_levelling.cpp
   src/spp_fde.cpp

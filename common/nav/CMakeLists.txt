@@ -3,6 +3,7 @@ add_library(wns_nav
   src/chi2.cpp
   src/filter.cpp
   src/gnss_only_filter.cpp
+  src/gnss_only_phase.cpp
   src/geodesy.cpp
   src/measurement_model.cpp
   src/mechanization.cpp

@@ -77,7 +77,7 @@ void UbxEpochs::take_epochs(std::vector<Epoch>& out) {
   m.systems = systems_;
   for (const gnss::RawxEpoch& r : log_.rawx) {
     ++counters_.epochs;
-    const gnss::ObsEpoch obs = gnss::obs_epoch_from_rawx(r);
+    const gnss::ObsEpoch obs = rawx_observations_.next(r);
     const gnss::CandidateSet cs = gnss::build_candidates(obs, log_.ephemerides, m);
     if (!has_position_) {
       // No receiver fix yet: a single point of this epoch, if it has one.

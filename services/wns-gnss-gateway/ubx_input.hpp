@@ -52,6 +52,7 @@ class UbxEpochs {
   Counters counters_;
   bool has_position_ = false;
   Eigen::Vector3d approx_ecef_m_ = Eigen::Vector3d::Zero();
+  gnss::RawxObservations rawx_observations_;  ///< the carrier phase lock rules hold across epochs
 };
 
 /// A whole log file's epochs. Throws service::ConfigError naming the key.

@@ -52,6 +52,9 @@ void declare_keys(Config& c) {
   c.add_bool("solver.smooth", false,
              "--mode filter: write the fixed-interval smoothed (RTS) solutions, each stretch between the filter's "
              "(re)starts on its own");
+  c.add_bool("solver.phase_differences", true,
+             "--mode filter: the carrier phase differenced between epochs (RINEX L, RXM-RAWX cpMes, Android "
+             "AccumulatedDeltaRange) as a measurement of the receiver's displacement, cycle slips tested");
   c.add_bool("solver.keep_failed_chi2", false,
              "keep single point solutions whose chi-square test fails after exclusions");
   c.add_double("truth.lat_deg", 0.0, -90.0, 90.0, "deg", "accuracy statistics against this fixed position");
@@ -108,6 +111,7 @@ Options options_from(const Config& c) {
   o.elevation_mask_deg = c.get_double("solver.elevation_mask_deg");
   o.keep_failed_chi2 = c.get_bool("solver.keep_failed_chi2");
   o.smooth = c.get_bool("solver.smooth");
+  o.phase_differences = c.get_bool("solver.phase_differences");
   o.has_truth = c.is_set("truth.lat_deg") || c.is_set("truth.lon_deg") || c.is_set("truth.height_m");
   o.truth_lat_deg = c.get_double("truth.lat_deg");
   o.truth_lon_deg = c.get_double("truth.lon_deg");

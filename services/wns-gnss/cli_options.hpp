@@ -13,9 +13,10 @@ struct Options {
   std::string ubx_path;
   std::string android_path;  ///< GnssLogger text log (Raw records), with nav_path the RINEX navigation file
   std::string mode = "spp";
-  bool smooth = false;           ///< --mode filter: the smoothed solutions
-  std::string systems = "GECJ";  ///< every constellation with a broadcast orbit decoder
-  int max_frequencies = 0;       ///< bands per satellite; 0: every band
+  bool smooth = false;            ///< --mode filter: the smoothed solutions
+  bool phase_differences = true;  ///< --mode filter: time-differenced carrier phase where the input has it
+  std::string systems = "GECJ";   ///< every constellation with a broadcast orbit decoder
+  int max_frequencies = 0;        ///< bands per satellite; 0: every band
   std::string out_path;
   std::string reference_path;  ///< RTKLIB .pos whose Q = 1 epochs are the truth, empty when none
   bool truth_from_header = false;

@@ -77,6 +77,11 @@ class Solver {
                   "gated out %d; pseudorange rates used %d, gated out %d\n",
                   s.epochs, s.solved, s.no_solution, s.starts, s.clock_jumps, s.pseudoranges_used,
                   s.pseudoranges_rejected, s.rates_used, s.rates_rejected);
+      const PhaseTrackerCounters& t = s.phase_tracker;
+      std::printf("carrier phase differences used %d, gated out %d; formed %ld; not formed: loss of lock %ld, half "
+                  "cycle %ld, Doppler slip %ld, geometry-free slip %ld, new ephemeris %ld, interval %ld\n",
+                  s.phase_used, s.phase_rejected, t.differences, t.loss_of_lock, t.half_cycle_changed, t.doppler_slips,
+                  t.geometry_free_slips, t.ephemeris_changed, t.interval_too_long);
       for (std::size_t i = 0; i < s.warnings.size() && i < 20; ++i) std::printf("  %s\n", s.warnings[i].c_str());
       if (s.warnings.size() > 20) std::printf("  ... %zu more restarts\n", s.warnings.size() - 20);
     }
@@ -102,6 +107,7 @@ class Solver {
     run.epoch.elevation_mask_rad = run.start.elevation_mask_rad;
     run.filter.systems = opt_.systems;
     run.smooth = opt_.smooth;
+    run.filter.use_phase_differences = opt_.phase_differences;
     return run;
   }
 
@@ -209,7 +215,8 @@ int main(int argc, char** argv) {
   std::vector<Eigen::Vector3d> positions;
   std::vector<GpsTime> times;
   std::vector<wns::nav::Geodetic> track;
-  for (const PosRecord& rec : solver.records()) {
+  const std::vector<PosRecord> records = solver.records();  // prints the run's counters once
+  for (const PosRecord& rec : records) {
     write_pos_record(out, rec);
     positions.push_back(rec.r_ecef_m);
     times.push_back(rec.time);
@@ -224,7 +231,7 @@ int main(int argc, char** argv) {
   int exit_status = 0;
   const std::optional<Eigen::Vector3d> truth = truth_point(*opt, obs, exit_status);
   if (exit_status != 0) return exit_status;
-  if (solver.records().empty()) {
+  if (records.empty()) {
     std::cerr << "wns-gnss: no epoch of " << inputs.front() << " gave a solution\n";
     return wns::service::kExitInput;
   }

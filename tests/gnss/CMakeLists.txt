@@ -8,6 +8,7 @@ add_executable(test_gnss_decoders
   test_ubx.cpp
   test_lnav.cpp
   test_android_raw.cpp
+  test_carrier_phase.cpp
   test_inav.cpp
   test_nav_messages.cpp
   test_signals.cpp)
@@ -23,7 +24,7 @@ add_executable(test_gnss_models
 target_link_libraries(test_gnss_models PRIVATE wns_gnss wns_test_support wns_warnings)
 gtest_discover_tests(test_gnss_models TEST_PREFIX gnss. PROPERTIES TIMEOUT 60)
 
-add_executable(test_gnss_acceptance test_acceptance.cpp test_reference_offset.cpp)
+add_executable(test_gnss_acceptance test_acceptance.cpp test_phase_acceptance.cpp test_reference_offset.cpp)
 target_link_libraries(test_gnss_acceptance PRIVATE wns_gnss wns_test_support wns_warnings)
 gtest_discover_tests(test_gnss_acceptance TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)
 

@@ -2,6 +2,7 @@ add_executable(test_nav
   test_chi2.cpp
   test_filter.cpp
   test_gnss_only_filter.cpp
+  test_gnss_only_phase.cpp
   test_geodesy.cpp
   test_mechanization.cpp
   test_point_solver.cpp

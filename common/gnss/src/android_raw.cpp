@@ -48,7 +48,8 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 struct Columns {
   std::size_t count = 0;
   int time_nanos = -1, time_offset = -1, full_bias = -1, bias = -1, discontinuity = -1, svid = -1, state = -1,
-      sv_time = -1, sv_time_unc = -1, cn0 = -1, prr = -1, carrier_freq = -1, constellation = -1;
+      sv_time = -1, sv_time_unc = -1, cn0 = -1, prr = -1, carrier_freq = -1, constellation = -1, adr_state = -1,
+      adr = -1;
 };
 
 /// The column map of a Raw header ("Raw" first); empty missing when every required column is there.
@@ -74,6 +75,8 @@ Columns map_columns(const std::vector<std::string>& names, std::string& missing)
   c.prr = find("PseudorangeRateMetersPerSecond");
   c.carrier_freq = find("CarrierFrequencyHz");  // optional: absent in v1.4 logs of this era
   c.constellation = find("ConstellationType");
+  c.adr_state = find("AccumulatedDeltaRangeState");  // optional: the carrier phase
+  c.adr = find("AccumulatedDeltaRangeMeters");
   const std::pair<const char*, int> required[] = {{"TimeNanos", c.time_nanos},
                                                   {"TimeOffsetNanos", c.time_offset},
                                                   {"FullBiasNanos", c.full_bias},
@@ -159,6 +162,9 @@ bool parse_raw(const std::vector<std::string>& f, const Columns& c, long line, A
     return bad("PseudorangeRateMetersPerSecond", c.prr);
   if (!optional_double(c.carrier_freq, r.has_carrier_frequency, r.carrier_frequency_hz))
     return bad("CarrierFrequencyHz", c.carrier_freq);
+  if (c.adr_state >= 0 && !field(c.adr_state).empty() && !to_int(field(c.adr_state), r.adr_state))
+    return bad("AccumulatedDeltaRangeState", c.adr_state);
+  if (!optional_double(c.adr, r.has_adr, r.adr_m)) return bad("AccumulatedDeltaRangeMeters", c.adr);
   return true;
 }
 
@@ -275,6 +281,14 @@ ObsSatellite observation_of(const AndroidRaw& r, const AndroidPseudorange& p) {
     sat.values.push_back(ObsValue{"D1C", -r.pseudorange_rate_mps * f_hz / nav::kSpeedOfLight_mps, 0, 0});
   }
   sat.values.push_back(ObsValue{"S1C", r.cn0_dbhz, 0, 0});
+  if ((r.adr_state & kAndroidAdrValid) && r.has_adr && r.adr_m != 0.0) {
+    // The carrier phase in cycles, with a RINEX loss-of-lock indicator: bit 0 at a reset or a slip,
+    // bit 1 while a reported half-cycle ambiguity is not resolved.
+    const double f_hz = r.has_carrier_frequency ? r.carrier_frequency_hz : kGpsL1_hz;
+    int lli = (r.adr_state & (kAndroidAdrReset | kAndroidAdrCycleSlip)) ? 1 : 0;
+    if ((r.adr_state & kAndroidAdrHalfCycleReported) && !(r.adr_state & kAndroidAdrHalfCycleResolved)) lli |= 2;
+    sat.values.push_back(ObsValue{"L1C", r.adr_m * f_hz / nav::kSpeedOfLight_mps, lli, 0});
+  }
   return sat;
 }
 

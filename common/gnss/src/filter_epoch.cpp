@@ -41,6 +41,63 @@ std::optional<Candidate> on_other_band(const Candidate& c, Band band) {
 }
 }  // namespace
 
+namespace {
+
+struct Look {
+  double elevation_rad = 0.0;
+  double azimuth_rad = 0.0;
+};
+
+Look look_from(const Eigen::Vector3d& r_sat, const Eigen::Vector3d& r_user, const Eigen::Matrix3d& ned) {
+  const wns::nav::RangeGeometry g = wns::nav::range_geometry(r_sat, r_user);
+  const Eigen::Vector3d u_ned = ned * (-g.los_sat_to_user);  // user to satellite
+  return Look{-std::asin(u_ned.z()), std::atan2(u_ned.y(), u_ned.x())};
+}
+
+/// Troposphere minus the ionosphere's advance on the carrier of frequency f_hz, as modelled.
+double carrier_delay_m(const wns::nav::Geodetic& user, const Look& look, double tow_s, double f_hz,
+                       const KlobucharParameters& klobuchar, const FilterEpochOptions& o) {
+  double delay = o.troposphere ? troposphere_delay_m(user, look.elevation_rad) : 0.0;
+  if (o.ionosphere && klobuchar.valid) {
+    const double scale = (kL1_hz / f_hz) * (kL1_hz / f_hz);
+    delay -= scale * klobuchar_delay_m(klobuchar, user, look.azimuth_rad, look.elevation_rad, tow_s);
+  }
+  return delay;
+}
+
+}  // namespace
+
+wns::nav::PhaseDifferences phase_differences(const CandidateSet& cs, const std::vector<PhaseStep>& steps,
+                                             const GpsTime& before, double t_before_s, const wns::nav::Geodetic& user,
+                                             const KlobucharParameters& klobuchar, const FilterEpochOptions& o) {
+  wns::nav::PhaseDifferences out;
+  out.t_before_s = t_before_s;
+  const Eigen::Vector3d r_user = wns::nav::ecef_from_geodetic(user);
+  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(user);
+  for (const PhaseStep& step : steps) {
+    const Candidate& c = cs.satellites[step.candidate];
+    const Look now = look_from(c.state.r_ecef_m, r_user, ned);
+    if (now.elevation_rad < o.elevation_mask_rad) continue;
+    const Look then = look_from(step.r_sat_before_ecef_m, r_user, ned);
+    wns::nav::PhaseDifference d;
+    d.prn = c.prn;
+    d.system = c.system;
+    d.delta_m = step.delta_m;
+    d.r_sat_ecef_m = c.state.r_ecef_m;
+    d.r_sat_before_ecef_m = step.r_sat_before_ecef_m;
+    d.sat_clock_m = c.sat_clock_m;
+    d.sat_clock_before_m = step.sat_clock_before_m;
+    d.elevation_rad = now.elevation_rad;
+    d.noise_factor = step.noise_factor;
+    FilterEpochOptions model = o;
+    model.ionosphere = o.ionosphere && !step.ionosphere_free;  // the combination has no ionosphere left
+    d.delay_change_m = carrier_delay_m(user, now, cs.time.tow_s, c.frequency_hz, klobuchar, model) -
+                       carrier_delay_m(user, then, before.tow_s, c.frequency_hz, klobuchar, model);
+    out.satellites.push_back(d);
+  }
+  return out;
+}
+
 wns::nav::SatelliteMeasurement satellite_measurement(const Candidate& c, double elevation_rad, double extra_delay_m) {
   wns::nav::SatelliteMeasurement s;
   s.prn = c.prn;
@@ -73,10 +130,9 @@ FilterEpochResult filter_epoch(const CandidateSet& cs, const wns::nav::Geodetic&
       continue;
     }
     const Candidate& c = moved ? *moved : candidate;
-    const wns::nav::RangeGeometry g = wns::nav::range_geometry(c.state.r_ecef_m, r_user);
-    const Eigen::Vector3d u_ned = ned * (-g.los_sat_to_user);  // user to satellite
-    const double el = -std::asin(u_ned.z());
-    const double az = std::atan2(u_ned.y(), u_ned.x());
+    const Look look = look_from(c.state.r_ecef_m, r_user, ned);
+    const double el = look.elevation_rad;
+    const double az = look.azimuth_rad;
     if (el < o.elevation_mask_rad) {
       ++out.below_mask;
       continue;

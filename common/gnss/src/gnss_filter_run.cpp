@@ -37,7 +37,8 @@ GnssFilterRunner::GnssFilterRunner(const NavFile& nav, const GnssFilterRunOption
     : nav_(nav),
       options_(options),
       guess_(first_guess_ecef_m),
-      filter_(with_ionosphere(options.filter, options.start, nav.klobuchar_gps)) {
+      filter_(with_ionosphere(options.filter, options.start, nav.klobuchar_gps)),
+      tracker_(options.phase) {
   options_.measurements.systems = options.filter.systems;
   if (options_.smooth) filter_.record_for_smoothing(&records_);
 }
@@ -127,6 +128,14 @@ wns::nav::GnssOnlyReport GnssFilterRunner::single_frequency_update(const ObsEpoc
   return filter_.on_epoch(continuous_s(epoch.time), fe.epoch);
 }
 
+std::optional<wns::nav::PhaseDifferences> GnssFilterRunner::phase_of(const CandidateSet& cs,
+                                                                     const std::vector<PhaseStep>& steps) const {
+  const std::optional<GpsTime> before = tracker_.previous_time();
+  if (steps.empty() || !before || !options_.filter.use_phase_differences) return std::nullopt;
+  const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(filter_.position_ecef_m());
+  return phase_differences(cs, steps, *before, continuous_s(*before), user, nav_.klobuchar_gps, options_.epoch);
+}
+
 // The candidates in the point solver's model seen from the filter's
 // position; the gradients of q enter only when the epoch can observe them
 // (spp_fde.hpp), and the mask is the filter epoch's.
@@ -155,14 +164,21 @@ wns::nav::MultiFrequencyEpoch GnssFilterRunner::multi_frequency_epoch(const Cand
 void GnssFilterRunner::add(const ObsEpoch& epoch) {
   ++summary_.epochs;
   const CandidateSet cs = build_candidates(epoch, nav_.ephemerides, options_.measurements);
+  const std::vector<PhaseStep> steps = tracker_.update(cs);  // every epoch, for the next one's differences
+  summary_.phase_tracker = tracker_.counters();
   if (!filter_.started()) {
     if (!start(epoch, cs)) ++summary_.no_solution;
     return;
   }
   const std::size_t records_before = records_.size();
-  const wns::nav::GnssOnlyReport rep = single_frequency(cs)
-                                           ? single_frequency_update(epoch, cs)
-                                           : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs));
+  // The phase differences on multi-frequency epochs only, where the persistent range errors are states
+  // (gnss_only_filter.hpp (S5)); the broadcast-model path takes them as white, and a filter the differences
+  // hold still would average them away (Nagoya L1: position NEES 323 with them, 13 without).
+  const std::optional<wns::nav::PhaseDifferences> phase = single_frequency(cs) ? std::nullopt : phase_of(cs, steps);
+  const wns::nav::GnssOnlyReport rep =
+      single_frequency(cs)
+          ? single_frequency_update(epoch, cs)
+          : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs), phase ? &*phase : nullptr);
   summary_.pseudoranges_rejected += rep.pseudoranges_rejected;
   summary_.rates_used += rep.rates_used;
   if (rep.clock_jump) ++summary_.clock_jumps;
@@ -177,6 +193,8 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
     return;
   }
   summary_.pseudoranges_used += rep.pseudoranges_used;
+  summary_.phase_used += rep.phase_used;
+  summary_.phase_rejected += rep.phase_rejected;
   guess_ = filter_.position_ecef_m();
   record(epoch.time, rep.pseudoranges_used, false);
 }

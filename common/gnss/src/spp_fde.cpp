@@ -52,11 +52,13 @@ namespace {
 
 // sigma_ij of one code: noise and multipath from elevation and C/N0, and the
 // inter-signal bias a broadcast group delay leaves when it is not the signal's own.
+double code_bias_sigma_m(const Candidate& c, const SignalMeasurement& m, const SppFdeOptions& o) {
+  return c.ephemeris && !group_delay_broadcast(*c.ephemeris, m.band, m.attribute) ? o.inter_signal_bias_sigma_m : 0.0;
+}
+
 double code_sigma_m(const Candidate& c, const SignalMeasurement& m, double el, const SppFdeOptions& o) {
-  double var = pseudorange_variance_m2(o.weights, c.system, el, m.cn0_dbhz, 0.0, 0.0, 0.0);
-  if (c.ephemeris && !group_delay_broadcast(*c.ephemeris, m.band, m.attribute))
-    var += o.inter_signal_bias_sigma_m * o.inter_signal_bias_sigma_m;
-  return std::sqrt(var);
+  const double bias = code_bias_sigma_m(c, m, o);
+  return std::sqrt(pseudorange_variance_m2(o.weights, c.system, el, m.cn0_dbhz, 0.0, 0.0, 0.0) + bias * bias);
 }
 
 }  // namespace
@@ -94,8 +96,15 @@ wns::nav::PathModel point_path_model(const Candidate& c, const CandidateSet& cs,
   const double tropo_sigma = o.weights.tropo_sigma_zenith_m * mapping;
   p.common_sigma_m = std::sqrt(ura * ura + tropo_sigma * tropo_sigma);
   p.code_sigma_m.push_back(code_sigma_m(c, c.first, el, o));
-  for (const SignalMeasurement& m : c.other_signals) p.code_sigma_m.push_back(code_sigma_m(c, m, el, o));
-  if (c.has_levelled_iono) p.code_sigma_m.push_back(c.levelled_iono_sigma_m);
+  p.code_bias_sigma_m.push_back(code_bias_sigma_m(c, c.first, o));
+  for (const SignalMeasurement& m : c.other_signals) {
+    p.code_sigma_m.push_back(code_sigma_m(c, m, el, o));
+    p.code_bias_sigma_m.push_back(code_bias_sigma_m(c, m, o));
+  }
+  if (c.has_levelled_iono) {
+    p.code_sigma_m.push_back(c.levelled_iono_sigma_m);
+    p.code_bias_sigma_m.push_back(0.0);
+  }
   return p;
 }
 

@@ -177,9 +177,11 @@ bool decode_rawx(const UbxFrame& f, RawxEpoch& out, std::string& error) {
     m.cn0_dbhz = p[o + 26];
     m.pseudorange_sigma_m = 0.01 * std::pow(2.0, p[o + 27] & 0x0F);
     const std::uint8_t trk = p[o + 30];
+    m.carrier_phase_sigma_cycles = 0.004 * (p[o + 28] & 0x0F);
     m.pseudorange_valid = (trk & 0x01) != 0;
     m.carrier_phase_valid = (trk & 0x02) != 0;
     m.half_cycle_valid = (trk & 0x04) != 0;
+    m.half_cycle_subtracted = (trk & 0x08) != 0;
     out.measurements.push_back(m);
   }
   return true;
@@ -219,7 +221,7 @@ std::string rawx_signal_code(char system, int signal_id) {
   return "";
 }
 
-ObsEpoch obs_epoch_from_rawx(const RawxEpoch& rawx) {
+ObsEpoch RawxObservations::next(const RawxEpoch& rawx) {
   ObsEpoch e;
   e.time = rawx.time;
   for (const RawxMeasurement& m : rawx.measurements) {
@@ -236,6 +238,16 @@ ObsEpoch obs_epoch_from_rawx(const RawxEpoch& rawx) {
     if (m.pseudorange_valid) sat->values.push_back(ObsValue{"C" + code, m.pseudorange_m, 0, 0});
     sat->values.push_back(ObsValue{"D" + code, m.doppler_hz, 0, 0});
     sat->values.push_back(ObsValue{"S" + code, m.cn0_dbhz, 0, 0});
+    if (!m.carrier_phase_valid || m.carrier_phase_cycles == 0.0 ||
+        m.carrier_phase_sigma_cycles > 0.004 * kMaxCarrierPhaseStdev + 1e-9)
+      continue;
+    const auto key = std::make_tuple(m.system, m.prn, m.signal_id);
+    const auto it = locks_.find(key);
+    const bool slip = m.lock_time_s <= 0.0 || it == locks_.end() || m.lock_time_s < it->second.lock_time_s ||
+                      m.half_cycle_subtracted != it->second.half_cycle_subtracted;
+    locks_[key] = Lock{m.lock_time_s, m.half_cycle_subtracted};
+    const int lli = (slip ? 1 : 0) | (m.half_cycle_valid ? 0 : 2);
+    sat->values.push_back(ObsValue{"L" + code, m.carrier_phase_cycles, lli, 0});
   }
   return e;
 }

@@ -235,7 +235,8 @@ ObsFile obs_file_from_ubx(const UbxLog& log) {
   f.header.file_system = 'M';
   f.header.receiver_type = "u-blox (UBX RXM-RAWX)";
   f.header.signal_strength_unit = "DBHZ";
-  for (const RawxEpoch& r : log.rawx) f.epochs.push_back(obs_epoch_from_rawx(r));
+  RawxObservations observations;
+  for (const RawxEpoch& r : log.rawx) f.epochs.push_back(observations.next(r));
   return f;
 }
 

@@ -31,6 +31,11 @@ std::string validate(const GnssOnlyOptions& o) {
   if (!(o.band_bias_psd_m2ps >= 0.0)) return "band_bias_psd_m2ps: must be >= 0";
   if (!(o.iono_init_sigma.array() >= 0.0).all()) return "iono_init_sigma: must be >= 0";
   if (!(o.iono_psd.array() >= 0.0).all()) return "iono_psd: must be >= 0";
+  if (!(o.phase_sigma_a_m >= 0.0) || !(o.phase_sigma_b_m >= 0.0) || !positive(o.phase_sigma_a_m + o.phase_sigma_b_m))
+    return "phase_sigma_a_m, phase_sigma_b_m: must be >= 0, not both 0";
+  if (!(o.phase_delay_rate_sigma_mps >= 0.0)) return "phase_delay_rate_sigma_mps: must be >= 0";
+  if (!positive(o.satellite_error_tau_s)) return "satellite_error_tau_s: must be > 0";
+  if (!positive(o.satellite_error_reuse_s)) return "satellite_error_reuse_s: must be > 0";
   return std::string();
 }
 
@@ -41,7 +46,7 @@ GnssOnlyFilter::GnssOnlyFilter(const GnssOnlyOptions& options)
     iono_index_ = n;
     n += kMaxIonoParameters;
   }
-  first_band_state_ = n;
+  first_appended_state_ = n;
   for (std::size_t d = 0; d < block_gates_.size(); ++d)
     block_gates_[d] = chi2_quantile(static_cast<int>(d) + 1, 1.0 - o_.gate_alpha);
   x_ = Eigen::VectorXd::Zero(n);
@@ -53,11 +58,34 @@ double GnssOnlyFilter::block_gate(int dof) const {
   return chi2_quantile(dof, 1.0 - o_.gate_alpha);
 }
 
-int GnssOnlyFilter::band_bias_index(char system, int band) const {
-  for (std::size_t k = 0; k < band_ids_.size(); ++k) {
-    if (band_systems_[k] == system && band_ids_[k] == band) return first_band_state_ + static_cast<int>(k);
+int GnssOnlyFilter::appended_index(bool satellite_error, char system, int id, int band) const {
+  for (std::size_t k = 0; k < appended_.size(); ++k) {
+    const Appended& a = appended_[k];
+    if (a.satellite_error == satellite_error && a.system == system && a.id == id && a.band == band)
+      return first_appended_state_ + static_cast<int>(k);
   }
   return -1;
+}
+
+int GnssOnlyFilter::band_bias_index(char system, int band) const { return appended_index(false, system, band, -1); }
+
+int GnssOnlyFilter::satellite_error_index(char system, int prn, int band) const {
+  return appended_index(true, system, prn, band);
+}
+
+void GnssOnlyFilter::append_state(const Appended& a, double variance) {
+  appended_.push_back(a);
+  const Eigen::Index n = x_.size();
+  x_.conservativeResize(n + 1);
+  x_(n) = 0.0;
+  p_.conservativeResize(n + 1, n + 1);
+  p_.row(n).setZero();
+  p_.col(n).setZero();
+  p_(n, n) = variance;
+  if (cross_.rows() == n) {
+    cross_.conservativeResize(n + 1, Eigen::NoChange);
+    cross_.row(n).setZero();  // a new state is independent of the previous epoch's
+  }
 }
 
 int GnssOnlyFilter::bias_index(char system) const {
@@ -68,10 +96,10 @@ int GnssOnlyFilter::bias_index(char system) const {
 void GnssOnlyFilter::start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix3d& position_covariance_m2,
                            const std::string& solved_systems, const Eigen::VectorXd& biases_m, double bias_sigma_m,
                            double unsolved_bias_sigma_m) {
-  band_systems_.clear();
-  band_ids_.clear();
-  x_ = Eigen::VectorXd::Zero(first_band_state_);
-  p_ = Eigen::MatrixXd::Zero(first_band_state_, first_band_state_);
+  appended_.clear();
+  x_ = Eigen::VectorXd::Zero(first_appended_state_);
+  p_ = Eigen::MatrixXd::Zero(first_appended_state_, first_appended_state_);
+  cross_.resize(0, 0);
   if (iono_index_ >= 0) {
     p_.block<kMaxIonoParameters, kMaxIonoParameters>(iono_index_, iono_index_) =
         Eigen::Matrix3d(o_.iono_init_sigma.array().square().matrix().asDiagonal());
@@ -94,13 +122,19 @@ void GnssOnlyFilter::start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix
 }
 
 // Phi over dt: r += v dt; every clock bias += drift dt (Groves 9.147-9.148);
-// q and the band biases are random walks (Phi = 1).
+// q and the band biases are random walks (Phi = 1); (S5) a satellite's error
+// is first-order Gauss-Markov, Phi = exp(-dt / tau).
 Eigen::MatrixXd GnssOnlyFilter::transition(double dt_s) const {
   const Eigen::Index n = x_.size();
   const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
   Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n, n);
   phi.block<3, 3>(kRx, kVx) = Eigen::Matrix3d::Identity() * dt_s;
   for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) phi(k, kDrift) = dt_s;
+  const double decay = std::exp(-dt_s / o_.satellite_error_tau_s);
+  for (std::size_t k = 0; k < appended_.size(); ++k) {
+    const Eigen::Index j = first_appended_state_ + static_cast<Eigen::Index>(k);
+    if (appended_[k].satellite_error) phi(j, j) = decay;
+  }
   return phi;
 }
 
@@ -138,7 +172,13 @@ Eigen::MatrixXd GnssOnlyFilter::process_noise(double dt_s) const {
   if (iono_index_ >= 0) {
     for (int m = 0; m < kMaxIonoParameters; ++m) q(iono_index_ + m, iono_index_ + m) = o_.iono_psd(m) * dt_s;
   }
-  for (Eigen::Index k = first_band_state_; k < n; ++k) q(k, k) = o_.band_bias_psd_m2ps * dt_s;
+  // (S5) Q = sigma^2 (1 - Phi^2) keeps a satellite error's variance at sigma^2.
+  const double decay = std::exp(-dt_s / o_.satellite_error_tau_s);
+  for (std::size_t k = 0; k < appended_.size(); ++k) {
+    const Eigen::Index j = first_appended_state_ + static_cast<Eigen::Index>(k);
+    const Appended& a = appended_[k];
+    q(j, j) = a.satellite_error ? a.sigma_m * a.sigma_m * (1.0 - decay * decay) : o_.band_bias_psd_m2ps * dt_s;
+  }
   return q;
 }
 
@@ -272,22 +312,24 @@ bool GnssOnlyFilter::check_start(double t_s, GnssOnlyReport& rep) {
     rep.warnings.push_back("gap of " + std::to_string(dt) + " s since the last epoch");
     return false;
   }
-  if (records_) {
-    smoother_x_ = x_;
-    smoother_p_ = p_;
-    smoother_dt_s_ = dt;
-  }
+  before_x_ = x_;
+  before_p_ = p_;
+  before_t_s_ = t_s_;
   predict(dt);
+  // cov(x_k+1|k, x_k|k) = Phi P_k|k.
+  if (dt > 0.0) {
+    cross_.noalias() = transition(dt) * before_p_;
+  } else {
+    cross_ = before_p_;
+  }
   t_s_ = t_s;
   return true;
 }
 
 void GnssOnlyFilter::push_record() {
   if (!records_) return;
-  const Eigen::Index n = smoother_x_.size();
-  const Eigen::MatrixXd phi = smoother_dt_s_ > 0.0 ? transition(smoother_dt_s_).topLeftCorner(n, n).eval()
-                                                   : Eigen::MatrixXd::Identity(n, n);
-  records_->push_back(vector_transition_record(smoother_x_, smoother_p_, phi, x_.head(n), p_.topLeftCorner(n, n)));
+  const Eigen::Index n = before_x_.size();
+  records_->push_back(vector_joint_record(before_x_, before_p_, cross_.topRows(n), x_.head(n), p_.topLeftCorner(n, n)));
 }
 
 void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep) {
@@ -319,10 +361,11 @@ void check_rejections(GnssOnlyReport& rep) {
 
 }  // namespace
 
-GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch) {
+GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch, const PhaseDifferences* phase) {
   GnssOnlyReport rep;
   if (!check_start(t_s, rep)) return rep;
   absorb_clock_jump(epoch, rep);
+  if (phase) apply_phase_differences(*phase, t_s - before_t_s_, rep);
   push_record();
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
@@ -347,17 +390,68 @@ void GnssOnlyFilter::add_band_biases(const MultiFrequencyEpoch& epoch) {
   for (const PointSatellite& s : epoch.satellites) {
     for (const PointCode& c : s.codes) {
       if (c.ionosphere_only || c.band_rank == 0 || band_bias_index(s.system, c.band) >= 0) continue;
-      band_systems_.push_back(s.system);
-      band_ids_.push_back(c.band);
-      const Eigen::Index n = x_.size();
-      x_.conservativeResize(n + 1);
-      x_(n) = 0.0;
-      p_.conservativeResize(n + 1, n + 1);
-      p_.row(n).setZero();
-      p_.col(n).setZero();
-      p_(n, n) = o_.band_bias_init_sigma_m * o_.band_bias_init_sigma_m;
+      Appended a;
+      a.system = s.system;
+      a.id = c.band;
+      append_state(a, o_.band_bias_init_sigma_m * o_.band_bias_init_sigma_m);
     }
   }
+}
+
+// (S5) A satellite keeps its state while it is seen; a new one takes a state
+// left for satellite_error_reuse_s, restarted from its prior (x = 0, variance
+// sigma^2, no covariance with any other state: the transition's row for it is
+// 0, as a linear step of the smoother's record takes it), or a new state.
+void GnssOnlyFilter::assign_satellite_error(char system, int prn, int band, double sigma_m) {
+  const int have = satellite_error_index(system, prn, band);
+  if (have >= 0) {
+    Appended& a = appended_[static_cast<std::size_t>(have - first_appended_state_)];
+    a.last_seen_s = t_s_;
+    a.sigma_m = sigma_m;
+    return;
+  }
+  const Appended a{true, system, prn, band, t_s_, sigma_m};
+  const auto left = std::find_if(appended_.begin(), appended_.end(), [&](const Appended& b) {
+    return b.satellite_error && t_s_ - b.last_seen_s > o_.satellite_error_reuse_s;
+  });
+  if (left == appended_.end()) {
+    append_state(a, sigma_m * sigma_m);
+    return;
+  }
+  *left = a;
+  const Eigen::Index j = first_appended_state_ + (left - appended_.begin());
+  x_(j) = 0.0;
+  p_.row(j).setZero();
+  p_.col(j).setZero();
+  p_(j, j) = sigma_m * sigma_m;
+  cross_.row(j).setZero();
+}
+
+void GnssOnlyFilter::assign_satellite_errors(const MultiFrequencyEpoch& epoch) {
+  if (!o_.satellite_error_states) return;
+  for (std::size_t i = 0; i < epoch.satellites.size(); ++i) {
+    const PointSatellite& sat = epoch.satellites[i];
+    const PathModel& m = epoch.models[i];
+    if (!m.usable || sat.codes.empty() || bias_index(sat.system) < 0) continue;
+    if (m.common_sigma_m > 0.0) assign_satellite_error(sat.system, sat.prn, -1, m.common_sigma_m);
+    for (std::size_t j = 0; j < sat.codes.size() && j < m.code_bias_sigma_m.size(); ++j) {
+      if (m.code_bias_sigma_m[j] > 0.0 && !sat.codes[j].ionosphere_only)
+        assign_satellite_error(sat.system, sat.prn, sat.codes[j].band, m.code_bias_sigma_m[j]);
+    }
+  }
+}
+
+// (S5) The white part of a satellite's model: without eps_i, and each code's sigma without its bias, where
+// the filter holds them as states.
+PathModel GnssOnlyFilter::white_part(const PointSatellite& sat, const PathModel& m) const {
+  PathModel white = m;
+  if (satellite_error_index(sat.system, sat.prn) >= 0) white.common_sigma_m = 0.0;
+  for (std::size_t j = 0; j < sat.codes.size() && j < m.code_bias_sigma_m.size(); ++j) {
+    if (satellite_error_index(sat.system, sat.prn, sat.codes[j].band) < 0) continue;
+    const double b = m.code_bias_sigma_m[j];
+    white.code_sigma_m[j] = std::sqrt(std::max(m.code_sigma_m[j] * m.code_sigma_m[j] - b * b, 1e-6));
+  }
+  return white;
 }
 
 GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const PointSatellite& s,
@@ -365,6 +459,7 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
   const RangeGeometry g = range_geometry(s.r_sat_ecef_m, x.segment<3>(kRx));
   const Eigen::Index n = static_cast<Eigen::Index>(s.codes.size());
   const int clock = bias_index(s.system);
+  const int error = satellite_error_index(s.system, s.prn);
   Block b;
   b.predicted.resize(n);
   b.h = Eigen::MatrixXd::Zero(n, x.size());
@@ -381,16 +476,24 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
     b.h(j, clock) = 1.0;
     if (bias >= 0) b.h(j, bias) = 1.0;
     if (iono_index_ >= 0) b.h.block<1, kMaxIonoParameters>(j, iono_index_) = k * m.iono_shape.transpose();
+    if (c.ionosphere_only) continue;
+    // (S5): eps_i and the code's own bias as states.
+    for (const int e : {error, satellite_error_index(s.system, s.prn, c.band)}) {
+      if (e < 0) continue;
+      b.predicted(j) += x(e);
+      b.h(j, e) = 1.0;
+    }
   }
   return b;
 }
 
 // Every block is linearized once, at the predicted state x0 (after any clock
 // jump): a block applied after others takes the innovation z - h(x0) - H (x - x0).
-GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& epoch) {
+GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& epoch, const PhaseDifferences* phase) {
   GnssOnlyReport rep;
   if (!check_start(t_s, rep)) return rep;
   add_band_biases(epoch);
+  assign_satellite_errors(epoch);
   struct Prepared {
     std::size_t i;
     Block block;
@@ -409,13 +512,14 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     if (!m.usable || sat.codes.empty() || sat.codes.front().ionosphere_only ||
         m.code_sigma_m.size() != sat.codes.size())
       continue;
-    blocks.push_back(Prepared{i, code_block(x_, sat, m), satellite_covariance(sat, m)});
+    blocks.push_back(Prepared{i, code_block(x_, sat, m), satellite_covariance(sat, white_part(sat, m))});
     const Prepared& b = blocks.back();
     v.push_back(sat.codes.front().pseudorange_m - b.block.predicted(0));
     s.push_back(b.block.h.row(0) * p_ * b.block.h.row(0).transpose() + b.c(0, 0));
   }
   const Eigen::VectorXd x_before_jump = x_;
   absorb_clock_jump(std::move(v), s, rep);
+  if (phase) apply_phase_differences(*phase, t_s - before_t_s_, rep);
   push_record();
   // A jump moved only clock states, whose rows are 1: the linearization point moves with it.
   const Eigen::VectorXd x0 = x_before_jump;

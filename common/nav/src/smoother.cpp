@@ -69,14 +69,20 @@ SmoothedWalk smooth_walk(SmootherStore& store, const SmootherNode& last) {
   return w;
 }
 
+VectorSmootherRecord vector_joint_record(const Eigen::VectorXd& x_k, const Eigen::MatrixXd& p_kk,
+                                         const Eigen::MatrixXd& p_next_k, const Eigen::VectorXd& x_next,
+                                         const Eigen::MatrixXd& p_next) {
+  VectorSmootherRecord r;
+  r.filtered = x_k;
+  r.predicted = x_next;
+  gain_and_conditional(p_kk, p_next_k, p_next, r.gain, r.conditional);
+  return r;
+}
+
 VectorSmootherRecord vector_transition_record(const Eigen::VectorXd& x_filtered, const Eigen::MatrixXd& p_filtered,
                                               const Eigen::MatrixXd& phi, const Eigen::VectorXd& x_predicted,
                                               const Eigen::MatrixXd& p_predicted) {
-  VectorSmootherRecord r;
-  r.filtered = x_filtered;
-  r.predicted = x_predicted;
-  gain_and_conditional(p_filtered, phi * p_filtered, p_predicted, r.gain, r.conditional);
-  return r;
+  return vector_joint_record(x_filtered, p_filtered, phi * p_filtered, x_predicted, p_predicted);
 }
 
 SmootherRun smooth_vector(const std::vector<VectorSmootherRecord>& records, const Eigen::VectorXd& x_last,

@@ -55,6 +55,12 @@ constexpr int kAndroidStateTowDecoded = 0x8;  ///< STATE_TOW_DECODED: ReceivedSv
 
 /// ConstellationType (android.location.GnssStatus).
 constexpr int kAndroidConstellationGps = 1;
+/// AccumulatedDeltaRangeState bits (android.location.GnssMeasurement ADR_STATE_*).
+constexpr int kAndroidAdrValid = 1;
+constexpr int kAndroidAdrReset = 2;
+constexpr int kAndroidAdrCycleSlip = 4;
+constexpr int kAndroidAdrHalfCycleResolved = 8;
+constexpr int kAndroidAdrHalfCycleReported = 16;
 
 struct AndroidRawOptions {
   double max_sv_time_uncertainty_ns = 500.0;  ///< ReceivedSvTimeUncertaintyNanos above this: dropped (500 ns = 150 m)
@@ -83,6 +89,9 @@ struct AndroidRaw {
   bool has_carrier_frequency = false;
   double carrier_frequency_hz = 0.0;
   int constellation = 0;
+  int adr_state = 0;  ///< AccumulatedDeltaRangeState (kAndroidAdr* bits), 0 when empty
+  bool has_adr = false;
+  double adr_m = 0.0;  ///< AccumulatedDeltaRangeMeters: the carrier phase in metres, the sign of the pseudorange
 };
 
 /// Reception time and pseudorange of one record by (1)-(4); ok false when

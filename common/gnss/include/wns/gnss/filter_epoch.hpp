@@ -10,6 +10,7 @@
 // A satellite with no code on that band is left out and counted.
 #pragma once
 
+#include "wns/gnss/carrier_phase.hpp"
 #include "wns/gnss/corrections.hpp"
 #include "wns/gnss/iono_dual_frequency.hpp"
 #include "wns/gnss/measurements.hpp"
@@ -35,6 +36,16 @@ struct FilterEpochResult {
 /// pseudorange rate, C/N0, satellite state and clock, with the elevation and
 /// the modelled delays given.
 wns::nav::SatelliteMeasurement satellite_measurement(const Candidate& c, double elevation_rad, double extra_delay_m);
+
+/// The filters' phase differences of an epoch from the tracker's steps since
+/// the epoch at `before` (t_before_s on the filter's clock): the satellites
+/// above the mask, with their states and clocks at both epochs and the
+/// modelled change of the troposphere (Saastamoinen) and of the ionosphere
+/// (Klobuchar, an advance on the carrier), both seen from user_approx.
+wns::nav::PhaseDifferences phase_differences(const CandidateSet& candidates, const std::vector<PhaseStep>& steps,
+                                             const GpsTime& before, double t_before_s,
+                                             const wns::nav::Geodetic& user_approx,
+                                             const KlobucharParameters& klobuchar, const FilterEpochOptions& options);
 
 FilterEpochResult filter_epoch(const CandidateSet& candidates, const wns::nav::Geodetic& user_approx,
                                const KlobucharParameters& klobuchar, const DualFrequencyIonosphere* dual_frequency,

@@ -19,6 +19,7 @@
 
 #include <wns/nav/gnss_only_filter.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct GnssFilterRunOptions {
   SppFdeOptions start;       ///< the single point solutions that start the filter
   FilterEpochOptions epoch;  ///< mask and atmosphere of the filter's measurements
   wns::nav::GnssOnlyOptions filter;
+  PhaseTrackerOptions phase;  ///< the slip tests of the phase differences (filter.use_phase_differences)
   /// Also the fixed-interval smoothed solutions (wns/nav/smoother.hpp), each stretch between (re)starts on its own.
   bool smooth = false;
 };
@@ -52,7 +54,10 @@ struct GnssFilterSummary {
   int pseudoranges_rejected = 0;
   int rates_used = 0;
   int rates_rejected = 0;
-  std::vector<std::string> warnings;  ///< the reasons of every restart, with the epoch time
+  int phase_used = 0;                  ///< time-differenced carrier phases applied
+  int phase_rejected = 0;              ///< excluded by the filter's gate
+  PhaseTrackerCounters phase_tracker;  ///< the differences formed, and the slips found, by test
+  std::vector<std::string> warnings;   ///< the reasons of every restart, with the epoch time
   std::vector<GnssFilterSolution> solutions;
   std::vector<GnssFilterSolution> smoothed;  ///< with GnssFilterRunOptions::smooth: one per solution, in order
 };
@@ -76,11 +81,14 @@ class GnssFilterRunner {
   void close_stretch();
   wns::nav::MultiFrequencyEpoch multi_frequency_epoch(const CandidateSet& cs) const;
   wns::nav::GnssOnlyReport single_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs);
+  /// This epoch's phase differences from the tracker's steps, nullopt when there are none to give.
+  std::optional<wns::nav::PhaseDifferences> phase_of(const CandidateSet& cs, const std::vector<PhaseStep>& steps) const;
 
   const NavFile& nav_;
   GnssFilterRunOptions options_;
   Eigen::Vector3d guess_;
   wns::nav::GnssOnlyFilter filter_;
+  PhaseTracker tracker_;
   GnssFilterSummary summary_;
   // Smoothing: the records of the open stretch, its first solution, and its last good node.
   std::vector<wns::nav::VectorSmootherRecord> records_;

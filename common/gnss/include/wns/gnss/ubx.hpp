@@ -8,7 +8,9 @@
 #include "wns/gnss/rinex_obs.hpp"
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace wns::gnss {
@@ -83,10 +85,12 @@ struct RawxMeasurement {
   double doppler_hz = 0.0;
   double cn0_dbhz = 0.0;
   double lock_time_s = 0.0;
-  double pseudorange_sigma_m = 0.0;  ///< 0.01 * 2^n
-  bool pseudorange_valid = false;    ///< trkStat bit 0
-  bool carrier_phase_valid = false;  ///< trkStat bit 1
-  bool half_cycle_valid = false;     ///< trkStat bit 2
+  double pseudorange_sigma_m = 0.0;         ///< 0.01 * 2^n
+  double carrier_phase_sigma_cycles = 0.0;  ///< cpStdev: 0.004 * n cycles
+  bool pseudorange_valid = false;           ///< trkStat bit 0
+  bool carrier_phase_valid = false;         ///< trkStat bit 1
+  bool half_cycle_valid = false;            ///< trkStat bit 2
+  bool half_cycle_subtracted = false;       ///< trkStat bit 3: half a cycle taken off the phase
 };
 
 struct RawxEpoch {
@@ -118,7 +122,25 @@ bool decode_nav_pvt(const UbxFrame& f, NavPvt& out, std::string& error);
 /// RINEX-style observation codes of a RAWX signal ("1C", "2L", "7Q" ...), empty when unknown.
 std::string rawx_signal_code(char system, int signal_id);
 
-/// An observation epoch with code (valid only), Doppler and C/N0 per signal.
-ObsEpoch obs_epoch_from_rawx(const RawxEpoch& rawx);
+/// RXM-RAWX epochs, in order, to observation epochs: per signal the code
+/// (when trkStat says it is valid), Doppler, C/N0 and the carrier phase. The
+/// phase is taken when trkStat says it is valid and cpStdev is at most
+/// kMaxCarrierPhaseStdev (RTKLIB's rule), in cycles with a RINEX
+/// loss-of-lock indicator: bit 0 when the signal's lock time is 0 or fell
+/// since the last epoch that had it, or its half-cycle subtraction changed
+/// (u-blox F9 interface description, RXM-RAWX); bit 1 while the half cycle is
+/// not resolved.
+class RawxObservations {
+ public:
+  static constexpr int kMaxCarrierPhaseStdev = 5;  ///< 0.02 cycles
+  ObsEpoch next(const RawxEpoch& rawx);
+
+ private:
+  struct Lock {
+    double lock_time_s = 0.0;
+    bool half_cycle_subtracted = false;
+  };
+  std::map<std::tuple<char, int, int>, Lock> locks_;  ///< by system, svId, sigId
+};
 
 }  // namespace wns::gnss

@@ -17,7 +17,20 @@
 // error eps_i enter its codes as the block covariance (S2), white from
 // epoch to epoch as the code noise is; the block is whitened by chol(C_i),
 // gated as a whole (chi-square with one degree of freedom per code) and
-// applied row by row.
+// applied row by row. (S5) With satellite_error_states, eps_i (the broadcast
+// orbit and clock error, the troposphere's residual) is instead one
+// first-order Gauss-Markov state per satellite, x' = -x / tau + w, with
+// sigma_eps_i as its stationary sigma, entering each of the satellite's codes
+// with coefficient 1; and so is each code's inter-signal bias, entering that
+// code alone, its sigma taken out of the code's white sigma_ij.
+//
+// Time-differenced carrier phase (the PhaseDifferences argument of
+// on_epoch) enters before the codes, as a measurement of the displacement
+// since the filter's previous epoch: the state at that epoch is kept as a
+// clone (stochastic cloning), the differences are linearized in both, and
+// the receiver clock's change, common to every satellite, is eliminated by
+// differencing against one satellite, so that a receiver clock step does not
+// reach them (gnss_only_phase.cpp, (T1)-(T4)).
 #pragma once
 
 #include "wns/nav/point_solver.hpp"
@@ -57,6 +70,27 @@ struct GnssOnlyOptions {
   /// PSD of q's random walk: by default each component may change by its initial sigma in an hour
   /// (the ionosphere's diurnal change), set by the caller with iono_init_sigma.
   IonoVector iono_psd = IonoVector::Zero();
+  // Multi-frequency epochs: each satellite's slowly varying range errors (S5) as first-order Gauss-Markov
+  // states instead of white from epoch to epoch, so that a filter that averages many epochs (the phase
+  // differences hold it still) does not average them away: eps_i of point_solver.hpp (S2) (the broadcast
+  // orbit and clock error, the troposphere's residual), and the inter-signal bias of each code whose
+  // broadcast group delay is not its own (PathModel::code_bias_sigma_m).
+  bool satellite_error_states = true;
+  /// Its correlation time: the broadcast orbit and clock are renewed every 2 h and the troposphere changes
+  /// over hours; half an hour is short of both, so the filter is not made too sure of their persistence.
+  double satellite_error_tau_s = 1800.0;
+  /// A satellite unseen for this long gives its state to the next new one (the state restarts from its prior).
+  double satellite_error_reuse_s = 60.0;
+  // Time-differenced carrier phase:
+  bool use_phase_differences = true;
+  /// Carrier phase error of one epoch, sigma^2 = a^2 + b^2 / sin^2(el) (RTKLIB 2.4.3 manual E.6.24, its
+  /// defaults a = b = 3 mm); a difference of two epochs has twice that variance.
+  double phase_sigma_a_m = 0.003;
+  double phase_sigma_b_m = 0.003;
+  /// What the models leave of the change of the atmosphere on the carrier (the ionosphere's rate, about
+  /// 0.1 TECU/min = 0.3 mm/s on L1 quiet and ten times that active) and of the carrier multipath, per
+  /// second of the difference.
+  double phase_delay_rate_sigma_mps = 0.002;
 };
 
 /// One multi-frequency epoch: the satellites as the point solver takes them,
@@ -79,6 +113,9 @@ struct GnssOnlyReport {
   int rates_used = 0;
   int rates_rejected = 0;
   int skipped_system = 0;       ///< satellites of a system without a clock state
+  int phase_used = 0;           ///< phase differences applied
+  int phase_rejected = 0;       ///< excluded by their gate (a slip the tracker did not see, or a fault)
+  int phase_skipped = 0;        ///< not from the filter's previous epoch, or of a system without a clock state
   bool clock_jump = false;      ///< most pre-fit residuals out of their gates with one common offset
   double clock_jump_m = 0.0;    ///< the offset taken into the clock biases
   bool restart_needed = false;  ///< gap too long, or most pseudoranges rejected even after a clock jump
@@ -105,16 +142,18 @@ class GnssOnlyFilter {
              const std::string& solved_systems, const Eigen::VectorXd& biases_m, double bias_sigma_m,
              double unsolved_bias_sigma_m = 300.0);
 
-  /// Predicts to t_s and applies the epoch's measurements.
-  GnssOnlyReport on_epoch(double t_s, const GnssEpoch& epoch);
+  /// Predicts to t_s and applies the epoch's measurements: the phase differences (when given, and taken
+  /// against the filter's previous epoch) first, then the codes, then the pseudorange rates.
+  GnssOnlyReport on_epoch(double t_s, const GnssEpoch& epoch, const PhaseDifferences* phase = nullptr);
   /// The same with every band of every satellite (see the header).
-  GnssOnlyReport on_epoch(double t_s, const MultiFrequencyEpoch& epoch);
+  GnssOnlyReport on_epoch(double t_s, const MultiFrequencyEpoch& epoch, const PhaseDifferences* phase = nullptr);
 
   /// Every epoch from now on leaves its smoother record in records (nullptr: none), after
   /// its prediction and any clock jump (smoother.hpp, VectorSmootherRecord); start() leaves none.
   void record_for_smoothing(std::vector<VectorSmootherRecord>* records) { records_ = records; }
 
   bool started() const { return started_; }
+  const GnssOnlyOptions& options() const { return o_; }
   Vec3 position_ecef_m() const { return x_.segment<3>(kRx); }
   Vec3 velocity_ecef_mps() const { return x_.segment<3>(kVx); }
   Eigen::Matrix3d position_covariance_ecef_m2() const { return p_.block<3, 3>(kRx, kRx); }
@@ -132,12 +171,18 @@ class GnssOnlyFilter {
   /// rho' = -e.(v_sat - v_u) + cd; H = [0, e', 1 at cd]: the position enters
   /// only through e, a part per million of the velocity term, and is left out.
   static Row rate_row(const Eigen::VectorXd& x, const SatelliteMeasurement& m);
+  /// (T1) One phase difference at the state now (x) and the cloned state at t0 (x0), both of n states:
+  /// predicted value and its row over [x, x0] (2n columns; the common receiver clock change left out).
+  static Row phase_difference_row(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, const PhaseDifference& d);
   /// Index of a system's clock bias in the state, -1 when it has none.
   int bias_index(char system) const;
   /// Index of the first ionosphere parameter q_0 (q_N, q_E follow), -1 when none is estimated.
   int iono_index() const { return iono_index_; }
   /// Index of the receiver bias of a system's band, -1 when it has none (yet).
   int band_bias_index(char system, int band) const;
+  /// Index of a satellite's error state (S5), -1 when it has none: band -1 for eps_i, else the bias of its
+  /// code on that band (a signal whose broadcast group delay is not its own).
+  int satellite_error_index(char system, int prn, int band = -1) const;
   /// The rows of one satellite's codes at state x, (S1) with (S4): predicted
   /// values and H (position, the system's clock, the band's bias, q).
   struct Block {
@@ -164,6 +209,9 @@ class GnssOnlyFilter {
   bool update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
   double block_gate(int dof) const;
   void apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
+  /// (T1)-(T4) on the joint of the state now and the clone of the previous epoch's.
+  void apply_phase_differences(const PhaseDifferences& phase, double dt_s, GnssOnlyReport& rep);
+  double phase_difference_variance(const PhaseDifference& d, double dt_s) const;
   bool check_start(double t_s, GnssOnlyReport& rep);
   /// Scalar update with the 1-dof gate; false when rejected.
   bool update(const Eigen::RowVectorXd& h, double innovation, double variance);
@@ -179,18 +227,36 @@ class GnssOnlyFilter {
   Eigen::VectorXd x_;
   Eigen::MatrixXd p_;
   int iono_index_ = -1;
-  std::string band_systems_;   ///< the system of each band bias state, in state order
-  std::vector<int> band_ids_;  ///< the band of each
-  int first_band_state_ = 0;
+  /// A state added during the run, after the fixed ones: a receiver band bias or a satellite's error.
+  struct Appended {
+    bool satellite_error = false;  ///< else a band bias
+    char system = 'G';
+    int id = 0;                ///< the band, or the satellite's PRN
+    int band = -1;             ///< satellite error: -1 for eps_i, else the band of the code's bias
+    double last_seen_s = 0.0;  ///< satellite error: the last epoch that used it
+    double sigma_m = 0.0;      ///< satellite error: its stationary sigma as last modelled
+  };
+  std::vector<Appended> appended_;  ///< the state first_appended_state_ + k
+  int first_appended_state_ = 0;
+  int appended_index(bool satellite_error, char system, int id, int band) const;
+  void append_state(const Appended& a, double variance);
+  /// (S5) The satellite error state of (system, prn, band), seen now with stationary sigma.
+  void assign_satellite_error(char system, int prn, int band, double sigma_m);
+  /// Gives each usable satellite of the epoch its error state (S5), reusing one left for satellite_error_reuse_s.
+  void assign_satellite_errors(const MultiFrequencyEpoch& epoch);
+  PathModel white_part(const PointSatellite& sat, const PathModel& m) const;
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
   Eigen::VectorXd ph_;                   ///< workspace of apply()
   Eigen::VectorXd k_;
   Eigen::VectorXd saved_x_;  ///< the state before a block, restored when the block is rejected
   Eigen::MatrixXd saved_p_;
   std::vector<VectorSmootherRecord>* records_ = nullptr;
-  Eigen::VectorXd smoother_x_;  ///< node k as filtered, kept by check_start for the epoch's record
-  Eigen::MatrixXd smoother_p_;
-  double smoother_dt_s_ = 0.0;
+  // The previous epoch's state (node k) as kept by check_start, its covariance, and its covariance with
+  // the state now (rows: the state now): the phase differences' clone, and the smoother's record.
+  Eigen::VectorXd before_x_;
+  Eigen::MatrixXd before_p_;
+  Eigen::MatrixXd cross_;
+  double before_t_s_ = 0.0;
   /// The epoch's record from node k to the predicted state now (its first states: those node k had).
   void push_record();
 };

@@ -113,6 +113,9 @@ struct PathModel {
   IonoVector iono_shape = IonoVector::Zero();  ///< g_i = dI_i / dq (m per unit of each q_m)
   double common_sigma_m = 0.0;                 ///< sigma_eps_i
   std::vector<double> code_sigma_m;            ///< sigma_ij, one per code
+  /// The part of each sigma_ij that is the signal's bias against the broadcast group delay (the same
+  /// from epoch to epoch); empty, or one per code (0: none).
+  std::vector<double> code_bias_sigma_m;
 };
 
 using PathModelFn = std::function<PathModel(std::size_t satellite, const Geodetic& user, const LookAngle& look)>;

@@ -144,6 +144,14 @@ struct VectorSmootherRecord {
   Eigen::MatrixXd conditional;  ///< (R2)
 };
 
+/// (R1), (R2) from the joint of node k and node k+1 given the data up to node k and any measurement at
+/// k+1 that involves both (a time difference): means x_k, x_k+1, covariances P_kk, P_k+1 and their
+/// cross-covariance P_k+1,k (rows: node k+1). Then C = P_k+1,k^T P_k+1^-1 and M = P_kk - C P_k+1,k, and
+/// the backward pass is unchanged: node k depends on what comes after only through node k+1.
+VectorSmootherRecord vector_joint_record(const Eigen::VectorXd& x_k, const Eigen::MatrixXd& p_kk,
+                                         const Eigen::MatrixXd& p_next_k, const Eigen::VectorXd& x_next,
+                                         const Eigen::MatrixXd& p_next);
+
 /// (R1), (R2) from x_k|k, P_k|k, the transition Phi and P_k+1|k (node k's states).
 VectorSmootherRecord vector_transition_record(const Eigen::VectorXd& x_filtered, const Eigen::MatrixXd& p_filtered,
                                               const Eigen::MatrixXd& phi, const Eigen::VectorXd& x_predicted,

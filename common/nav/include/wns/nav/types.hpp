@@ -56,4 +56,28 @@ struct GnssEpoch {
   std::vector<SatelliteMeasurement> satellites;
 };
 
+/// One satellite's carrier phase differenced in time (time-differenced
+/// carrier phase) between an earlier epoch t0 and this one, on one signal
+/// tracked without a slip in between: the ambiguity cancels, and what is
+/// left is the change of range, of the clocks and of the atmosphere.
+struct PhaseDifference {
+  int prn = 0;
+  char system = 'G';
+  double delta_m = 0.0;  ///< phi(t) - phi(t0), in metres (cycles times the signal's wavelength)
+  Eigen::Vector3d r_sat_ecef_m = Eigen::Vector3d::Zero();         ///< at transmission, now (as SatelliteMeasurement)
+  Eigen::Vector3d r_sat_before_ecef_m = Eigen::Vector3d::Zero();  ///< at transmission, at t0
+  double sat_clock_m = 0.0;         ///< c (dt_sv - group delay) now, as SatelliteMeasurement::sat_clock_m
+  double sat_clock_before_m = 0.0;  ///< the same at t0, from the same ephemeris
+  double delay_change_m = 0.0;      ///< modelled troposphere minus ionosphere on the carrier, now minus at t0
+  double elevation_rad = -1.0;      ///< now (< 0 when unknown)
+  double noise_factor = 1.0;        ///< its noise in units of one signal's (a combination of two bands: about 3)
+};
+
+/// The phase differences of one epoch against the epoch at t_before_s (the
+/// same clock as the filter's epoch times).
+struct PhaseDifferences {
+  double t_before_s = 0.0;
+  std::vector<PhaseDifference> satellites;
+};
+
 }  // namespace wns::nav
