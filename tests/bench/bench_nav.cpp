@@ -130,6 +130,7 @@ void BM_GnssOnlyEpoch(benchmark::State& state) {
   o.iono_init_sigma = nav::IonoVector(0.5, 0.004, 0.004);
   o.iono_psd = o.iono_init_sigma.array().square() / 3600.0;
   o.gate_alpha = 1e-12;  // nothing excluded
+  o.satellite_error_states = state.range(2) != 0;
   nav::GnssOnlyFilter f(o);
   f.start(0.0, kFrame.origin_ecef_m(), Eigen::Matrix3d::Identity(), "G", Eigen::VectorXd::Zero(1), 1.0);
   const nav::MultiFrequencyEpoch e = multi_epoch(n, bands);
@@ -139,9 +140,11 @@ void BM_GnssOnlyEpoch(benchmark::State& state) {
     f = converged;
     benchmark::DoNotOptimize(f.on_epoch(2.0, e));
   }
-  state.SetLabel(std::to_string(n) + " satellites x " + std::to_string(bands) + " bands");
+  state.SetLabel(std::to_string(n) + " satellites x " + std::to_string(bands) + " bands" +
+                 (o.satellite_error_states ? "" : ", satellite errors white"));
 }
-BENCHMARK(BM_GnssOnlyEpoch)->Args({6, 1})->Args({30, 3});
+// The third argument: each satellite's error as a state (the default), or white as before it was one.
+BENCHMARK(BM_GnssOnlyEpoch)->Args({6, 1, 1})->Args({30, 3, 1})->Args({6, 1, 0})->Args({30, 3, 0});
 
 void BM_MonteCarloPaperA(benchmark::State& state) {
   const sim::Scenario s = sim::load_scenario(std::string(WNS_SCENARIO_DIR) + "/paper_a.json");

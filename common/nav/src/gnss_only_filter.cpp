@@ -182,11 +182,31 @@ Eigen::MatrixXd GnssOnlyFilter::process_noise(double dt_s) const {
   return q;
 }
 
+// Phi's structure (transition()) applied to the rows of m: m <- Phi m, O(n) per column.
+void GnssOnlyFilter::transition_rows(Eigen::MatrixXd& m, double dt_s) const {
+  const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
+  m.middleRows<3>(kRx) += dt_s * m.middleRows<3>(kVx);
+  for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) m.row(k) += dt_s * m.row(kDrift);
+  const double decay = std::exp(-dt_s / o_.satellite_error_tau_s);
+  for (std::size_t k = 0; k < appended_.size(); ++k) {
+    if (appended_[k].satellite_error) m.row(first_appended_state_ + static_cast<Eigen::Index>(k)) *= decay;
+  }
+}
+
+// x <- Phi x, cross = Phi P, P <- Phi P Phi^T + Q (as transition(), without the dense products).
 void GnssOnlyFilter::predict(double dt_s) {
-  if (dt_s <= 0.0) return;
-  const Eigen::MatrixXd phi = transition(dt_s);
-  x_ = phi * x_;
-  p_ = phi * p_ * phi.transpose() + process_noise(dt_s);
+  if (dt_s <= 0.0) {
+    cross_ = p_;
+    return;
+  }
+  Eigen::MatrixXd x = x_;
+  transition_rows(x, dt_s);
+  x_ = x;
+  cross_ = p_;
+  transition_rows(cross_, dt_s);
+  Eigen::MatrixXd pt = cross_.transpose();  // (Phi P)^T = P Phi^T
+  transition_rows(pt, dt_s);                // Phi (Phi P)^T = Phi P Phi^T
+  p_ = pt + process_noise(dt_s);
 }
 
 bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance) {
@@ -197,45 +217,64 @@ bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, doub
 }
 
 double GnssOnlyFilter::apply(const Eigen::RowVectorXd& h, double innovation, double variance) {
-  ph_.noalias() = p_ * h.transpose();
+  // P H' over the row's nonzero entries (a code touches a dozen of the states).
+  const Eigen::Index n = p_.rows();
+  ph_.setZero(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (h(j) != 0.0) ph_.noalias() += h(j) * p_.col(j);
+  }
   const double s = h.dot(ph_) + variance;
   k_ = ph_ / s;
   x_.noalias() += k_ * innovation;
-  // Joseph form, P = (I - K H) P (I - K H)' + K R K', expanded for one row
-  // (P symmetric, so H P = (P H')'): P - K (P H')' - (P H') K' + (H P H' + R) K K', O(n^2).
-  // One pass over the lower triangle, mirrored: P stays exactly symmetric.
-  const Eigen::Index n = p_.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = j; i < n; ++i) {
-      const double v = p_(i, j) - k_(i) * ph_(j) - ph_(i) * k_(j) + s * k_(i) * k_(j);
-      p_(i, j) = v;
-      p_(j, i) = v;
-    }
-  }
+  // Joseph form, P = (I - K H) P (I - K H)' + K R K', for one row with K = P H' / s:
+  // P - K (P H')' - (P H') K' + s K K' = P - u u' with u = P H' / sqrt(s), O(n^2);
+  // u_i u_j = u_j u_i, so P stays exactly symmetric.
+  ph_ /= std::sqrt(s);
+  p_.noalias() -= ph_ * ph_.transpose();
   return innovation * innovation / s;
 }
 
-// The whitened block: with C = L L^T, the rows L^-1 H and innovations
-// L^-1 nu have unit, independent noise, and are applied one by one. The
-// gate: nu^T (H P H^T + C)^-1 nu <= chi2_n(1 - alpha), where the quadratic
-// form is the sum of the rows' normalised squared innovations taken in
-// sequence; a rejected block leaves the state as it was.
+namespace {
+
+/// The columns where any row of h is not zero.
+std::vector<Eigen::Index> nonzero_columns(const Eigen::MatrixXd& h) {
+  std::vector<Eigen::Index> out;
+  for (Eigen::Index j = 0; j < h.cols(); ++j) {
+    if ((h.col(j).array() != 0.0).any()) out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace
+
+// P H^T over H's nonzero columns only (a satellite's codes touch a dozen of the states).
+Eigen::MatrixXd GnssOnlyFilter::covariance_times_transpose(const Eigen::MatrixXd& h) const {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(p_.rows(), h.rows());
+  for (const Eigen::Index j : nonzero_columns(h)) a.noalias() += p_.col(j) * h.col(j).transpose();
+  return a;
+}
+
+Eigen::MatrixXd GnssOnlyFilter::projected_covariance(const Eigen::MatrixXd& h) const {
+  return h.lazyProduct(covariance_times_transpose(h));
+}
+
+// The block's gate: nu^T S^-1 nu <= chi2_n(1 - alpha), S = H P H^T + C; a
+// rejected block leaves the state as it was. Then the update with A = P H^T
+// and S = L L^T: x += A S^-1 nu, P -= W^T W with W = L^-1 A^T (the same as
+// applying the rows whitened by C one by one, in one pass over P).
 bool GnssOnlyFilter::update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation,
                                   const Eigen::MatrixXd& c) {
-  const Eigen::LLT<Eigen::MatrixXd> llt(c);
+  const Eigen::Index n = innovation.size();
+  const Eigen::MatrixXd a = covariance_times_transpose(h);
+  const Eigen::LLT<Eigen::MatrixXd> llt(h.lazyProduct(a) + c);
   if (llt.info() != Eigen::Success) return false;
-  const Eigen::MatrixXd hw = llt.matrixL().solve(h);
-  const Eigen::VectorXd vw = llt.matrixL().solve(innovation);
-  const Eigen::Index n = vw.size();
-  saved_x_ = x_;
-  saved_p_ = p_;
-  // Each row's innovation against the state the previous rows left (the rows are linear about x0).
-  double chi2 = 0.0;
-  for (Eigen::Index j = 0; j < n; ++j) chi2 += apply(hw.row(j), vw(j) - hw.row(j).dot(x_ - saved_x_), 1.0);
-  if (chi2 <= block_gate(static_cast<int>(n))) return true;
-  x_ = saved_x_;
-  p_ = saved_p_;
-  return false;
+  const Eigen::VectorXd v = llt.matrixL().solve(innovation);
+  if (v.squaredNorm() > block_gate(static_cast<int>(n))) return false;
+  const Eigen::MatrixXd w = llt.matrixL().solve(a.transpose());
+  x_.noalias() += w.transpose() * v;
+  p_.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
+  p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();  // P stays exactly symmetric
+  return true;
 }
 
 GnssOnlyFilter::Row GnssOnlyFilter::pseudorange_row(const Eigen::VectorXd& x, int bias_index,
@@ -315,13 +354,7 @@ bool GnssOnlyFilter::check_start(double t_s, GnssOnlyReport& rep) {
   before_x_ = x_;
   before_p_ = p_;
   before_t_s_ = t_s_;
-  predict(dt);
-  // cov(x_k+1|k, x_k|k) = Phi P_k|k.
-  if (dt > 0.0) {
-    cross_.noalias() = transition(dt) * before_p_;
-  } else {
-    cross_ = before_p_;
-  }
+  predict(dt);  // and cov(x_k+1|k, x_k|k) = Phi P_k|k in cross_
   t_s_ = t_s;
   return true;
 }
@@ -515,7 +548,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     blocks.push_back(Prepared{i, code_block(x_, sat, m), satellite_covariance(sat, white_part(sat, m))});
     const Prepared& b = blocks.back();
     v.push_back(sat.codes.front().pseudorange_m - b.block.predicted(0));
-    s.push_back(b.block.h.row(0) * p_ * b.block.h.row(0).transpose() + b.c(0, 0));
+    s.push_back(projected_covariance(b.block.h.topRows(1))(0, 0) + b.c(0, 0));
   }
   const Eigen::VectorXd x_before_jump = x_;
   absorb_clock_jump(std::move(v), s, rep);

@@ -18,9 +18,10 @@
 // the row whose removal lowers T most is excluded, while 3 rows remain.
 // (T4) The update of the joint [x; x0] with covariance [[P, X], [X^T, P0]] by
 // the rows differenced against the one of smallest variance (D = [-1 | I]):
-// H_d = D H, nu_d = D nu, S_d = D S D^T. x, P, x0, P0 and X are all updated,
-// so the smoother's record of this epoch (smoother.hpp, vector_joint_record)
-// holds the joint that the difference left.
+// H_d = D H, nu_d = D nu, S_d = D S D^T. x, P and x0 are updated, and, when
+// the filter records for its smoother, X and P0 too, so that the epoch's
+// record (smoother.hpp, vector_joint_record) holds the joint the difference
+// left. H touches the two positions only, so the joint is never formed.
 #include "wns/nav/chi2.hpp"
 #include "wns/nav/gnss_only_filter.hpp"
 #include "wns/nav/range_model.hpp"
@@ -110,68 +111,73 @@ void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, doub
     rep.phase_skipped += given;
     return;
   }
-  const Eigen::Index n = x_.size();
-  const Eigen::Index n0 = before_x_.size();
   const Eigen::Index m = given;
-  Eigen::MatrixXd h(m, n + n0);
+  // The rows touch the two positions only: H = [G_now at x's position, G_before at x0's].
+  Eigen::MatrixXd g_now(m, 3);
+  Eigen::MatrixXd g_before(m, 3);
   Eigen::VectorXd nu(m);
   Eigen::VectorXd r(m);
   for (Eigen::Index i = 0; i < m; ++i) {
     const PhaseDifference& d = phase.satellites[static_cast<std::size_t>(i)];
     const Row row = phase_difference_row(x_, before_x_, d);
-    h.row(i) = row.h;
+    g_now.row(i) = row.h.segment<3>(kRx);
+    g_before.row(i) = row.h.segment<3>(x_.size() + kRx);
     nu(i) = d.delta_m - row.predicted;
     r(i) = phase_difference_variance(d, dt_s);
   }
-  Eigen::MatrixXd pj(n + n0, n + n0);
-  pj << p_, cross_, cross_.transpose(), before_p_;
-  const Eigen::MatrixXd ph = h * pj;  // m x (n + n0)
-  Eigen::MatrixXd s = ph * h.transpose();
+  // The joint's covariance with the rows: A = cov(x, H y) (n x m), B = cov(x0, H y) (n0 x m).
+  const Eigen::MatrixXd a = p_.middleCols<3>(kRx) * g_now.transpose() +
+                            cross_.middleCols<3>(kRx) * g_before.transpose();
+  const Eigen::MatrixXd b = cross_.middleRows<3>(kRx).transpose() * g_now.transpose() +
+                            before_p_.middleCols<3>(kRx) * g_before.transpose();
+  Eigen::MatrixXd s = g_now * a.middleRows<3>(kRx) + g_before * b.middleRows<3>(kRx);
   s.diagonal() += r;
   const std::vector<int> keep = consistent_rows(s, nu, o_.gate_alpha);
   if (keep.empty()) {
     rep.phase_rejected += given;
     return;
   }
-  rep.phase_rejected += given - static_cast<int>(keep.size());
-  rep.phase_used += static_cast<int>(keep.size());
-  // (T4) differenced against the kept row of smallest variance.
-  const int ref = *std::min_element(keep.begin(), keep.end(), [&](int a, int b) { return r(a) < r(b); });
-  const Eigen::Index k = static_cast<Eigen::Index>(keep.size()) - 1;
-  Eigen::MatrixXd phd(k, n + n0);  // D H P
-  Eigen::VectorXd nud(k);
-  Eigen::MatrixXd sd(k, k);
+  // (T4) differenced against the kept row of smallest variance: A D^T, B D^T, D nu, D S D^T.
+  const int ref = *std::min_element(keep.begin(), keep.end(), [&](int i, int j) { return r(i) < r(j); });
   std::vector<int> rows;
   for (int i : keep) {
     if (i != ref) rows.push_back(i);
   }
-  for (Eigen::Index a = 0; a < k; ++a) {
-    const int i = rows[static_cast<std::size_t>(a)];
-    phd.row(a) = ph.row(i) - ph.row(ref);
-    nud(a) = nu(i) - nu(ref);
-    for (Eigen::Index b = 0; b < k; ++b) {
-      const int j = rows[static_cast<std::size_t>(b)];
-      sd(a, b) = s(i, j) - s(i, ref) - s(ref, j) + s(ref, ref);
+  const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd ad(a.rows(), k);
+  Eigen::MatrixXd bd(b.rows(), k);
+  Eigen::VectorXd nud(k);
+  Eigen::MatrixXd sd(k, k);
+  for (Eigen::Index c = 0; c < k; ++c) {
+    const int i = rows[static_cast<std::size_t>(c)];
+    ad.col(c) = a.col(i) - a.col(ref);
+    bd.col(c) = b.col(i) - b.col(ref);
+    nud(c) = nu(i) - nu(ref);
+    for (Eigen::Index e = 0; e < k; ++e) {
+      const int j = rows[static_cast<std::size_t>(e)];
+      sd(c, e) = s(i, j) - s(i, ref) - s(ref, j) + s(ref, ref);
     }
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(sd);
   if (llt.info() != Eigen::Success) {
-    rep.phase_used -= static_cast<int>(keep.size());
-    rep.phase_rejected += static_cast<int>(keep.size());
+    rep.phase_rejected += given;
     return;
   }
-  // K = P H_d^T S_d^-1; y += K nu_d; P -= (H_d P)^T S_d^-1 (H_d P).
-  const Eigen::MatrixXd kt = llt.solve(phd);  // S_d^-1 H_d P = K^T
-  Eigen::VectorXd y(n + n0);
-  y << x_, before_x_;
-  y.noalias() += kt.transpose() * nud;
-  pj.noalias() -= phd.transpose() * kt;
-  pj = (0.5 * (pj + pj.transpose())).eval();
-  x_ = y.head(n);
-  before_x_ = y.tail(n0);
-  p_ = pj.topLeftCorner(n, n);
-  cross_ = pj.topRightCorner(n, n0);
-  before_p_ = pj.bottomRightCorner(n0, n0);
+  rep.phase_rejected += given - static_cast<int>(keep.size());
+  rep.phase_used += static_cast<int>(keep.size());
+  // x += A_d S_d^-1 nu_d, x0 += B_d S_d^-1 nu_d; with W = L^-1 A_d^T, V = L^-1 B_d^T:
+  // P -= W^T W, X -= W^T V, P0 -= V^T V (the last two only for the smoother's record).
+  const Eigen::VectorXd w_nu = llt.solve(nud);
+  x_.noalias() += ad * w_nu;
+  before_x_.noalias() += bd * w_nu;
+  const Eigen::MatrixXd w = llt.matrixL().solve(ad.transpose());
+  p_.noalias() -= w.transpose() * w;
+  p_ = (0.5 * (p_ + p_.transpose())).eval();
+  if (!records_) return;
+  const Eigen::MatrixXd v = llt.matrixL().solve(bd.transpose());
+  cross_.noalias() -= w.transpose() * v;
+  before_p_.noalias() -= v.transpose() * v;
+  before_p_ = (0.5 * (before_p_ + before_p_.transpose())).eval();
 }
 
 }  // namespace wns::nav

@@ -197,6 +197,7 @@ class GnssOnlyFilter {
 
  private:
   void predict(double dt_s);
+  void transition_rows(Eigen::MatrixXd& m, double dt_s) const;
   /// Receivers step their clock (u-blox millisecond resets, Android's
   /// per-epoch FullBiasNanos): when most pre-fit pseudorange residuals fail
   /// their gates, their median is taken into every clock bias, with its own
@@ -208,6 +209,8 @@ class GnssOnlyFilter {
   /// The whitened block update with its chi-square gate; false when rejected.
   bool update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
   double block_gate(int dof) const;
+  Eigen::MatrixXd covariance_times_transpose(const Eigen::MatrixXd& h) const;
+  Eigen::MatrixXd projected_covariance(const Eigen::MatrixXd& h) const;
   void apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
   /// (T1)-(T4) on the joint of the state now and the clone of the previous epoch's.
   void apply_phase_differences(const PhaseDifferences& phase, double dt_s, GnssOnlyReport& rep);
@@ -248,8 +251,6 @@ class GnssOnlyFilter {
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
   Eigen::VectorXd ph_;                   ///< workspace of apply()
   Eigen::VectorXd k_;
-  Eigen::VectorXd saved_x_;  ///< the state before a block, restored when the block is rejected
-  Eigen::MatrixXd saved_p_;
   std::vector<VectorSmootherRecord>* records_ = nullptr;
   // The previous epoch's state (node k) as kept by check_start, its covariance, and its covariance with
   // the state now (rows: the state now): the phase differences' clone, and the smoother's record.
