@@ -30,7 +30,9 @@ class Solver {
   /// An empty string when the options are usable, else the reason.
   std::string check() const {
     const std::string e = wns::nav::validate(filter_options().filter);
-    return e.empty() ? e : "filter options: " + e;
+    if (!e.empty()) return "filter options: " + e;
+    const std::string t = validate(filter_options().phase);
+    return t.empty() ? t : "carrier phase tracker options: " + t;
   }
 
   void add(const ObsHeader& header, const ObsEpoch& epoch) {

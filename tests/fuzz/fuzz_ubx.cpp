@@ -6,8 +6,10 @@
 // accounted for at most once, error offsets lie in the input, the decoder's
 // counters add up to the frames it was given, and decoded times are normalised;
 // the multi-signal RAWX conversion keeps only the signals of the table, each
-// under its own system, and counts every other one.
+// under its own system, and counts every other one; the carrier phase
+// tracker over the epochs gives each difference a candidate of its epoch.
 #include "fuzz_check.hpp"
+#include "wns/gnss/carrier_phase.hpp"
 #include "wns/gnss/signals.hpp"
 #include "wns/gnss/ubx.hpp"
 #include "wns/gnss/ubx_nav.hpp"
@@ -80,13 +82,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t values = 0;
     for (const wns::gnss::ObsSatellite& s : obs.epochs[k].satellites) {
       values += s.values.size();
-      for (const wns::gnss::ObsValue& v : s.values)
+      for (const wns::gnss::ObsValue& v : s.values) {
         WNS_FUZZ_CHECK(wns::gnss::parse_obs_code(s.system, v.code).kind == wns::gnss::ObsCode::Kind::kSignal);
+        WNS_FUZZ_CHECK(v.code[0] != 'L' || (v.lli >= 0 && v.lli <= 3));
+      }
     }
-    WNS_FUZZ_CHECK(values <= 3 * known);
+    WNS_FUZZ_CHECK(values <= 4 * known);  // code, Doppler, C/N0 and carrier phase
   }
   WNS_FUZZ_CHECK(unknown == c.rawx_unknown_signals);
   const wns::gnss::NavFile nav = wns::gnss::nav_file_from_ubx(log);
   WNS_FUZZ_CHECK(nav.ephemerides.size() == log.ephemerides.size());
+
+  // The carrier phase tracker over the epochs: every difference names a candidate of its epoch, and the
+  // counters add up to the differences given.
+  wns::gnss::PhaseTracker tracker;
+  long given = 0;
+  for (const wns::gnss::ObsEpoch& e : obs.epochs) {
+    const wns::gnss::CandidateSet cs = wns::gnss::build_candidates(e, nav.ephemerides, wns::gnss::every_signal());
+    for (const wns::gnss::PhaseStep& step : tracker.update(cs)) {
+      WNS_FUZZ_CHECK(step.candidate < cs.satellites.size() && step.noise_factor >= 1.0);
+      ++given;
+    }
+  }
+  WNS_FUZZ_CHECK(given == tracker.counters().differences);
   return 0;
 }

@@ -314,7 +314,7 @@ TEST(Acceptance, NagoyaGnssOnlyFilterWithTheDefaultsIsBetterThanItsSinglePoint) 
               f.solved, f.epochs, f.starts, f.pseudoranges_rejected, st.horizontal_rms_m, st.vertical_rms_m);
   EXPECT_EQ(f.solved, 301);
   EXPECT_EQ(f.starts, 1);
-  EXPECT_LE(st.horizontal_rms_m, 0.917);  // measured 0.805 m
+  EXPECT_LE(st.horizontal_rms_m, 0.917);  // measured 0.652 m (with the carrier phase differences)
 }
 
 }  // namespace wns::gnss

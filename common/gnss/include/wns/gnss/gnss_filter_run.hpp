@@ -9,7 +9,11 @@
 // one band keeps the broadcast-model path (filter_epoch.hpp, the filter's
 // own code sigma). It gives a
 // position on every epoch after the start, with fewer than four satellites
-// too.
+// too. Every epoch's carrier phases go through a PhaseTracker
+// (carrier_phase.hpp); a multi-frequency epoch takes their differences
+// against the previous epoch (filter.use_phase_differences), a
+// single-frequency one does not (its persistent errors are white in the
+// broadcast-model path, and the differences would average them away).
 #pragma once
 
 #include "wns/gnss/filter_epoch.hpp"
