@@ -2,8 +2,12 @@
 
 #include "wns/idl/text.hpp"
 
+#include <sys/statvfs.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 
 namespace wns::record {
 
@@ -23,9 +27,23 @@ RecordingFiles::RecordingFiles(RecordOptions options, std::vector<const dds::Top
       dropped_(topics_.size(), 0) {
   rotating_ = options_.split_size_bytes > 0 || options_.split_duration_s > 0.0;
   open_next();
+  header_bytes_ = writer_->bytes_written();
   // Without rotation the files after a failed write are NAME_001.mcap, ...
   if (!rotating_) part_ = 1;
 }
+
+namespace {
+
+/// Bytes free to an unprivileged writer on the file system of path's directory; nullopt when not known.
+std::optional<std::uint64_t> free_bytes(const std::string& path) {
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  struct statvfs s {};
+  if (statvfs(dir.c_str(), &s) != 0) return std::nullopt;
+  return static_cast<std::uint64_t>(s.f_bavail) * static_cast<std::uint64_t>(s.f_frsize);
+}
+
+}  // namespace
 
 // Throws McapError, with no file left behind, when the new file cannot be started.
 void RecordingFiles::open_next() {
@@ -144,6 +162,10 @@ void RecordingFiles::suspend(const mcap::McapError& e) {
 
 bool RecordingFiles::try_resume() {
   if (!suspended_) return true;
+  // A file system that is still full would take the next file's header and fail on its first chunk: one
+  // part file per retry. The next file is opened only with room for its header and two chunks.
+  const std::uint64_t need = header_bytes_ + 2 * static_cast<std::uint64_t>(options_.writer.chunk_size_bytes);
+  if (const std::optional<std::uint64_t> room = free_bytes(options_.output); room && *room < need) return false;
   try {
     open_next();
   } catch (const mcap::McapError& e) {

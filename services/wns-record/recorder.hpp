@@ -7,7 +7,8 @@
 // its summary if there is room for it (else left as NAME.part, ending with
 // its last complete chunk, for wns-info --recover), and writing is suspended:
 // samples offered meanwhile are counted as dropped, per topic, until
-// try_resume() opens the next part file.
+// try_resume() opens the next part file, which it does only when the file
+// system has room for the file's header and two chunks.
 #pragma once
 
 #include "wns/dds/raw_topics.hpp"
@@ -39,7 +40,8 @@ class RecordingFiles {
   void flush();
   /// Closes (and renames) the current file.
   void close();
-  /// While suspended: opens the next part file; false (and still suspended) when that fails too.
+  /// While suspended: opens the next part file; false (and still suspended) when the file system has no
+  /// room for its header and two chunks, or the file cannot be started.
   bool try_resume();
 
   /// Writing stopped by a failed write; error() says which file and why.
@@ -78,6 +80,7 @@ class RecordingFiles {
   std::vector<std::uint64_t> dropped_;
   std::uint64_t dropped_total_ = 0;
   bool suspended_ = false;
+  std::uint64_t header_bytes_ = 0;  ///< the first file's bytes before its first chunk
   std::string error_;
   std::string error_file_note_;
 };

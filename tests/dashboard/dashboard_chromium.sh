@@ -36,10 +36,13 @@ browse --virtual-time-budget=8000 --window-size=1400,800 --screenshot="$SHOT" "h
   > /dev/null 2> "$WORK/chromium-shot.log" || fail "chromium --screenshot failed"
 # A page opened late (the walks at step 300 or later) gets, within 2 s of virtual time, each wearer's track from
 # step 1 (the dashboard's history), and its table fits a 1400-pixel window.
+# Chromium's 2 s here are virtual time, which runs ahead while the page only waits on its WebSocket: a dump
+# can end before the frames that were sent have arrived (measured: 2 of 3 runs on an idle machine missed one
+# wearer's history or more). The page is opened again, up to 4 times 1 s apart (the walk goes on; the check
+# is the same), until every wearer's track runs from step 1.
 while [ "$(date +%s)" -lt $((T0 + 17)) ]; do sleep 0.2; done  # 500 steps at 10 times real time: step 300 near 17 s
-browse --virtual-time-budget=2000 --window-size=1400,900 --dump-dom "http://127.0.0.1:$PORT/" > "$WORK/late.html" \
-  2> "$WORK/chromium-late.log" || fail "chromium --dump-dom (late) failed"
-python3 - "$WORK/late.html" <<'PY' || fail "the late page: see above"
+late_check() {
+  python3 - "$WORK/late.html" <<'PY'
 import re, sys
 html = open(sys.argv[1]).read()
 width = re.search(r'<body[^>]*data-table-width="(\d+)"', html)
@@ -56,6 +59,16 @@ for d in ("wearer-000", "wearer-001", "wearer-002"):
     ok = ok and first.group(1) == "1" and last is not None and int(last.group(1)) >= 250
 sys.exit(0 if ok else 1)
 PY
+}
+late_ok=0
+for attempt in 1 2 3 4; do
+  browse --virtual-time-budget=2000 --window-size=1400,900 --dump-dom "http://127.0.0.1:$PORT/" > "$WORK/late.html" \
+    2> "$WORK/chromium-late.log" || fail "chromium --dump-dom (late) failed"
+  if late_check; then late_ok=1; break; fi
+  echo "late dump $attempt: not every wearer's track from step 1 yet"
+  sleep 1
+done
+[ "$late_ok" -eq 1 ] || fail "the late page: see above"
 wait "$PID_sensor" "$PID_gnss" "$PID_fusion" || fail "a pipeline service failed"
 for d in wearer-000 wearer-001 wearer-002; do
   row=$(grep -o "<tr id=\"row-$d\"[^>]*>.*</tr>" "$WORK/dom.html" | sed 's#</tr>.*##') || fail "no table row for $d"
