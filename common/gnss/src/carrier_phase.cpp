@@ -61,6 +61,7 @@ std::vector<PhaseStep> PhaseTracker::update(const CandidateSet& cs) {
   last_time_ = cs.time;
   struct Pending {
     PhaseStep step;
+    double dt_s = 0.0;
     bool has_doppler_residual = false;
     double doppler_residual_m = 0.0;
   };
@@ -83,6 +84,7 @@ std::vector<PhaseStep> PhaseTracker::update(const CandidateSet& cs) {
     }
     Pending p;
     p.step = PhaseStep{i, now->phase_m - before.phase_m, before.r_sat_ecef_m, before.sat_clock_m, false, 1.0};
+    p.dt_s = dt;
     if (now->has_doppler && before.has_doppler) {
       // Doppler is positive when the range shrinks: d(phi) = -lambda (D0 + D1) / 2 dt.
       p.has_doppler_residual = true;
@@ -116,8 +118,7 @@ std::vector<PhaseStep> PhaseTracker::update(const CandidateSet& cs) {
   std::vector<PhaseStep> out;
   for (const Pending& p : pending) {
     if (p.has_doppler_residual) {
-      const double dt = previous_time_ ? seconds_between(cs.time, *previous_time_) : 0.0;
-      if (std::abs(p.doppler_residual_m - common) > o_.doppler_floor_m + o_.doppler_rate_mps * std::abs(dt)) {
+      if (std::abs(p.doppler_residual_m - common) > o_.doppler_floor_m + o_.doppler_rate_mps * p.dt_s) {
         ++counters_.doppler_slips;
         continue;
       }

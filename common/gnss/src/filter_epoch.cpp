@@ -1,6 +1,7 @@
 #include "wns/gnss/filter_epoch.hpp"
 #include "wns/nav/constants.hpp"
 
+#include <wns/nav/point_solver.hpp>
 #include <wns/nav/range_model.hpp>
 
 #include <cmath>
@@ -43,19 +44,8 @@ std::optional<Candidate> on_other_band(const Candidate& c, Band band) {
 
 namespace {
 
-struct Look {
-  double elevation_rad = 0.0;
-  double azimuth_rad = 0.0;
-};
-
-Look look_from(const Eigen::Vector3d& r_sat, const Eigen::Vector3d& r_user, const Eigen::Matrix3d& ned) {
-  const wns::nav::RangeGeometry g = wns::nav::range_geometry(r_sat, r_user);
-  const Eigen::Vector3d u_ned = ned * (-g.los_sat_to_user);  // user to satellite
-  return Look{-std::asin(u_ned.z()), std::atan2(u_ned.y(), u_ned.x())};
-}
-
 /// Troposphere minus the ionosphere's advance on the carrier of frequency f_hz, as modelled.
-double carrier_delay_m(const wns::nav::Geodetic& user, const Look& look, double tow_s, double f_hz,
+double carrier_delay_m(const wns::nav::Geodetic& user, const wns::nav::LookAngle& look, double tow_s, double f_hz,
                        const KlobucharParameters& klobuchar, const FilterEpochOptions& o) {
   double delay = o.troposphere ? troposphere_delay_m(user, look.elevation_rad) : 0.0;
   if (o.ionosphere && klobuchar.valid) {
@@ -76,9 +66,9 @@ wns::nav::PhaseDifferences phase_differences(const CandidateSet& cs, const std::
   const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(user);
   for (const PhaseStep& step : steps) {
     const Candidate& c = cs.satellites[step.candidate];
-    const Look now = look_from(c.state.r_ecef_m, r_user, ned);
+    const wns::nav::LookAngle now = wns::nav::look_angle(c.state.r_ecef_m, r_user, ned);
     if (now.elevation_rad < o.elevation_mask_rad) continue;
-    const Look then = look_from(step.r_sat_before_ecef_m, r_user, ned);
+    const wns::nav::LookAngle then = wns::nav::look_angle(step.r_sat_before_ecef_m, r_user, ned);
     wns::nav::PhaseDifference d;
     d.prn = c.prn;
     d.system = c.system;
@@ -130,9 +120,10 @@ FilterEpochResult filter_epoch(const CandidateSet& cs, const wns::nav::Geodetic&
       continue;
     }
     const Candidate& c = moved ? *moved : candidate;
-    const Look look = look_from(c.state.r_ecef_m, r_user, ned);
-    const double el = look.elevation_rad;
-    const double az = look.azimuth_rad;
+    const wns::nav::RangeGeometry g = wns::nav::range_geometry(c.state.r_ecef_m, r_user);
+    const Eigen::Vector3d u_ned = ned * (-g.los_sat_to_user);  // user to satellite
+    const double el = -std::asin(u_ned.z());
+    const double az = std::atan2(u_ned.y(), u_ned.x());
     if (el < o.elevation_mask_rad) {
       ++out.below_mask;
       continue;

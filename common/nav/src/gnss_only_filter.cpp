@@ -125,16 +125,8 @@ void GnssOnlyFilter::start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix
 // q and the band biases are random walks (Phi = 1); (S5) a satellite's error
 // is first-order Gauss-Markov, Phi = exp(-dt / tau).
 Eigen::MatrixXd GnssOnlyFilter::transition(double dt_s) const {
-  const Eigen::Index n = x_.size();
-  const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
-  Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n, n);
-  phi.block<3, 3>(kRx, kVx) = Eigen::Matrix3d::Identity() * dt_s;
-  for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) phi(k, kDrift) = dt_s;
-  const double decay = std::exp(-dt_s / o_.satellite_error_tau_s);
-  for (std::size_t k = 0; k < appended_.size(); ++k) {
-    const Eigen::Index j = first_appended_state_ + static_cast<Eigen::Index>(k);
-    if (appended_[k].satellite_error) phi(j, j) = decay;
-  }
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(x_.size(), x_.size());
+  transition_rows(phi, dt_s);
   return phi;
 }
 
@@ -182,8 +174,8 @@ Eigen::MatrixXd GnssOnlyFilter::process_noise(double dt_s) const {
   return q;
 }
 
-// Phi's structure (transition()) applied to the rows of m: m <- Phi m, O(n) per column.
-void GnssOnlyFilter::transition_rows(Eigen::MatrixXd& m, double dt_s) const {
+// Phi applied to the rows of m, m <- Phi m, through its structure: O(n) per column.
+void GnssOnlyFilter::transition_rows(Eigen::Ref<Eigen::MatrixXd> m, double dt_s) const {
   const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
   m.middleRows<3>(kRx) += dt_s * m.middleRows<3>(kVx);
   for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) m.row(k) += dt_s * m.row(kDrift);
@@ -193,15 +185,13 @@ void GnssOnlyFilter::transition_rows(Eigen::MatrixXd& m, double dt_s) const {
   }
 }
 
-// x <- Phi x, cross = Phi P, P <- Phi P Phi^T + Q (as transition(), without the dense products).
+// x <- Phi x, cross = Phi P, P <- Phi P Phi^T + Q, without forming Phi.
 void GnssOnlyFilter::predict(double dt_s) {
   if (dt_s <= 0.0) {
     cross_ = p_;
     return;
   }
-  Eigen::MatrixXd x = x_;
-  transition_rows(x, dt_s);
-  x_ = x;
+  transition_rows(x_, dt_s);
   cross_ = p_;
   transition_rows(cross_, dt_s);
   Eigen::MatrixXd pt = cross_.transpose();  // (Phi P)^T = P Phi^T

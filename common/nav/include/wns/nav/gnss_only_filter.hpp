@@ -197,7 +197,7 @@ class GnssOnlyFilter {
 
  private:
   void predict(double dt_s);
-  void transition_rows(Eigen::MatrixXd& m, double dt_s) const;
+  void transition_rows(Eigen::Ref<Eigen::MatrixXd> m, double dt_s) const;
   /// Receivers step their clock (u-blox millisecond resets, Android's
   /// per-epoch FullBiasNanos): when most pre-fit pseudorange residuals fail
   /// their gates, their median is taken into every clock bias, with its own
