@@ -74,14 +74,17 @@ void WsSession::on_read(beast::error_code ec, std::size_t bytes) {
     ClientSubscriptions::Outcome out = text ? subscriptions_.handle_text(message) : subscriptions_.handle_binary(bytes);
     for (std::string& reply : out.replies) queue_.push_control(std::move(reply));
     for (std::uint32_t id : out.unsubscribed) queue_.remove_subscription(id);
+    // A client that joins late gets each key's history before the latest frames and the live ones, so that
+    // whatever it has drawn of a wearer already starts at the history's first point.
     for (const auto& [id, channel] : out.subscribed) {
-      if (hub_->is_history_channel(channel)) {
-        for (const auto& [key, h] : hub_->history[channel]) {
-          if (queue_.push_data(id, message_data_frame(id, h.receive_time_ns, history_frame_json(key, h))))
-            ++hub_->frames_dropped;
-        }
-        continue;
+      if (!hub_->is_history_channel(channel)) continue;
+      for (const auto& [key, h] : hub_->history[channel]) {
+        if (queue_.push_data(id, message_data_frame(id, h.receive_time_ns, history_frame_json(key, h))))
+          ++hub_->frames_dropped;
       }
+    }
+    for (const auto& [id, channel] : out.subscribed) {
+      if (hub_->is_history_channel(channel)) continue;
       const auto it = hub_->latest.find(channel);
       if (it == hub_->latest.end()) continue;
       for (const auto& [key, m] : it->second) {

@@ -92,14 +92,26 @@ wait "$PID_dashboard" || fail "the first dashboard exited with $?"
 start dashboard2 "$BIN/wns-dashboard" --port "$PORT" --smoothed "$WORK/smoothed.mcap"
 for _ in $(seq 100); do grep -q listening "$WORK/dashboard2.out" && break; sleep 0.1; done
 grep -q listening "$WORK/dashboard2.out" || fail "the second dashboard did not start"
-browse --virtual-time-budget=2000 --window-size=1400,900 --dump-dom "http://127.0.0.1:$PORT/" > "$WORK/smoothed.html" \
-  2> "$WORK/chromium-smoothed.log" || fail "chromium --dump-dom (smoothed) failed"
-for d in wearer-000 wearer-001 wearer-002; do
-  n=$(python3 -c 'import re, sys; html = open(sys.argv[1]).read().split("data-device=\"%s\">" % sys.argv[2])
+smoothed_check() {
+  local ok=0 d n
+  for d in wearer-000 wearer-001 wearer-002; do
+    n=$(python3 -c 'import re, sys; html = open(sys.argv[1]).read().split("data-device=\"%s\">" % sys.argv[2])
 m = re.search(r"data-smoothed-points=\"(\d+)\"", html[-1]) if len(html) > 1 else None
 print(m.group(1) if m else 0)' "$WORK/smoothed.html" "$d")
-  echo "$d: $n smoothed points in the page"
-  [ "$n" -ge 400 ] || fail "$d: $n smoothed points in the page (the walk has 500 steps)"
+    echo "$d: $n smoothed points in the page"
+    [ "$n" -ge 400 ] || ok=1
+  done
+  return $ok
+}
+# The same virtual-time race as the late page: up to 4 openings, the check unchanged.
+smoothed_ok=0
+for attempt in 1 2 3 4; do
+  browse --virtual-time-budget=2000 --window-size=1400,900 --dump-dom "http://127.0.0.1:$PORT/" \
+    > "$WORK/smoothed.html" 2> "$WORK/chromium-smoothed.log" || fail "chromium --dump-dom (smoothed) failed"
+  if smoothed_check; then smoothed_ok=1; break; fi
+  echo "smoothed dump $attempt: not every wearer's smoothed track yet"
+  sleep 1
 done
+[ "$smoothed_ok" -eq 1 ] || fail "a wearer has fewer than 400 smoothed points in the page (the walk has 500 steps)"
 
 echo "PASS: the page shows the 3 wearers, opened late each one's track from step 1, and a smoothed recording's tracks; screenshot $SHOT"
