@@ -5,6 +5,7 @@
 #include <sys/statvfs.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -43,7 +44,16 @@ std::optional<std::uint64_t> free_bytes(const std::string& path) {
   return static_cast<std::uint64_t>(s.f_bavail) * static_cast<std::uint64_t>(s.f_frsize);
 }
 
+bool out_of_space(int system_error) { return system_error == ENOSPC || system_error == EDQUOT; }
+
 }  // namespace
+
+bool room_to_resume(std::optional<std::uint64_t> room_now, std::optional<std::uint64_t> room_at_failure,
+                    std::uint64_t need) {
+  if (!room_now) return true;  // not known: trying is the only way to find out
+  if (*room_now < need) return false;
+  return !room_at_failure || *room_now >= *room_at_failure + need;
+}
 
 // Throws McapError, with no file left behind, when the new file cannot be started.
 void RecordingFiles::open_next() {
@@ -126,6 +136,7 @@ void RecordingFiles::suspend(const mcap::McapError& e) {
   error_ = e.what();
   if (!writer_) {  // a new part file could not be started: nothing of it is left
     error_file_note_ = "no new file started";
+    room_at_failure_ = out_of_space(e.system_error()) ? free_bytes(options_.output) : std::nullopt;
     return;
   }
   // The open chunk did not reach the file: its samples are dropped.
@@ -158,19 +169,21 @@ void RecordingFiles::suspend(const mcap::McapError& e) {
   }
   bytes_closed_ += writer_->bytes_written();
   writer_.reset();
+  room_at_failure_ = out_of_space(e.system_error()) ? free_bytes(options_.output) : std::nullopt;
 }
 
 bool RecordingFiles::try_resume() {
   if (!suspended_) return true;
   // A file system that is still full would take the next file's header and fail on its first chunk: one
-  // part file per retry. The next file is opened only with room for its header and two chunks.
+  // part file per retry.
   const std::uint64_t need = header_bytes_ + 2 * static_cast<std::uint64_t>(options_.writer.chunk_size_bytes);
-  if (const std::optional<std::uint64_t> room = free_bytes(options_.output); room && *room < need) return false;
+  if (!room_to_resume(free_bytes(options_.output), room_at_failure_, need)) return false;
   try {
     open_next();
   } catch (const mcap::McapError& e) {
     if (e.kind() != mcap::ErrorKind::kIo) throw;
     error_ = e.what();
+    if (out_of_space(e.system_error())) room_at_failure_ = free_bytes(options_.output);
     return false;
   }
   if (!rotating_) ++part_;

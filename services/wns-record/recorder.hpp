@@ -8,13 +8,17 @@
 // its last complete chunk, for wns-info --recover), and writing is suspended:
 // samples offered meanwhile are counted as dropped, per topic, until
 // try_resume() opens the next part file, which it does only when the file
-// system has room for the file's header and two chunks.
+// system has room for the file's header and two chunks and, after a full
+// disk, only once that much has come back since the failure (cutting the
+// failed file back to its last complete chunk frees a little room that the
+// next file would take, only to fail on its first chunk).
 #pragma once
 
 #include "wns/dds/raw_topics.hpp"
 #include "wns/mcap/writer.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +30,12 @@ struct RecordOptions {
   std::uint64_t split_size_bytes = 0;  ///< 0: no rotation by size
   double split_duration_s = 0.0;       ///< 0: no rotation by duration (of log time)
 };
+
+/// Whether writing may resume: room_now (bytes free now, nullopt when not known) holds need (the next file's
+/// header and two chunks) and, when the write failed for want of space, exceeds room_at_failure (what was free
+/// once the failed file was closed) by need as well.
+bool room_to_resume(std::optional<std::uint64_t> room_now, std::optional<std::uint64_t> room_at_failure,
+                    std::uint64_t need);
 
 /// The file name of part `index` of a rotated recording.
 std::string part_path(const std::string& output, int index);
@@ -80,7 +90,8 @@ class RecordingFiles {
   std::vector<std::uint64_t> dropped_;
   std::uint64_t dropped_total_ = 0;
   bool suspended_ = false;
-  std::uint64_t header_bytes_ = 0;  ///< the first file's bytes before its first chunk
+  std::uint64_t header_bytes_ = 0;                ///< the first file's bytes before its first chunk
+  std::optional<std::uint64_t> room_at_failure_;  ///< bytes free after a write failed for want of space
   std::string error_;
   std::string error_file_note_;
 };

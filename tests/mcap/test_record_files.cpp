@@ -105,6 +105,19 @@ TEST(RecordingFilesOnAFullDisk, WritesEverySampleAfterTheResumeIntoAValidFile) {
   EXPECT_EQ(f->messages(), before + 100);
 }
 
+TEST(RecordingFilesOnAFullDisk, ResumesOnlyOnceTheRoomForTheNextFileHasComeBack) {
+  constexpr std::uint64_t kNeed = 12'000;  // a header and two chunks
+  // A write that failed for another reason (a file size limit, an i/o error): room for the next file will do.
+  EXPECT_TRUE(room_to_resume(1'000'000, std::nullopt, kNeed));
+  EXPECT_FALSE(room_to_resume(kNeed - 1, std::nullopt, kNeed));
+  // A full disk: cutting the failed file back to its last chunk left 20 kB, which the next file would fill.
+  EXPECT_FALSE(room_to_resume(20'000, 20'000, kNeed));
+  EXPECT_FALSE(room_to_resume(20'000 + kNeed - 1, 20'000, kNeed));
+  EXPECT_TRUE(room_to_resume(20'000 + kNeed, 20'000, kNeed)) << "the room came back";
+  EXPECT_FALSE(room_to_resume(kNeed - 1, 0, kNeed));
+  EXPECT_TRUE(room_to_resume(std::nullopt, 20'000, kNeed)) << "free space not known: the next file is tried";
+}
+
 // The recorder's state over time (session.hpp), driven by the test's own clock.
 using Clock = RecordingSession::Clock;
 

@@ -75,7 +75,10 @@ Writer::Writer(const std::string& path, WriterOptions options)
     : path_(path), temp_path_(path + options.temp_suffix), options_(std::move(options)) {
   if (options_.chunk_size_bytes == 0) options_.chunk_size_bytes = 1;
   fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw McapError(ErrorKind::kIo, io_error("cannot create", temp_path_));
+  if (fd_ < 0) {
+    const int error = errno;
+    throw McapError(ErrorKind::kIo, io_error("cannot create", temp_path_, error), error);
+  }
   std::vector<std::uint8_t> out;
   ByteWriter w(out);
   w.raw(kMagic, kMagicSize);
@@ -121,7 +124,7 @@ void Writer::emit(const std::vector<std::uint8_t>& bytes, bool in_data_section) 
                        ::lseek(fd_, static_cast<off_t>(offset_), SEEK_SET) < 0)) {
         what += " (and cannot cut it back to its last complete record: " + std::string(std::strerror(errno)) + ")";
       }
-      throw McapError(ErrorKind::kIo, what);
+      throw McapError(ErrorKind::kIo, what, error);
     }
     done += static_cast<std::size_t>(n);
   }
@@ -262,11 +265,15 @@ void Writer::close() {
     abandon();
     if (cut) throw;
     throw McapError(e.kind(),
-                    std::string(e.what()) + " (and cannot cut off its partial summary: " + std::strerror(errno) + ")");
+                    std::string(e.what()) + " (and cannot cut off its partial summary: " + std::strerror(errno) + ")",
+                    e.system_error());
   }
   const int fd = fd_;
   fd_ = -1;
-  if (::close(fd) != 0) throw McapError(ErrorKind::kIo, io_error("cannot close", temp_path_));
+  if (::close(fd) != 0) {
+    const int error = errno;
+    throw McapError(ErrorKind::kIo, io_error("cannot close", temp_path_, error), error);
+  }
   if (temp_path_ != path_ && std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     throw McapError(ErrorKind::kIo, io_error("cannot rename " + temp_path_ + " to", path_));
   }

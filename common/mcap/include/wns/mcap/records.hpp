@@ -102,11 +102,15 @@ const char* error_kind_name(ErrorKind kind);
 
 class McapError : public std::runtime_error {
  public:
-  McapError(ErrorKind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
+  /// system_error: the errno of a failed system call (kIo), 0 for anything else.
+  McapError(ErrorKind kind, const std::string& what, int system_error = 0)
+      : std::runtime_error(what), kind_(kind), system_error_(system_error) {}
   ErrorKind kind() const { return kind_; }
+  int system_error() const { return system_error_; }
 
  private:
   ErrorKind kind_;
+  int system_error_;
 };
 
 }  // namespace wns::mcap
