@@ -2,10 +2,12 @@
 add_library(wns_nav
   src/chi2.cpp
   src/filter.cpp
+  src/filter_phase.cpp
   src/gnss_only_filter.cpp
   src/gnss_only_phase.cpp
   src/geodesy.cpp
   src/measurement_model.cpp
+  src/phase_gate.cpp
   src/mechanization.cpp
   src/range_model.cpp
   src/smoother.cpp

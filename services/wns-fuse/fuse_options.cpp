@@ -38,6 +38,8 @@ void declare_keys(Config& c) {
                check_systems);
   c.add_double("fuse.elevation_mask_deg", 10.0, 0.0, 89.999, "deg", "elevation mask");
   c.add_bool("filter.doppler", false, "Doppler measurements too");
+  c.add_bool("filter.phase_differences", true,
+             "the carrier phase differenced between epochs (the change of range since the last epoch)");
   c.add_bool("fuse.smooth", false,
              "write the fixed-interval smoothed (RTS) track and poses, and score it beside the forward filter's");
   c.add_string("fuse.smoother_directory", "",
@@ -94,6 +96,7 @@ FuseOptions options_from(const Config& c) {
       wns::gnss::system_letters(c.get_string("fuse.systems"), kSystems, unused).value_or("");  // checked at load
   o.elevation_mask_deg = c.get_double("fuse.elevation_mask_deg");
   o.filter.use_doppler = c.get_bool("filter.doppler");
+  o.filter.use_phase_differences = c.get_bool("filter.phase_differences");
   o.smooth = c.get_bool("fuse.smooth");
   o.smoother_directory = c.get_string("fuse.smoother_directory");
   o.outage.start_s = c.get_double("outage.start_s");

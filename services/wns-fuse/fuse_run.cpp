@@ -86,7 +86,17 @@ std::vector<wns::fusion::Input> merged_inputs(const std::vector<wns::nav::StepEv
     if (!e.usable) continue;
     add_steps_before(e.time.tow_s, false);
     wns::nav::GnssEpoch epoch = e.epoch;
-    if (in_outage(o.outage, e.time.tow_s - t_first)) keep_for_outage(o.outage, kept, epoch.satellites);
+    if (in_outage(o.outage, e.time.tow_s - t_first)) {
+      keep_for_outage(o.outage, kept, epoch.satellites);
+      // The satellites the outage hides lose their carrier too.
+      auto& phase = epoch.phase.satellites;
+      phase.erase(std::remove_if(phase.begin(), phase.end(),
+                                 [&](const wns::nav::PhaseDifference& d) {
+                                   return std::find(kept.begin(), kept.end(), std::make_pair(d.system, d.prn)) ==
+                                          kept.end();
+                                 }),
+                  phase.end());
+    }
     out.push_back(std::move(epoch));
   }
   add_steps_before(1e300, true);
@@ -145,8 +155,11 @@ void run_wearer(const FuseOptions& o, const std::vector<wns::fusion::Input>& inp
     wearer.record_for_smoothing(&*store);
   }
   wearer.set_epoch_observer(
-      [&](const wns::nav::GnssEpoch& e, const wns::nav::UpdateReport&, const wns::nav::WnsGpsFilter& filter) {
+      [&](const wns::nav::GnssEpoch& e, const wns::nav::UpdateReport& u, const wns::nav::WnsGpsFilter& filter) {
         ++r.counters.epochs;
+        r.counters.phase_used += u.phase_used;
+        r.counters.phase_rejected += u.phase_rejected;
+        r.counters.phase_skipped += u.phase_skipped;
         FusePoint p = track_point(GpsTime{r.gps_week, e.t_s}, filter.nominal(), filter.covariance(), filter.frame(),
                                   o.filter.protection_level_risk);
         p.satellites = static_cast<int>(e.satellites.size());
@@ -196,12 +209,14 @@ FuseResult run_fuse(const FuseOptions& o) {
   wns::gnss::LogEpochOptions lo;
   lo.systems = o.systems;
   lo.elevation_mask_deg = o.elevation_mask_deg;
+  lo.phase_differences = o.filter.use_phase_differences;
   const wns::gnss::LogEpochs prepared = wns::gnss::prepare_log_epochs(r.ubx, lo);
   r.notes = prepared.notes;
   r.counters.ionosphere_samples_rejected = prepared.counters.ionosphere_samples_rejected;
   r.counters.spp_failures = prepared.counters.spp_failures;
   r.counters.below_mask = prepared.counters.below_mask;
   r.counters.without_ionosphere = prepared.counters.without_ionosphere;
+  r.counters.phase_tracker = prepared.counters.phase_tracker;
   for (const wns::gnss::LogEpoch& e : prepared.epochs) {
     if (e.has_fix) r.spp.push_back(SppFix{e.time, e.fix.r_ecef_m, e.fix.clock_bias_m});
   }

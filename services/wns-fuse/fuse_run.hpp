@@ -10,6 +10,7 @@
 #include "fuse_options.hpp"
 
 #include <wns/fusion/engine.hpp>
+#include <wns/gnss/carrier_phase.hpp>
 #include <wns/gnss/pos_reader.hpp>
 #include <wns/gnss/reference_offset.hpp>
 #include <wns/gnss/ubx_nav.hpp>
@@ -43,6 +44,10 @@ struct FuseCounters {
   int without_ionosphere = 0;
   int ionosphere_samples_rejected = 0;
   int filter_warnings = 0;
+  int phase_used = 0;      ///< carrier phase differences applied
+  int phase_rejected = 0;  ///< excluded by their joint gate
+  int phase_skipped = 0;   ///< not against the filter's previous epoch, or fewer than 3
+  wns::gnss::PhaseTrackerCounters phase_tracker;
 };
 
 /// A single point fix with the same corrections, for comparison.

@@ -26,6 +26,11 @@ void print_summary(const wns::fuse::FuseResult& r) {
               r.start.heading_rad * wns::nav::kRadToDeg, r.start.course_distance_m, r.poses.size());
   std::printf("filter: %d epochs, %d updates, %d pseudoranges used, %d gated out, %d warnings\n", c.epochs, c.updates,
               c.measurements_used, c.measurements_rejected, c.filter_warnings);
+  const wns::gnss::PhaseTrackerCounters& t = c.phase_tracker;
+  std::printf("carrier phase: %d differences used, %d gated out, %d skipped; tracker: %ld differences, slips: %ld "
+              "loss of lock, %ld half cycle, %ld Doppler, %ld geometry-free, %ld ephemeris changed, %ld interval\n",
+              c.phase_used, c.phase_rejected, c.phase_skipped, t.differences, t.loss_of_lock, t.half_cycle_changed,
+              t.doppler_slips, t.geometry_free_slips, t.ephemeris_changed, t.interval_too_long);
   std::printf("step-length correction %.3f m (scale %.3f), gyro bias %.4f deg/s\n", r.step_length_correction_m,
               r.mean_model_step_m > 0 ? (r.mean_model_step_m - r.step_length_correction_m) / r.mean_model_step_m : 0.0,
               r.gyro_bias_dps);

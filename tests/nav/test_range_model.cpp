@@ -91,3 +91,31 @@ TEST(MeasurementModel, PseudorangeRateRowMatchesNumericalDifferentiation) {
   const LinearizedMeasurement m = pseudorange_rate_measurement(epoch_point(kFrame, base, 0.0, 0.0), base, sat);
   EXPECT_MATRIX_NEAR(Eigen::MatrixXd(m.h), numeric, 1e-7);
 }
+
+TEST(MeasurementModel, PhaseDifferenceRowMatchesNumericalDifferentiationInTheStateAndTheClone) {
+  const WnsNominal base = nominal();
+  PhaseDifference d;
+  d.r_sat_ecef_m = sky_point();
+  d.r_sat_before_ecef_m = sky_point() + Vec3(-1500.0, 2800.0, -700.0);  // a second earlier along its orbit
+  d.sat_clock_m = 3.0;
+  d.sat_clock_before_m = 2.5;
+  const Vec2 clone(118.9, -36.2);
+  for (double dt : {0.0, 0.37, -0.21}) {
+    // Over the 9 states and the clone's two: (P1) of measurement_model.hpp.
+    const auto dphi = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      const EpochPoint p = epoch_point(kFrame, perturbed(base, x.head(kStateSize)), dt, dt);
+      return Eigen::VectorXd::Constant(1, phase_difference_measurement(kFrame, p, clone + x.tail<2>(), d).predicted);
+    };
+    const Eigen::MatrixXd numeric = wns::test::numerical_jacobian(dphi, Eigen::VectorXd::Zero(kStateSize + 2), 0.01);
+    const PhaseDifferenceRow row = phase_difference_measurement(kFrame, epoch_point(kFrame, base, dt, dt), clone, d);
+    Eigen::MatrixXd analytic(1, kStateSize + 2);
+    analytic << row.h, row.h_clone;
+    EXPECT_MATRIX_NEAR(analytic, numeric, 1e-6);
+    EXPECT_EQ(row.h(kCb), 0.0) << "the receiver clock's change is differenced away, not estimated";
+  }
+  // The prediction: the two ranges and the satellite clock's change.
+  const EpochPoint p = epoch_point(kFrame, base, 0.0, 0.0);
+  const double expected = range_geometry(d.r_sat_ecef_m, p.r_ecef_m).range_m -
+                          range_geometry(d.r_sat_before_ecef_m, kFrame.ecef_from_moved(clone)).range_m - 0.5;
+  EXPECT_NEAR(phase_difference_measurement(kFrame, p, clone, d).predicted, expected, 1e-9);
+}

@@ -42,10 +42,13 @@ start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --rate 10 --start-at "$T0
 for _ in $(seq 50); do [ -f "$DISK/rec.mcap.part" ] && break; sleep 0.1; done
 [ -f "$DISK/rec.mcap.part" ] || fail "the recorder did not start its file"
 
-# At T0 + 4 s: fill the disk but for 32 KiB, enough for a few seconds of samples.
+# At T0 + 4 s: fill the disk but for 32 KiB, enough for a few seconds of samples, in one go: a disk
+# filled whole and then given 32 KiB back could fail the recorder in between and have it resume, rightly,
+# into the 32 KiB.
 sleep $(( T0 - $(date +%s) + 4 ))
-dd if=/dev/zero of="$DISK/filler" bs=4k 2> /dev/null || true
-truncate -s -32K "$DISK/filler"
+avail_kib=$(df -k --output=avail "$DISK" | tail -n 1)
+dd if=/dev/zero of="$DISK/filler" bs=4k count=$(( (avail_kib - 32) / 4 )) 2> /dev/null ||
+  fail "cannot fill the disk but for 32 KiB ($avail_kib KiB free)"
 filled=$(date +%s.%N)
 for _ in $(seq 100); do grep -q "writing the recording failed" "$WORK/rec.log" && break; sleep 0.1; done
 grep -q "writing the recording failed" "$WORK/rec.log" || fail "the recorder did not report the full disk"

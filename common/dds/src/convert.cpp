@@ -2,6 +2,7 @@
 
 #include "wns/nav/geodesy.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace wns::dds {
@@ -73,6 +74,21 @@ msg::GnssEpoch to_msg(const std::string& device_id, int gps_week, std::uint64_t 
     o.atmosphere_delay_m(s.extra_delay_m);
     m.satellites().push_back(o);
   }
+  m.phase_t_before_s(e.phase.t_before_s);
+  for (const nav::PhaseDifference& d : e.phase.satellites) {
+    msg::PhaseDifferenceObservation o;
+    o.system(d.system);
+    o.prn(static_cast<std::uint16_t>(d.prn));
+    o.delta_m(d.delta_m);
+    o.sat_position_ecef_m({d.r_sat_ecef_m.x(), d.r_sat_ecef_m.y(), d.r_sat_ecef_m.z()});
+    o.sat_position_before_ecef_m({d.r_sat_before_ecef_m.x(), d.r_sat_before_ecef_m.y(), d.r_sat_before_ecef_m.z()});
+    o.sat_clock_m(d.sat_clock_m);
+    o.sat_clock_before_m(d.sat_clock_before_m);
+    o.delay_change_m(d.delay_change_m);
+    o.elevation_rad(d.elevation_rad);
+    o.noise_factor(d.noise_factor);
+    m.phase_differences().push_back(o);
+  }
   return m;
 }
 
@@ -141,6 +157,44 @@ std::string from_msg(const msg::StepEvent& m, nav::StepEvent& out) {
   return "";
 }
 
+namespace {
+
+nav::Vec3 vec3(const std::array<double, 3>& a) { return nav::Vec3(a[0], a[1], a[2]); }
+
+std::string phase_from_msg(const msg::GnssEpoch& m, nav::PhaseDifferences& out) {
+  out = nav::PhaseDifferences{};
+  if (m.phase_differences().empty()) return "";
+  if (!std::isfinite(m.phase_t_before_s()) || !(m.phase_t_before_s() < m.t_s()))
+    return "phase_t_before_s must be finite and before t_s";
+  out.t_before_s = m.phase_t_before_s();
+  for (std::size_t i = 0; i < m.phase_differences().size(); ++i) {
+    const msg::PhaseDifferenceObservation& o = m.phase_differences()[i];
+    const std::string where = "phase_differences[" + std::to_string(i) + "] ";
+    nav::PhaseDifference d;
+    d.system = o.system();
+    d.prn = o.prn();
+    d.delta_m = o.delta_m();
+    d.r_sat_ecef_m = vec3(o.sat_position_ecef_m());
+    d.r_sat_before_ecef_m = vec3(o.sat_position_before_ecef_m());
+    if (!d.r_sat_ecef_m.allFinite() || !d.r_sat_before_ecef_m.allFinite() || d.r_sat_ecef_m.norm() < 1.0e7 ||
+        d.r_sat_before_ecef_m.norm() < 1.0e7)
+      return where + "sat_position_ecef_m or sat_position_before_ecef_m is not a satellite position";
+    d.sat_clock_m = o.sat_clock_m();
+    d.sat_clock_before_m = o.sat_clock_before_m();
+    d.delay_change_m = o.delay_change_m();
+    d.elevation_rad = o.elevation_rad();
+    d.noise_factor = o.noise_factor();
+    for (const double v : {d.delta_m, d.sat_clock_m, d.sat_clock_before_m, d.delay_change_m, d.elevation_rad}) {
+      if (!std::isfinite(v)) return where + "a non-finite phase, clock, delay or elevation";
+    }
+    if (!(d.noise_factor > 0.0) || !std::isfinite(d.noise_factor)) return where + "noise_factor must be finite and > 0";
+    out.satellites.push_back(d);
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string from_msg(const msg::GnssEpoch& m, nav::GnssEpoch& out) {
   if (!std::isfinite(m.t_s())) return "t_s is not finite";
   out.t_s = m.t_s();
@@ -169,7 +223,7 @@ std::string from_msg(const msg::GnssEpoch& m, nav::GnssEpoch& out) {
     if (!std::isfinite(s.sat_clock_m) || !std::isfinite(s.extra_delay_m)) return where + "clock or delay is not finite";
     out.satellites.push_back(s);
   }
-  return "";
+  return phase_from_msg(m, out.phase);
 }
 
 namespace {
@@ -218,6 +272,9 @@ bool to_msg(const std::string& instance_id, int gps_week, const fusion::Checkpoi
   m.latest_t_s(c.latest_t_s);
   m.last_used(static_cast<std::uint16_t>(c.last_used));
   m.last_rejected(static_cast<std::uint16_t>(c.last_rejected));
+  m.clone_t_s(f.clone_t_s);
+  m.pending_clone_t_s(f.pending_clone_t_s);
+  m.pending_clone_lever_s(f.pending_clone_lever_s);
   return true;
 }
 
@@ -250,6 +307,9 @@ std::string from_msg(const msg::FusionCheckpoint& m, fusion::Checkpoint& c) {
   f.multipath_m = Eigen::Map<const Eigen::VectorXd>(m.multipath_m().data(), kk);
   f.multipath_cross = ConstRowMajorMap(m.multipath_cross().data(), kk > 0 ? nav::kStateSize : 0, kk);
   f.multipath_cov = ConstRowMajorMap(m.multipath_cov().data(), kk, kk);
+  f.clone_t_s = m.clone_t_s();
+  f.pending_clone_t_s = m.pending_clone_t_s();
+  f.pending_clone_lever_s = m.pending_clone_lever_s();
   c.counters.steps = m.steps();
   c.counters.epochs = m.epochs();
   c.counters.measurements_used = m.measurements_used();

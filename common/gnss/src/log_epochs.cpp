@@ -7,6 +7,7 @@
 #include <wns/nav/geodesy.hpp>
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 namespace wns::gnss {
@@ -75,10 +76,12 @@ LogEpochs prepare_log_epochs(const UbxLog& log, const LogEpochOptions& o) {
   fopt.elevation_mask_rad = sopt.elevation_mask_rad;
   Eigen::Vector3d guess = Eigen::Vector3d::Zero();
   bool has_position = false;
+  PhaseTracker tracker;
   for (const ObsEpoch& e : obs.epochs) {
     LogEpoch le;
     le.time = e.time;
     const CandidateSet cs = build_candidates(e, nav.ephemerides, mopt);
+    const std::vector<PhaseStep> steps = tracker.update(cs);  // every epoch, for the next one's differences
     const SppFdeResult s = solve_spp_fde(measured ? corrected_for_spp(cs, dfi) : cs, nav.klobuchar_gps, guess, sopt);
     if (s.ok && (s.chi2_passed || s.chi2_threshold <= 0.0)) {
       le.has_fix = true;
@@ -95,9 +98,15 @@ LogEpochs prepare_log_epochs(const UbxLog& log, const LogEpochOptions& o) {
       out.counters.off_reference_band += fe.off_reference_band;
       le.usable = !fe.epoch.satellites.empty();
       le.epoch = std::move(fe.epoch);
+      const std::optional<GpsTime> before = tracker.previous_time();
+      if (o.phase_differences && before && !steps.empty()) {
+        le.epoch.phase = phase_differences(cs, steps, *before, before->tow_s, wns::nav::geodetic_from_ecef(guess),
+                                           nav.klobuchar_gps, fopt);
+      }
     }
     out.epochs.push_back(std::move(le));
   }
+  out.counters.phase_tracker = tracker.counters();
   if (out.counters.off_reference_band > 0)
     out.notes.push_back(std::to_string(out.counters.off_reference_band) +
                         " satellite-epochs left out: no code on their system's band of the epoch (a receiver "

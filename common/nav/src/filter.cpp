@@ -46,6 +46,11 @@ std::vector<std::string> validate(const FilterOptions& o) {
   non_negative(o.inter_system_bias_psd_m2_per_s, "inter_system_bias_psd_m2_per_s");
   positive(o.troposphere_zenith_sigma_m, "troposphere_zenith_sigma_m");
   positive(o.robust_k0, "robust_k0");
+  positive(o.phase_sigma_a_m, "phase_sigma_a_m");
+  non_negative(o.phase_sigma_b_m, "phase_sigma_b_m");
+  non_negative(o.phase_delay_rate_sigma_mps, "phase_delay_rate_sigma_mps");
+  non_negative(o.phase_motion_horizontal_sigma_m, "phase_motion_horizontal_sigma_m");
+  non_negative(o.phase_motion_vertical_sigma_m, "phase_motion_vertical_sigma_m");
   std::vector<std::pair<char, double>> factors;
   std::string factor_error;
   if (!parse_system_factors(o.system_sigma_factors, factors, factor_error)) errors.push_back(factor_error);
@@ -122,6 +127,9 @@ std::vector<std::string> validate(const FilterSnapshot& s) {
       break;
     }
   }
+  if (std::isinf(s.clone_t_s) || std::isinf(s.pending_clone_t_s) || !std::isfinite(s.pending_clone_lever_s)) {
+    errors.push_back("an infinite clone time or a non-finite clone lever");
+  }
   if (!s.covariance.allFinite() || !s.multipath_m.allFinite() || !s.multipath_cross.allFinite() ||
       !s.multipath_cov.allFinite()) {
     errors.push_back("a non-finite covariance or multipath state");
@@ -142,11 +150,15 @@ WnsGpsFilter::WnsGpsFilter(const FilterOptions& options, const FilterSnapshot& s
       mp_key_(snapshot.multipath_keys),
       mp_m_(snapshot.multipath_m),
       p_bm_(snapshot.multipath_cross),
-      p_mm_(snapshot.multipath_cov) {
+      p_mm_(snapshot.multipath_cov),
+      clone_t_s_(snapshot.clone_t_s),
+      pending_clone_t_s_(snapshot.pending_clone_t_s),
+      pending_clone_lever_s_(snapshot.pending_clone_lever_s) {
   // Multipath priors follow the elevation at every epoch; until the next, the zenith value.
   mp_prior_var_.assign(mp_key_.size(), options.multipath_sigma_m * options.multipath_sigma_m);
   for (std::size_t i = 0; i < mp_key_.size(); ++i) {
     if (mp_key_[i] == kTroposphereKey) mp_prior_var_[i] = std::pow(options.troposphere_zenith_sigma_m, 2);
+    else if (mp_key_[i] == kCloneNorthKey || mp_key_[i] == kCloneEastKey) mp_prior_var_[i] = 0.0;
     else if (mp_key_[i] % 1000 == 0) mp_prior_var_[i] = std::pow(options.init_inter_system_bias_sigma_m, 2);
   }
   std::string unused;
@@ -162,6 +174,9 @@ FilterSnapshot WnsGpsFilter::snapshot() const {
   s.multipath_m = mp_m_;
   s.multipath_cross = p_bm_;
   s.multipath_cov = p_mm_;
+  s.clone_t_s = clone_t_s_;
+  s.pending_clone_t_s = pending_clone_t_s_;
+  s.pending_clone_lever_s = pending_clone_lever_s_;
   return s;
 }
 
@@ -176,6 +191,7 @@ StepReport WnsGpsFilter::on_step(const StepEvent& step) {
   const WnsNominal before = nominal_;
   SmootherNode filtered;
   if (smoother_store_) filtered = node();
+  const std::vector<AugmentedReset> resets = reset_clone();
   nominal_ = mechanize_step(nominal_, step);
   const StepMotion motion = step_motion(before, nominal_);
   const ProcessNoise noise = step_noise(step);
@@ -191,7 +207,7 @@ StepReport WnsGpsFilter::on_step(const StepEvent& step) {
   p_ = (0.5 * (p_ + p_.transpose())).eval();
   const Eigen::VectorXd a = propagate_augmented(phi, motion.dt_s);
   if (smoother_store_) {
-    const std::string error = smoother_store_->push(transition_record(filtered, phi, a, node()));
+    const std::string error = smoother_store_->push(transition_record(filtered, phi, a, node(), resets));
     if (!error.empty()) report.warnings.push_back("step " + std::to_string(step.index) + ": " + error);
   }
 
@@ -227,13 +243,14 @@ Eigen::VectorXd WnsGpsFilter::propagate_augmented(const Mat9& phi, double dt_s) 
   // x_k = a x_{k-1} + w per state:
   //   multipath:           a = exp(-dt / tau), var(w) = sigma^2 (1 - a^2);
   //   inter-system bias:   a = 1, var(w) = psd dt (random walk);
-  //   troposphere:         a = 1, var(w) = 0 (random constant).
+  //   troposphere:         a = 1, var(w) = 0 (random constant);
+  //   clone of D:          a = 1, var(w) = 0 (the moved distance at an epoch gone by).
   Eigen::VectorXd a = Eigen::VectorXd::Ones(k);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(k);
   const double a_mp = std::exp(-dt_s / options_.multipath_correlation_s);
   for (Eigen::Index i = 0; i < k; ++i) {
     const int key = mp_key_[static_cast<std::size_t>(i)];
-    if (key == kTroposphereKey) continue;
+    if (key == kTroposphereKey || key == kCloneNorthKey || key == kCloneEastKey) continue;
     if (key % 1000 == 0) {
       q(i) = options_.inter_system_bias_psd_m2_per_s * dt_s;
       continue;
@@ -266,6 +283,9 @@ UpdateReport WnsGpsFilter::on_epoch(const GnssEpoch& epoch) {
     report.used += r.used;
     report.rejected += r.rejected;
     report.downweighted += r.downweighted;
+    report.phase_used += r.phase_used;
+    report.phase_rejected += r.phase_rejected;
+    report.phase_skipped += r.phase_skipped;
     report.rejected_prns.insert(report.rejected_prns.end(), r.rejected_prns.begin(), r.rejected_prns.end());
   }
   if (!stale.empty()) {
@@ -276,6 +296,9 @@ UpdateReport WnsGpsFilter::on_epoch(const GnssEpoch& epoch) {
   report.used += now.used;
   report.rejected += now.rejected;
   report.downweighted += now.downweighted;
+  report.phase_used += now.phase_used;
+  report.phase_rejected += now.phase_rejected;
+  report.phase_skipped += now.phase_skipped;
   report.rejected_prns.insert(report.rejected_prns.end(), now.rejected_prns.begin(), now.rejected_prns.end());
   report.nis = now.nis;
   report.nis_dof = now.nis_dof;
@@ -364,15 +387,12 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
       }
     }
   }
-  if (n == 0) return report;
   h.conservativeResize(n, kStateSize);
   z.conservativeResize(n);
   r.conservativeResize(n);
-  if (mp_m_.size() > 0) {
-    joseph_update_augmented(h, aug, z, r, report);
-  } else {
-    joseph_update(h, z, r, report);
-  }
+  if (n > 0 && mp_m_.size() > 0) joseph_update_augmented(h, aug, z, r, report);
+  if (n > 0 && mp_m_.size() == 0) joseph_update(h, z, r, report);
+  apply_phase_differences(epoch, dt_move, dt_clock, report);
   return report;
 }
 
@@ -433,33 +453,43 @@ void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<Augm
   const Eigen::Index nb = kStateSize;
   const Eigen::Index nm = mp_m_.size();
   const Eigen::Index m = h.rows();
-  Eigen::MatrixXd p = full_covariance();
   Eigen::MatrixXd hf = Eigen::MatrixXd::Zero(m, nb + nm);
   hf.leftCols(nb) = h;
   for (Eigen::Index i = 0; i < m; ++i) {
     const AugmentedRow& ar = aug[static_cast<std::size_t>(i)];
     for (int j = 0; j < ar.n; ++j) hf(i, nb + ar.col[j]) = ar.coef[j];
   }
-  Eigen::MatrixXd s = hf * p * hf.transpose();
-  s.diagonal() += r_diag;
-  const Eigen::LLT<Eigen::MatrixXd> llt(s);
-  if (llt.info() != Eigen::Success) {
+  double nis = 0.0;
+  if (!dense_update(hf, z, Eigen::MatrixXd(r_diag.asDiagonal()), nis)) {
     report.warnings.push_back("innovation covariance not positive definite: update skipped");
     return;
   }
+  report.used += static_cast<int>(m);
+  report.nis = nis;
+  report.nis_dof = static_cast<int>(m);
+}
+
+bool WnsGpsFilter::dense_update(const Eigen::MatrixXd& hf, const Eigen::VectorXd& z, const Eigen::MatrixXd& r,
+                                double& nis) {
+  const Eigen::Index nb = kStateSize;
+  const Eigen::Index nm = mp_m_.size();
+  Eigen::MatrixXd p = full_covariance();
+  Eigen::MatrixXd s = hf * p * hf.transpose() + r;
+  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  if (llt.info() != Eigen::Success) return false;
   const Eigen::MatrixXd k = llt.solve(hf * p).transpose();
   const Eigen::VectorXd dx = k * z;
+  // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T.
   const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(nb + nm, nb + nm) - k * hf;
-  p = ikh * p * ikh.transpose() + k * r_diag.asDiagonal() * k.transpose();
+  p = ikh * p * ikh.transpose() + k * r * k.transpose();
   p = (0.5 * (p + p.transpose())).eval();
   p_ = p.topLeftCorner(nb, nb);
   p_bm_ = p.topRightCorner(nb, nm);
   p_mm_ = p.bottomRightCorner(nm, nm);
-  report.used += static_cast<int>(m);
-  report.nis = z.dot(llt.solve(Eigen::VectorXd(z)));
-  report.nis_dof = static_cast<int>(m);
+  nis = z.dot(llt.solve(z));
   correct(dx.head<kStateSize>());
   mp_m_ -= dx.tail(nm);
+  return true;
 }
 
 UpdateReport WnsGpsFilter::on_position_fix(double t_s, const Vec2& d_ne_m, const Mat2& covariance_m2,

@@ -22,7 +22,7 @@
 // the filter records for its smoother, X and P0 too, so that the epoch's
 // record (smoother.hpp, vector_joint_record) holds the joint the difference
 // left. H touches the two positions only, so the joint is never formed.
-#include "wns/nav/chi2.hpp"
+#include "phase_gate.hpp"
 #include "wns/nav/gnss_only_filter.hpp"
 #include "wns/nav/range_model.hpp"
 
@@ -38,48 +38,6 @@ namespace {
 
 constexpr double kSameEpoch_s = 1.0e-3;
 
-/// (T3) The statistic of the rows `keep` with the common term eliminated.
-double common_free_statistic(const Eigen::MatrixXd& s, const Eigen::VectorXd& nu, const std::vector<int>& keep) {
-  const Eigen::Index k = static_cast<Eigen::Index>(keep.size());
-  Eigen::MatrixXd sk(k, k);
-  Eigen::VectorXd vk(k);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    vk(i) = nu(keep[static_cast<std::size_t>(i)]);
-    for (Eigen::Index j = 0; j < k; ++j)
-      sk(i, j) = s(keep[static_cast<std::size_t>(i)], keep[static_cast<std::size_t>(j)]);
-  }
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(sk);
-  if (ldlt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
-  const Eigen::VectorXd a = ldlt.solve(vk);
-  const Eigen::VectorXd b = ldlt.solve(Eigen::VectorXd::Ones(k));
-  const double one_a = a.sum();
-  return vk.dot(a) - one_a * one_a / b.sum();
-}
-
-/// (T3) The rows that pass the gate together, the worst excluded one by one; empty when fewer than 3 would.
-std::vector<int> consistent_rows(const Eigen::MatrixXd& s, const Eigen::VectorXd& nu, double alpha) {
-  std::vector<int> keep(static_cast<std::size_t>(nu.size()));
-  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = static_cast<int>(i);
-  while (keep.size() >= 3) {
-    const int dof = static_cast<int>(keep.size()) - 1;
-    if (common_free_statistic(s, nu, keep) <= chi2_quantile(dof, 1.0 - alpha)) return keep;
-    if (keep.size() == 3) break;
-    std::size_t worst = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < keep.size(); ++j) {
-      std::vector<int> without = keep;
-      without.erase(without.begin() + static_cast<std::ptrdiff_t>(j));
-      const double t = common_free_statistic(s, nu, without);
-      if (t < best) {
-        best = t;
-        worst = j;
-      }
-    }
-    keep.erase(keep.begin() + static_cast<std::ptrdiff_t>(worst));
-  }
-  return {};
-}
-
 }  // namespace
 
 GnssOnlyFilter::Row GnssOnlyFilter::phase_difference_row(const Eigen::VectorXd& x, const Eigen::VectorXd& x0,
@@ -93,15 +51,6 @@ GnssOnlyFilter::Row GnssOnlyFilter::phase_difference_row(const Eigen::VectorXd& 
   // (T1) without the common clock change.
   r.predicted = now.range_m - before.range_m - (d.sat_clock_m - d.sat_clock_before_m) + d.delay_change_m;
   return r;
-}
-
-double GnssOnlyFilter::phase_difference_variance(const PhaseDifference& d, double dt_s) const {
-  // (T2)
-  const double a2 = o_.phase_sigma_a_m * o_.phase_sigma_a_m;
-  const double b2 = o_.phase_sigma_b_m * o_.phase_sigma_b_m;
-  const double sin_el = d.elevation_rad > 0.0 ? std::sin(d.elevation_rad) : 1.0;
-  const double rate = o_.phase_delay_rate_sigma_mps * dt_s;
-  return 2.0 * d.noise_factor * d.noise_factor * (a2 + b2 / (sin_el * sin_el)) + rate * rate;
 }
 
 void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, double dt_s, GnssOnlyReport& rep) {
@@ -123,7 +72,7 @@ void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, doub
     g_now.row(i) = row.h.segment<3>(kRx);
     g_before.row(i) = row.h.segment<3>(x_.size() + kRx);
     nu(i) = d.delta_m - row.predicted;
-    r(i) = phase_difference_variance(d, dt_s);
+    r(i) = phase_difference_variance(d, dt_s, o_.phase_sigma_a_m, o_.phase_sigma_b_m, o_.phase_delay_rate_sigma_mps);
   }
   // The joint's covariance with the rows: A = cov(x, H y) (n x m), B = cov(x0, H y) (n0 x m).
   const Eigen::MatrixXd a = p_.middleCols<3>(kRx) * g_now.transpose() +

@@ -110,13 +110,23 @@ SmootherRun smooth_vector(const std::vector<VectorSmootherRecord>& records, cons
 }
 
 SmootherRecord transition_record(const SmootherNode& filtered, const Mat9& phi, const Eigen::VectorXd& a,
-                                 const SmootherNode& predicted) {
+                                 const SmootherNode& predicted, const std::vector<AugmentedReset>& resets) {
   const Eigen::Index n = filtered.covariance.rows();
   const Eigen::Index k = n - kStateSize;
-  // Phi P_k|k with Phi = diag(Phi_WNS, a): the WNS rows through Phi, each augmented row scaled by its a_i.
+  // F P_k|k with F = diag(Phi_WNS, a) T, T the resets (identity but for each reset's row):
+  // T P's reset rows are row P_WNS,all; then the WNS rows through Phi, each augmented row scaled by its a_i.
+  const Eigen::MatrixXd* p = &filtered.covariance;
+  Eigen::MatrixXd tp;
+  if (!resets.empty()) {
+    tp = filtered.covariance;
+    for (const AugmentedReset& r : resets) {
+      tp.row(kStateSize + r.index) = r.row * filtered.covariance.topRows<kStateSize>();
+    }
+    p = &tp;
+  }
   Eigen::MatrixXd phi_p(n, n);
-  phi_p.topRows<kStateSize>().noalias() = phi * filtered.covariance.topRows<kStateSize>();
-  phi_p.bottomRows(k) = a.asDiagonal() * filtered.covariance.bottomRows(k);
+  phi_p.topRows<kStateSize>().noalias() = phi * p->topRows<kStateSize>();
+  phi_p.bottomRows(k) = a.asDiagonal() * p->bottomRows(k);
   SmootherRecord r;
   r.filtered = filtered.nominal;
   r.augmented_filtered = filtered.augmented;

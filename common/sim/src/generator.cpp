@@ -218,8 +218,35 @@ nav::SatelliteMeasurement measurement(const SatelliteSky& sky, const SatelliteSp
 
 /// The GNSS epochs: per-satellite multipath (first-order Gauss-Markov, steady-state sigma), white noise, the
 /// troposphere residual and the receiver clock on the true range of each satellite the epoch's leg sees.
+/// A satellite's carrier at the last epoch, for the next epoch's time difference.
+struct CarrierKept {
+  double carrier_m = 0.0;  ///< true range, receiver clock and troposphere, with the epoch's noise
+  Vec3 r_sat_ecef_m = Vec3::Zero();
+};
+
+/// The time difference of the carrier against the last epoch (the ambiguity gone); updates `kept`.
+void add_phase_difference(const nav::SatelliteMeasurement& meas, double carrier_m, double sigma_m, Rng& rng,
+                          std::map<int, CarrierKept>& kept, std::map<int, CarrierKept>& now, nav::GnssEpoch& epoch) {
+  const double sin_el = std::max(std::sin(meas.elevation_rad), 0.1);
+  const double noisy = carrier_m + rng.normal(sigma_m * std::sqrt(1.0 + 1.0 / (sin_el * sin_el)));
+  now[meas.prn] = CarrierKept{noisy, meas.r_sat_ecef_m};
+  const auto before = kept.find(meas.prn);
+  if (before == kept.end()) return;
+  nav::PhaseDifference d;
+  d.prn = meas.prn;
+  d.system = meas.system;
+  d.delta_m = noisy - before->second.carrier_m;
+  d.r_sat_ecef_m = meas.r_sat_ecef_m;
+  d.r_sat_before_ecef_m = before->second.r_sat_ecef_m;
+  d.elevation_rad = meas.elevation_rad;
+  epoch.phase.satellites.push_back(d);
+}
+
 void gnss_epochs(const Scenario& s, const nav::LocalFrame& frame, const std::vector<double>& t_epochs,
-                 const std::map<double, Eigen::Vector2d>& clock_at, Rng& mp_rng, Rng& pr_rng, RunData& out) {
+                 const std::map<double, Eigen::Vector2d>& clock_at, Rng& mp_rng, Rng& pr_rng, Rng& phase_rng,
+                 RunData& out) {
+  std::map<int, CarrierKept> carrier_kept;
+  double t_before = 0.0;
   const ErrorModel& e = s.errors;
   const std::vector<TruthStep>& walk = out.truth;
   const double t0 = s.gps_tow_s;
@@ -246,16 +273,23 @@ void gnss_epochs(const Scenario& s, const nav::LocalFrame& frame, const std::vec
     const double cb = clock_at.at(t)(0);
     nav::GnssEpoch epoch;
     epoch.t_s = t;
+    epoch.phase.t_before_s = t_before;
+    std::map<int, CarrierKept> carrier_now;
     for (std::size_t i = 0; i < s.satellites.size(); ++i) {
       const SatelliteSpec& spec = s.satellites[i];
       const double white = pr_rng.normal(e.pseudorange_white_sigma_m);
       const auto& vis = s.legs[leg].visible;
       if (std::find(vis.begin(), vis.end(), spec.prn) == vis.end()) continue;
       nav::SatelliteMeasurement meas = measurement(sky, spec, t, r_user);
-      meas.pseudorange_m = meas.pseudorange_m + cb + out.troposphere_zenith_m / std::sin(meas.elevation_rad) +
-                           multipath[i] + white;
+      const double carrier = meas.pseudorange_m + cb + out.troposphere_zenith_m / std::sin(meas.elevation_rad);
+      meas.pseudorange_m = carrier + multipath[i] + white;
+      if (e.carrier_phase_sigma_m > 0.0) {
+        add_phase_difference(meas, carrier, e.carrier_phase_sigma_m, phase_rng, carrier_kept, carrier_now, epoch);
+      }
       epoch.satellites.push_back(meas);
     }
+    carrier_kept.swap(carrier_now);
+    t_before = t;
     out.epochs.push_back(epoch);
     out.epoch_truth_d_ne_m.push_back(d_true);
   }
@@ -298,7 +332,8 @@ RunData generate_run(const Scenario& s, const nav::LocalFrame& frame, int run, s
   }
   Rng mp_rng(seed, run_id, Stream::kMultipath);
   Rng pr_rng(seed, run_id, Stream::kPseudorange);
-  gnss_epochs(s, frame, t_epochs, clock_at, mp_rng, pr_rng, out);
+  Rng phase_rng(seed, run_id, Stream::kPhase);
+  gnss_epochs(s, frame, t_epochs, clock_at, mp_rng, pr_rng, phase_rng, out);
   return out;
 }
 

@@ -185,6 +185,8 @@ RunScore run_filter(const FilterSetup& setup, const Scenario& s, const nav::Loca
     score.warnings += static_cast<int>(r.warnings.size());
     score.measurements_used += r.used;
     score.measurements_rejected += r.rejected;
+    score.phase_used += r.phase_used;
+    score.phase_rejected += r.phase_rejected;
     if (r.used > 0) {
       ++score.updates;
       const std::size_t i = epoch_index(r.t_s);
@@ -372,6 +374,8 @@ void final_statistics(const Scores& scores, std::size_t fi, Aiding aiding, Filte
     sum.measurements_used += sc.measurements_used;
     sum.measurements_rejected += sc.measurements_rejected;
     sum.epochs_without_update += sc.epochs_without_update;
+    sum.phase_used += sc.phase_used;
+    sum.phase_rejected += sc.phase_rejected;
   }
   sum.final_heading_error_deg_rms = std::sqrt(psi2 / n_runs) * kRadToDeg;
   if (aiding != Aiding::kNone) sum.final_gyro_bias_error_dps_rms = std::sqrt(b2 / n_runs) * kRadToDeg;

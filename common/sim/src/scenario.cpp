@@ -200,6 +200,7 @@ void parse_errors(Fields& top, ErrorModel& m) {
   m.clock_initial_drift_sigma_mps = e.non_negative("clock_initial_drift_sigma_mps");
   m.clock_bias_psd_m2_per_s = e.non_negative("clock_bias_psd_m2_per_s");
   m.clock_drift_psd_m2_per_s3 = e.non_negative("clock_drift_psd_m2_per_s3");
+  if (e.has("carrier_phase_sigma_m")) m.carrier_phase_sigma_m = e.non_negative("carrier_phase_sigma_m");
   e.finish();
 }
 

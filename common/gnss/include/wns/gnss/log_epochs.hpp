@@ -10,11 +10,15 @@
 //   - a single point fix per epoch with the same corrections and chi-square
 //     FDE (receiver clock per system), chained from the previous fix;
 //   - the filter's satellites of the epoch (filter_epoch.hpp) at the latest
-//     fix up to it: elevations, mask, troposphere and ionosphere there.
+//     fix up to it: elevations, mask, troposphere and ionosphere there;
+//   - the carrier phase of every epoch through a PhaseTracker
+//     (carrier_phase.hpp), differenced against the previous epoch, in the
+//     epoch's GnssEpoch::phase (with phase_differences).
 // An epoch before the first fix, or without a satellite above the mask, is
 // not usable.
 #pragma once
 
+#include "wns/gnss/carrier_phase.hpp"
 #include "wns/gnss/gnss_time.hpp"
 #include "wns/gnss/ubx_nav.hpp"
 
@@ -30,6 +34,7 @@ namespace wns::gnss {
 struct LogEpochOptions {
   std::string systems = "G";  ///< system letters, e.g. "GE"
   double elevation_mask_deg = 10.0;
+  bool phase_differences = true;  ///< the epochs carry their time-differenced carrier phase
   /// One message per bad field, each naming it (prefix.systems, ...).
   std::vector<std::string> validate(const std::string& prefix) const;
 };
@@ -56,6 +61,7 @@ struct LogEpochCounters {
   int off_reference_band = 0;  ///< satellites left out of an epoch: no code on their system's band (filter_epoch.hpp)
   int ionosphere_samples = 0;  ///< dual-frequency samples
   int ionosphere_samples_rejected = 0;
+  PhaseTrackerCounters phase_tracker;  ///< the differences formed, and the slips found, by test
 };
 
 struct LogEpochs {

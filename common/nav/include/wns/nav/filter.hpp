@@ -10,6 +10,7 @@
 #include "wns/nav/state_index.hpp"
 #include "wns/nav/types.hpp"
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -90,6 +91,22 @@ struct FilterOptions {
   double gate_alpha = 1.0e-3;     ///< false-alarm probability of the per-satellite chi-square gate (1 dof)
   double standing_after_s = 2.0;  ///< after this long without a step the walker is taken to stand still
 
+  /// Time-differenced carrier phase (GnssEpoch::phase, filter_phase.cpp (P1)-(P4)): the change of
+  /// range since the previous epoch, on a clone of the moved distance at that epoch, for the
+  /// position, velocity, heading and step-length states between the two.
+  bool use_phase_differences = true;
+  /// Carrier phase error of one epoch, sigma^2 = a^2 + b^2 / sin^2(el) (RTKLIB 2.4.3 manual E.6.24, its
+  /// defaults), twice for the difference of two epochs.
+  double phase_sigma_a_m = 0.003;
+  double phase_sigma_b_m = 0.003;
+  /// The change of the atmosphere the model leaves, per second of the interval.
+  double phase_delay_rate_sigma_mps = 0.002;
+  /// The antenna's motion between two epochs that the step model does not describe, 1-sigma per axis:
+  /// the sway inside a step and the gait's own unevenness (horizontal), the bob of the gait and the
+  /// ground's slope (vertical: the filter has no height state).
+  double phase_motion_horizontal_sigma_m = 0.05;
+  double phase_motion_vertical_sigma_m = 0.1;
+
   /// Probability per pose that the true horizontal position lies outside the horizontal
   /// protection level (NavSolution::protection_level_m).
   double protection_level_risk = 1.0e-4;
@@ -104,10 +121,13 @@ bool parse_system_factors(const std::string& text, std::vector<std::pair<char, d
 /// What one GNSS or fix update did.
 struct UpdateReport {
   double t_s = 0.0;
-  bool held = false;     ///< held for the next step (kInterpolateNextStep), applied later
-  int used = 0;          ///< measurements that passed the gate and were applied
-  int rejected = 0;      ///< measurements excluded by the gate
-  int downweighted = 0;  ///< measurements whose R the robust weighting inflated
+  bool held = false;       ///< held for the next step (kInterpolateNextStep), applied later
+  int used = 0;            ///< measurements that passed the gate and were applied
+  int rejected = 0;        ///< measurements excluded by the gate
+  int downweighted = 0;    ///< measurements whose R the robust weighting inflated
+  int phase_used = 0;      ///< phase differences applied
+  int phase_rejected = 0;  ///< excluded by their joint gate
+  int phase_skipped = 0;   ///< not against the epoch the clone holds, or fewer than 3
   std::vector<int> rejected_prns;
   double nis = 0.0;  ///< z^T S^-1 z of the applied measurements
   int nis_dof = 0;
@@ -174,16 +194,24 @@ struct FilterSnapshot {
   Eigen::VectorXd multipath_m;
   Eigen::MatrixXd multipath_cross;
   Eigen::MatrixXd multipath_cov;
+  /// The epoch whose moved distance the clone states (kCloneNorthKey, kCloneEastKey) hold (NaN: none),
+  /// and the epoch the next step will clone, with its lever from the step's time (NaN: none).
+  double clone_t_s = std::numeric_limits<double>::quiet_NaN();
+  double pending_clone_t_s = std::numeric_limits<double>::quiet_NaN();
+  double pending_clone_lever_s = 0.0;
 };
 /// One message per inconsistency (sizes, non-finite values); empty when usable.
 std::vector<std::string> validate(const FilterSnapshot& s);
 
 /// Keys of the states beyond the 9: system * 1000 + prn for a satellite's multipath,
 /// system * 1000 for a system's clock offset from the reference system, 1 for the
-/// troposphere residual.
+/// troposphere residual, 2 and 3 for the clone of the moved distance (north, east) at the last
+/// epoch (filter_phase.cpp).
 int multipath_key(char system, int prn);
 int inter_system_bias_key(char system);
 constexpr int kTroposphereKey = 1;
+constexpr int kCloneNorthKey = 2;
+constexpr int kCloneEastKey = 3;
 
 class WnsGpsFilter {
  public:
@@ -220,6 +248,15 @@ class WnsGpsFilter {
   };
 
   UpdateReport apply_epoch(const GnssEpoch& epoch);
+  /// (P2)-(P4) The epoch's phase differences against the clone, then the epoch marked for cloning.
+  void apply_phase_differences(const GnssEpoch& epoch, double dt_move_s, double dt_clock_s, UpdateReport& report);
+  /// At a step: the clone states set to the moved distance at the epoch marked for cloning, the
+  /// reset (smoother.hpp) the step's record carries; none without a marked epoch.
+  std::vector<AugmentedReset> reset_clone();
+  /// The clone's rows of the WNS states: D + V lever.
+  static Eigen::Matrix<double, 2, kStateSize> clone_rows(double lever_s);
+  /// The update of every state by rows hf (over the 9 and the augmented states), innovation z and noise r.
+  bool dense_update(const Eigen::MatrixXd& hf, const Eigen::VectorXd& z, const Eigen::MatrixXd& r, double& nis);
   ProcessNoise step_noise(const StepEvent& step) const;
   /// Returns each augmented state's transition a_i (x_i <- a_i x_i + w_i).
   Eigen::VectorXd propagate_augmented(const Mat9& phi, double dt_s);
@@ -251,6 +288,9 @@ class WnsGpsFilter {
   Eigen::MatrixXd p_bm_;
   Eigen::MatrixXd p_mm_;
   std::vector<double> mp_prior_var_;  ///< per augmented state: its prior (multipath: steady-state) variance
+  double clone_t_s_ = std::numeric_limits<double>::quiet_NaN();
+  double pending_clone_t_s_ = std::numeric_limits<double>::quiet_NaN();
+  double pending_clone_lever_s_ = 0.0;
   SmootherStore* smoother_store_ = nullptr;
 };
 

@@ -214,7 +214,6 @@ class GnssOnlyFilter {
   void apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
   /// (T1)-(T4) on the joint of the state now and the clone of the previous epoch's.
   void apply_phase_differences(const PhaseDifferences& phase, double dt_s, GnssOnlyReport& rep);
-  double phase_difference_variance(const PhaseDifference& d, double dt_s) const;
   bool check_start(double t_s, GnssOnlyReport& rep);
   /// Scalar update with the 1-dof gate; false when rejected.
   bool update(const Eigen::RowVectorXd& h, double innovation, double variance);

@@ -37,4 +37,19 @@ LinearizedMeasurement pseudorange_measurement(const EpochPoint& p, const Satelli
 LinearizedMeasurement pseudorange_rate_measurement(const EpochPoint& p, const WnsNominal& x,
                                                    const SatelliteMeasurement& sat);
 
+/// (P1) One satellite's carrier phase differenced between the epoch before
+/// (the receiver at the clone c of the moved distance then) and now:
+///   dphi = |r_sat(t) - r_u(P0, D + V dt)| - |r_sat(t0) - r_u(P0, c)| - [c dt_sv(t) - c dt_sv(t0)]
+///          + delay change + c [dt_u(t) - dt_u(t0)] + eps,
+/// predicted without the receiver clock's change (filter_phase.cpp differences it away);
+/// h: [e.dr/dD_N, e.dr/dD_E, dt e.dr/dD_N, dt e.dr/dD_E, 0, ...] at now, h_clone: -e0.dr/dc at the clone.
+struct PhaseDifferenceRow {
+  double predicted = 0.0;
+  RowH h = RowH::Zero();
+  Eigen::RowVector2d h_clone = Eigen::RowVector2d::Zero();
+  Vec3 los_sat_to_user_ecef = Vec3::Zero();  ///< now
+};
+PhaseDifferenceRow phase_difference_measurement(const LocalFrame& frame, const EpochPoint& now,
+                                                const Vec2& clone_d_ne_m, const PhaseDifference& d);
+
 }  // namespace wns::nav

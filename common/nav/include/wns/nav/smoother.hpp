@@ -69,12 +69,20 @@ struct SmootherRecord {
   Eigen::MatrixXd conditional;  ///< (R2) M_k
 };
 
-/// (R1), (R2) from node k as filtered, the step's transition (Phi of the WNS
-/// states, a_i of each augmented state, which evolves as x_i <- a_i x_i + w_i)
-/// and the prediction. A P_k+1|k that is not positive definite is solved by a
-/// complete orthogonal decomposition.
+/// An augmented state set, at the start of a transition, to a combination of
+/// the WNS error states (the clone of the moved distance at an epoch,
+/// filter_phase.cpp): x_index <- row x_WNS, before the transition's Phi and a_i.
+struct AugmentedReset {
+  int index = 0;  ///< among the augmented states
+  Eigen::Matrix<double, 1, kStateSize> row = Eigen::Matrix<double, 1, kStateSize>::Zero();
+};
+
+/// (R1), (R2) from node k as filtered, the step's transition (the resets, then
+/// Phi of the WNS states and a_i of each augmented state, which evolves as
+/// x_i <- a_i x_i + w_i) and the prediction. A P_k+1|k that is not positive
+/// definite is solved by a complete orthogonal decomposition.
 SmootherRecord transition_record(const SmootherNode& filtered, const Mat9& phi, const Eigen::VectorXd& augmented_a,
-                                 const SmootherNode& predicted);
+                                 const SmootherNode& predicted, const std::vector<AugmentedReset>& resets = {});
 
 /// x [-] y in the filter's error-state coordinates: the e with correct(x, e) = y
 /// (heading wrapped to (-pi, pi]); x and y carry at least e's augmented states.

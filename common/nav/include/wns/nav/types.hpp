@@ -50,12 +50,6 @@ struct SatelliteMeasurement {
   double extra_delay_m = 0.0;   ///< modelled atmosphere delays to add to the predicted range
 };
 
-/// All satellites of one receiver epoch.
-struct GnssEpoch {
-  double t_s = 0.0;  ///< receiver time of the epoch, GPS time of week
-  std::vector<SatelliteMeasurement> satellites;
-};
-
 /// One satellite's carrier phase differenced in time (time-differenced
 /// carrier phase) between an earlier epoch t0 and this one, on one signal
 /// tracked without a slip in between: the ambiguity cancels, and what is
@@ -78,6 +72,15 @@ struct PhaseDifference {
 struct PhaseDifferences {
   double t_before_s = 0.0;
   std::vector<PhaseDifference> satellites;
+};
+
+/// All satellites of one receiver epoch.
+struct GnssEpoch {
+  double t_s = 0.0;  ///< receiver time of the epoch, GPS time of week
+  std::vector<SatelliteMeasurement> satellites;
+  /// The carrier phase differenced against the receiver's previous epoch (none: no satellite);
+  /// the WNS/GPS filter's use of it is in filter_phase.cpp.
+  PhaseDifferences phase;
 };
 
 }  // namespace wns::nav

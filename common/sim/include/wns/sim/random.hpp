@@ -11,7 +11,15 @@
 
 namespace wns::sim {
 
-enum class Stream : std::uint32_t { kBiases = 1, kGyro = 2, kSteps = 3, kClock = 4, kMultipath = 5, kPseudorange = 6 };
+enum class Stream : std::uint32_t {
+  kBiases = 1,
+  kGyro = 2,
+  kSteps = 3,
+  kClock = 4,
+  kMultipath = 5,
+  kPseudorange = 6,
+  kPhase = 7
+};
 
 class Rng {
  public:

@@ -50,6 +50,8 @@ struct RunScore {
   int measurements_rejected = 0;
   int epochs_without_update = 0;
   int warnings = 0;
+  int phase_used = 0;  ///< carrier phase differences applied (scenario errors.carrier_phase_sigma_m)
+  int phase_rejected = 0;
 };
 
 /// The forward filter's score; with setup.smooth and `smoothed`, the smoothed track's score there too.
@@ -79,6 +81,8 @@ struct FilterSummary {
   long measurements_used = 0;
   long measurements_rejected = 0;
   long epochs_without_update = 0;
+  long phase_used = 0;
+  long phase_rejected = 0;
   std::vector<double> mean_horizontal_error_m;  ///< per step, over runs
   std::vector<double> mean_abs_heading_error_deg;
   std::vector<double> rms_gyro_bias_error_dps;

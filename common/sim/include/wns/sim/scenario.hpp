@@ -45,6 +45,9 @@ struct ErrorModel {
   double clock_initial_drift_sigma_mps = 0.0;
   double clock_bias_psd_m2_per_s = 0.0;
   double clock_drift_psd_m2_per_s3 = 0.0;
+  /// Carrier phase noise of one epoch at zenith, s: sigma^2 = s^2 (1 + 1 / sin^2 el), the WNS/GPS
+  /// filter's model with a = b = s. 0 (the default): the epochs carry no phase.
+  double carrier_phase_sigma_m = 0.0;
 };
 
 struct Scenario {
