@@ -88,8 +88,8 @@ void WnsGpsFilter::apply_phase_differences(const GnssEpoch& epoch, double dt_mov
                                            UpdateReport& report) {
   const std::vector<PhaseDifference>& given = epoch.phase.satellites;
   if (!options_.use_phase_differences) return;
-  int cn = index_of(mp_key_, kCloneNorthKey);
-  int ce = index_of(mp_key_, kCloneEastKey);
+  const int cn = index_of(mp_key_, kCloneNorthKey);
+  const int ce = index_of(mp_key_, kCloneEastKey);
   if (cn < 0 && given.empty()) return;  // no phase yet: no clone
   const auto m = static_cast<Eigen::Index>(given.size());
   const bool against_clone = cn >= 0 && std::abs(epoch.phase.t_before_s - clone_t_s_) <= kSameEpoch_s;
@@ -127,46 +127,48 @@ void WnsGpsFilter::apply_phase_differences(const GnssEpoch& epoch, double dt_mov
                                  std::pow(options_.phase_motion_horizontal_sigma_m, 2),
                                  std::pow(options_.phase_motion_vertical_sigma_m, 2));
     r.noalias() += los_ned * sigma2.asDiagonal() * los_ned.transpose();
-    // (P3) gated together, the clock's change eliminated; then differenced against one row.
-    const Eigen::MatrixXd s = hf * full_covariance() * hf.transpose() + r;
-    const std::vector<int> keep = consistent_rows(s, z, options_.gate_alpha);
-    if (keep.empty()) {
-      report.phase_rejected += static_cast<int>(m);
-    } else {
-      const int ref = *std::min_element(keep.begin(), keep.end(), [&](int i, int j) { return r(i, i) < r(j, j); });
-      std::vector<int> rows;
-      for (int i : keep) {
-        if (i != ref) rows.push_back(i);
-      }
-      const auto k = static_cast<Eigen::Index>(rows.size());
-      Eigen::MatrixXd dmat = Eigen::MatrixXd::Zero(k, m);
-      for (Eigen::Index c = 0; c < k; ++c) {
-        dmat(c, rows[static_cast<std::size_t>(c)]) = 1.0;
-        dmat(c, ref) = -1.0;
-      }
-      double nis = 0.0;
-      // (P4)
-      if (dense_update(dmat * hf, dmat * z, dmat * r * dmat.transpose(), nis)) {
-        report.phase_used += static_cast<int>(keep.size());
-        report.phase_rejected += static_cast<int>(m) - static_cast<int>(keep.size());
-      } else {
-        report.phase_rejected += static_cast<int>(m);
-      }
-    }
+    gate_and_update_phase(hf, z, r, report);
   } else {
     report.phase_skipped += static_cast<int>(m);
   }
   // The epoch cloned: now when the clone is new, else at the next step.
-  if (cn < 0) {
-    cn = augmented_index(kCloneNorthKey, 0.0);
-    ce = augmented_index(kCloneEastKey, 0.0);
-    pending_clone_t_s_ = epoch.t_s;
-    pending_clone_lever_s_ = dt_move_s;
-    reset_clone();
-    return;
-  }
   pending_clone_t_s_ = epoch.t_s;
   pending_clone_lever_s_ = dt_move_s;
+  if (cn >= 0) return;
+  augmented_index(kCloneNorthKey, 0.0);
+  augmented_index(kCloneEastKey, 0.0);
+  reset_clone();
+}
+
+void WnsGpsFilter::gate_and_update_phase(const Eigen::MatrixXd& hf, const Eigen::VectorXd& z, const Eigen::MatrixXd& r,
+                                         UpdateReport& report) {
+  const auto m = static_cast<int>(z.size());
+  // (P3) gated together, the clock's change eliminated; then differenced against one row.
+  const Eigen::MatrixXd s = hf * full_covariance() * hf.transpose() + r;
+  const std::vector<int> keep = consistent_rows(s, z, options_.gate_alpha);
+  if (keep.empty()) {
+    report.phase_rejected += m;
+    return;
+  }
+  const int ref = *std::min_element(keep.begin(), keep.end(), [&](int i, int j) { return r(i, i) < r(j, j); });
+  std::vector<int> rows;
+  for (int i : keep) {
+    if (i != ref) rows.push_back(i);
+  }
+  const auto k = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd dmat = Eigen::MatrixXd::Zero(k, m);
+  for (Eigen::Index c = 0; c < k; ++c) {
+    dmat(c, rows[static_cast<std::size_t>(c)]) = 1.0;
+    dmat(c, ref) = -1.0;
+  }
+  double nis = 0.0;
+  // (P4)
+  if (!dense_update(dmat * hf, dmat * z, dmat * r * dmat.transpose(), nis)) {
+    report.phase_rejected += m;
+    return;
+  }
+  report.phase_used += static_cast<int>(keep.size());
+  report.phase_rejected += m - static_cast<int>(keep.size());
 }
 
 }  // namespace wns::nav

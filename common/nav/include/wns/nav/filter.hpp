@@ -250,6 +250,9 @@ class WnsGpsFilter {
   UpdateReport apply_epoch(const GnssEpoch& epoch);
   /// (P2)-(P4) The epoch's phase differences against the clone, then the epoch marked for cloning.
   void apply_phase_differences(const GnssEpoch& epoch, double dt_move_s, double dt_clock_s, UpdateReport& report);
+  /// (P3)-(P4) for rows hf (over every state), innovations z and their covariance r.
+  void gate_and_update_phase(const Eigen::MatrixXd& hf, const Eigen::VectorXd& z, const Eigen::MatrixXd& r,
+                             UpdateReport& report);
   /// At a step: the clone states set to the moved distance at the epoch marked for cloning, the
   /// reset (smoother.hpp) the step's record carries; none without a marked epoch.
   std::vector<AugmentedReset> reset_clone();
