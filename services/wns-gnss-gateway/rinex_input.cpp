@@ -1,10 +1,13 @@
 #include "rinex_input.hpp"
 
+#include "wns/gnss/carrier_phase.hpp"
 #include "wns/gnss/filter_epoch.hpp"
 #include "wns/gnss/rinex_nav.hpp"
 #include "wns/gnss/rinex_obs.hpp"
 #include "wns/nav/geodesy.hpp"
 #include "wns/service/log.hpp"
+
+#include <optional>
 
 namespace wns::gnss_gateway {
 
@@ -16,6 +19,8 @@ void add_rinex_keys(service::Config& c) {
   c.add_string("rinex.systems", "GEC", "systems to use: every one the filter takes by default (G, E, C); e.g. G or GE");
   c.add_string("rinex.device_id", "device-000", "the wearer the receiver belongs to");
   c.add_double("rinex.elevation_mask_deg", 10.0, 0.0, 60.0, "deg", "satellites below are left out");
+  c.add_bool("rinex.phase_differences", true,
+             "each epoch carries its carrier phase differenced against the previous epoch (cycle slips tested)");
 }
 
 RinexEpochs load_rinex(const service::Config& c) {
@@ -37,13 +42,20 @@ RinexEpochs load_rinex(const service::Config& c) {
   // The approximate position for elevations and atmosphere models: the header's (else 0, 0, 0).
   nav::Geodetic approx = obs.header.has_approx_position ? nav::geodetic_from_ecef(obs.header.approx_position_ecef_m)
                                                         : nav::Geodetic{};
+  const bool phase = c.get_bool("rinex.phase_differences");
+  gnss::PhaseTracker tracker;
   for (const gnss::ObsEpoch& e : obs.epochs) {
     if (e.flag > 1) continue;
     const gnss::CandidateSet candidates = gnss::build_candidates(e, nav.ephemerides, m);
+    const std::vector<gnss::PhaseStep> steps = tracker.update(candidates);  // every epoch, for the next one's
     gnss::FilterEpochResult r = gnss::filter_epoch(candidates, approx, nav.klobuchar_gps, nullptr, f);
     if (r.epoch.satellites.empty()) {
       ++out.unusable_epochs;
       continue;
+    }
+    const std::optional<gnss::GpsTime> before = tracker.previous_time();
+    if (phase && before && !steps.empty()) {
+      r.epoch.phase = gnss::phase_differences(candidates, steps, *before, before->tow_s, approx, nav.klobuchar_gps, f);
     }
     out.gps_week = e.time.week;
     out.epochs.push_back(std::move(r.epoch));

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 
 namespace wns::gnss_gateway {
 
@@ -31,6 +32,8 @@ void add_ubx_keys(service::Config& c) {
   c.add_string("ubx.systems", "GEC", "systems to use: every one the filter takes by default (G, E, C); e.g. G or GE");
   c.add_string("ubx.device_id", "device-000", "the wearer the receiver belongs to");
   c.add_double("ubx.elevation_mask_deg", 10.0, 0.0, 60.0, "deg", "satellites below are left out");
+  c.add_bool("ubx.phase_differences", true,
+             "each epoch carries its carrier phase differenced against the previous epoch (cycle slips tested)");
   c.add_string(
       "ubx.navigation", "received",
       "input ubx: received (each epoch with the ephemerides decoded before it and no ionosphere "
@@ -43,6 +46,7 @@ void add_ubx_keys(service::Config& c) {
 UbxEpochs::UbxEpochs(const service::Config& c)
     : systems_(c.get_string("ubx.systems")),
       mask_rad_(c.get_double("ubx.elevation_mask_deg") * nav::kDegToRad),
+      phase_(c.get_bool("ubx.phase_differences")),
       framer_("ubx"),
       decoder_("ubx", 0) {}
 
@@ -79,6 +83,7 @@ void UbxEpochs::take_epochs(std::vector<Epoch>& out) {
     ++counters_.epochs;
     const gnss::ObsEpoch obs = rawx_observations_.next(r);
     const gnss::CandidateSet cs = gnss::build_candidates(obs, log_.ephemerides, m);
+    const std::vector<gnss::PhaseStep> steps = tracker_.update(cs);  // every epoch, for the next one's differences
     if (!has_position_) {
       // No receiver fix yet: a single point of this epoch, if it has one.
       gnss::SppFdeOptions so;
@@ -100,6 +105,11 @@ void UbxEpochs::take_epochs(std::vector<Epoch>& out) {
     if (fe.epoch.satellites.empty()) {
       ++counters_.unusable_epochs;
       continue;
+    }
+    const std::optional<gnss::GpsTime> before = tracker_.previous_time();
+    if (phase_ && before && !steps.empty()) {
+      fe.epoch.phase = gnss::phase_differences(cs, steps, *before, before->tow_s,
+                                               nav::geodetic_from_ecef(approx_ecef_m_), log_.klobuchar_gps, fo);
     }
     out.push_back(Epoch{r.time.week, std::move(fe.epoch)});
   }
@@ -128,6 +138,7 @@ std::vector<UbxEpochs::Epoch> whole_log_epochs(const service::Config& c, const s
   gnss::LogEpochOptions o;
   o.systems = c.get_string("ubx.systems");
   o.elevation_mask_deg = c.get_double("ubx.elevation_mask_deg");
+  o.phase_differences = c.get_bool("ubx.phase_differences");
   if (const std::vector<std::string> bad = o.validate("ubx"); !bad.empty()) throw ConfigError(bad.front());
   const gnss::LogEpochs prepared = gnss::prepare_log_epochs(log, o);
   for (const std::string& n : prepared.notes) service::log_info("UBX " + path + ": " + n);

@@ -5,6 +5,7 @@
 // own RXM-SFRBX frames so far.
 #pragma once
 
+#include "wns/gnss/carrier_phase.hpp"
 #include "wns/gnss/ubx_nav.hpp"
 #include "wns/nav/types.hpp"
 #include "wns/service/config.hpp"
@@ -53,6 +54,8 @@ class UbxEpochs {
   bool has_position_ = false;
   Eigen::Vector3d approx_ecef_m_ = Eigen::Vector3d::Zero();
   gnss::RawxObservations rawx_observations_;  ///< the carrier phase lock rules hold across epochs
+  bool phase_ = true;                         ///< ubx.phase_differences
+  gnss::PhaseTracker tracker_;                ///< the carrier phase from one epoch to the next
 };
 
 /// A whole log file's epochs. Throws service::ConfigError naming the key.

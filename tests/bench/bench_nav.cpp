@@ -1,7 +1,7 @@
 // Navigation core benchmarks: one step propagation, one GNSS update with 2,
-// 6 and 12 satellites, one GNSS-only filter epoch of 6 satellites on one
-// band and of 30 on three (the point solver's model, gnss_only_filter.hpp),
-// and a whole 100-run Monte Carlo of paper A.
+// 6 and 12 satellites (and with 6 and 12 satellites' carrier phase too), one GNSS-only filter epoch of 6 satellites on
+// one band and of 30 on three (the point solver's model, gnss_only_filter.hpp), and a whole 100-run Monte Carlo of
+// paper A.
 #include "wns/nav/filter.hpp"
 #include "wns/nav/gnss_only_filter.hpp"
 #include "wns/nav/range_model.hpp"
@@ -81,6 +81,45 @@ void BM_GnssUpdate(benchmark::State& state) {
   }
 }
 
+/// The epoch at t + dt of a receiver standing at the origin, with its phase differenced against t.
+nav::GnssEpoch epoch_with_phase(int n_sats, double t, double dt) {
+  nav::GnssEpoch before = epoch(n_sats, t);
+  nav::GnssEpoch e = epoch(n_sats, t + dt);
+  e.phase.t_before_s = t;
+  const nav::Vec3 r0 = kFrame.origin_ecef_m();
+  for (int i = 0; i < n_sats; ++i) {
+    nav::PhaseDifference d;
+    d.prn = i + 1;
+    d.r_sat_ecef_m = e.satellites[static_cast<std::size_t>(i)].r_sat_ecef_m;
+    d.r_sat_before_ecef_m = before.satellites[static_cast<std::size_t>(i)].r_sat_ecef_m +
+                            nav::Vec3(-800.0, 1500.0, 0.0);
+    d.delta_m = nav::range_geometry(d.r_sat_ecef_m, r0).range_m -
+                nav::range_geometry(d.r_sat_before_ecef_m, r0).range_m;
+    d.elevation_rad = 0.6;
+    e.phase.satellites.push_back(d);
+  }
+  return e;
+}
+
+// The same update with the carrier phase of the n satellites differenced against the last epoch
+// (filter_phase.cpp): the code rows then go through the update over the augmented state, the clone included.
+void BM_GnssUpdateWithPhase(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  nav::WnsGpsFilter f(options(nav::Discretization::kPaperContinuous), kFrame,
+                      nav::FilterStart{1000.0, nav::Vec2::Zero(), 0.0, 0.0, 0.0});
+  f.on_epoch(epoch_with_phase(n, 999.5, 1.0));  // converged, and the clone made
+  const nav::WnsGpsFilter converged = f;
+  const nav::GnssEpoch e = epoch_with_phase(n, 1000.5, 1.0);
+  int used = 0;
+  for (auto _ : state) {
+    f = converged;
+    const nav::UpdateReport r = f.on_epoch(e);
+    used = r.phase_used;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["phase_used"] = used;
+}
+
 void BM_FilterCopy(benchmark::State& state) {
   const nav::WnsGpsFilter converged(options(nav::Discretization::kPaperContinuous), kFrame,
                                     nav::FilterStart{1000.0, nav::Vec2::Zero(), 0.0, 0.0, 0.0});
@@ -92,6 +131,7 @@ void BM_FilterCopy(benchmark::State& state) {
 }
 BENCHMARK(BM_FilterCopy);
 BENCHMARK(BM_GnssUpdate)->Arg(2)->Arg(6)->Arg(12);
+BENCHMARK(BM_GnssUpdateWithPhase)->Arg(6)->Arg(12);
 
 // An epoch of n satellites with `bands` codes each (L1, L2, L5), the models
 // as the runner makes them (ionosphere shape with gradients).

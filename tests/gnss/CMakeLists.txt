@@ -35,3 +35,8 @@ add_executable(test_gnss_fuse test_fuse_longmont.cpp)
 target_link_libraries(test_gnss_fuse PRIVATE wns_fuse_core wns_fusion_options wns_fusion wns_sim wns_service
                                              wns_test_support wns_warnings)
 gtest_discover_tests(test_gnss_fuse TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)
+
+# The GNSS gateway's UBX input with the carrier phase (services/wns-gnss-gateway).
+add_executable(test_gnss_gateway_phase test_gateway_phase.cpp)
+target_link_libraries(test_gnss_gateway_phase PRIVATE wns_gnss_gateway_inputs wns_test_support wns_warnings)
+gtest_discover_tests(test_gnss_gateway_phase TEST_PREFIX gnss. PROPERTIES TIMEOUT 120)

@@ -14,7 +14,15 @@ namespace wns::gnss {
 namespace {
 
 const Ephemeris kEphemeris{};
-const Ephemeris kNewEphemeris{};
+// The next upload: a later toe and issue (the tracker tells ephemerides apart by content, not address).
+const Ephemeris kNewEphemeris = [] {
+  Ephemeris e;
+  e.toe_sow_s = 7200.0;
+  e.iode = 2.0;
+  return e;
+}();
+// The same record copied elsewhere, as a store that grows moves its records.
+const Ephemeris kEphemerisMoved{};
 
 // Satellite prn with its L1 phase (m), Doppler (Hz) and LLI, and an L2 phase when l2 is not 0.
 Candidate candidate(int prn, double phase_m, double doppler_hz, int lli = 0, double l2_m = 0.0) {
@@ -106,6 +114,15 @@ TEST(PhaseTracker, EachSlipTestCatchesItsSlipAndLeavesTheOthers) {
     EXPECT_EQ(t.counters().*c.counter, 1) << c.name;
     EXPECT_EQ(t.counters().differences, 3) << c.name;
   }
+}
+
+TEST(PhaseTracker, TheSameEphemerisAtAnotherAddressIsTheSameEphemeris) {
+  PhaseTracker t;
+  t.update(epoch_at(0));
+  CandidateSet cs = epoch_at(1);
+  for (Candidate& c : cs.satellites) c.ephemeris = &kEphemerisMoved;
+  EXPECT_EQ(t.update(cs).size(), 4u);
+  EXPECT_EQ(t.counters().ephemeris_changed, 0);
 }
 
 TEST(PhaseTracker, AnIntervalBeyondTheLimitOrAMissingEpochGivesNoDifference) {

@@ -31,7 +31,10 @@ std::optional<PhaseTracker::Kept> PhaseTracker::kept_of(const Candidate& c, cons
   k.has_doppler = c.has_doppler;
   k.doppler_hz = c.doppler_hz;
   k.wavelength_m = nav::kSpeedOfLight_mps / c.frequency_hz;
-  k.ephemeris = c.ephemeris;
+  if (c.ephemeris) {
+    const Ephemeris& e = *c.ephemeris;
+    k.ephemeris = {static_cast<int>(e.message), e.week, e.toe_sow_s, e.iode, e.af0_s};
+  }
   k.r_sat_ecef_m = c.state.r_ecef_m;
   k.sat_clock_m = c.sat_clock_m;
   if (!c.other_signals.empty() && c.other_signals.front().has_phase) {

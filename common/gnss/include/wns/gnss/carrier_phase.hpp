@@ -88,7 +88,9 @@ class PhaseTracker {
     bool has_doppler = false;
     double doppler_hz = 0.0;
     double wavelength_m = 0.0;
-    const Ephemeris* ephemeris = nullptr;
+    /// The ephemeris the state came from, by content (message, week, toe, issue, clock term): a store that
+    /// grows as messages arrive (the gateway's live input) moves its records, so their addresses say nothing.
+    std::tuple<int, int, double, double, double> ephemeris{-1, 0, 0.0, 0.0, 0.0};
     Eigen::Vector3d r_sat_ecef_m = Eigen::Vector3d::Zero();
     double sat_clock_m = 0.0;
     bool has_second = false;  ///< a phase on the second band, for the geometry-free test
