@@ -7,8 +7,6 @@
 #include "wns/nav/geodesy.hpp"
 #include "wns/service/log.hpp"
 
-#include <optional>
-
 namespace wns::gnss_gateway {
 
 using service::ConfigError;
@@ -53,10 +51,8 @@ RinexEpochs load_rinex(const service::Config& c) {
       ++out.unusable_epochs;
       continue;
     }
-    const std::optional<gnss::GpsTime> before = tracker.previous_time();
-    if (phase && before && !steps.empty()) {
-      r.epoch.phase = gnss::phase_differences(candidates, steps, *before, before->tow_s, approx, nav.klobuchar_gps, f);
-    }
+    if (phase)
+      r.epoch.phase = gnss::tracked_phase_differences(tracker, candidates, steps, approx, nav.klobuchar_gps, f);
     out.gps_week = e.time.week;
     out.epochs.push_back(std::move(r.epoch));
   }

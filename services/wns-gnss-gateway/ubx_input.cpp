@@ -18,7 +18,6 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
-#include <optional>
 
 namespace wns::gnss_gateway {
 
@@ -46,9 +45,9 @@ void add_ubx_keys(service::Config& c) {
 UbxEpochs::UbxEpochs(const service::Config& c)
     : systems_(c.get_string("ubx.systems")),
       mask_rad_(c.get_double("ubx.elevation_mask_deg") * nav::kDegToRad),
-      phase_(c.get_bool("ubx.phase_differences")),
       framer_("ubx"),
-      decoder_("ubx", 0) {}
+      decoder_("ubx", 0),
+      phase_(c.get_bool("ubx.phase_differences")) {}
 
 std::vector<UbxEpochs::Epoch> UbxEpochs::feed(const std::uint8_t* data, std::size_t n) {
   std::vector<Epoch> out;
@@ -106,10 +105,9 @@ void UbxEpochs::take_epochs(std::vector<Epoch>& out) {
       ++counters_.unusable_epochs;
       continue;
     }
-    const std::optional<gnss::GpsTime> before = tracker_.previous_time();
-    if (phase_ && before && !steps.empty()) {
-      fe.epoch.phase = gnss::phase_differences(cs, steps, *before, before->tow_s,
-                                               nav::geodetic_from_ecef(approx_ecef_m_), log_.klobuchar_gps, fo);
+    if (phase_) {
+      fe.epoch.phase = gnss::tracked_phase_differences(tracker_, cs, steps, nav::geodetic_from_ecef(approx_ecef_m_),
+                                                       log_.klobuchar_gps, fo);
     }
     out.push_back(Epoch{r.time.week, std::move(fe.epoch)});
   }

@@ -136,7 +136,7 @@ void RecordingFiles::suspend(const mcap::McapError& e) {
   error_ = e.what();
   if (!writer_) {  // a new part file could not be started: nothing of it is left
     error_file_note_ = "no new file started";
-    room_at_failure_ = out_of_space(e.system_error()) ? free_bytes(options_.output) : std::nullopt;
+    note_room_at_failure(e);
     return;
   }
   // The open chunk did not reach the file: its samples are dropped.
@@ -169,6 +169,10 @@ void RecordingFiles::suspend(const mcap::McapError& e) {
   }
   bytes_closed_ += writer_->bytes_written();
   writer_.reset();
+  note_room_at_failure(e);
+}
+
+void RecordingFiles::note_room_at_failure(const mcap::McapError& e) {
   room_at_failure_ = out_of_space(e.system_error()) ? free_bytes(options_.output) : std::nullopt;
 }
 

@@ -74,6 +74,8 @@ class RecordingFiles {
  private:
   void open_next();
   void suspend(const mcap::McapError& e);
+  /// After a failed write: what is free now if it failed for want of space, else nothing to wait for.
+  void note_room_at_failure(const mcap::McapError& e);
   RecordOptions options_;
   std::vector<const dds::TopicInfo*> topics_;
   std::unique_ptr<mcap::Writer> writer_;

@@ -53,7 +53,9 @@ TEST(CheckpointMessage, RoundTripIsExact) {
   EXPECT_TRUE(std::isfinite(c.filter.clone_t_s));
   EXPECT_EQ(back.filter.clone_t_s, c.filter.clone_t_s);
   EXPECT_EQ(std::isnan(back.filter.pending_clone_t_s), std::isnan(c.filter.pending_clone_t_s));
-  if (!std::isnan(c.filter.pending_clone_t_s)) EXPECT_EQ(back.filter.pending_clone_t_s, c.filter.pending_clone_t_s);
+  if (!std::isnan(c.filter.pending_clone_t_s)) {
+    EXPECT_EQ(back.filter.pending_clone_t_s, c.filter.pending_clone_t_s);
+  }
   EXPECT_EQ(back.filter.pending_clone_lever_s, c.filter.pending_clone_lever_s);
   EXPECT_EQ(back.filter.nominal.d_ne_m, c.filter.nominal.d_ne_m);
   EXPECT_EQ(back.filter.nominal.heading_rad, c.filter.nominal.heading_rad);

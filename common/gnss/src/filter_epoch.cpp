@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace wns::gnss {
 
@@ -86,6 +87,16 @@ wns::nav::PhaseDifferences phase_differences(const CandidateSet& cs, const std::
     out.satellites.push_back(d);
   }
   return out;
+}
+
+wns::nav::PhaseDifferences tracked_phase_differences(const PhaseTracker& tracker, const CandidateSet& cs,
+                                                     const std::vector<PhaseStep>& steps,
+                                                     const wns::nav::Geodetic& user,
+                                                     const KlobucharParameters& klobuchar,
+                                                     const FilterEpochOptions& o) {
+  const std::optional<GpsTime> before = tracker.previous_time();
+  if (!before || steps.empty()) return {};
+  return phase_differences(cs, steps, *before, before->tow_s, user, klobuchar, o);
 }
 
 wns::nav::SatelliteMeasurement satellite_measurement(const Candidate& c, double elevation_rad, double extra_delay_m) {

@@ -7,7 +7,6 @@
 #include <wns/nav/geodesy.hpp>
 
 #include <cmath>
-#include <optional>
 #include <set>
 
 namespace wns::gnss {
@@ -98,10 +97,9 @@ LogEpochs prepare_log_epochs(const UbxLog& log, const LogEpochOptions& o) {
       out.counters.off_reference_band += fe.off_reference_band;
       le.usable = !fe.epoch.satellites.empty();
       le.epoch = std::move(fe.epoch);
-      const std::optional<GpsTime> before = tracker.previous_time();
-      if (o.phase_differences && before && !steps.empty()) {
-        le.epoch.phase = phase_differences(cs, steps, *before, before->tow_s, wns::nav::geodetic_from_ecef(guess),
-                                           nav.klobuchar_gps, fopt);
+      if (o.phase_differences) {
+        le.epoch.phase =
+            tracked_phase_differences(tracker, cs, steps, wns::nav::geodetic_from_ecef(guess), nav.klobuchar_gps, fopt);
       }
     }
     out.epochs.push_back(std::move(le));

@@ -265,6 +265,21 @@ Eigen::VectorXd WnsGpsFilter::propagate_augmented(const Mat9& phi, double dt_s) 
   return a;
 }
 
+namespace {
+
+/// The measurement counts of `from` added to `to`.
+void add_counts(UpdateReport& to, const UpdateReport& from) {
+  to.used += from.used;
+  to.rejected += from.rejected;
+  to.downweighted += from.downweighted;
+  to.phase_used += from.phase_used;
+  to.phase_rejected += from.phase_rejected;
+  to.phase_skipped += from.phase_skipped;
+  to.rejected_prns.insert(to.rejected_prns.end(), from.rejected_prns.begin(), from.rejected_prns.end());
+}
+
+}  // namespace
+
 UpdateReport WnsGpsFilter::on_epoch(const GnssEpoch& epoch) {
   if (options_.epoch_timing == EpochTiming::kInterpolateNextStep && epoch.t_s > nominal_.t_s &&
       epoch.t_s - nominal_.t_s <= options_.standing_after_s) {
@@ -278,28 +293,13 @@ UpdateReport WnsGpsFilter::on_epoch(const GnssEpoch& epoch) {
   std::vector<GnssEpoch> stale;
   stale.swap(held_);
   UpdateReport report;
-  for (const GnssEpoch& e : stale) {
-    const UpdateReport r = apply_epoch(e);
-    report.used += r.used;
-    report.rejected += r.rejected;
-    report.downweighted += r.downweighted;
-    report.phase_used += r.phase_used;
-    report.phase_rejected += r.phase_rejected;
-    report.phase_skipped += r.phase_skipped;
-    report.rejected_prns.insert(report.rejected_prns.end(), r.rejected_prns.begin(), r.rejected_prns.end());
-  }
+  for (const GnssEpoch& e : stale) add_counts(report, apply_epoch(e));
   if (!stale.empty()) {
     report.warnings.push_back(std::to_string(stale.size()) + " held epochs applied without a step (standing)");
   }
   const UpdateReport now = apply_epoch(epoch);
   report.t_s = now.t_s;
-  report.used += now.used;
-  report.rejected += now.rejected;
-  report.downweighted += now.downweighted;
-  report.phase_used += now.phase_used;
-  report.phase_rejected += now.phase_rejected;
-  report.phase_skipped += now.phase_skipped;
-  report.rejected_prns.insert(report.rejected_prns.end(), now.rejected_prns.begin(), now.rejected_prns.end());
+  add_counts(report, now);
   report.nis = now.nis;
   report.nis_dof = now.nis_dof;
   report.warnings.insert(report.warnings.end(), now.warnings.begin(), now.warnings.end());
@@ -390,8 +390,7 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
   h.conservativeResize(n, kStateSize);
   z.conservativeResize(n);
   r.conservativeResize(n);
-  if (n > 0 && mp_m_.size() > 0) joseph_update_augmented(h, aug, z, r, report);
-  if (n > 0 && mp_m_.size() == 0) joseph_update(h, z, r, report);
+  if (n > 0) joseph_update_augmented(h, aug, z, r, report);
   apply_phase_differences(epoch, dt_move, dt_clock, report);
   return report;
 }
@@ -450,6 +449,10 @@ int WnsGpsFilter::augmented_index(int key, double prior_sigma) {
 
 void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<AugmentedRow>& aug, const VecZ& z,
                                            const VecZ& r_diag, UpdateReport& report) {
+  if (mp_m_.size() == 0) {
+    joseph_update(h, z, r_diag, report);
+    return;
+  }
   const Eigen::Index nb = kStateSize;
   const Eigen::Index nm = mp_m_.size();
   const Eigen::Index m = h.rows();

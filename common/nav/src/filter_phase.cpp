@@ -63,7 +63,7 @@ std::vector<AugmentedReset> WnsGpsFilter::reset_clone() {
   if (cn < 0 || ce < 0 || std::isnan(pending_clone_t_s_)) return {};
   const Eigen::Matrix<double, 2, kStateSize> s = clone_rows(pending_clone_lever_s_);
   // c <- S x: the clone's estimate, and its rows of the covariance from the WNS states'.
-  const Vec2 c = nominal_.d_ne_m + nominal_.v_ne_mps * pending_clone_lever_s_;
+  const Vec2 c = moved_at(pending_clone_lever_s_);
   mp_m_(cn) = c.x();
   mp_m_(ce) = c.y();
   const Eigen::MatrixXd s_bm = s * p_bm_;  // 2 x K
@@ -98,8 +98,7 @@ void WnsGpsFilter::apply_phase_differences(const GnssEpoch& epoch, double dt_mov
     const EpochPoint point = epoch_point(frame_, nominal_, dt_move_s, dt_clock_s);
     const Eigen::Matrix3d ned = LocalFrame::ned_from_ecef_rotation(frame_.geodetic_from_moved(point.d_ne_m));
     const Eigen::Matrix<double, 2, kStateSize> s_before = clone_rows(pending_clone_lever_s_);
-    const Vec2 clone = against_clone ? Vec2(mp_m_(cn), mp_m_(ce))
-                                     : Vec2(nominal_.d_ne_m + nominal_.v_ne_mps * pending_clone_lever_s_);
+    const Vec2 clone = against_clone ? Vec2(mp_m_(cn), mp_m_(ce)) : moved_at(pending_clone_lever_s_);
     const Eigen::Index n = kStateSize + mp_m_.size();
     Eigen::MatrixXd hf = Eigen::MatrixXd::Zero(m, n);
     Eigen::VectorXd z(m);

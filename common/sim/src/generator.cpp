@@ -216,8 +216,6 @@ nav::SatelliteMeasurement measurement(const SatelliteSky& sky, const SatelliteSp
   return meas;
 }
 
-/// The GNSS epochs: per-satellite multipath (first-order Gauss-Markov, steady-state sigma), white noise, the
-/// troposphere residual and the receiver clock on the true range of each satellite the epoch's leg sees.
 /// A satellite's carrier at the last epoch, for the next epoch's time difference.
 struct CarrierKept {
   double carrier_m = 0.0;  ///< true range, receiver clock and troposphere, with the epoch's noise
@@ -242,6 +240,9 @@ void add_phase_difference(const nav::SatelliteMeasurement& meas, double carrier_
   epoch.phase.satellites.push_back(d);
 }
 
+/// The GNSS epochs: per-satellite multipath (first-order Gauss-Markov, steady-state sigma), white noise, the
+/// troposphere residual and the receiver clock on the true range of each satellite the epoch's leg sees, and with
+/// errors.carrier_phase_sigma_m each satellite's carrier differenced against the last epoch.
 void gnss_epochs(const Scenario& s, const nav::LocalFrame& frame, const std::vector<double>& t_epochs,
                  const std::map<double, Eigen::Vector2d>& clock_at, Rng& mp_rng, Rng& pr_rng, Rng& phase_rng,
                  RunData& out) {

@@ -47,6 +47,14 @@ wns::nav::PhaseDifferences phase_differences(const CandidateSet& candidates, con
                                              const wns::nav::Geodetic& user_approx,
                                              const KlobucharParameters& klobuchar, const FilterEpochOptions& options);
 
+/// The same against the tracker's previous epoch, on the time of week (the epochs' t_s): none when the
+/// tracker has no previous epoch or `steps` (its last update) is empty.
+wns::nav::PhaseDifferences tracked_phase_differences(const PhaseTracker& tracker, const CandidateSet& candidates,
+                                                     const std::vector<PhaseStep>& steps,
+                                                     const wns::nav::Geodetic& user_approx,
+                                                     const KlobucharParameters& klobuchar,
+                                                     const FilterEpochOptions& options);
+
 FilterEpochResult filter_epoch(const CandidateSet& candidates, const wns::nav::Geodetic& user_approx,
                                const KlobucharParameters& klobuchar, const DualFrequencyIonosphere* dual_frequency,
                                const FilterEpochOptions& options);

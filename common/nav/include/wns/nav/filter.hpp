@@ -258,6 +258,8 @@ class WnsGpsFilter {
   std::vector<AugmentedReset> reset_clone();
   /// The clone's rows of the WNS states: D + V lever.
   static Eigen::Matrix<double, 2, kStateSize> clone_rows(double lever_s);
+  /// The nominal moved distance there: D + V lever (clone_rows() applied to the nominal).
+  Vec2 moved_at(double lever_s) const { return nominal_.d_ne_m + nominal_.v_ne_mps * lever_s; }
   /// The update of every state by rows hf (over the 9 and the augmented states), innovation z and noise r.
   bool dense_update(const Eigen::MatrixXd& hf, const Eigen::VectorXd& z, const Eigen::MatrixXd& r, double& nis);
   ProcessNoise step_noise(const StepEvent& step) const;
@@ -269,7 +271,7 @@ class WnsGpsFilter {
   double lever_s(double t_s) const;
   void correct(const Vec9& dx);
   void joseph_update(const MatH& h, const VecZ& z, const VecZ& r_diag, UpdateReport& report);
-  /// The same update over the state augmented with the further states.
+  /// The same update over the state augmented with the further states (joseph_update when there are none).
   void joseph_update_augmented(const MatH& h, const std::vector<AugmentedRow>& aug, const VecZ& z, const VecZ& r_diag,
                                UpdateReport& report);
   /// The covariance over the 9 WNS states and the augmented ones, in that order.
