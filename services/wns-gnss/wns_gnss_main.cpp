@@ -13,6 +13,8 @@
 #include <wns/nav/geodesy.hpp>
 #include <wns/service/shutdown.hpp>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -171,6 +173,10 @@ std::optional<Eigen::Vector3d> truth_point(const wns::gnss_cli::Options& opt, co
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Each epoch allocates and frees a few hundred KiB (its candidates and their signals, the filter's
+  // blocks). Past 128 KiB free at the heap's top glibc gives the top back to the kernel and faults it in
+  // again at the next epoch: on the Nagoya file 1297 brk calls and about 15% of the run. Kept instead.
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   int cli_status = 0;
   const auto opt = wns::gnss_cli::parse_options(argc, argv, cli_status);
   if (!opt) return cli_status;

@@ -139,9 +139,14 @@ Eigen::MatrixXd GnssOnlyFilter::transition(double dt_s) const {
 // S_d dt^3/3; their own white parts are independent. Random walks of PSD S:
 // Q = S dt (q, band biases).
 Eigen::MatrixXd GnssOnlyFilter::process_noise(double dt_s) const {
-  const Eigen::Index n = x_.size();
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(x_.size(), x_.size());
+  add_process_noise(q, dt_s);
+  return q;
+}
+
+// q += Q(dt): Q's nonzero entries only (a dense Q would be most of a prediction's cost).
+void GnssOnlyFilter::add_process_noise(Eigen::Ref<Eigen::MatrixXd> q, double dt_s) const {
   const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
-  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n, n);
   const Eigen::Matrix3d ned = LocalFrame::ned_from_ecef_rotation(geodetic_from_ecef(x_.segment<3>(kRx)));
   const Eigen::Matrix3d s_a =
       ned.transpose() *
@@ -150,28 +155,28 @@ Eigen::MatrixXd GnssOnlyFilter::process_noise(double dt_s) const {
       ned;
   const double dt2 = dt_s * dt_s;
   const double dt3 = dt2 * dt_s;
-  q.block<3, 3>(kRx, kRx) = s_a * dt3 / 3.0;
-  q.block<3, 3>(kRx, kVx) = s_a * dt2 / 2.0;
-  q.block<3, 3>(kVx, kRx) = s_a * dt2 / 2.0;
-  q.block<3, 3>(kVx, kVx) = s_a * dt_s;
+  q.block<3, 3>(kRx, kRx) += s_a * dt3 / 3.0;
+  q.block<3, 3>(kRx, kVx) += s_a * dt2 / 2.0;
+  q.block<3, 3>(kVx, kRx) += s_a * dt2 / 2.0;
+  q.block<3, 3>(kVx, kVx) += s_a * dt_s;
   const double sd = o_.clock_drift_psd_m2ps3;
-  q(kDrift, kDrift) = sd * dt_s;
+  q(kDrift, kDrift) += sd * dt_s;
   for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) {
-    q(k, kDrift) = q(kDrift, k) = sd * dt2 / 2.0;
-    for (Eigen::Index j = kFirstBias; j < clocks_end; ++j) q(k, j) = sd * dt3 / 3.0;
+    q(k, kDrift) += sd * dt2 / 2.0;
+    q(kDrift, k) += sd * dt2 / 2.0;
+    for (Eigen::Index j = kFirstBias; j < clocks_end; ++j) q(k, j) += sd * dt3 / 3.0;
     q(k, k) += o_.clock_bias_psd_m2ps * dt_s;
   }
   if (iono_index_ >= 0) {
-    for (int m = 0; m < kMaxIonoParameters; ++m) q(iono_index_ + m, iono_index_ + m) = o_.iono_psd(m) * dt_s;
+    for (int m = 0; m < kMaxIonoParameters; ++m) q(iono_index_ + m, iono_index_ + m) += o_.iono_psd(m) * dt_s;
   }
   // (S5) Q = sigma^2 (1 - Phi^2) keeps a satellite error's variance at sigma^2.
   const double decay = std::exp(-dt_s / o_.satellite_error_tau_s);
   for (std::size_t k = 0; k < appended_.size(); ++k) {
     const Eigen::Index j = first_appended_state_ + static_cast<Eigen::Index>(k);
     const Appended& a = appended_[k];
-    q(j, j) = a.satellite_error ? a.sigma_m * a.sigma_m * (1.0 - decay * decay) : o_.band_bias_psd_m2ps * dt_s;
+    q(j, j) += a.satellite_error ? a.sigma_m * a.sigma_m * (1.0 - decay * decay) : o_.band_bias_psd_m2ps * dt_s;
   }
-  return q;
 }
 
 // Phi applied to the rows of m, m <- Phi m, through its structure: O(n) per column.
@@ -194,34 +199,56 @@ void GnssOnlyFilter::predict(double dt_s) {
   transition_rows(x_, dt_s);
   cross_ = p_;
   transition_rows(cross_, dt_s);
-  Eigen::MatrixXd pt = cross_.transpose();  // (Phi P)^T = P Phi^T
-  transition_rows(pt, dt_s);                // Phi (Phi P)^T = Phi P Phi^T
-  p_ = pt + process_noise(dt_s);
+  p_ = cross_.transpose();    // (Phi P)^T = P Phi^T
+  transition_rows(p_, dt_s);  // Phi (Phi P)^T = Phi P Phi^T
+  add_process_noise(p_, dt_s);
 }
 
+// A scalar row on the pending covariance (S6): P h' = P0 h' - U (U' h') over h's nonzero entries.
 bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance) {
-  const double s = h.dot(p_ * h.transpose()) + variance;
+  const Eigen::Index n = p_.rows();
+  ph_.setZero(n);
+  uth_.setZero(pending_);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (h(j) == 0.0) continue;
+    ph_.noalias() += h(j) * p_.col(j);
+    if (pending_ > 0) uth_.noalias() += h(j) * ut_.col(j).head(pending_);
+  }
+  if (pending_ > 0) ph_.noalias() -= ut_.topRows(pending_).transpose() * uth_;
+  const double s = h.dot(ph_) + variance;
   if (!(s > 0.0) || innovation * innovation / s > gate_) return false;
-  apply(h, innovation, variance);
+  x_.noalias() += ph_ * (innovation / s);
+  // Joseph form, P = (I - K H) P (I - K H)' + K R K', for one row with K = P H' / s:
+  // P - K (P H')' - (P H') K' + s K K' = P - u u' with u = P H' / sqrt(s).
+  ph_ /= std::sqrt(s);
+  defer(ph_);
   return true;
 }
 
-double GnssOnlyFilter::apply(const Eigen::RowVectorXd& h, double innovation, double variance) {
-  // P H' over the row's nonzero entries (a code touches a dozen of the states).
+// (S6) P - U U' as one rank-k update of the lower triangle, mirrored: P stays exactly symmetric.
+void GnssOnlyFilter::subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
+  p_.selfadjointView<Eigen::Lower>().rankUpdate(w_t, -1.0);
+  p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();
+}
+
+void GnssOnlyFilter::defer(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
   const Eigen::Index n = p_.rows();
-  ph_.setZero(n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (h(j) != 0.0) ph_.noalias() += h(j) * p_.col(j);
+  if (ut_.cols() != n || ut_.rows() < kPendingColumns) ut_.resize(kPendingColumns, n);
+  // A pending column costs each later row n more; past about n / 2 of them the flush is the cheaper.
+  const Eigen::Index cap = std::min(kPendingColumns, std::max<Eigen::Index>(4, n / 2));
+  if (pending_ + w_t.cols() > cap) flush_pending();
+  if (w_t.cols() > cap) {
+    subtract_outer(w_t);
+    return;
   }
-  const double s = h.dot(ph_) + variance;
-  k_ = ph_ / s;
-  x_.noalias() += k_ * innovation;
-  // Joseph form, P = (I - K H) P (I - K H)' + K R K', for one row with K = P H' / s:
-  // P - K (P H')' - (P H') K' + s K K' = P - u u' with u = P H' / sqrt(s), O(n^2);
-  // u_i u_j = u_j u_i, so P stays exactly symmetric.
-  ph_ /= std::sqrt(s);
-  p_.noalias() -= ph_ * ph_.transpose();
-  return innovation * innovation / s;
+  ut_.middleRows(pending_, w_t.cols()) = w_t.transpose();
+  pending_ += w_t.cols();
+}
+
+void GnssOnlyFilter::flush_pending() {
+  if (pending_ == 0) return;
+  subtract_outer(ut_.topRows(pending_).transpose());
+  pending_ = 0;
 }
 
 namespace {
@@ -237,10 +264,16 @@ std::vector<Eigen::Index> nonzero_columns(const Eigen::MatrixXd& h) {
 
 }  // namespace
 
-// P H^T over H's nonzero columns only (a satellite's codes touch a dozen of the states).
+// P H^T over H's nonzero columns only (a satellite's codes touch a dozen of the states), on the pending
+// covariance (S6): P0 H^T - U (U^T H^T).
 Eigen::MatrixXd GnssOnlyFilter::covariance_times_transpose(const Eigen::MatrixXd& h) const {
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(p_.rows(), h.rows());
-  for (const Eigen::Index j : nonzero_columns(h)) a.noalias() += p_.col(j) * h.col(j).transpose();
+  Eigen::MatrixXd uth = Eigen::MatrixXd::Zero(pending_, h.rows());
+  for (const Eigen::Index j : nonzero_columns(h)) {
+    a.noalias() += p_.col(j) * h.col(j).transpose();
+    if (pending_ > 0) uth.noalias() += ut_.col(j).head(pending_) * h.col(j).transpose();
+  }
+  if (pending_ > 0) a.noalias() -= ut_.topRows(pending_).transpose() * uth;
   return a;
 }
 
@@ -262,8 +295,7 @@ bool GnssOnlyFilter::update_block(const Eigen::MatrixXd& h, const Eigen::VectorX
   if (v.squaredNorm() > block_gate(static_cast<int>(n))) return false;
   const Eigen::MatrixXd w = llt.matrixL().solve(a.transpose());
   x_.noalias() += w.transpose() * v;
-  p_.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
-  p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();  // P stays exactly symmetric
+  defer(w.transpose());
   return true;
 }
 
@@ -405,6 +437,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch, cons
     }
   }
   apply_rates(epoch.satellites, rep);
+  flush_pending();
   check_rejections(rep);
   return rep;
 }
@@ -490,7 +523,8 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
                         (iono_index_ >= 0 ? m.iono_shape.dot(x.segment<kMaxIonoParameters>(iono_index_)) : 0.0);
   for (Eigen::Index j = 0; j < n; ++j) {
     const PointCode& c = s.codes[static_cast<std::size_t>(j)];
-    const double k = std::pow(kIonoReference_hz / c.frequency_hz, 2.0);
+    const double ratio = kIonoReference_hz / c.frequency_hz;
+    const double k = ratio * ratio;
     const int bias = band_bias_index(s.system, c.band);
     // (S1) with (S4): P = range + c_s + b_band - c (dt_sv - TGD_j) + T + k (I_model + g^T q).
     b.predicted(j) =
@@ -559,6 +593,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     }
   }
   apply_rates(epoch.rates, rep);
+  flush_pending();
   check_rejections(rep);
   return rep;
 }

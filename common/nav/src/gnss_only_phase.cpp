@@ -120,8 +120,7 @@ void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, doub
   x_.noalias() += ad * w_nu;
   before_x_.noalias() += bd * w_nu;
   const Eigen::MatrixXd w = llt.matrixL().solve(ad.transpose());
-  p_.noalias() -= w.transpose() * w;
-  p_ = (0.5 * (p_ + p_.transpose())).eval();
+  subtract_outer(w.transpose());
   if (!records_) return;
   const Eigen::MatrixXd v = llt.matrixL().solve(bd.transpose());
   cross_.noalias() -= w.transpose() * v;

@@ -31,6 +31,15 @@
 // the receiver clock's change, common to every satellite, is eliminated by
 // differencing against one satellite, so that a receiver clock step does not
 // reach them (gnss_only_phase.cpp, (T1)-(T4)).
+//
+// (S6) The codes and rates of an epoch are applied one block (or row) after
+// another, each gated on the covariance the ones before it left, but that
+// covariance is not written out after each: after blocks 1..k-1,
+//   P_k-1 = P - U U^T,  U = [W_1^T ... W_k-1^T],  W_j = L_j^-1 A_j^T,
+// so block k's A_k = P_k-1 H_k^T = P H_k^T - U (U^T H_k^T) costs n (k + the
+// nonzero columns of H_k), and P -= U U^T is one rank-k update when U is
+// full or the epoch is done: in exact arithmetic the same gates, gains and
+// states as writing P out after every block.
 #pragma once
 
 #include "wns/nav/point_solver.hpp"
@@ -217,8 +226,14 @@ class GnssOnlyFilter {
   bool check_start(double t_s, GnssOnlyReport& rep);
   /// Scalar update with the 1-dof gate; false when rejected.
   bool update(const Eigen::RowVectorXd& h, double innovation, double variance);
-  /// Scalar update without a gate; returns the normalised squared innovation.
-  double apply(const Eigen::RowVectorXd& h, double innovation, double variance);
+  /// (S6) P -= W^T W given W^T (n x m), on the lower triangle, mirrored.
+  void subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
+  /// (S6) Keeps W^T's columns in U for one later subtract_outer (flushing U first when it is full).
+  void defer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
+  /// (S6) P -= U U^T; no update is pending after it.
+  void flush_pending();
+  /// q += Q(dt) on Q's nonzero entries.
+  void add_process_noise(Eigen::Ref<Eigen::MatrixXd> q, double dt_s) const;
   double pseudorange_sigma_m(const SatelliteMeasurement& m) const;
   double rate_sigma_mps(const SatelliteMeasurement& m) const;
 
@@ -248,8 +263,13 @@ class GnssOnlyFilter {
   void assign_satellite_errors(const MultiFrequencyEpoch& epoch);
   PathModel white_part(const PointSatellite& sat, const PathModel& m) const;
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
-  Eigen::VectorXd ph_;                   ///< workspace of apply()
-  Eigen::VectorXd k_;
+  Eigen::VectorXd ph_;                   ///< workspace of update()
+  Eigen::VectorXd uth_;                  ///< workspace of update(): U^T h^T
+  /// (S6) The epoch's updates not yet subtracted from p_: the covariance is p_ - U U^T, U^T the first
+  /// pending_ rows of ut_ (U^T's columns, one per state, are contiguous).
+  static constexpr Eigen::Index kPendingColumns = 32;
+  Eigen::MatrixXd ut_;
+  Eigen::Index pending_ = 0;
   std::vector<VectorSmootherRecord>* records_ = nullptr;
   // The previous epoch's state (node k) as kept by check_start, its covariance, and its covariance with
   // the state now (rows: the state now): the phase differences' clone, and the smoother's record.
