@@ -463,7 +463,11 @@ void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<Augm
     for (int j = 0; j < ar.n; ++j) hf(i, nb + ar.col[j]) = ar.coef[j];
   }
   double nis = 0.0;
-  if (!dense_update(hf, z, Eigen::MatrixXd(r_diag.asDiagonal()), nis)) {
+  const Eigen::MatrixXd p = full_covariance();
+  const Eigen::MatrixXd hp = hf * p;
+  Eigen::MatrixXd s = hp * hf.transpose();
+  s.diagonal() += r_diag;
+  if (!dense_update(p, hp, s, z, nis)) {
     report.warnings.push_back("innovation covariance not positive definite: update skipped");
     return;
   }
@@ -472,19 +476,20 @@ void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<Augm
   report.nis_dof = static_cast<int>(m);
 }
 
-bool WnsGpsFilter::dense_update(const Eigen::MatrixXd& hf, const Eigen::VectorXd& z, const Eigen::MatrixXd& r,
-                                double& nis) {
+bool WnsGpsFilter::dense_update(const Eigen::MatrixXd& p_full, const Eigen::MatrixXd& hp, const Eigen::MatrixXd& s,
+                                const Eigen::VectorXd& z, double& nis) {
   const Eigen::Index nb = kStateSize;
   const Eigen::Index nm = mp_m_.size();
-  Eigen::MatrixXd p = full_covariance();
-  Eigen::MatrixXd s = hf * p * hf.transpose() + r;
   const Eigen::LLT<Eigen::MatrixXd> llt(s);
   if (llt.info() != Eigen::Success) return false;
-  const Eigen::MatrixXd k = llt.solve(hf * p).transpose();
+  const Eigen::MatrixXd k = llt.solve(hp).transpose();
   const Eigen::VectorXd dx = k * z;
-  // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T.
-  const Eigen::MatrixXd ikh = Eigen::MatrixXd::Identity(nb + nm, nb + nm) - k * hf;
-  p = ikh * p * ikh.transpose() + k * r * k.transpose();
+  // Joseph form, P = (I - K H) P (I - K H)^T + K R K^T, expanded with P symmetric (for any K):
+  //   P - K (H P) - (H P)^T K^T + K S K^T,  S = H P H^T + R:
+  // O(n^2 m) instead of the n x n products' O(n^3).
+  const Eigen::MatrixXd khp = k * hp;
+  Eigen::MatrixXd p = p_full - khp - khp.transpose();
+  p.noalias() += (k * s) * k.transpose();
   p = (0.5 * (p + p.transpose())).eval();
   p_ = p.topLeftCorner(nb, nb);
   p_bm_ = p.topRightCorner(nb, nm);

@@ -143,7 +143,10 @@ void WnsGpsFilter::gate_and_update_phase(const Eigen::MatrixXd& hf, const Eigen:
                                          UpdateReport& report) {
   const auto m = static_cast<int>(z.size());
   // (P3) gated together, the clock's change eliminated; then differenced against one row.
-  const Eigen::MatrixXd s = hf * full_covariance() * hf.transpose() + r;
+  const Eigen::MatrixXd p = full_covariance();
+  const Eigen::MatrixXd hp = hf * p;
+  Eigen::MatrixXd s = hp * hf.transpose();
+  s += r;
   const std::vector<int> keep = consistent_rows(s, z, options_.gate_alpha);
   if (keep.empty()) {
     report.phase_rejected += m;
@@ -154,15 +157,23 @@ void WnsGpsFilter::gate_and_update_phase(const Eigen::MatrixXd& hf, const Eigen:
   for (int i : keep) {
     if (i != ref) rows.push_back(i);
   }
+  // D H P, D z and D S D^T (D = [-1 | I] over the kept rows) by rows and columns of the undifferenced ones.
   const auto k = static_cast<Eigen::Index>(rows.size());
-  Eigen::MatrixXd dmat = Eigen::MatrixXd::Zero(k, m);
+  Eigen::MatrixXd hp_d(k, hp.cols());
+  Eigen::VectorXd z_d(k);
+  Eigen::MatrixXd s_d(k, k);
   for (Eigen::Index c = 0; c < k; ++c) {
-    dmat(c, rows[static_cast<std::size_t>(c)]) = 1.0;
-    dmat(c, ref) = -1.0;
+    const int i = rows[static_cast<std::size_t>(c)];
+    hp_d.row(c) = hp.row(i) - hp.row(ref);
+    z_d(c) = z(i) - z(ref);
+    for (Eigen::Index e = 0; e < k; ++e) {
+      const int j = rows[static_cast<std::size_t>(e)];
+      s_d(c, e) = s(i, j) - s(i, ref) - s(ref, j) + s(ref, ref);
+    }
   }
   double nis = 0.0;
   // (P4)
-  if (!dense_update(dmat * hf, dmat * z, dmat * r * dmat.transpose(), nis)) {
+  if (!dense_update(p, hp_d, s_d, z_d, nis)) {
     report.phase_rejected += m;
     return;
   }

@@ -9,8 +9,12 @@ namespace wns::nav {
 namespace {
 Vec3 rotate_earth(const Vec3& r, double tau_s) {
   const double theta = kEarthRotation_radps * tau_s;
-  const double c = std::cos(theta);
-  const double s = std::sin(theta);
+  // Below 1e-3 rad (any satellite: tau < 0.14 s gives 1e-5) the series is cos and sin to double
+  // precision (the first term left out is below 2e-21), without the library's argument reduction.
+  const double t2 = theta * theta;
+  const bool small = std::abs(theta) < 1e-3;
+  const double c = small ? 1.0 - t2 / 2.0 + t2 * t2 / 24.0 : std::cos(theta);
+  const double s = small ? theta * (1.0 - t2 / 6.0 + t2 * t2 / 120.0) : std::sin(theta);
   return Vec3(c * r.x() + s * r.y(), -s * r.x() + c * r.y(), r.z());
 }
 }  // namespace
