@@ -37,9 +37,10 @@ void declare_keys(Config& c) {
   c.add_string("input.ubx", "", "u-blox log (RXM-RAWX, RXM-SFRBX: the ephemerides come from the log)");
   c.add_string("input.android", "", "Android GnssLogger text log (Raw records, GPS L1), with input.nav");
   c.add_string("output.pos", "", "solutions in RTKLIB .pos form (required)");
-  c.add_string("solver.mode", "spp",
-               "spp: single point per epoch with fault exclusion; filter: the GNSS-only filter (constant "
-               "velocity, receiver clocks), a position on every epoch after its start",
+  c.add_string("solver.mode", "filter",
+               "filter: the GNSS-only filter (constant velocity, receiver clocks, each satellite's slow errors, "
+               "the carrier phase), a position on every epoch after its start; spp: single point per epoch "
+               "with fault exclusion",
                [](const std::string& v) { return v == "spp" || v == "filter" ? "" : "'spp' or 'filter'"; });
   c.add_string("gnss.systems", "G,E,C,J",
                "constellations, e.g. G,E (every one with broadcast orbits: G GPS, E Galileo, C BeiDou, J QZSS)",

@@ -12,7 +12,7 @@ struct Options {
   std::string nav_path;
   std::string ubx_path;
   std::string android_path;  ///< GnssLogger text log (Raw records), with nav_path the RINEX navigation file
-  std::string mode = "spp";
+  std::string mode = "filter";
   bool smooth = false;            ///< --mode filter: the smoothed solutions
   bool phase_differences = true;  ///< --mode filter: time-differenced carrier phase where the input has it
   std::string systems = "GECJ";   ///< every constellation with a broadcast orbit decoder

@@ -31,7 +31,7 @@ stats() {  # $1 pos file, $2 $3 $4 truth lat lon h
 }
 run() {  # $1 label, $2 obs, $3 nav, $4 systems, $5 navsys, $6.. truth lat lon h
   label=$1; obs=$2; nav=$3; sys=$4; mask=$5; shift 5
-  "$build/bin/wns-gnss" --rinex "$obs" "$nav" --systems "$sys" --out "$tmp/w.pos" >/dev/null
+  "$build/bin/wns-gnss" --rinex "$obs" "$nav" --mode spp --systems "$sys" --frequencies 1 --out "$tmp/w.pos" >/dev/null
   rnx2rtkp -k "$tmp/c$mask.conf" -o "$tmp/r.pos" "$obs" "$nav" 2>/dev/null
   printf '%-22s wns-gnss: ' "$label"; stats "$tmp/w.pos" "$@"
   printf '%-22s rnx2rtkp: ' "$label"; stats "$tmp/r.pos" "$@"

@@ -4,8 +4,8 @@
 # see the same machine load. Prints one JSON line: medians of wall and CPU
 # (user + system) time per tool and the ratios rnx2rtkp / wns-gnss.
 # usage: run_spp_speed_bench.sh BUILD_BIN_DIR [RUNS] [DATA_DIR]
-# WNS_ARGS: further wns-gnss options (e.g. "--mode filter"; default: none,
-# wns-gnss's defaults: every system and band). RTKLIB_CONF: l1 (GPS L1,
+# WNS_ARGS: the wns-gnss options (e.g. "--mode filter", wns-gnss's default mode;
+# default "--mode spp": single point on every system and band). RTKLIB_CONF: l1 (GPS L1,
 # broadcast ionosphere; the default) or if (GPS, Galileo, QZSS, BeiDou,
 # L1+L2 ionosphere-free).
 set -euo pipefail
@@ -22,7 +22,7 @@ if [ "${RTKLIB_CONF:-l1}" = if ]; then
 else
   printf 'pos1-posmode=single\npos1-frequency=l1\npos1-elmask=10\npos1-ionoopt=brdc\npos1-tropopt=saas\npos1-sateph=brdc\npos1-navsys=1\nout-solformat=llh\n' > "$tmp/l1.conf"
 fi
-read -r -a wns_args <<< "${WNS_ARGS:-}"
+read -r -a wns_args <<< "${WNS_ARGS:---mode spp}"
 # bash's own time: wall, user and system in ms (/usr/bin/time has 10 ms steps, a seventh of wns-gnss's run).
 TIMEFORMAT='%3R %3U %3S'
 for ((i = 0; i < runs; ++i)); do
@@ -36,7 +36,7 @@ median() {  # $1 tool, $2 "wall" or "cpu"
     awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
 rw=$(median rtklib wall); rc=$(median rtklib cpu); ww=$(median wns wall); wc=$(median wns cpu)
-awk -v rw="$rw" -v rc="$rc" -v ww="$ww" -v wc="$wc" -v n="$runs" -v wargs="${WNS_ARGS:-}" -v rconf="${RTKLIB_CONF:-l1}" 'BEGIN {
+awk -v rw="$rw" -v rc="$rc" -v ww="$ww" -v wc="$wc" -v n="$runs" -v wargs="${WNS_ARGS:---mode spp}" -v rconf="${RTKLIB_CONF:-l1}" 'BEGIN {
   printf "{\"bench\":\"nagoya_whole_process\",\"wns_args\":\"%s\",\"rtklib\":\"%s\",\"runs\":%d,", wargs, rconf, n
   printf "\"rnx2rtkp_wall_s\":%.3f,\"wns_gnss_wall_s\":%.3f,", rw, ww
   printf "\"rnx2rtkp_cpu_s\":%.3f,\"wns_gnss_cpu_s\":%.3f,", rc, wc
