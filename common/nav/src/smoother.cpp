@@ -14,13 +14,23 @@ namespace {
 
 /// (R1) C = P_k|k Phi^T P_k+1|k^-1 and (R2) M = P_k|k - C P_k+1|k C^T = P_k|k - C (Phi P_k|k)
 /// (P_k+1|k C^T = Phi P_k|k), through the Cholesky factor of P_k+1|k scaled to a unit diagonal,
-/// D P_k+1|k D = L L^T: with W = L^-1 D (Phi P_k|k),
+/// D P_k+1|k D + j I = L L^T: with W = L^-1 D (Phi P_k|k),
 ///   M = P_k|k - W^T W   and   C^T = D L^-T W.
+/// P_k+1|k is singular by construction: the step sets the velocity from the heading and the step
+/// length, so D P D has an eigenvalue at the rounding level. Unjittered (bench_smoother's long walk),
+/// the factorization failed at 12% (9 states) to 44% (16 states) of the steps, each then solved by a
+/// complete orthogonal decomposition; where it passed with 16 states it took pivots of 1e-8, by which
+/// the solves divided rounding errors: gains of norm 25 to 1100 against the pseudo-inverse's 4. With
+/// the jitter j = 1e-12 the factorization passes, the gain is the pseudo-inverse's to 1e-3 and M to
+/// 1e-12 (of 0.04).
+constexpr double kScaledJitter = 1e-12;
+
 void gain_and_conditional(const Eigen::MatrixXd& p_filtered, const Eigen::MatrixXd& phi_p,
                           const Eigen::MatrixXd& p_predicted, Eigen::MatrixXd& gain, Eigen::MatrixXd& conditional) {
   // The scaling matters: the entries span clock variances of 1e10 m^2 and gyro bias ones of 1e-10.
   const Eigen::VectorXd d = p_predicted.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd scaled = d.asDiagonal() * p_predicted * d.asDiagonal();
+  Eigen::MatrixXd scaled = d.asDiagonal() * p_predicted * d.asDiagonal();
+  scaled.diagonal().array() += kScaledJitter;
   const Eigen::LLT<Eigen::MatrixXd> llt(scaled);
   if (llt.info() !=
       Eigen::Success) {  // not positive definite: C^T = D S^+ D (Phi P) by a complete orthogonal decomposition

@@ -79,8 +79,10 @@ struct AugmentedReset {
 
 /// (R1), (R2) from node k as filtered, the step's transition (the resets, then
 /// Phi of the WNS states and a_i of each augmented state, which evolves as
-/// x_i <- a_i x_i + w_i) and the prediction. A P_k+1|k that is not positive
-/// definite is solved by a complete orthogonal decomposition.
+/// x_i <- a_i x_i + w_i) and the prediction. P_k+1|k, singular by construction
+/// at a step, is factored with a jitter of 1e-12 on its unit-diagonal scaling;
+/// one that is still not positive definite is solved by a complete orthogonal
+/// decomposition.
 SmootherRecord transition_record(const SmootherNode& filtered, const Mat9& phi, const Eigen::VectorXd& augmented_a,
                                  const SmootherNode& predicted, const std::vector<AugmentedReset>& resets = {});
 
