@@ -292,7 +292,7 @@ TEST(Acceptance, NagoyaGnssOnlyFilterIsNoWorseThanSinglePoint) {
   std::printf("Nagoya GPS L1, GNSS-only filter: %d of %d epochs, horizontal RMS %.3f m\n", f.solved, f.epochs,
               fst.horizontal_rms_m);
   EXPECT_EQ(f.solved, 301);
-  EXPECT_LE(fst.horizontal_rms_m, 3.240);  // single point 3.240 m; measured 3.220 m
+  EXPECT_LE(fst.horizontal_rms_m, 3.240);  // single point 3.240 m; measured 1.899 m (with the phase)
 }
 
 // Issue 11 item 3: the GNSS-only filter with wns-gnss's defaults (every

@@ -111,6 +111,32 @@ TEST(PhaseAcceptance, NagoyaTheDifferencesImproveTheFilterAndItsEllipseHolds) {
   expect_better_and_covered(p, 0.70, 0.8);
 }
 
+// A single-frequency receiver (GPS L1 alone): its epochs with phase differences take the point solver's model,
+// where each satellite's persistent errors are states, and not the broadcast-model path.
+TEST(PhaseAcceptance, NagoyaGpsL1AloneTheDifferencesImproveTheFilterAndItsEllipseHolds) {
+  const ObsFile obs = read_rinex_obs(real_data(test::kNagoyaObs));
+  const NavFile nav = read_rinex_nav(real_data(test::kNagoyaNav));
+  const Eigen::Vector3d truth = wns::nav::ecef_from_geodetic(
+      wns::nav::Geodetic{35.13469901 * wns::nav::kDegToRad, 136.97757549 * wns::nav::kDegToRad, 104.8626});
+  GnssFilterRunOptions with;  // GPS L1
+  ASSERT_EQ(with.measurements.max_frequencies, 1);
+  GnssFilterRunOptions without = with;
+  without.filter.use_phase_differences = false;
+  const GnssFilterSummary f = run_gnss_filter(obs, nav, with);
+  const Score s = score(f, fixed(truth));
+  const Score s0 = score(run_gnss_filter(obs, nav, without), fixed(truth));
+  std::printf("Nagoya GPS L1: with the phase %.3f m RMS, %.3f inside the 95%% ellipse, NEES %.2f; without %.3f m, "
+              "%.3f, %.2f; differences used %d\n",
+              s.rms_m, s.inside_95, s.nees, s0.rms_m, s0.inside_95, s0.nees, f.phase_used);
+  EXPECT_EQ(s.epochs, 301);
+  EXPECT_GT(f.phase_used, 2000);
+  // Measured 1.899 m, 100% inside, NEES 1.90; without the phase 3.220 m, NEES 4.38.
+  EXPECT_LE(s.rms_m, 2.1);
+  EXPECT_LT(s.rms_m, 0.7 * s0.rms_m);
+  EXPECT_GE(s.inside_95, 0.90);
+  EXPECT_LE(s.nees, 3.0);
+}
+
 TEST(PhaseAcceptance, GeonetTheDifferencesImproveTheFilterAndItsEllipseHolds) {
   const ObsFile obs = read_rinex_obs(real_data(test::kGeonetObs));
   const NavFile nav = read_rinex_nav(real_data(test::kGeonetNav));

@@ -118,10 +118,10 @@ static bool single_frequency(const CandidateSet& cs) {
   return true;
 }
 
-// A single-frequency epoch keeps the broadcast-model path: the modelled
-// atmosphere in extra_delay_m and the filter's own code sigma (measured: the
-// point solver's C/N0 weights on the Android phone's code give 4.69 m median
-// against 3.34 m with this path).
+// A single-frequency epoch without carrier phase keeps the broadcast-model
+// path: the modelled atmosphere in extra_delay_m and the filter's own code
+// sigma (measured: the point solver's C/N0 weights on the Android phone's
+// code give 4.69 m median against 3.34 m with this path).
 wns::nav::GnssOnlyReport GnssFilterRunner::single_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs) {
   const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(filter_.position_ecef_m());
   const FilterEpochResult fe = filter_epoch(cs, user, nav_.klobuchar_gps, nullptr, options_.epoch);
@@ -171,14 +171,18 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
     return;
   }
   const std::size_t records_before = records_.size();
-  // The phase differences on multi-frequency epochs only, where the persistent range errors are states
-  // (gnss_only_filter.hpp (S5)); the broadcast-model path takes them as white, and a filter the differences
-  // hold still would average them away (Nagoya L1: position NEES 323 with them, 13 without).
-  const std::optional<wns::nav::PhaseDifferences> phase = single_frequency(cs) ? std::nullopt : phase_of(cs, steps);
+  // The phase differences go with the point solver's model, where each satellite's persistent range errors
+  // are states (gnss_only_filter.hpp (S5)): on the broadcast-model path they are white, and a filter the
+  // differences hold still averages them away (Nagoya GPS L1 there: position NEES 323). So an epoch with
+  // differences of at least 3 satellites takes that model whatever its bands (Nagoya GPS L1: 1.90 m RMS,
+  // NEES 1.9, against 3.22 m and 4.4 without the phase), and a single-frequency one without keeps the
+  // broadcast-model path.
+  const std::optional<wns::nav::PhaseDifferences> phase = phase_of(cs, steps);
+  const bool with_phase = phase && phase->satellites.size() >= 3;
   const wns::nav::GnssOnlyReport rep =
-      single_frequency(cs)
+      single_frequency(cs) && !with_phase
           ? single_frequency_update(epoch, cs)
-          : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs), phase ? &*phase : nullptr);
+          : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs), with_phase ? &*phase : nullptr);
   summary_.pseudoranges_rejected += rep.pseudoranges_rejected;
   summary_.rates_used += rep.rates_used;
   if (rep.clock_jump) ++summary_.clock_jumps;
