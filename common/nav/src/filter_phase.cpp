@@ -98,7 +98,8 @@ void WnsGpsFilter::apply_phase_differences(const GnssEpoch& epoch, double dt_mov
     const EpochPoint point = epoch_point(frame_, nominal_, dt_move_s, dt_clock_s);
     const Eigen::Matrix3d ned = LocalFrame::ned_from_ecef_rotation(frame_.geodetic_from_moved(point.d_ne_m));
     const Eigen::Matrix<double, 2, kStateSize> s_before = clone_rows(pending_clone_lever_s_);
-    const Vec2 clone = against_clone ? Vec2(mp_m_(cn), mp_m_(ce)) : moved_at(pending_clone_lever_s_);
+    const ClonePoint clone =
+        clone_point(frame_, against_clone ? Vec2(mp_m_(cn), mp_m_(ce)) : moved_at(pending_clone_lever_s_));
     const Eigen::Index n = kStateSize + mp_m_.size();
     Eigen::MatrixXd hf = Eigen::MatrixXd::Zero(m, n);
     Eigen::VectorXd z(m);
@@ -107,7 +108,7 @@ void WnsGpsFilter::apply_phase_differences(const GnssEpoch& epoch, double dt_mov
     const double dt_s = epoch.t_s - epoch.phase.t_before_s;
     for (Eigen::Index i = 0; i < m; ++i) {
       const PhaseDifference& d = given[static_cast<std::size_t>(i)];
-      const PhaseDifferenceRow row = phase_difference_measurement(frame_, point, clone, d);
+      const PhaseDifferenceRow row = phase_difference_measurement(point, clone, d);
       hf.block<1, kStateSize>(i, 0) = row.h;
       if (against_clone) {
         hf(i, kStateSize + cn) = row.h_clone(0);

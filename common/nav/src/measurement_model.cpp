@@ -38,17 +38,26 @@ LinearizedMeasurement pseudorange_rate_measurement(const EpochPoint& p, const Wn
   return m;
 }
 
+ClonePoint clone_point(const LocalFrame& frame, const Vec2& clone_d_ne_m) {
+  return ClonePoint{frame.ecef_from_moved(clone_d_ne_m), frame.d_ecef_d_moved(clone_d_ne_m)};
+}
+
 PhaseDifferenceRow phase_difference_measurement(const LocalFrame& frame, const EpochPoint& now,
                                                 const Vec2& clone_d_ne_m, const PhaseDifference& d) {
+  return phase_difference_measurement(now, clone_point(frame, clone_d_ne_m), d);
+}
+
+PhaseDifferenceRow phase_difference_measurement(const EpochPoint& now, const ClonePoint& clone,
+                                                const PhaseDifference& d) {
   PhaseDifferenceRow row;
   const RangeGeometry g_now = range_geometry(d.r_sat_ecef_m, now.r_ecef_m);
-  const RangeGeometry g_before = range_geometry(d.r_sat_before_ecef_m, frame.ecef_from_moved(clone_d_ne_m));
+  const RangeGeometry g_before = range_geometry(d.r_sat_before_ecef_m, clone.r_ecef_m);
   // (P1) without the receiver clock's change.
   row.predicted = g_now.range_m - g_before.range_m - (d.sat_clock_m - d.sat_clock_before_m) + d.delay_change_m;
   const Eigen::RowVector2d e_d = g_now.los_sat_to_user.transpose() * now.dr_dd;
   row.h.segment<2>(kDn) = e_d;
   row.h.segment<2>(kVn) = e_d * now.dt_move_s;
-  row.h_clone = -g_before.los_sat_to_user.transpose() * frame.d_ecef_d_moved(clone_d_ne_m);
+  row.h_clone = -g_before.los_sat_to_user.transpose() * clone.dr_dc;
   row.los_sat_to_user_ecef = g_now.los_sat_to_user;
   return row;
 }

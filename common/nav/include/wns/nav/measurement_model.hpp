@@ -49,6 +49,14 @@ struct PhaseDifferenceRow {
   Eigen::RowVector2d h_clone = Eigen::RowVector2d::Zero();
   Vec3 los_sat_to_user_ecef = Vec3::Zero();  ///< now
 };
+/// The clone's point: its moved distance in ECEF and dr/dc, the same for every row of an epoch.
+struct ClonePoint {
+  Vec3 r_ecef_m = Vec3::Zero();
+  Eigen::Matrix<double, 3, 2> dr_dc = Eigen::Matrix<double, 3, 2>::Zero();
+};
+ClonePoint clone_point(const LocalFrame& frame, const Vec2& clone_d_ne_m);
+PhaseDifferenceRow phase_difference_measurement(const EpochPoint& now, const ClonePoint& clone,
+                                                const PhaseDifference& d);
 PhaseDifferenceRow phase_difference_measurement(const LocalFrame& frame, const EpochPoint& now,
                                                 const Vec2& clone_d_ne_m, const PhaseDifference& d);
 
