@@ -153,28 +153,12 @@ void WnsGpsFilter::gate_and_update_phase(const Eigen::MatrixXd& hf, const Eigen:
     report.phase_rejected += m;
     return;
   }
-  const int ref = *std::min_element(keep.begin(), keep.end(), [&](int i, int j) { return r(i, i) < r(j, j); });
-  std::vector<int> rows;
-  for (int i : keep) {
-    if (i != ref) rows.push_back(i);
-  }
-  // D H P, D z and D S D^T (D = [-1 | I] over the kept rows) by rows and columns of the undifferenced ones.
-  const auto k = static_cast<Eigen::Index>(rows.size());
-  Eigen::MatrixXd hp_d(k, hp.cols());
-  Eigen::VectorXd z_d(k);
-  Eigen::MatrixXd s_d(k, k);
-  for (Eigen::Index c = 0; c < k; ++c) {
-    const int i = rows[static_cast<std::size_t>(c)];
-    hp_d.row(c) = hp.row(i) - hp.row(ref);
-    z_d(c) = z(i) - z(ref);
-    for (Eigen::Index e = 0; e < k; ++e) {
-      const int j = rows[static_cast<std::size_t>(e)];
-      s_d(c, e) = s(i, j) - s(i, ref) - s(ref, j) + s(ref, ref);
-    }
-  }
+  // D H P, D z and D S D^T (D = [-1 | I] over the kept rows) from the undifferenced ones.
+  const DifferencedRows d = difference_rows(s, z, r.diagonal(), keep);
+  const Eigen::MatrixXd hp_d = differenced_columns(hp.transpose(), d).transpose();
   double nis = 0.0;
   // (P4)
-  if (!dense_update(p, hp_d, s_d, z_d, nis)) {
+  if (!dense_update(p, hp_d, d.s, d.nu, nis)) {
     report.phase_rejected += m;
     return;
   }

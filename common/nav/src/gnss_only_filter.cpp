@@ -204,24 +204,16 @@ void GnssOnlyFilter::predict(double dt_s) {
   add_process_noise(p_, dt_s);
 }
 
-// A scalar row on the pending covariance (S6): P h' = P0 h' - U (U' h') over h's nonzero entries.
+// A scalar row on the pending covariance (S6).
 bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance) {
-  const Eigen::Index n = p_.rows();
-  ph_.setZero(n);
-  uth_.setZero(pending_);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (h(j) == 0.0) continue;
-    ph_.noalias() += h(j) * p_.col(j);
-    if (pending_ > 0) uth_.noalias() += h(j) * ut_.col(j).head(pending_);
-  }
-  if (pending_ > 0) ph_.noalias() -= ut_.topRows(pending_).transpose() * uth_;
-  const double s = h.dot(ph_) + variance;
+  Eigen::VectorXd ph = covariance_times_transpose(h);
+  const double s = h.dot(ph) + variance;
   if (!(s > 0.0) || innovation * innovation / s > gate_) return false;
-  x_.noalias() += ph_ * (innovation / s);
+  x_.noalias() += ph * (innovation / s);
   // Joseph form, P = (I - K H) P (I - K H)' + K R K', for one row with K = P H' / s:
   // P - K (P H')' - (P H') K' + s K K' = P - u u' with u = P H' / sqrt(s).
-  ph_ /= std::sqrt(s);
-  defer(ph_);
+  ph /= std::sqrt(s);
+  defer(ph);
   return true;
 }
 
@@ -254,7 +246,7 @@ void GnssOnlyFilter::flush_pending() {
 namespace {
 
 /// The columns where any row of h is not zero.
-std::vector<Eigen::Index> nonzero_columns(const Eigen::MatrixXd& h) {
+std::vector<Eigen::Index> nonzero_columns(const Eigen::Ref<const Eigen::MatrixXd>& h) {
   std::vector<Eigen::Index> out;
   for (Eigen::Index j = 0; j < h.cols(); ++j) {
     if ((h.col(j).array() != 0.0).any()) out.push_back(j);
@@ -266,7 +258,7 @@ std::vector<Eigen::Index> nonzero_columns(const Eigen::MatrixXd& h) {
 
 // P H^T over H's nonzero columns only (a satellite's codes touch a dozen of the states), on the pending
 // covariance (S6): P0 H^T - U (U^T H^T).
-Eigen::MatrixXd GnssOnlyFilter::covariance_times_transpose(const Eigen::MatrixXd& h) const {
+Eigen::MatrixXd GnssOnlyFilter::covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h) const {
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(p_.rows(), h.rows());
   Eigen::MatrixXd uth = Eigen::MatrixXd::Zero(pending_, h.rows());
   for (const Eigen::Index j : nonzero_columns(h)) {

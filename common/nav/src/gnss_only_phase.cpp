@@ -87,27 +87,11 @@ void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, doub
     return;
   }
   // (T4) differenced against the kept row of smallest variance: A D^T, B D^T, D nu, D S D^T.
-  const int ref = *std::min_element(keep.begin(), keep.end(), [&](int i, int j) { return r(i) < r(j); });
-  std::vector<int> rows;
-  for (int i : keep) {
-    if (i != ref) rows.push_back(i);
-  }
-  const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
-  Eigen::MatrixXd ad(a.rows(), k);
-  Eigen::MatrixXd bd(b.rows(), k);
-  Eigen::VectorXd nud(k);
-  Eigen::MatrixXd sd(k, k);
-  for (Eigen::Index c = 0; c < k; ++c) {
-    const int i = rows[static_cast<std::size_t>(c)];
-    ad.col(c) = a.col(i) - a.col(ref);
-    bd.col(c) = b.col(i) - b.col(ref);
-    nud(c) = nu(i) - nu(ref);
-    for (Eigen::Index e = 0; e < k; ++e) {
-      const int j = rows[static_cast<std::size_t>(e)];
-      sd(c, e) = s(i, j) - s(i, ref) - s(ref, j) + s(ref, ref);
-    }
-  }
-  const Eigen::LLT<Eigen::MatrixXd> llt(sd);
+  const DifferencedRows d = difference_rows(s, nu, r, keep);
+  const Eigen::MatrixXd ad = differenced_columns(a, d);
+  const Eigen::MatrixXd bd = differenced_columns(b, d);
+  const Eigen::VectorXd& nud = d.nu;
+  const Eigen::LLT<Eigen::MatrixXd> llt(d.s);
   if (llt.info() != Eigen::Success) {
     rep.phase_rejected += given;
     return;

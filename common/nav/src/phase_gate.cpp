@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -53,6 +54,33 @@ std::vector<int> consistent_rows(const Eigen::MatrixXd& s, const Eigen::VectorXd
     keep.erase(keep.begin() + static_cast<std::ptrdiff_t>(worst));
   }
   return {};
+}
+
+DifferencedRows difference_rows(const Eigen::MatrixXd& s, const Eigen::VectorXd& nu, const Eigen::VectorXd& r,
+                                const std::vector<int>& keep) {
+  DifferencedRows d;
+  d.ref = *std::min_element(keep.begin(), keep.end(), [&](int i, int j) { return r(i) < r(j); });
+  for (int i : keep) {
+    if (i != d.ref) d.rows.push_back(i);
+  }
+  const auto k = static_cast<Eigen::Index>(d.rows.size());
+  d.nu.resize(k);
+  d.s.resize(k, k);
+  for (Eigen::Index c = 0; c < k; ++c) {
+    const int i = d.rows[static_cast<std::size_t>(c)];
+    d.nu(c) = nu(i) - nu(d.ref);
+    for (Eigen::Index e = 0; e < k; ++e) {
+      const int j = d.rows[static_cast<std::size_t>(e)];
+      d.s(c, e) = s(i, j) - s(i, d.ref) - s(d.ref, j) + s(d.ref, d.ref);
+    }
+  }
+  return d;
+}
+
+Eigen::MatrixXd differenced_columns(const Eigen::MatrixXd& a, const DifferencedRows& d) {
+  Eigen::MatrixXd out(a.rows(), static_cast<Eigen::Index>(d.rows.size()));
+  for (Eigen::Index c = 0; c < out.cols(); ++c) out.col(c) = a.col(d.rows[static_cast<std::size_t>(c)]) - a.col(d.ref);
+  return out;
 }
 
 }  // namespace wns::nav

@@ -24,4 +24,18 @@ double common_free_statistic(const Eigen::MatrixXd& s, const Eigen::VectorXd& nu
 /// excluded one by one; empty when fewer than 3 would.
 std::vector<int> consistent_rows(const Eigen::MatrixXd& s, const Eigen::VectorXd& nu, double alpha);
 
+/// (T4) The kept rows differenced against the one of smallest own variance r_i, D = [-1 | I]:
+/// ref, the other kept rows in order, D nu and D S D^T.
+struct DifferencedRows {
+  int ref = -1;
+  std::vector<int> rows;
+  Eigen::VectorXd nu;
+  Eigen::MatrixXd s;
+};
+DifferencedRows difference_rows(const Eigen::MatrixXd& s, const Eigen::VectorXd& nu, const Eigen::VectorXd& r,
+                                const std::vector<int>& keep);
+
+/// A D^T: each column of a (one per row) less the reference row's column.
+Eigen::MatrixXd differenced_columns(const Eigen::MatrixXd& a, const DifferencedRows& d);
+
 }  // namespace wns::nav

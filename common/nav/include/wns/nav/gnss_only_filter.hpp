@@ -218,7 +218,7 @@ class GnssOnlyFilter {
   /// The whitened block update with its chi-square gate; false when rejected.
   bool update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
   double block_gate(int dof) const;
-  Eigen::MatrixXd covariance_times_transpose(const Eigen::MatrixXd& h) const;
+  Eigen::MatrixXd covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h) const;
   Eigen::MatrixXd projected_covariance(const Eigen::MatrixXd& h) const;
   void apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
   /// (T1)-(T4) on the joint of the state now and the clone of the previous epoch's.
@@ -263,8 +263,6 @@ class GnssOnlyFilter {
   void assign_satellite_errors(const MultiFrequencyEpoch& epoch);
   PathModel white_part(const PointSatellite& sat, const PathModel& m) const;
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
-  Eigen::VectorXd ph_;                   ///< workspace of update()
-  Eigen::VectorXd uth_;                  ///< workspace of update(): U^T h^T
   /// (S6) The epoch's updates not yet subtracted from p_: the covariance is p_ - U U^T, U^T the first
   /// pending_ rows of ut_ (U^T's columns, one per state, are contiguous).
   static constexpr Eigen::Index kPendingColumns = 32;
