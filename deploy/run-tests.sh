@@ -12,5 +12,5 @@ if [ "${WNS_SANITIZE:-0}" = "1" ]; then
   WNS_BUILD_DIR=build-asan bash deploy/build.sh -DWNS_SANITIZE=ON -DWNS_BUILD_BENCHMARKS=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo
   export LSAN_OPTIONS="suppressions=$PWD/deploy/lsan.supp:print_suppressions=0"
-  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1800 -E '^(system|security|repo)\.'
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1800 -E '^(system|security|repo)\.|^SmoothingThousandRuns\.'
 fi

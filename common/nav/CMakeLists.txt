@@ -2,6 +2,7 @@
 add_library(wns_nav
   src/chi2.cpp
   src/filter.cpp
+  src/filter_clock_jump.cpp
   src/filter_phase.cpp
   src/gnss_only_filter.cpp
   src/gnss_only_phase.cpp

@@ -233,3 +233,88 @@ TEST(Filter, RobustWeightingInflatesTheVarianceOfAnOutlyingRangeInsteadOfTakingI
   EXPECT_GT(robust.covariance()(kDn, kDn) + robust.covariance()(kDe, kDe),
             plain.covariance()(kDn, kDn) + plain.covariance()(kDe, kDe));
 }
+
+namespace {
+
+constexpr double kOneMillisecond_m = 299792.458;
+
+// Two epochs 1 s apart, one step between: the second epoch's clock stepped by `jump_m`,
+// or with `only_satellite` >= 0, that one satellite's pseudorange alone moved by it.
+UpdateReport epoch_after_a_clock_step(WnsGpsFilter& f, double jump_m, int only_satellite = -1) {
+  f.on_epoch(exact_epoch(1000.0, Vec2::Zero(), 100.0, 6));
+  f.on_step(step(1, 1000.5));
+  GnssEpoch e = exact_epoch(1001.0, Vec2(0.7, 0.0), only_satellite < 0 ? 100.0 + jump_m : 100.0, 6);
+  if (only_satellite >= 0) e.satellites[static_cast<std::size_t>(only_satellite)].pseudorange_m += jump_m;
+  return f.on_epoch(e);
+}
+
+}  // namespace
+
+TEST(Filter, AReceiverClockStepIsTakenIntoTheClockBiasAndItsEpochIsUsed) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(options(), kFrame, start);
+  const UpdateReport r = epoch_after_a_clock_step(f, kOneMillisecond_m);
+  EXPECT_TRUE(r.clock_jump);
+  EXPECT_NEAR(r.clock_jump_m, kOneMillisecond_m, 1.0);
+  EXPECT_EQ(r.used, 6);
+  EXPECT_EQ(r.rejected, 0);
+  EXPECT_NEAR(f.nominal().clock_bias_m, 100.0 + kOneMillisecond_m, 0.5);
+  EXPECT_LT((f.nominal().d_ne_m - Vec2(0.7, 0.0)).norm(), 0.3);
+  // The next epoch, on the stepped clock, finds it where it is.
+  f.on_step(step(2, 1001.5));
+  const UpdateReport next = f.on_epoch(exact_epoch(1002.0, Vec2(1.4, 0.0), 100.0 + kOneMillisecond_m, 6));
+  EXPECT_FALSE(next.clock_jump);
+  EXPECT_EQ(next.used, 6);
+  EXPECT_TRUE(symmetric_positive_definite(f.covariance()));
+}
+
+TEST(Filter, WithoutClockStepAbsorptionTheSteppedEpochIsRejectedWhole) {
+  FilterOptions o = options();
+  o.absorb_clock_jumps = false;
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(o, kFrame, start);
+  const UpdateReport r = epoch_after_a_clock_step(f, kOneMillisecond_m);
+  EXPECT_FALSE(r.clock_jump);
+  EXPECT_EQ(r.used, 0);
+  EXPECT_EQ(r.rejected, 6);
+}
+
+TEST(Filter, ASingleFaultySatelliteIsNotTakenForAClockStep) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(options(), kFrame, start);
+  const UpdateReport r = epoch_after_a_clock_step(f, kOneMillisecond_m, 2);
+  EXPECT_FALSE(r.clock_jump);
+  EXPECT_EQ(r.used, 5);
+  EXPECT_NEAR(f.nominal().clock_bias_m, 100.0, 1.0);
+}
+
+TEST(Filter, ForTheSmootherAClockStepIsANodeOfItsOwnAndTheClockBeforeItStaysPut) {
+  FilterStart start;
+  start.t_s = 1000.0;
+  WnsGpsFilter f(options(), kFrame, start);
+  MemorySmootherStore store;
+  f.record_for_smoothing(&store);
+  // Ten steps of 0.7 m north, an epoch a second; the clock steps by 1 ms at t = 1003.
+  f.on_epoch(exact_epoch(1000.0, Vec2::Zero(), 100.0, 6));
+  for (int k = 1; k <= 10; ++k) {
+    const double t = 1000.0 + 0.5 * k;
+    f.on_step(step(static_cast<std::uint64_t>(k), t));
+    if (k % 2 == 0) {
+      const double cb = t >= 1003.0 ? 100.0 + kOneMillisecond_m : 100.0;
+      f.on_epoch(exact_epoch(t, Vec2(0.7 * k, 0.0), cb, 6));
+    }
+  }
+  ASSERT_EQ(store.size(), 11u);  // ten steps and the clock step
+  const SmoothedWalk walk = smooth_walk(store, f.node());
+  ASSERT_TRUE(walk.ok) << walk.error;
+  ASSERT_EQ(walk.nominal.size(), 12u);
+  for (const WnsNominal& x : walk.nominal) {
+    const double cb = x.t_s >= 1003.0 ? 100.0 + kOneMillisecond_m : 100.0;
+    // The node before the step, at t = 1003 too, holds the clock before it.
+    const bool before_step = &x == &walk.nominal[6];
+    EXPECT_NEAR(x.clock_bias_m, before_step ? 100.0 : cb, 1.0) << x.t_s;
+  }
+}

@@ -163,7 +163,8 @@ void expect_default_variant_consistent(const sim::FilterSummary& f, char which, 
   EXPECT_GE(f.coverage_95_horizontal, 0.93) << which << mode;
   EXPECT_LE(f.coverage_95_horizontal, 0.97) << which << mode;
   // Measured 1.78 (A) and 1.83 (B) step-level, 1.79 and 1.80 from raw IMU: A step-level
-  // misses the lower end 1.8 by 0.02 (slightly cautious). Guard at 1.75.
+  // misses the lower end 1.8 by 0.02 at the scenario's seed. Guard at 1.75 here; the band
+  // itself is tested over 1000 runs (test_smoothing.cpp SmoothingThousandRuns, 1.95 in A).
   EXPECT_GE(f.nees_position_mean, 1.75) << which << mode;
   EXPECT_LE(f.nees_position_mean, 2.3) << which << mode;
   EXPECT_GE(f.hpl_bound_fraction, 0.999) << which << mode;

@@ -139,3 +139,33 @@ TEST(Smoothing, PaperBWithWhiteRangeErrorsTheSmoothedCovarianceHoldsAsStated) {
   EXPECT_LE(sm.nees_position_mean, 2.3);
   EXPECT_LT(sm.rms_horizontal_error_m, r.filters.front().rms_horizontal_error_m);
 }
+
+// The default variant over 1000 runs of A and B (the scenario's seed), forward and smoothed:
+// the consistency bands the 100-run figures are held to (coverage of the 95% ellipse in
+// [0.93, 0.97], 2-dof NEES in [1.8, 2.3]). With 100 runs of a walk whose range errors persist
+// for a minute the figures move with the seed (NEES 1.78 to 2.20 over seeds 1-8 in A, smoothed
+// coverage 0.937 to 0.981), so the bands are tested here on ten times as many runs. No run is
+// lost: before the filter took a receiver clock step (filter_clock_jump.cpp), 2 of the 1000
+// runs of A began outside the clock's gate and never took a pseudorange, and the rms was 1.92 m.
+TEST(SmoothingThousandRuns, TheDefaultVariantForwardAndSmoothedHoldTheirBandsInAAndB) {
+  for (char which : {'a', 'b'}) {
+    const sim::Scenario s = sim::load_scenario(test::paper_scenario_path(which));
+    const sim::MonteCarloResult r = sim::run_monte_carlo(s, {default_variant(s)}, 1000, s.seed, 2);
+    const sim::FilterSummary& f = r.filters.front();
+    ASSERT_TRUE(f.smoothed);
+    for (const sim::FilterSummary* x : {&f, f.smoothed.get()}) {
+      const char* mode = x == &f ? " forward" : " smoothed";
+      EXPECT_GE(x->coverage_95_horizontal, 0.93) << which << mode;
+      EXPECT_LE(x->coverage_95_horizontal, 0.97) << which << mode;
+      EXPECT_GE(x->nees_position_mean, 1.8) << which << mode;
+      EXPECT_LE(x->nees_position_mean, 2.3) << which << mode;
+      EXPECT_GE(x->hpl_bound_fraction, 0.999) << which << mode;
+    }
+    // Measured 1.09 m (A) and 1.36 m (B); with the two lost runs 1.92 and 2.08 m.
+    EXPECT_LE(f.rms_horizontal_error_m, which == 'a' ? 1.2 : 1.5) << which;
+    // The acceptance of B: the smoothed max-mean error at most 0.7 times the forward one (measured 0.68).
+    if (which == 'b') {
+      EXPECT_LE(f.smoothed->max_mean_horizontal_error_m, 0.7 * f.max_mean_horizontal_error_m);
+    }
+  }
+}

@@ -100,6 +100,7 @@ WnsGpsFilter::WnsGpsFilter(const FilterOptions& options, const LocalFrame& frame
   std::string unused;
   parse_system_factors(options.system_sigma_factors, system_factor_, unused);
   nominal_.t_s = start.t_s;
+  last_epoch_t_s_ = start.t_s;
   nominal_.d_ne_m = start.d_ne_m;
   nominal_.heading_rad = start.heading_rad;
   nominal_.clock_bias_m = start.clock_bias_m;
@@ -153,7 +154,8 @@ WnsGpsFilter::WnsGpsFilter(const FilterOptions& options, const FilterSnapshot& s
       p_mm_(snapshot.multipath_cov),
       clone_t_s_(snapshot.clone_t_s),
       pending_clone_t_s_(snapshot.pending_clone_t_s),
-      pending_clone_lever_s_(snapshot.pending_clone_lever_s) {
+      pending_clone_lever_s_(snapshot.pending_clone_lever_s),
+      last_epoch_t_s_(snapshot.nominal.t_s) {
   // Multipath priors follow the elevation at every epoch; until the next, the zenith value.
   mp_prior_var_.assign(mp_key_.size(), options.multipath_sigma_m * options.multipath_sigma_m);
   for (std::size_t i = 0; i < mp_key_.size(); ++i) {
@@ -276,6 +278,10 @@ void add_counts(UpdateReport& to, const UpdateReport& from) {
   to.phase_rejected += from.phase_rejected;
   to.phase_skipped += from.phase_skipped;
   to.rejected_prns.insert(to.rejected_prns.end(), from.rejected_prns.begin(), from.rejected_prns.end());
+  if (from.clock_jump) {
+    to.clock_jump = true;
+    to.clock_jump_m = from.clock_jump_m;
+  }
 }
 
 }  // namespace
@@ -328,7 +334,7 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
     report.warnings.push_back("epoch older than the last step interval: ignored");
     return report;
   }
-  const EpochPoint point = epoch_point(frame_, nominal_, dt_move, dt_clock);
+  EpochPoint point = epoch_point(frame_, nominal_, dt_move, dt_clock);
   const Eigen::Matrix2d q_clock = clock_process_noise(options_.noise, std::abs(dt_clock));
   const Geodetic g_user = frame_.geodetic_from_moved(point.d_ne_m);
   const Vec3 down = down_unit_ecef(g_user.lat_rad, g_user.lon_rad);
@@ -344,13 +350,8 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
   // with robust weighting R is inflated for k0 < v <= k1 (IGG-III, see FilterOptions).
   const auto gate_and_add = [&](const LinearizedMeasurement& m, double measured, double variance,
                                 const AugmentedRow& ar, bool robust) {
-    double zi = m.predicted - measured;  // (29) z = rho_WNS - rho_GPS
-    double s_prior = m.h * p_ * m.h.transpose();
-    for (int j = 0; j < ar.n; ++j) {
-      zi += ar.coef[j] * mp_m_(ar.col[j]);
-      s_prior += 2.0 * ar.coef[j] * m.h.dot(p_bm_.col(ar.col[j]));
-      for (int l = 0; l < ar.n; ++l) s_prior += ar.coef[j] * ar.coef[l] * p_mm_(ar.col[j], ar.col[l]);
-    }
+    double s_prior = 0.0;
+    const double zi = prior_innovation(m, measured, ar, s_prior);
     const double v = std::abs(zi) / std::sqrt(s_prior + variance);
     if (v > k1) return false;
     if (robust && v > options_.robust_k0) {
@@ -364,6 +365,8 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
     ++n;
     return true;
   };
+  stepped_ = false;
+  absorb_clock_jump(epoch, point, q_clock(0, 0), report);
   for (const SatelliteMeasurement& sat : epoch.satellites) {
     if (n >= h.rows()) break;
     if (!std::isfinite(sat.pseudorange_m) || !sat.r_sat_ecef_m.allFinite()) {
@@ -371,7 +374,7 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
       continue;
     }
     const LinearizedMeasurement pr = pseudorange_measurement(point, sat);
-    const double el = sat.elevation_rad >= 0.0 ? sat.elevation_rad : std::asin(pr.geometry.los_sat_to_user.dot(down));
+    const double el = elevation_rad(sat, pr, down);
     const AugmentedRow ar = pseudorange_augmentation(sat, el);
     if (!gate_and_add(pr, sat.pseudorange_m, pseudorange_variance(sat, el) + q_clock(0, 0), ar,
                       options_.robust_weighting)) {
@@ -392,7 +395,25 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
   r.conservativeResize(n);
   if (n > 0) joseph_update_augmented(h, aug, z, r, report);
   apply_phase_differences(epoch, dt_move, dt_clock, report);
+  last_epoch_t_s_ = epoch.t_s;
+  last_epoch_stepped_ = stepped_;
   return report;
+}
+
+double WnsGpsFilter::prior_innovation(const LinearizedMeasurement& m, double measured, const AugmentedRow& ar,
+                                      double& s_prior) const {
+  double z = m.predicted - measured;  // (29) z = rho_WNS - rho_GPS
+  s_prior = m.h * p_ * m.h.transpose();
+  for (int j = 0; j < ar.n; ++j) {
+    z += ar.coef[j] * mp_m_(ar.col[j]);
+    s_prior += 2.0 * ar.coef[j] * m.h.dot(p_bm_.col(ar.col[j]));
+    for (int l = 0; l < ar.n; ++l) s_prior += ar.coef[j] * ar.coef[l] * p_mm_(ar.col[j], ar.col[l]);
+  }
+  return z;
+}
+
+double WnsGpsFilter::elevation_rad(const SatelliteMeasurement& sat, const LinearizedMeasurement& pr, const Vec3& down) {
+  return sat.elevation_rad >= 0.0 ? sat.elevation_rad : std::asin(pr.geometry.los_sat_to_user.dot(down));
 }
 
 double WnsGpsFilter::pseudorange_variance(const SatelliteMeasurement& sat, double el) const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "wns/nav/geodesy.hpp"
+#include "wns/nav/measurement_model.hpp"
 #include "wns/nav/mechanization.hpp"
 #include "wns/nav/smoother.hpp"
 #include "wns/nav/state_index.hpp"
@@ -88,7 +89,11 @@ struct FilterOptions {
   bool robust_weighting = false;
   double robust_k0 = 2.0;
 
-  double gate_alpha = 1.0e-3;     ///< false-alarm probability of the per-satellite chi-square gate (1 dof)
+  double gate_alpha = 1.0e-3;  ///< false-alarm probability of the per-satellite chi-square gate (1 dof)
+  /// A receiver clock that stepped (a receiver's millisecond reset, or a first epoch beyond the clock's
+  /// prior) puts most pseudoranges outside their gates by one common offset; taken into the clock
+  /// bias as the GNSS-only filter does (filter_clock_jump.cpp (C1)-(C2)). Off, such an epoch is rejected.
+  bool absorb_clock_jumps = true;
   double standing_after_s = 2.0;  ///< after this long without a step the walker is taken to stand still
 
   /// Time-differenced carrier phase (GnssEpoch::phase, filter_phase.cpp (P1)-(P4)): the change of
@@ -129,7 +134,9 @@ struct UpdateReport {
   int phase_rejected = 0;  ///< excluded by their joint gate
   int phase_skipped = 0;   ///< not against the epoch the clone holds, or fewer than 3
   std::vector<int> rejected_prns;
-  double nis = 0.0;  ///< z^T S^-1 z of the applied measurements
+  bool clock_jump = false;    ///< a receiver clock step was taken into the clock bias before the gates
+  double clock_jump_m = 0.0;  ///< its size
+  double nis = 0.0;           ///< z^T S^-1 z of the applied measurements
   int nis_dof = 0;
   std::vector<std::string> warnings;
 };
@@ -248,6 +255,14 @@ class WnsGpsFilter {
   };
 
   UpdateReport apply_epoch(const GnssEpoch& epoch);
+  /// (C1)-(C2) A clock step common to most of the epoch's pseudoranges taken into the clock bias
+  /// (and into point); with a smoother store, as a node of its own.
+  void absorb_clock_jump(const GnssEpoch& epoch, EpochPoint& point, double clock_variance_m2, UpdateReport& report);
+  /// A pseudorange's innovation z = h(x) + the augmented terms - measured, and its prior variance H P H^T.
+  double prior_innovation(const LinearizedMeasurement& m, double measured, const AugmentedRow& ar,
+                          double& s_prior) const;
+  /// The elevation the epoch states, or the one seen from the epoch's point.
+  static double elevation_rad(const SatelliteMeasurement& sat, const LinearizedMeasurement& pr, const Vec3& down);
   /// (P2)-(P4) The epoch's phase differences against the clone, then the epoch marked for cloning.
   void apply_phase_differences(const GnssEpoch& epoch, double dt_move_s, double dt_clock_s, UpdateReport& report);
   /// (P3)-(P4) for rows hf (over every state), innovations z and their covariance r.
@@ -299,6 +314,9 @@ class WnsGpsFilter {
   double pending_clone_t_s_ = std::numeric_limits<double>::quiet_NaN();
   double pending_clone_lever_s_ = 0.0;
   SmootherStore* smoother_store_ = nullptr;
+  double last_epoch_t_s_ = 0.0;      ///< the last epoch applied (the start, or a snapshot's step, before one)
+  bool last_epoch_stepped_ = false;  ///< whether that epoch took a clock step (C2)
+  bool stepped_ = false;             ///< whether the epoch being applied took one
 };
 
 }  // namespace wns::nav

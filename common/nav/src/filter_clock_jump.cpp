@@ -1,0 +1,71 @@
+// A receiver clock step in the WNS/GPS filter.
+//
+// (C1) A receiver that resets its clock by a millisecond (300 km), or a first
+// epoch whose clock lies beyond the clock state's prior, moves every
+// pseudorange by one common offset J, and each one's gate (the per-satellite
+// chi-square test of apply_epoch) then rejects it. Rejecting every epoch from
+// then on would leave the walk to dead reckoning for good. When more than half
+// of at least two pseudoranges are outside their gates, their median offset
+// from the prediction is taken as J:
+//   J = median_i (rho_i - h_i(x) - augmented terms_i) = -median_i z_i,
+// as the GNSS-only filter does (gnss_only_filter.cpp absorb_clock_jump).
+// (C2) J goes into the clock bias and J^2 onto its variance, so that the gates
+// then test each pseudorange against the moved clock and this epoch's update
+// finds the bias. A second offset at the very next epoch is not a second step
+// but an error of the clock's rate beyond the drift's prior, J over the
+// interval dt between the two: then (J / dt)^2 goes onto the drift's variance
+// too, and the next epoch finds the rate:
+//   c_b <- c_b + J,  P_cb,cb <- P_cb,cb + J^2  [,  P_cd,cd <- P_cd,cd + (J / dt)^2].
+// With a smoother store the step is a node of its own: an identity transition
+// whose noise is (C2)'s, so the backward pass does not carry
+// the clock's value after the step back before it.
+#include "wns/nav/filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace wns::nav {
+
+void WnsGpsFilter::absorb_clock_jump(const GnssEpoch& epoch, EpochPoint& point, double clock_variance_m2,
+                                     UpdateReport& report) {
+  if (!options_.absorb_clock_jumps) return;
+  const Geodetic g_user = frame_.geodetic_from_moved(point.d_ne_m);
+  const Vec3 down = down_unit_ecef(g_user.lat_rad, g_user.lon_rad);
+  std::vector<double> offsets;
+  int outside = 0;
+  for (const SatelliteMeasurement& sat : epoch.satellites) {
+    if (!std::isfinite(sat.pseudorange_m) || !sat.r_sat_ecef_m.allFinite()) continue;
+    const LinearizedMeasurement pr = pseudorange_measurement(point, sat);
+    const double el = elevation_rad(sat, pr, down);
+    double s_prior = 0.0;
+    const double z = prior_innovation(pr, sat.pseudorange_m, pseudorange_augmentation(sat, el), s_prior);
+    if (z * z > pseudorange_gate_ * (s_prior + pseudorange_variance(sat, el) + clock_variance_m2)) ++outside;
+    offsets.push_back(-z);
+  }
+  const auto n = static_cast<std::ptrdiff_t>(offsets.size());
+  if (n < 2 || outside * 2 <= n) return;
+  std::nth_element(offsets.begin(), offsets.begin() + n / 2, offsets.end());
+  const double jump = offsets[static_cast<std::size_t>(n / 2)];
+  const SmootherNode before = smoother_store_ ? node() : SmootherNode();
+  // (C2)
+  nominal_.clock_bias_m += jump;
+  p_(kCb, kCb) += jump * jump;
+  const double dt = epoch.t_s - last_epoch_t_s_;
+  if (last_epoch_stepped_ && dt > 0.0) p_(kCd, kCd) += (jump / dt) * (jump / dt);
+  stepped_ = true;
+  point.clock_bias_m += jump;
+  report.clock_jump = true;
+  report.clock_jump_m = jump;
+  report.warnings.push_back("receiver clock step of " + std::to_string(jump) + " m taken into the clock bias (" +
+                            std::to_string(outside) + " of " + std::to_string(n) +
+                            " pseudoranges outside their gates)");
+  if (smoother_store_) {
+    const Eigen::VectorXd a = Eigen::VectorXd::Ones(mp_m_.size());
+    const std::string error = smoother_store_->push(transition_record(before, Mat9::Identity(), a, node(), {}));
+    if (!error.empty()) report.warnings.push_back("clock step: " + error);
+  }
+}
+
+}  // namespace wns::nav
