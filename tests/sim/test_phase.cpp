@@ -53,9 +53,9 @@ TEST(PhaseInTheWnsFilter, PaperBThePhaseCutsTheErrorAndTheHeadingError) {
   EXPECT_LT(with.final_heading_error_deg_rms, without.final_heading_error_deg_rms);
 }
 
-// The ellipse covers the truth, cautiously: measured coverage 0.999 and 2-dof NEES 0.66, below the band
-// [1.8, 2.3] the default variant meets without the phase (docs/real-data.md says what was tried). The
-// motion sigmas the real walk needs (5 cm, 10 cm) are most of it: without them NEES 1.25.
+// The ellipse covers the truth, cautiously: measured coverage 0.996 and 2-dof NEES 0.66 (0.64 over 1000
+// runs), below the band [1.8, 2.3] the default variant meets without the phase (docs/real-data.md says
+// what was tried); the filter is told the simulator's carrier, without the real walk's motion sigmas.
 TEST(PhaseInTheWnsFilter, PaperBWithThePhaseTheEllipseCoversTheTruthAtLeastAsStated) {
   const sim::FilterSummary& f = result().filters[0];
   EXPECT_GE(f.coverage_95_horizontal, 0.95);

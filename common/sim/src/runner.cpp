@@ -108,6 +108,16 @@ std::vector<FilterSetup> default_filters(const Scenario& s) {
   mp.troposphere_state = e.troposphere_residual_zenith_m > 0.0;
   mp.troposphere_zenith_sigma_m = std::max(e.troposphere_residual_zenith_m, 1e-3);
   mp.pseudorange_sigma_m = std::max(e.pseudorange_white_sigma_m, 0.05);
+  // The carrier as the simulator makes it (generator.cpp): white noise of sigma^2 = s^2 (1 + 1 / sin^2 el),
+  // the filter's a = b = s, and nothing else: no change of the atmosphere between epochs (the troposphere
+  // residual is a constant, there is no ionosphere) and no antenna motion beyond the step model's.
+  if (e.carrier_phase_sigma_m > 0.0) {
+    mp.phase_sigma_a_m = e.carrier_phase_sigma_m;
+    mp.phase_sigma_b_m = e.carrier_phase_sigma_m;
+  }
+  mp.phase_delay_rate_sigma_mps = 0.0;
+  mp.phase_motion_horizontal_sigma_m = 0.0;
+  mp.phase_motion_vertical_sigma_m = 0.0;
 
   // The step-length error persists: the scenario states a constant per run, so the state
   // keeps the random constant (an infinite correlation time); its sigma comes with the step.
