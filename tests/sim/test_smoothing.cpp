@@ -143,8 +143,9 @@ TEST(Smoothing, PaperBWithWhiteRangeErrorsTheSmoothedCovarianceHoldsAsStated) {
 // The default variant over 1000 runs of A and B (the scenario's seed), forward and smoothed:
 // the consistency bands the 100-run figures are held to (coverage of the 95% ellipse in
 // [0.93, 0.97], 2-dof NEES in [1.8, 2.3]). With 100 runs of a walk whose range errors persist
-// for a minute the figures move with the seed (NEES 1.78 to 2.20 over seeds 1-8 in A, smoothed
-// coverage 0.937 to 0.981), so the bands are tested here on ten times as many runs. No run is
+// for a minute the figures move with the seed (in A over seeds 1-10, NEES 1.84 to 2.20 and smoothed
+// coverage 0.937 to 0.973; 1.78 and 0.981 at the scenario's), so the bands are tested here on ten
+// times as many runs. No run is
 // lost: before the filter took a receiver clock step (filter_clock_jump.cpp), 2 of the 1000
 // runs of A began outside the clock's gate and never took a pseudorange, and the rms was 1.92 m.
 TEST(SmoothingThousandRuns, TheDefaultVariantForwardAndSmoothedHoldTheirBandsInAAndB) {

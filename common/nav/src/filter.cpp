@@ -365,19 +365,25 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
     ++n;
     return true;
   };
-  stepped_ = false;
-  absorb_clock_jump(epoch, point, q_clock(0, 0), report);
+  rows_.clear();
   for (const SatelliteMeasurement& sat : epoch.satellites) {
-    if (n >= h.rows()) break;
     if (!std::isfinite(sat.pseudorange_m) || !sat.r_sat_ecef_m.allFinite()) {
       report.warnings.push_back("satellite " + std::to_string(sat.prn) + ": non-finite measurement ignored");
       continue;
     }
-    const LinearizedMeasurement pr = pseudorange_measurement(point, sat);
-    const double el = elevation_rad(sat, pr, down);
-    const AugmentedRow ar = pseudorange_augmentation(sat, el);
-    if (!gate_and_add(pr, sat.pseudorange_m, pseudorange_variance(sat, el) + q_clock(0, 0), ar,
-                      options_.robust_weighting)) {
+    PseudorangeRow row;
+    row.sat = &sat;
+    row.pr = pseudorange_measurement(point, sat);
+    row.elevation_rad = elevation_rad(sat, row.pr, down);
+    row.variance_m2 = pseudorange_variance(sat, row.elevation_rad) + q_clock(0, 0);
+    row.ar = pseudorange_augmentation(sat, row.elevation_rad);
+    rows_.push_back(row);
+  }
+  absorb_clock_jump(epoch.t_s, rows_, point, report);
+  for (const PseudorangeRow& row : rows_) {
+    if (n >= h.rows()) break;
+    const SatelliteMeasurement& sat = *row.sat;
+    if (!gate_and_add(row.pr, sat.pseudorange_m, row.variance_m2, row.ar, options_.robust_weighting)) {
       ++report.rejected;
       report.rejected_prns.push_back(sat.prn);
       continue;
@@ -396,7 +402,7 @@ UpdateReport WnsGpsFilter::apply_epoch(const GnssEpoch& epoch) {
   if (n > 0) joseph_update_augmented(h, aug, z, r, report);
   apply_phase_differences(epoch, dt_move, dt_clock, report);
   last_epoch_t_s_ = epoch.t_s;
-  last_epoch_stepped_ = stepped_;
+  last_epoch_stepped_ = report.clock_jump;
   return report;
 }
 

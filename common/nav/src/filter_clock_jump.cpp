@@ -8,7 +8,7 @@
 // of at least two pseudoranges are outside their gates, their median offset
 // from the prediction is taken as J:
 //   J = median_i (rho_i - h_i(x) - augmented terms_i) = -median_i z_i,
-// as the GNSS-only filter does (gnss_only_filter.cpp absorb_clock_jump).
+// as the GNSS-only filter does (common_clock_step(), clock_step.hpp).
 // (C2) J goes into the clock bias and J^2 onto its variance, so that the gates
 // then test each pseudorange against the moved clock and this epoch's update
 // finds the bias. A second offset at the very next epoch is not a second step
@@ -19,47 +19,40 @@
 // With a smoother store the step is a node of its own: an identity transition
 // whose noise is (C2)'s, so the backward pass does not carry
 // the clock's value after the step back before it.
+#include "clock_step.hpp"
 #include "wns/nav/filter.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace wns::nav {
 
-void WnsGpsFilter::absorb_clock_jump(const GnssEpoch& epoch, EpochPoint& point, double clock_variance_m2,
+void WnsGpsFilter::absorb_clock_jump(double t_s, std::vector<PseudorangeRow>& rows, EpochPoint& point,
                                      UpdateReport& report) {
   if (!options_.absorb_clock_jumps) return;
-  const Geodetic g_user = frame_.geodetic_from_moved(point.d_ne_m);
-  const Vec3 down = down_unit_ecef(g_user.lat_rad, g_user.lon_rad);
   std::vector<double> offsets;
-  int outside = 0;
-  for (const SatelliteMeasurement& sat : epoch.satellites) {
-    if (!std::isfinite(sat.pseudorange_m) || !sat.r_sat_ecef_m.allFinite()) continue;
-    const LinearizedMeasurement pr = pseudorange_measurement(point, sat);
-    const double el = elevation_rad(sat, pr, down);
+  std::vector<double> variances;
+  for (const PseudorangeRow& row : rows) {
     double s_prior = 0.0;
-    const double z = prior_innovation(pr, sat.pseudorange_m, pseudorange_augmentation(sat, el), s_prior);
-    if (z * z > pseudorange_gate_ * (s_prior + pseudorange_variance(sat, el) + clock_variance_m2)) ++outside;
-    offsets.push_back(-z);
+    offsets.push_back(-prior_innovation(row.pr, row.sat->pseudorange_m, row.ar, s_prior));
+    variances.push_back(s_prior + row.variance_m2);
   }
-  const auto n = static_cast<std::ptrdiff_t>(offsets.size());
-  if (n < 2 || outside * 2 <= n) return;
-  std::nth_element(offsets.begin(), offsets.begin() + n / 2, offsets.end());
-  const double jump = offsets[static_cast<std::size_t>(n / 2)];
+  const std::optional<double> step = common_clock_step(offsets, variances, pseudorange_gate_);
+  if (!step) return;
+  const double jump = *step;
   const SmootherNode before = smoother_store_ ? node() : SmootherNode();
-  // (C2)
+  // (C2); the rows' predictions carry the clock bias with coefficient 1.
   nominal_.clock_bias_m += jump;
   p_(kCb, kCb) += jump * jump;
-  const double dt = epoch.t_s - last_epoch_t_s_;
+  const double dt = t_s - last_epoch_t_s_;
   if (last_epoch_stepped_ && dt > 0.0) p_(kCd, kCd) += (jump / dt) * (jump / dt);
-  stepped_ = true;
   point.clock_bias_m += jump;
+  for (PseudorangeRow& row : rows) row.pr.predicted += jump;
   report.clock_jump = true;
   report.clock_jump_m = jump;
-  report.warnings.push_back("receiver clock step of " + std::to_string(jump) + " m taken into the clock bias (" +
-                            std::to_string(outside) + " of " + std::to_string(n) +
+  report.warnings.push_back("receiver clock step of " + std::to_string(jump) +
+                            " m taken into the clock bias (most of the epoch's " + std::to_string(rows.size()) +
                             " pseudoranges outside their gates)");
   if (smoother_store_) {
     const Eigen::VectorXd a = Eigen::VectorXd::Ones(mp_m_.size());

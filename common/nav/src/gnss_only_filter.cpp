@@ -1,5 +1,7 @@
 #include "wns/nav/gnss_only_filter.hpp"
 
+#include "clock_step.hpp"
+
 #include "wns/nav/chi2.hpp"
 #include "wns/nav/geodesy.hpp"
 #include "wns/nav/range_model.hpp"
@@ -338,12 +340,9 @@ void GnssOnlyFilter::absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& r
 }
 
 void GnssOnlyFilter::absorb_clock_jump(std::vector<double> v, const std::vector<double>& s, GnssOnlyReport& rep) {
-  int outside = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) outside += v[i] * v[i] / s[i] > gate_ ? 1 : 0;
-  const int n = static_cast<int>(v.size());
-  if (n < 2 || outside * 2 <= n) return;
-  std::nth_element(v.begin(), v.begin() + n / 2, v.end());
-  const double jump = v[static_cast<std::size_t>(n / 2)];
+  const std::optional<double> step = common_clock_step(std::move(v), s, gate_);
+  if (!step) return;
+  const double jump = *step;
   const Eigen::Index clocks_end = kFirstBias + static_cast<Eigen::Index>(o_.systems.size());
   for (Eigen::Index k = kFirstBias; k < clocks_end; ++k) {
     x_(k) += jump;

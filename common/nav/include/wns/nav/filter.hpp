@@ -254,10 +254,19 @@ class WnsGpsFilter {
     double coef[3] = {0.0, 0.0, 0.0};
   };
 
+  /// One pseudorange of an epoch, linearized once for the clock-step test and the gates.
+  struct PseudorangeRow {
+    const SatelliteMeasurement* sat = nullptr;
+    LinearizedMeasurement pr;
+    double elevation_rad = 0.0;
+    double variance_m2 = 0.0;  ///< pseudorange_variance() plus the clock's over the epoch's lever
+    AugmentedRow ar;
+  };
+
   UpdateReport apply_epoch(const GnssEpoch& epoch);
-  /// (C1)-(C2) A clock step common to most of the epoch's pseudoranges taken into the clock bias
-  /// (and into point); with a smoother store, as a node of its own.
-  void absorb_clock_jump(const GnssEpoch& epoch, EpochPoint& point, double clock_variance_m2, UpdateReport& report);
+  /// (C1)-(C2) A clock step common to most of the rows taken into the clock bias (and into point and
+  /// each row's prediction); with a smoother store, as a node of its own.
+  void absorb_clock_jump(double t_s, std::vector<PseudorangeRow>& rows, EpochPoint& point, UpdateReport& report);
   /// A pseudorange's innovation z = h(x) + the augmented terms - measured, and its prior variance H P H^T.
   double prior_innovation(const LinearizedMeasurement& m, double measured, const AugmentedRow& ar,
                           double& s_prior) const;
@@ -314,9 +323,9 @@ class WnsGpsFilter {
   double pending_clone_t_s_ = std::numeric_limits<double>::quiet_NaN();
   double pending_clone_lever_s_ = 0.0;
   SmootherStore* smoother_store_ = nullptr;
-  double last_epoch_t_s_ = 0.0;      ///< the last epoch applied (the start, or a snapshot's step, before one)
-  bool last_epoch_stepped_ = false;  ///< whether that epoch took a clock step (C2)
-  bool stepped_ = false;             ///< whether the epoch being applied took one
+  double last_epoch_t_s_ = 0.0;       ///< the last epoch applied (the start, or a snapshot's step, before one)
+  bool last_epoch_stepped_ = false;   ///< whether that epoch took a clock step (C2)
+  std::vector<PseudorangeRow> rows_;  ///< workspace of apply_epoch()
 };
 
 }  // namespace wns::nav
