@@ -10,6 +10,7 @@ add_library(wns_nav
   src/measurement_model.cpp
   src/phase_gate.cpp
   src/mechanization.cpp
+  src/noise_scale.cpp
   src/range_model.cpp
   src/smoother.cpp
   src/smoother_file.cpp

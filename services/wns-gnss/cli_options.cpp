@@ -56,6 +56,12 @@ void declare_keys(Config& c) {
   c.add_bool("solver.phase_differences", true,
              "--mode filter: the carrier phase differenced between epochs (RINEX L, RXM-RAWX cpMes, Android "
              "AccumulatedDeltaRange) as a measurement of the receiver's displacement, cycle slips tested");
+  c.add_string(
+      "solver.adapt_noise", "auto",
+      "--mode filter, single-frequency epochs without carrier phase: learn the code and Doppler noise "
+      "from the filter's innovations (on), keep the nominal model (off), or auto: on for Android logs, "
+      "whose chipsets misstate their noise",
+      [](const std::string& v) { return v == "auto" || v == "on" || v == "off" ? "" : "'auto', 'on' or 'off'"; });
   c.add_bool("solver.keep_failed_chi2", false,
              "keep single point solutions whose chi-square test fails after exclusions");
   c.add_double("truth.lat_deg", 0.0, -90.0, 90.0, "deg", "accuracy statistics against this fixed position");
@@ -113,6 +119,8 @@ Options options_from(const Config& c) {
   o.keep_failed_chi2 = c.get_bool("solver.keep_failed_chi2");
   o.smooth = c.get_bool("solver.smooth");
   o.phase_differences = c.get_bool("solver.phase_differences");
+  const std::string adapt = c.get_string("solver.adapt_noise");
+  o.adapt_noise = adapt == "on" || (adapt == "auto" && !o.android_path.empty());
   o.has_truth = c.is_set("truth.lat_deg") || c.is_set("truth.lon_deg") || c.is_set("truth.height_m");
   o.truth_lat_deg = c.get_double("truth.lat_deg");
   o.truth_lon_deg = c.get_double("truth.lon_deg");

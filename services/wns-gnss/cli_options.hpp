@@ -15,6 +15,7 @@ struct Options {
   std::string mode = "filter";
   bool smooth = false;            ///< --mode filter: the smoothed solutions
   bool phase_differences = true;  ///< --mode filter: time-differenced carrier phase where the input has it
+  bool adapt_noise = false;       ///< --mode filter: the broadcast-model path learns its noise (solver.adapt_noise)
   std::string systems = "GECJ";   ///< every constellation with a broadcast orbit decoder
   int max_frequencies = 0;        ///< bands per satellite; 0: every band
   std::string out_path;

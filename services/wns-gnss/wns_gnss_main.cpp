@@ -15,6 +15,7 @@
 
 #include <malloc.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -77,10 +78,13 @@ class Solver {
         rec.satellites = e.satellites_used;
         out.push_back(rec);
       }
-      std::printf("epochs %d, solutions %d, no solution %d, starts %d, receiver clock jumps %d; pseudoranges used %d, "
-                  "gated out %d; pseudorange rates used %d, gated out %d\n",
-                  s.epochs, s.solved, s.no_solution, s.starts, s.clock_jumps, s.pseudoranges_used,
-                  s.pseudoranges_rejected, s.rates_used, s.rates_rejected);
+      std::printf("epochs %d, solutions %d, no solution %d, starts %d, receiver clock jumps %d, resets %d, drift steps "
+                  "%d; pseudoranges used %d, gated out %d; pseudorange rates used %d, gated out %d\n",
+                  s.epochs, s.solved, s.no_solution, s.starts, s.clock_jumps, s.clock_resets, s.drift_steps,
+                  s.pseudoranges_used, s.pseudoranges_rejected, s.rates_used, s.rates_rejected);
+      if (opt_.adapt_noise)
+        std::printf("single-frequency noise learned from the innovations: code sigma x %.2f, rate sigma x %.2f\n",
+                    std::sqrt(s.code_noise_scale), std::sqrt(s.rate_noise_scale));
       const PhaseTrackerCounters& t = s.phase_tracker;
       std::printf("carrier phase differences used %d, gated out %d; formed %ld; not formed: loss of lock %ld, half "
                   "cycle %ld, Doppler slip %ld, geometry-free slip %ld, new ephemeris %ld, interval %ld\n",
@@ -112,6 +116,7 @@ class Solver {
     run.filter.systems = opt_.systems;
     run.smooth = opt_.smooth;
     run.filter.use_phase_differences = opt_.phase_differences;
+    run.filter.adapt_noise = opt_.adapt_noise;
     return run;
   }
 

@@ -3,6 +3,7 @@
 // ionosphere, Saastamoinen, 10 deg mask; measured side by side with
 // services/wns-gnss/compare_rtklib.sh). The tests fail when a figure regresses.
 #include "data_files.hpp"
+#include "filter_score.hpp"
 
 #include <wns/gnss/android_raw.hpp>
 #include <wns/gnss/gnss_filter_run.hpp>
@@ -14,8 +15,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 namespace wns::gnss {
 namespace {
@@ -218,45 +222,91 @@ TEST(Acceptance, AndroidStaticSolvesEveryEpochWithFourUsableSatellites) {
   EXPECT_LE(st.horizontal_median_m, 9.5);  // measured 9.386 m (RMS 13.589 m); phone-grade duty-cycled L1 code
 }
 
-// The GNSS-only filter (wns-gnss --mode filter) on the same log: a position on
-// every epoch after its start, and the constant-velocity model with the
-// receiver clock carried across epochs (its per-epoch FullBiasNanos steps taken
-// in as clock jumps) smooths the phone's code noise.
-TEST(Acceptance, AndroidStaticGnssOnlyFilterSolvesEveryEpochAndBeatsSinglePoint) {
-  const AndroidLog log = read_android_log(real_data("android-static-2016/pseudoranges_log_2016_06_30_21_26_07.txt"));
-  const NavFile nav = read_rinex_nav(real_data("android-static-2016/hour1820.16n"));
-  const Eigen::Vector3d truth = wns::nav::ecef_from_geodetic(
+// The median horizontal error of the log's own Fix lines (the phone chipset's fix: "Fix,Provider,Latitude,
+// Longitude,...") against the truth, both taken at height 0.
+double fix_lines_median_m(const std::string& path, const Eigen::Vector3d& truth) {
+  std::ifstream in(path);
+  const wns::nav::Geodetic at = wns::nav::geodetic_from_ecef(truth);
+  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(at);
+  const Eigen::Vector3d t0 = wns::nav::ecef_from_geodetic(wns::nav::Geodetic{at.lat_rad, at.lon_rad, 0.0});
+  std::vector<double> errors;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("Fix,", 0) != 0) continue;
+    std::stringstream ss(line);
+    std::string f[5];
+    for (std::string& x : f) std::getline(ss, x, ',');
+    const Eigen::Vector3d r = wns::nav::ecef_from_geodetic(
+        wns::nav::Geodetic{std::stod(f[2]) * wns::nav::kDegToRad, std::stod(f[3]) * wns::nav::kDegToRad, 0.0});
+    errors.push_back((ned * (r - t0)).head<2>().norm());
+  }
+  if (errors.empty()) return 0.0;
+  std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(errors.size() / 2), errors.end());
+  return errors[errors.size() / 2];
+}
+
+const char* const kAndroidLog = "android-static-2016/pseudoranges_log_2016_06_30_21_26_07.txt";
+
+Eigen::Vector3d android_truth() {
+  return wns::nav::ecef_from_geodetic(
       wns::nav::Geodetic{37.422578 * wns::nav::kDegToRad, -122.081678 * wns::nav::kDegToRad, -28.0});
+}
+
+// As wns-gnss takes a phone log: the code and Doppler noise learned from the innovations.
+GnssFilterRunOptions android_filter_options() {
   GnssFilterRunOptions fo;
+  fo.filter.adapt_noise = true;
+  return fo;
+}
+
+// The GNSS-only filter (wns-gnss --mode filter) on the same log: a position on every epoch after its start.
+// The phone resets its clock between almost every two epochs (HardwareClockDiscontinuityCount), and the
+// filter starts its clock bias and drift again at each; its code noise comes out 1.5 times and its Doppler
+// noise a fifth of the nominal. The issue's targets: median at most 2.5 m, at least 90% of epochs inside the
+// 95% ellipse, and better than the chipset's own fix.
+TEST(Acceptance, AndroidStaticGnssOnlyFilterSolvesEveryEpochAndBeatsSinglePointAndThePhone) {
+  const AndroidLog log = read_android_log(real_data(kAndroidLog));
+  const NavFile nav = read_rinex_nav(real_data("android-static-2016/hour1820.16n"));
+  const Eigen::Vector3d truth = android_truth();
+  const GnssFilterRunOptions fo = android_filter_options();
   ASSERT_EQ(wns::nav::validate(fo.filter), "");
   const GnssFilterSummary f = run_gnss_filter(log.obs, nav, fo);
-  std::vector<Eigen::Vector3d> pf;
-  for (const GnssFilterSolution& e : f.solutions) pf.push_back(e.r_ecef_m);
-  const AccuracyStats fst = accuracy_against(pf, truth);
+  const test::Score fst = test::score(f, test::fixed(truth));
+  GnssFilterRunOptions nominal = fo;
+  nominal.filter.adapt_noise = false;
+  const test::Score nst = test::score(run_gnss_filter(log.obs, nav, nominal), test::fixed(truth));
   SppRunOptions so;
   const SppRunSummary s = run_spp(log.obs, nav, so);
   std::vector<Eigen::Vector3d> ps;
   for (const EpochSolution& e : s.solutions) ps.push_back(e.result.r_ecef_m);
   const AccuracyStats sst = accuracy_against(ps, truth);
-  std::printf("Android static 2016, GNSS-only filter: %d epochs, %d solved, %d starts, %d clock jumps; horizontal "
-              "median %.3f m, RMS %.3f m (single point %.3f / %.3f m)\n",
-              f.epochs, f.solved, f.starts, f.clock_jumps, fst.horizontal_median_m, fst.horizontal_rms_m,
-              sst.horizontal_median_m, sst.horizontal_rms_m);
+  const double phone_m = fix_lines_median_m(real_data(kAndroidLog), truth);
+  std::printf("Android static 2016, GNSS-only filter: %d epochs, %d solved, %d starts, %d clock resets; horizontal "
+              "median %.3f m, RMS %.3f m, %.3f inside the 95%% ellipse, NEES %.2f; code sigma x %.2f, rate sigma "
+              "x %.2f (nominal noise: %.3f m, %.3f, %.2f); single point %.3f / %.3f m; the phone's Fix lines %.3f m\n",
+              f.epochs, f.solved, f.starts, f.clock_resets, fst.median_m, fst.rms_m, fst.inside_95, fst.nees,
+              std::sqrt(f.code_noise_scale), std::sqrt(f.rate_noise_scale), nst.median_m, nst.inside_95, nst.nees,
+              sst.horizontal_median_m, sst.horizontal_rms_m, phone_m);
   EXPECT_EQ(f.solved, f.epochs);
   EXPECT_EQ(f.starts, 1);
-  EXPECT_LT(fst.horizontal_median_m, sst.horizontal_median_m);
-  EXPECT_LT(fst.horizontal_rms_m, sst.horizontal_rms_m);
-  EXPECT_LE(fst.horizontal_median_m, 3.5);  // measured 3.336 m (RMS 4.198 m) against 9.386 m single point
+  EXPECT_EQ(f.clock_resets, log.counters.clock_discontinuities);  // measured 214: every change is one epoch's
+  EXPECT_LT(fst.median_m, sst.horizontal_median_m);
+  EXPECT_LT(fst.rms_m, sst.horizontal_rms_m);
+  EXPECT_GT(phone_m, 4.0);                        // measured 4.77 m over 216 lines
+  EXPECT_LT(fst.median_m, phone_m);               // measured 1.798 m (RMS 2.327 m, NEES 2.01)
+  EXPECT_LE(fst.median_m, 2.5);                   // (nominal noise: 2.866 m)
+  EXPECT_GE(fst.inside_95, 0.90);                 // measured 0.937 (nominal noise: 0.641)
+  EXPECT_GT(std::sqrt(f.code_noise_scale), 1.2);  // measured 1.54
+  EXPECT_LT(std::sqrt(f.rate_noise_scale), 0.5);  // measured 0.21
 }
 
 // The same log smoothed (wns-gnss --mode filter --smooth): a smoothed solution for every solution, at the same
-// times, through the 154 receiver clock steps the filter takes in; closer to the point than the forward filter.
+// times, through the 214 clock resets; closer to the point than the forward filter.
 TEST(Acceptance, AndroidStaticGnssOnlySmoothedGivesEveryEpochCloserThanTheFilter) {
-  const AndroidLog log = read_android_log(real_data("android-static-2016/pseudoranges_log_2016_06_30_21_26_07.txt"));
+  const AndroidLog log = read_android_log(real_data(kAndroidLog));
   const NavFile nav = read_rinex_nav(real_data("android-static-2016/hour1820.16n"));
-  const Eigen::Vector3d truth = wns::nav::ecef_from_geodetic(
-      wns::nav::Geodetic{37.422578 * wns::nav::kDegToRad, -122.081678 * wns::nav::kDegToRad, -28.0});
-  GnssFilterRunOptions fo;
+  const Eigen::Vector3d truth = android_truth();
+  GnssFilterRunOptions fo = android_filter_options();
   fo.smooth = true;
   const GnssFilterSummary f = run_gnss_filter(log.obs, nav, fo);
   ASSERT_EQ(f.smoothed.size(), f.solutions.size());
@@ -270,13 +320,19 @@ TEST(Acceptance, AndroidStaticGnssOnlySmoothedGivesEveryEpochCloserThanTheFilter
   EXPECT_LT((psm.back() - pf.back()).norm(), 1e-6);
   const AccuracyStats fst = accuracy_against(pf, truth);
   const AccuracyStats sst = accuracy_against(psm, truth);
+  GnssFilterSummary smoothed_only = f;
+  smoothed_only.solutions = f.smoothed;
+  const test::Score sm = test::score(smoothed_only, test::fixed(truth));
   std::printf("Android static 2016, GNSS-only filter smoothed: median %.3f m, RMS %.3f m (forward %.3f / %.3f m), "
-              "%d clock jumps\n",
+              "%.3f inside the 95%% ellipse, NEES %.2f, %d clock resets\n",
               sst.horizontal_median_m, sst.horizontal_rms_m, fst.horizontal_median_m, fst.horizontal_rms_m,
-              f.clock_jumps);
-  EXPECT_GT(f.clock_jumps, 100);
-  EXPECT_LT(sst.horizontal_median_m, 0.8 * fst.horizontal_median_m);  // measured 2.319 m against 3.342 m
-  EXPECT_LT(sst.horizontal_rms_m, fst.horizontal_rms_m);              // measured 3.051 m against 4.198 m
+              sm.inside_95, sm.nees, f.clock_resets);
+  EXPECT_GT(f.clock_resets, 200);
+  // Measured 1.458 m against 1.798 m (RMS 1.716 m against 2.327 m); before the clock resets and the learned
+  // noise, 2.319 m against 3.342 m.
+  EXPECT_LT(sst.horizontal_median_m, fst.horizontal_median_m);
+  EXPECT_LE(sst.horizontal_median_m, 1.6);
+  EXPECT_LT(sst.horizontal_rms_m, fst.horizontal_rms_m);
 }
 
 // Nagoya static with the GNSS-only filter: every epoch solved, no worse than single point.

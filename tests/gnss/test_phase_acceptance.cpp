@@ -6,6 +6,7 @@
 // covariance against the truth (Longmont: the RTK track moved to the ranges,
 // reference_offset.hpp).
 #include "data_files.hpp"
+#include "filter_score.hpp"
 
 #include <wns/gnss/gnss_filter_run.hpp>
 #include <wns/gnss/pos_reader.hpp>
@@ -25,35 +26,11 @@
 namespace wns::gnss {
 namespace {
 
+using test::fixed;
 using test::real_data;
-
-struct Score {
-  int epochs = 0;
-  double rms_m = 0.0;
-  double inside_95 = 0.0;  ///< fraction of epochs inside the 95% ellipse of the NE covariance
-  double nees = 0.0;       ///< mean 2-D NEES
-};
-
-using TruthAt = std::function<std::optional<Eigen::Vector3d>(const GpsTime&)>;
-
-Score score(const GnssFilterSummary& f, const TruthAt& truth) {
-  Score s;
-  for (const GnssFilterSolution& e : f.solutions) {
-    const std::optional<Eigen::Vector3d> t = truth(e.time);
-    if (!t) continue;
-    const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(wns::nav::geodetic_from_ecef(*t));
-    const Eigen::Vector2d d = (ned * (e.r_ecef_m - *t)).head<2>();
-    const double q = d.dot(e.covariance_ned_m2.topLeftCorner<2, 2>().ldlt().solve(d));
-    ++s.epochs;
-    s.rms_m += d.squaredNorm();
-    s.nees += q;
-    s.inside_95 += q <= 5.991;
-  }
-  s.rms_m = std::sqrt(s.rms_m / s.epochs);
-  s.nees /= s.epochs;
-  s.inside_95 /= s.epochs;
-  return s;
-}
+using test::score;
+using test::Score;
+using test::TruthAt;
 
 GnssFilterRunOptions defaults(bool phase) {
   GnssFilterRunOptions o;
@@ -92,10 +69,6 @@ void expect_better_and_covered(const Pair& p, double max_rms_m, double max_ratio
   EXPECT_LT(p.with_score.rms_m, max_ratio * p.without_score.rms_m);
   EXPECT_GE(p.with_score.inside_95, 0.90);
   EXPECT_LE(p.with_score.nees, 3.0);
-}
-
-TruthAt fixed(const Eigen::Vector3d& r) {
-  return [r](const GpsTime&) { return std::optional<Eigen::Vector3d>(r); };
 }
 
 TEST(PhaseAcceptance, NagoyaTheDifferencesImproveTheFilterAndItsEllipseHolds) {

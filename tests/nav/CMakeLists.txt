@@ -2,9 +2,11 @@ add_executable(test_nav
   test_chi2.cpp
   test_filter.cpp
   test_gnss_only_filter.cpp
+  test_gnss_only_noise.cpp
   test_gnss_only_phase.cpp
   test_geodesy.cpp
   test_mechanization.cpp
+  test_noise_scale.cpp
   test_point_solver.cpp
   test_range_model.cpp
   test_smoother.cpp)

@@ -5,6 +5,7 @@
 #include <wns/nav/geodesy.hpp>
 #include <wns/nav/gnss_only_filter.hpp>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
@@ -67,6 +68,13 @@ struct Simulation {
     return e;
   }
 };
+
+/// The NEES of the filter's states [first, first + size) against the truth.
+inline double nees(const F& f, const Eigen::VectorXd& truth, int first, int size) {
+  const Eigen::VectorXd d = f.state().segment(first, size) - truth.segment(first, size);
+  const Eigen::MatrixXd p = f.covariance().block(first, first, size, size);
+  return d.dot(p.ldlt().solve(d));
+}
 
 /// A Monte Carlo run's start: the filter at the site (9 m^2 per axis, clock 5000 m, 3 m), and the truth
 /// drawn from the filter's initial covariance about it.

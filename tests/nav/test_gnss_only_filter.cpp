@@ -91,12 +91,6 @@ TEST(GnssOnlyFilter, TransitionAndProcessNoiseAreTheDiscretizedContinuousModel) 
   }
 }
 
-double nees(const F& f, const Eigen::VectorXd& truth, int first, int size) {
-  const Eigen::VectorXd d = f.state().segment(first, size) - truth.segment(first, size);
-  const Eigen::MatrixXd p = f.covariance().block(first, first, size, size);
-  return d.dot(p.ldlt().solve(d));
-}
-
 TEST(GnssOnlyFilter, MonteCarloPositionVelocityNeesIsInItsChiSquareBand) {
   constexpr int kRuns = 50;
   constexpr int kEpochs = 100;

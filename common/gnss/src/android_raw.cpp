@@ -178,6 +178,7 @@ struct OpenEpoch {
   std::int64_t time_nanos = 0;
   bool has_clock = false;  // reference clock fields taken from the first record with a usable FullBiasNanos
   AndroidRaw clock;
+  int clock_discontinuity_count = 0;  // HardwareClockDiscontinuityCount of the epoch's first record
   ObsEpoch epoch;
 };
 
@@ -371,6 +372,7 @@ class AndroidLogParser {
     cur_.open = true;
     cur_.time_nanos = r.time_nanos;
     cur_.epoch.line = line_no;
+    cur_.clock_discontinuity_count = r.clock_discontinuity_count;
     if (have_last_discontinuity_ && r.clock_discontinuity_count != last_discontinuity_)
       ++log_.counters.clock_discontinuities;
     have_last_discontinuity_ = true;
@@ -410,6 +412,10 @@ class AndroidLogParser {
   void flush() {
     if (!cur_.open) return;
     if (!cur_.epoch.satellites.empty()) {
+      // Against the previous epoch written out: an epoch with no usable record in between does not hide a reset.
+      cur_.epoch.receiver_clock_reset = have_output_ && cur_.clock_discontinuity_count != last_output_discontinuity_;
+      have_output_ = true;
+      last_output_discontinuity_ = cur_.clock_discontinuity_count;
       log_.obs.epochs.push_back(std::move(cur_.epoch));
       ++log_.counters.epochs;
     }
@@ -430,6 +436,8 @@ class AndroidLogParser {
   std::int64_t last_time_nanos_ = 0;
   bool have_last_discontinuity_ = false;
   int last_discontinuity_ = 0;
+  bool have_output_ = false;  ///< an epoch has been written out
+  int last_output_discontinuity_ = 0;
 };
 
 }  // namespace

@@ -124,8 +124,16 @@ static bool single_frequency(const CandidateSet& cs) {
 // code give 4.69 m median against 3.34 m with this path).
 wns::nav::GnssOnlyReport GnssFilterRunner::single_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs) {
   const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(filter_.position_ecef_m());
-  const FilterEpochResult fe = filter_epoch(cs, user, nav_.klobuchar_gps, nullptr, options_.epoch);
+  FilterEpochResult fe = filter_epoch(cs, user, nav_.klobuchar_gps, nullptr, options_.epoch);
+  fe.epoch.clock_reset = epoch.receiver_clock_reset;
   return filter_.on_epoch(continuous_s(epoch.time), fe.epoch);
+}
+
+wns::nav::GnssOnlyReport GnssFilterRunner::multi_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs,
+                                                                  const wns::nav::PhaseDifferences* phase) {
+  wns::nav::MultiFrequencyEpoch e = multi_frequency_epoch(cs);
+  e.clock_reset = epoch.receiver_clock_reset;
+  return filter_.on_epoch(continuous_s(epoch.time), e, phase);
 }
 
 std::optional<wns::nav::PhaseDifferences> GnssFilterRunner::phase_of(const CandidateSet& cs,
@@ -179,13 +187,14 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
   // broadcast-model path.
   const std::optional<wns::nav::PhaseDifferences> phase = phase_of(cs, steps);
   const bool with_phase = phase && phase->satellites.size() >= 3;
-  const wns::nav::GnssOnlyReport rep =
-      single_frequency(cs) && !with_phase
-          ? single_frequency_update(epoch, cs)
-          : filter_.on_epoch(continuous_s(epoch.time), multi_frequency_epoch(cs), with_phase ? &*phase : nullptr);
+  const wns::nav::GnssOnlyReport rep = single_frequency(cs) && !with_phase
+                                           ? single_frequency_update(epoch, cs)
+                                           : multi_frequency_update(epoch, cs, with_phase ? &*phase : nullptr);
   summary_.pseudoranges_rejected += rep.pseudoranges_rejected;
   summary_.rates_used += rep.rates_used;
   if (rep.clock_jump) ++summary_.clock_jumps;
+  if (rep.clock_reset) ++summary_.clock_resets;
+  if (rep.drift_step) ++summary_.drift_steps;
   summary_.rates_rejected += rep.rates_rejected;
   if (rep.restart_needed) {
     for (const std::string& w : rep.warnings) summary_.warnings.push_back(at(epoch.time) + w + "; restarted");
@@ -197,6 +206,8 @@ void GnssFilterRunner::add(const ObsEpoch& epoch) {
     return;
   }
   summary_.pseudoranges_used += rep.pseudoranges_used;
+  summary_.code_noise_scale = rep.code_noise_scale;
+  summary_.rate_noise_scale = rep.rate_noise_scale;
   summary_.phase_used += rep.phase_used;
   summary_.phase_rejected += rep.phase_rejected;
   guess_ = filter_.position_ecef_m();

@@ -284,6 +284,7 @@ class Parser {
       ObsEpoch ep;
       ep.satellites.reserve(static_cast<std::size_t>(std::max(e->count, 0)));
       ep.flag = e->flag;
+      ep.receiver_clock_reset = e->flag == 1;
       ep.receiver_clock_s = e->clock_s;
       ep.line = line_no;
       if (e->has_time) ep.time = epoch_time(e->time);

@@ -2,7 +2,8 @@
 // (gnss_only_filter.cpp, filter_clock_jump.cpp (C1)).
 #pragma once
 
-#include <algorithm>
+#include "median.hpp"
+
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -17,8 +18,7 @@ inline std::optional<double> common_clock_step(std::vector<double> v, const std:
   for (std::size_t i = 0; i < v.size(); ++i) outside += v[i] * v[i] > gate * s[i] ? 1 : 0;
   const auto n = static_cast<std::ptrdiff_t>(v.size());
   if (n < 2 || outside * 2 <= n) return std::nullopt;
-  std::nth_element(v.begin(), v.begin() + n / 2, v.end());
-  return v[static_cast<std::size_t>(n / 2)];
+  return median(std::move(v));
 }
 
 }  // namespace wns::nav

@@ -38,11 +38,17 @@ std::string validate(const GnssOnlyOptions& o) {
   if (!(o.phase_delay_rate_sigma_mps >= 0.0)) return "phase_delay_rate_sigma_mps: must be >= 0";
   if (!positive(o.satellite_error_tau_s)) return "satellite_error_tau_s: must be > 0";
   if (!positive(o.satellite_error_reuse_s)) return "satellite_error_reuse_s: must be > 0";
+  if (!positive(o.clock_reset_bias_sigma_m)) return "clock_reset_bias_sigma_m: must be > 0";
+  if (const std::string e = validate(o.code_noise); !e.empty()) return "code_noise: " + e;
+  if (const std::string e = validate(o.rate_noise); !e.empty()) return "rate_noise: " + e;
   return std::string();
 }
 
 GnssOnlyFilter::GnssOnlyFilter(const GnssOnlyOptions& options)
-    : o_(options), gate_(chi2_1dof_threshold(options.gate_alpha)) {
+    : o_(options),
+      gate_(chi2_1dof_threshold(options.gate_alpha)),
+      code_noise_(options.code_noise),
+      rate_noise_(options.rate_noise) {
   int n = kFirstBias + static_cast<int>(o_.systems.size());
   if ((o_.iono_init_sigma.array() > 0.0).any()) {
     iono_index_ = n;
@@ -207,9 +213,11 @@ void GnssOnlyFilter::predict(double dt_s) {
 }
 
 // A scalar row on the pending covariance (S6).
-bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance) {
+bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance,
+                            double* predicted_variance) {
   Eigen::VectorXd ph = covariance_times_transpose(h);
   const double s = h.dot(ph) + variance;
+  if (predicted_variance) *predicted_variance = s - variance;
   if (!(s > 0.0) || innovation * innovation / s > gate_) return false;
   x_.noalias() += ph * (innovation / s);
   // Joseph form, P = (I - K H) P (I - K H)' + K R K', for one row with K = P H' / s:
@@ -325,18 +333,15 @@ double GnssOnlyFilter::rate_sigma_mps(const SatelliteMeasurement& m) const {
   return o_.pseudorange_rate_sigma_mps / (weigh ? std::sin(m.elevation_rad) : 1.0);
 }
 
-void GnssOnlyFilter::absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& rep) {
-  std::vector<double> v;
-  std::vector<double> s;
+void GnssOnlyFilter::prefit_codes(const GnssEpoch& epoch, std::vector<double>& v, std::vector<double>& s) const {
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
     if (b < 0) continue;
     const Row row = pseudorange_row(x_, b, m);
     const double sigma = pseudorange_sigma_m(m);
     v.push_back(m.pseudorange_m - row.predicted);
-    s.push_back(row.h * p_ * row.h.transpose() + sigma * sigma);
+    s.push_back(row.h * p_ * row.h.transpose() + code_noise_.scale() * sigma * sigma);
   }
-  absorb_clock_jump(std::move(v), s, rep);
 }
 
 void GnssOnlyFilter::absorb_clock_jump(std::vector<double> v, const std::vector<double>& s, GnssOnlyReport& rep) {
@@ -378,17 +383,57 @@ void GnssOnlyFilter::push_record() {
   records_->push_back(vector_joint_record(before_x_, before_p_, cross_.topRows(n), x_.head(n), p_.topLeftCorner(n, n)));
 }
 
-void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep) {
+void GnssOnlyFilter::prefit_rates(const std::vector<SatelliteMeasurement>& rates, std::vector<double>& v,
+                                  std::vector<double>& s) const {
   if (!o_.use_doppler) return;
   for (const SatelliteMeasurement& m : rates) {
     if (!m.has_doppler || bias_index(m.system) < 0) continue;
     const Row row = rate_row(x_, m);
     const double sigma = rate_sigma_mps(m);
-    if (update(row.h, m.pseudorange_rate_mps - row.predicted, sigma * sigma)) {
+    v.push_back(m.pseudorange_rate_mps - row.predicted);
+    s.push_back(row.h.dot(covariance_times_transpose(row.h).col(0)) + sigma * sigma);
+  }
+}
+
+std::vector<double> GnssOnlyFilter::prefit_rates(const std::vector<SatelliteMeasurement>& rates) const {
+  std::vector<double> v;
+  std::vector<double> s;
+  prefit_rates(rates, v, s);
+  return v;
+}
+
+// A receiver's oscillator can be several ppm off (1 ppm = 300 m/s of drift) where the start's prior is
+// init_clock_drift_sigma_mps: the rates' common offset is taken into the drift as a clock step is into the
+// biases (clock_step.hpp), so that a drift beyond its gate at the start does not keep every rate out.
+void GnssOnlyFilter::absorb_drift_step(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep) {
+  std::vector<double> v;
+  std::vector<double> s;
+  prefit_rates(rates, v, s);
+  const std::optional<double> step = common_clock_step(std::move(v), s, gate_);
+  if (!step) return;
+  x_(kDrift) += *step;
+  p_(kDrift, kDrift) += *step * *step;
+  rep.drift_step = true;
+  rep.drift_step_mps = *step;
+}
+
+void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, bool learn_noise,
+                                 GnssOnlyReport& rep) {
+  if (!o_.use_doppler) return;
+  absorb_drift_step(rates, rep);
+  const double scale = learn_noise ? rate_noise_.scale() : 1.0;
+  for (const SatelliteMeasurement& m : rates) {
+    if (!m.has_doppler || bias_index(m.system) < 0) continue;
+    const Row row = rate_row(x_, m);
+    const double sigma = rate_sigma_mps(m);
+    const double innovation = m.pseudorange_rate_mps - row.predicted;
+    double hph = 0.0;
+    if (update(row.h, innovation, scale * sigma * sigma, &hph)) {
       ++rep.rates_used;
     } else {
       ++rep.rates_rejected;
     }
+    if (learn_noise) rate_noise_.add(innovation, hph, sigma * sigma);
   }
 }
 
@@ -407,12 +452,39 @@ void check_rejections(GnssOnlyReport& rep) {
 
 }  // namespace
 
+// The biases take the median code residual J and a variance sigma_r^2 common to all of them (one step: their
+// differences are hardware delays a reset leaves alone); the drift is a new state, independent of the
+// previous epoch's (its row of cross_ is zero), centred on the median rate residual with its initial sigma.
+// The medians keep one faulty range or rate from setting the clock the epoch's other measurements are gated on.
+void GnssOnlyFilter::reset_clock(std::vector<double> code_v, std::vector<double> rate_v, GnssOnlyReport& rep) {
+  const Eigen::Index first = kFirstBias;
+  const Eigen::Index clocks = static_cast<Eigen::Index>(o_.systems.size());
+  if (!code_v.empty()) x_.segment(first, clocks).array() += median(std::move(code_v));
+  p_.block(first, first, clocks, clocks).array() += o_.clock_reset_bias_sigma_m * o_.clock_reset_bias_sigma_m;
+  if (!rate_v.empty()) x_(kDrift) += median(std::move(rate_v));
+  p_.row(kDrift).setZero();
+  p_.col(kDrift).setZero();
+  p_(kDrift, kDrift) = o_.init_clock_drift_sigma_mps * o_.init_clock_drift_sigma_mps;
+  cross_.row(kDrift).setZero();
+  rep.clock_reset = true;
+}
+
+// With adapt_noise, each code and rate goes to its noise scale (N1) with its innovation, and the scales are
+// solved again (N2) for the next epoch.
 GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch, const PhaseDifferences* phase) {
   GnssOnlyReport rep;
   if (!check_start(t_s, rep)) return rep;
-  absorb_clock_jump(epoch, rep);
+  std::vector<double> v;
+  std::vector<double> s;
+  prefit_codes(epoch, v, s);
+  if (epoch.clock_reset) {
+    reset_clock(std::move(v), prefit_rates(epoch.satellites), rep);
+  } else {
+    absorb_clock_jump(std::move(v), s, rep);
+  }
   if (phase) apply_phase_differences(*phase, t_s - before_t_s_, rep);
   push_record();
+  const double scale = o_.adapt_noise ? code_noise_.scale() : 1.0;
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
     if (b < 0) {
@@ -421,15 +493,24 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch, cons
     }
     const Row row = pseudorange_row(x_, b, m);
     const double sigma = pseudorange_sigma_m(m);
-    if (update(row.h, m.pseudorange_m - row.predicted, sigma * sigma)) {
+    const double innovation = m.pseudorange_m - row.predicted;
+    double hph = 0.0;
+    if (update(row.h, innovation, scale * sigma * sigma, &hph)) {
       ++rep.pseudoranges_used;
     } else {
       ++rep.pseudoranges_rejected;
     }
+    if (o_.adapt_noise) code_noise_.add(innovation, hph, sigma * sigma);
   }
-  apply_rates(epoch.satellites, rep);
+  apply_rates(epoch.satellites, o_.adapt_noise, rep);
   flush_pending();
   check_rejections(rep);
+  if (o_.adapt_noise) {
+    code_noise_.refresh();
+    rate_noise_.refresh();
+  }
+  rep.code_noise_scale = code_noise_.scale();
+  rep.rate_noise_scale = rate_noise_.scale();
   return rep;
 }
 
@@ -566,7 +647,11 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     s.push_back(projected_covariance(b.block.h.topRows(1))(0, 0) + b.c(0, 0));
   }
   const Eigen::VectorXd x_before_jump = x_;
-  absorb_clock_jump(std::move(v), s, rep);
+  if (epoch.clock_reset) {
+    reset_clock(std::move(v), prefit_rates(epoch.rates), rep);
+  } else {
+    absorb_clock_jump(std::move(v), s, rep);
+  }
   if (phase) apply_phase_differences(*phase, t_s - before_t_s_, rep);
   push_record();
   // A jump moved only clock states, whose rows are 1: the linearization point moves with it.
@@ -583,7 +668,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
       rep.pseudoranges_rejected += codes;
     }
   }
-  apply_rates(epoch.rates, rep);
+  apply_rates(epoch.rates, false, rep);
   flush_pending();
   check_rejections(rep);
   return rep;

@@ -50,10 +50,15 @@ struct GnssFilterSolution {
 
 struct GnssFilterSummary {
   int epochs = 0;
-  int solved = 0;       ///< epochs with a position
-  int no_solution = 0;  ///< before the first start, or a restart that found no single point
-  int starts = 0;       ///< first start and restarts
-  int clock_jumps = 0;  ///< receiver clock steps taken into the clock biases
+  int solved = 0;        ///< epochs with a position
+  int no_solution = 0;   ///< before the first start, or a restart that found no single point
+  int starts = 0;        ///< first start and restarts
+  int clock_jumps = 0;   ///< receiver clock steps taken into the clock biases
+  int clock_resets = 0;  ///< epochs the receiver declared its clock reset (ObsEpoch::receiver_clock_reset)
+  int drift_steps = 0;   ///< receiver oscillator offsets taken into the clock drift
+  /// The broadcast-model path's learned noise factors (gnss_only_filter.hpp adapt_noise) after the last epoch.
+  double code_noise_scale = 1.0;
+  double rate_noise_scale = 1.0;
   int pseudoranges_used = 0;
   int pseudoranges_rejected = 0;
   int rates_used = 0;
@@ -85,6 +90,8 @@ class GnssFilterRunner {
   void close_stretch();
   wns::nav::MultiFrequencyEpoch multi_frequency_epoch(const CandidateSet& cs) const;
   wns::nav::GnssOnlyReport single_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs);
+  wns::nav::GnssOnlyReport multi_frequency_update(const ObsEpoch& epoch, const CandidateSet& cs,
+                                                  const wns::nav::PhaseDifferences* phase);
   /// This epoch's phase differences from the tracker's steps, nullopt when there are none to give.
   std::optional<wns::nav::PhaseDifferences> phase_of(const CandidateSet& cs, const std::vector<PhaseStep>& steps) const;
 

@@ -43,7 +43,10 @@ struct ObsEpoch {
   GpsTime time;                   ///< receiver time, GPS time scale
   int flag = 0;                   ///< 0 OK, 1 power failure before this epoch
   double receiver_clock_s = 0.0;  ///< optional receiver clock offset field, 0 when blank
-  long line = 0;                  ///< line of the epoch record
+  /// The receiver says its clock (bias and drift) is not continuous with its previous epoch's: RINEX epoch
+  /// flag 1 (power failure), Android HardwareClockDiscontinuityCount changed.
+  bool receiver_clock_reset = false;
+  long line = 0;  ///< line of the epoch record
   std::vector<ObsSatellite> satellites;
 };
 

@@ -42,6 +42,7 @@
 // states as writing P out after every block.
 #pragma once
 
+#include "wns/nav/noise_scale.hpp"
 #include "wns/nav/point_solver.hpp"
 #include "wns/nav/smoother.hpp"
 #include "wns/nav/state_index.hpp"
@@ -54,6 +55,13 @@
 #include <vector>
 
 namespace wns::nav {
+
+/// The code noise factor's options: a floor of 1 (GnssOnlyOptions::code_noise).
+inline NoiseScaleOptions code_noise_defaults() {
+  NoiseScaleOptions o;
+  o.min_scale = 1.0;
+  return o;
+}
 
 /// Options of the GNSS-only filter; every sigma is 1-sigma, every PSD two-sided per axis.
 struct GnssOnlyOptions {
@@ -69,6 +77,24 @@ struct GnssOnlyOptions {
   double gate_alpha = 1.0e-3;  ///< false-alarm probability of each measurement's gate
   double init_velocity_sigma_mps = 3.0;
   double init_clock_drift_sigma_mps = 100.0;
+  // The broadcast-model path (on_epoch with a GnssEpoch), for the receivers whose noise no model states (a
+  // phone: its code errors measured 2.5 times its own stated uncertainty, its Doppler's a third of it):
+  /// The code and the rate noise learned from the innovations (noise_scale.hpp (N1)-(N2)), each a factor on
+  /// the nominal variance of pseudorange_sigma_m and pseudorange_rate_sigma_mps (their elevation weighting
+  /// kept). Off by default: on a geodetic receiver the rates' factor falls to its true tenth, the velocity
+  /// then holds the position still for minutes, and the code's persistent errors, white in this path, are
+  /// averaged as if they were not (Nagoya GPS L1 without the phase: 4.7% of epochs inside the 95% ellipse
+  /// against 100% with the nominal model). wns-gnss turns it on for phone logs.
+  bool adapt_noise = false;
+  /// The code's factor is not taken below 1: pseudorange_sigma_m holds the broadcast orbit, clock and
+  /// atmosphere residuals, which persist over many epochs, so the state takes them in and the innovations do
+  /// not show them (measured: Nagoya GPS L1 without the phase, a factor free to fall gives 1.3% of epochs
+  /// inside the 95% ellipse, NEES 113). The rates' errors are white from epoch to epoch, and their factor is free.
+  NoiseScaleOptions code_noise = code_noise_defaults();
+  NoiseScaleOptions rate_noise;
+  /// A receiver clock reset (GnssEpoch::clock_reset, MultiFrequencyEpoch::clock_reset): the sigma added to the
+  /// clock biases, one step common to every system; the drift starts again from init_clock_drift_sigma_mps.
+  double clock_reset_bias_sigma_m = 1000.0;
   double max_gap_s = 61.0;  ///< a longer gap between epochs asks for a new start (two epochs of a 30 s file, their time
                             ///< tags off by ms)
   // Multi-frequency epochs:
@@ -107,6 +133,7 @@ struct GnssOnlyOptions {
 /// troposphere, broadcast ionosphere and its shape g_i, sigmas; usable false
 /// below the mask), and the pseudorange rates (first band) of those that have them.
 struct MultiFrequencyEpoch {
+  bool clock_reset = false;  ///< the receiver's clock is not continuous with its previous epoch's
   std::vector<PointSatellite> satellites;
   std::vector<PathModel> models;
   std::vector<SatelliteMeasurement> rates;
@@ -121,13 +148,18 @@ struct GnssOnlyReport {
   int pseudoranges_rejected = 0;  ///< by the gate
   int rates_used = 0;
   int rates_rejected = 0;
-  int skipped_system = 0;       ///< satellites of a system without a clock state
-  int phase_used = 0;           ///< phase differences applied
-  int phase_rejected = 0;       ///< excluded by their gate (a slip the tracker did not see, or a fault)
-  int phase_skipped = 0;        ///< not from the filter's previous epoch, or of a system without a clock state
-  bool clock_jump = false;      ///< most pre-fit residuals out of their gates with one common offset
-  double clock_jump_m = 0.0;    ///< the offset taken into the clock biases
-  bool restart_needed = false;  ///< gap too long, or most pseudoranges rejected even after a clock jump
+  int skipped_system = 0;         ///< satellites of a system without a clock state
+  int phase_used = 0;             ///< phase differences applied
+  int phase_rejected = 0;         ///< excluded by their gate (a slip the tracker did not see, or a fault)
+  int phase_skipped = 0;          ///< not from the filter's previous epoch, or of a system without a clock state
+  bool clock_jump = false;        ///< most pre-fit residuals out of their gates with one common offset
+  double clock_jump_m = 0.0;      ///< the offset taken into the clock biases
+  bool clock_reset = false;       ///< the epoch said the receiver clock was reset, and the clock states restarted
+  bool drift_step = false;        ///< most pre-fit rate residuals out of their gates with one common offset
+  double drift_step_mps = 0.0;    ///< the offset taken into the drift
+  double code_noise_scale = 1.0;  ///< the code noise factor (N2) after the epoch (1: nominal)
+  double rate_noise_scale = 1.0;  ///< the rate noise factor (N2) after the epoch
+  bool restart_needed = false;    ///< gap too long, or most pseudoranges rejected even after a clock jump
   std::vector<std::string> warnings;
 };
 
@@ -208,24 +240,33 @@ class GnssOnlyFilter {
   void predict(double dt_s);
   void transition_rows(Eigen::Ref<Eigen::MatrixXd> m, double dt_s) const;
   /// Receivers step their clock (u-blox millisecond resets, Android's
-  /// per-epoch FullBiasNanos): when most pre-fit pseudorange residuals fail
-  /// their gates, their median is taken into every clock bias, with its own
-  /// size as the added uncertainty.
-  void absorb_clock_jump(const GnssEpoch& epoch, GnssOnlyReport& rep);
-  /// The jump test on pre-fit residuals v with innovation variances s.
+  /// per-epoch FullBiasNanos): when most pre-fit pseudorange residuals v
+  /// (innovation variances s) fail their gates, their median is taken into
+  /// every clock bias, with its own size as the added uncertainty.
   void absorb_clock_jump(std::vector<double> v, const std::vector<double>& s, GnssOnlyReport& rep);
+  /// A clock reset the receiver declared, centred on the medians of the pre-fit code and rate residuals.
+  void reset_clock(std::vector<double> code_v, std::vector<double> rate_v, GnssOnlyReport& rep);
+  /// The pre-fit code residuals and their variances of a broadcast-model epoch.
+  void prefit_codes(const GnssEpoch& epoch, std::vector<double>& v, std::vector<double>& s) const;
+  /// The pre-fit residuals of the rates the filter takes, and their innovation variances (nominal noise).
+  void prefit_rates(const std::vector<SatelliteMeasurement>& rates, std::vector<double>& v,
+                    std::vector<double>& s) const;
+  std::vector<double> prefit_rates(const std::vector<SatelliteMeasurement>& rates) const;
+  /// The clock-step rule (clock_step.hpp) on the rates, into the drift.
+  void absorb_drift_step(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
   void add_band_biases(const MultiFrequencyEpoch& epoch);
   /// The whitened block update with its chi-square gate; false when rejected.
   bool update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
   double block_gate(int dof) const;
   Eigen::MatrixXd covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h) const;
   Eigen::MatrixXd projected_covariance(const Eigen::MatrixXd& h) const;
-  void apply_rates(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
+  /// The rates, learning their noise when asked.
+  void apply_rates(const std::vector<SatelliteMeasurement>& rates, bool learn_noise, GnssOnlyReport& rep);
   /// (T1)-(T4) on the joint of the state now and the clone of the previous epoch's.
   void apply_phase_differences(const PhaseDifferences& phase, double dt_s, GnssOnlyReport& rep);
   bool check_start(double t_s, GnssOnlyReport& rep);
-  /// Scalar update with the 1-dof gate; false when rejected.
-  bool update(const Eigen::RowVectorXd& h, double innovation, double variance);
+  /// Scalar update with the 1-dof gate; false when rejected. predicted_variance (when given): h P h'.
+  bool update(const Eigen::RowVectorXd& h, double innovation, double variance, double* predicted_variance = nullptr);
   /// (S6) P -= W^T W given W^T (n x m), on the lower triangle, mirrored.
   void subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
   /// (S6) Keeps W^T's columns in U for one later subtract_outer (flushing U first when it is full).
@@ -262,6 +303,8 @@ class GnssOnlyFilter {
   /// Gives each usable satellite of the epoch its error state (S5), reusing one left for satellite_error_reuse_s.
   void assign_satellite_errors(const MultiFrequencyEpoch& epoch);
   PathModel white_part(const PointSatellite& sat, const PathModel& m) const;
+  NoiseScale code_noise_;                ///< (N2) of the broadcast-model path's codes
+  NoiseScale rate_noise_;                ///< and of its rates
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
   /// (S6) The epoch's updates not yet subtracted from p_: the covariance is p_ - U U^T, U^T the first
   /// pending_ rows of ut_ (U^T's columns, one per state, are contiguous).

@@ -78,6 +78,9 @@ struct PhaseDifferences {
 struct GnssEpoch {
   double t_s = 0.0;  ///< receiver time of the epoch, GPS time of week
   std::vector<SatelliteMeasurement> satellites;
+  /// The receiver says its clock (bias and drift) is not continuous with its previous epoch's (the GNSS-only
+  /// filter starts its clock states again; the WNS/GPS filter leaves a bias step to its jump rule).
+  bool clock_reset = false;
   /// The carrier phase differenced against the receiver's previous epoch (none: no satellite);
   /// the WNS/GPS filter's use of it is in filter_phase.cpp.
   PhaseDifferences phase;
