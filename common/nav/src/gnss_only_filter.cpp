@@ -383,15 +383,24 @@ void GnssOnlyFilter::push_record() {
   records_->push_back(vector_joint_record(before_x_, before_p_, cross_.topRows(n), x_.head(n), p_.topLeftCorner(n, n)));
 }
 
+// A rate's row has entries only at the velocity and the drift (kVx..kDrift, contiguous): h P h' needs the
+// 4 x 4 block of the pending covariance (S6), p_ - U U^T there, formed once.
 void GnssOnlyFilter::prefit_rates(const std::vector<SatelliteMeasurement>& rates, std::vector<double>& v,
                                   std::vector<double>& s) const {
   if (!o_.use_doppler) return;
+  static_assert(kDrift == kVx + 3, "the rate rows' states are contiguous");
+  Eigen::Matrix4d c = p_.block<4, 4>(kVx, kVx);
+  if (pending_ > 0) {
+    const auto u = ut_.topRows(pending_).middleCols<4>(kVx);
+    c.noalias() -= u.transpose() * u;
+  }
   for (const SatelliteMeasurement& m : rates) {
     if (!m.has_doppler || bias_index(m.system) < 0) continue;
     const Row row = rate_row(x_, m);
+    const Eigen::Vector4d h = row.h.segment<4>(kVx).transpose();
     const double sigma = rate_sigma_mps(m);
     v.push_back(m.pseudorange_rate_mps - row.predicted);
-    s.push_back(row.h.dot(covariance_times_transpose(row.h).col(0)) + sigma * sigma);
+    s.push_back(h.dot(c * h) + sigma * sigma);
   }
 }
 
