@@ -35,3 +35,6 @@ foreach(name record_replay record_replay_recover)
             ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(system.${name} PROPERTIES TIMEOUT 240)
 endforeach()
+# Its replay timing check (p99 within 20 ms of the recording; 2.5 ms measured alone) needs the machine to itself:
+# beside another multi-process test on 2 cores a fresh-clone run measured 20.5 ms.
+set_tests_properties(system.record_replay PROPERTIES RUN_SERIAL TRUE)
