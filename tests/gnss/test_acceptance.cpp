@@ -15,7 +15,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -223,26 +222,20 @@ TEST(Acceptance, AndroidStaticSolvesEveryEpochWithFourUsableSatellites) {
 }
 
 // The median horizontal error of the log's own Fix lines (the phone chipset's fix: "Fix,Provider,Latitude,
-// Longitude,...") against the truth, both taken at height 0.
+// Longitude,Altitude,...") against the truth.
 double fix_lines_median_m(const std::string& path, const Eigen::Vector3d& truth) {
   std::ifstream in(path);
-  const wns::nav::Geodetic at = wns::nav::geodetic_from_ecef(truth);
-  const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(at);
-  const Eigen::Vector3d t0 = wns::nav::ecef_from_geodetic(wns::nav::Geodetic{at.lat_rad, at.lon_rad, 0.0});
-  std::vector<double> errors;
+  std::vector<Eigen::Vector3d> fixes;
   std::string line;
   while (std::getline(in, line)) {
     if (line.rfind("Fix,", 0) != 0) continue;
     std::stringstream ss(line);
     std::string f[5];
     for (std::string& x : f) std::getline(ss, x, ',');
-    const Eigen::Vector3d r = wns::nav::ecef_from_geodetic(
-        wns::nav::Geodetic{std::stod(f[2]) * wns::nav::kDegToRad, std::stod(f[3]) * wns::nav::kDegToRad, 0.0});
-    errors.push_back((ned * (r - t0)).head<2>().norm());
+    fixes.push_back(wns::nav::ecef_from_geodetic(wns::nav::Geodetic{
+        std::stod(f[2]) * wns::nav::kDegToRad, std::stod(f[3]) * wns::nav::kDegToRad, std::stod(f[4])}));
   }
-  if (errors.empty()) return 0.0;
-  std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(errors.size() / 2), errors.end());
-  return errors[errors.size() / 2];
+  return fixes.empty() ? 0.0 : accuracy_against(fixes, truth).horizontal_median_m;
 }
 
 const char* const kAndroidLog = "android-static-2016/pseudoranges_log_2016_06_30_21_26_07.txt";

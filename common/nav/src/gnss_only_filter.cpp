@@ -493,7 +493,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch, cons
   }
   if (phase) apply_phase_differences(*phase, t_s - before_t_s_, rep);
   push_record();
-  const double scale = o_.adapt_noise ? code_noise_.scale() : 1.0;
+  const double scale = code_noise_.scale();  // 1 unless adapt_noise: only then is it refreshed
   for (const SatelliteMeasurement& m : epoch.satellites) {
     const int b = bias_index(m.system);
     if (b < 0) {

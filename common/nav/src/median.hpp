@@ -1,4 +1,4 @@
-// The median the robust rules of the filters take (clock steps and resets, noise_scale.hpp).
+// The median the robust rules of the GNSS filters take (clock steps, drift steps and clock resets).
 #pragma once
 
 #include <algorithm>
