@@ -6,6 +6,7 @@ add_library(wns_nav
   src/filter_phase.cpp
   src/gnss_only_filter.cpp
   src/gnss_only_phase.cpp
+  src/gnss_only_update.cpp
   src/geodesy.cpp
   src/measurement_model.cpp
   src/phase_gate.cpp

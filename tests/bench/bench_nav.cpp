@@ -180,6 +180,7 @@ void BM_GnssOnlyEpoch(benchmark::State& state) {
     f = converged;
     benchmark::DoNotOptimize(f.on_epoch(2.0, e));
   }
+  state.counters["states"] = static_cast<double>(f.state().size());
   state.SetLabel(std::to_string(n) + " satellites x " + std::to_string(bands) + " bands" +
                  (o.satellite_error_states ? "" : ", satellite errors white"));
 }

@@ -4,6 +4,7 @@ add_executable(test_nav
   test_gnss_only_filter.cpp
   test_gnss_only_noise.cpp
   test_gnss_only_phase.cpp
+  test_gnss_only_update.cpp
   test_geodesy.cpp
   test_mechanization.cpp
   test_noise_scale.cpp

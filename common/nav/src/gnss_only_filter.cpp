@@ -212,95 +212,6 @@ void GnssOnlyFilter::predict(double dt_s) {
   add_process_noise(p_, dt_s);
 }
 
-// A scalar row on the pending covariance (S6).
-bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance,
-                            double* predicted_variance) {
-  Eigen::VectorXd ph = covariance_times_transpose(h);
-  const double s = h.dot(ph) + variance;
-  if (predicted_variance) *predicted_variance = s - variance;
-  if (!(s > 0.0) || innovation * innovation / s > gate_) return false;
-  x_.noalias() += ph * (innovation / s);
-  // Joseph form, P = (I - K H) P (I - K H)' + K R K', for one row with K = P H' / s:
-  // P - K (P H')' - (P H') K' + s K K' = P - u u' with u = P H' / sqrt(s).
-  ph /= std::sqrt(s);
-  defer(ph);
-  return true;
-}
-
-// (S6) P - U U' as one rank-k update of the lower triangle, mirrored: P stays exactly symmetric.
-void GnssOnlyFilter::subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
-  p_.selfadjointView<Eigen::Lower>().rankUpdate(w_t, -1.0);
-  p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();
-}
-
-void GnssOnlyFilter::defer(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
-  const Eigen::Index n = p_.rows();
-  if (ut_.cols() != n || ut_.rows() < kPendingColumns) ut_.resize(kPendingColumns, n);
-  // A pending column costs each later row n more; past about n / 2 of them the flush is the cheaper.
-  const Eigen::Index cap = std::min(kPendingColumns, std::max<Eigen::Index>(4, n / 2));
-  if (pending_ + w_t.cols() > cap) flush_pending();
-  if (w_t.cols() > cap) {
-    subtract_outer(w_t);
-    return;
-  }
-  ut_.middleRows(pending_, w_t.cols()) = w_t.transpose();
-  pending_ += w_t.cols();
-}
-
-void GnssOnlyFilter::flush_pending() {
-  if (pending_ == 0) return;
-  subtract_outer(ut_.topRows(pending_).transpose());
-  pending_ = 0;
-}
-
-namespace {
-
-/// The columns where any row of h is not zero.
-std::vector<Eigen::Index> nonzero_columns(const Eigen::Ref<const Eigen::MatrixXd>& h) {
-  std::vector<Eigen::Index> out;
-  for (Eigen::Index j = 0; j < h.cols(); ++j) {
-    if ((h.col(j).array() != 0.0).any()) out.push_back(j);
-  }
-  return out;
-}
-
-}  // namespace
-
-// P H^T over H's nonzero columns only (a satellite's codes touch a dozen of the states), on the pending
-// covariance (S6): P0 H^T - U (U^T H^T).
-Eigen::MatrixXd GnssOnlyFilter::covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h) const {
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(p_.rows(), h.rows());
-  Eigen::MatrixXd uth = Eigen::MatrixXd::Zero(pending_, h.rows());
-  for (const Eigen::Index j : nonzero_columns(h)) {
-    a.noalias() += p_.col(j) * h.col(j).transpose();
-    if (pending_ > 0) uth.noalias() += ut_.col(j).head(pending_) * h.col(j).transpose();
-  }
-  if (pending_ > 0) a.noalias() -= ut_.topRows(pending_).transpose() * uth;
-  return a;
-}
-
-Eigen::MatrixXd GnssOnlyFilter::projected_covariance(const Eigen::MatrixXd& h) const {
-  return h.lazyProduct(covariance_times_transpose(h));
-}
-
-// The block's gate: nu^T S^-1 nu <= chi2_n(1 - alpha), S = H P H^T + C; a
-// rejected block leaves the state as it was. Then the update with A = P H^T
-// and S = L L^T: x += A S^-1 nu, P -= W^T W with W = L^-1 A^T (the same as
-// applying the rows whitened by C one by one, in one pass over P).
-bool GnssOnlyFilter::update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation,
-                                  const Eigen::MatrixXd& c) {
-  const Eigen::Index n = innovation.size();
-  const Eigen::MatrixXd a = covariance_times_transpose(h);
-  const Eigen::LLT<Eigen::MatrixXd> llt(h.lazyProduct(a) + c);
-  if (llt.info() != Eigen::Success) return false;
-  const Eigen::VectorXd v = llt.matrixL().solve(innovation);
-  if (v.squaredNorm() > block_gate(static_cast<int>(n))) return false;
-  const Eigen::MatrixXd w = llt.matrixL().solve(a.transpose());
-  x_.noalias() += w.transpose() * v;
-  defer(w.transpose());
-  return true;
-}
-
 GnssOnlyFilter::Row GnssOnlyFilter::pseudorange_row(const Eigen::VectorXd& x, int bias_index,
                                                     const SatelliteMeasurement& m) {
   const RangeGeometry g = range_geometry(m.r_sat_ecef_m, x.segment<3>(kRx));
@@ -391,7 +302,7 @@ void GnssOnlyFilter::prefit_rates(const std::vector<SatelliteMeasurement>& rates
   static_assert(kDrift == kVx + 3, "the rate rows' states are contiguous");
   Eigen::Matrix4d c = p_.block<4, 4>(kVx, kVx);
   if (pending_ > 0) {
-    const auto u = ut_.topRows(pending_).middleCols<4>(kVx);
+    const auto u = u_.leftCols(pending_).middleRows<4>(kVx).transpose();
     c.noalias() -= u.transpose() * u;
   }
   for (const SatelliteMeasurement& m : rates) {
@@ -424,26 +335,6 @@ void GnssOnlyFilter::absorb_drift_step(const std::vector<SatelliteMeasurement>& 
   p_(kDrift, kDrift) += *step * *step;
   rep.drift_step = true;
   rep.drift_step_mps = *step;
-}
-
-void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, bool learn_noise,
-                                 GnssOnlyReport& rep) {
-  if (!o_.use_doppler) return;
-  absorb_drift_step(rates, rep);
-  const double scale = learn_noise ? rate_noise_.scale() : 1.0;
-  for (const SatelliteMeasurement& m : rates) {
-    if (!m.has_doppler || bias_index(m.system) < 0) continue;
-    const Row row = rate_row(x_, m);
-    const double sigma = rate_sigma_mps(m);
-    const double innovation = m.pseudorange_rate_mps - row.predicted;
-    double hph = 0.0;
-    if (update(row.h, innovation, scale * sigma * sigma, &hph)) {
-      ++rep.rates_used;
-    } else {
-      ++rep.rates_rejected;
-    }
-    if (learn_noise) rate_noise_.add(innovation, hph, sigma * sigma);
-  }
 }
 
 namespace {
@@ -600,6 +491,10 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
   Block b;
   b.predicted.resize(n);
   b.h = Eigen::MatrixXd::Zero(n, x.size());
+  b.cols = {kRx, kRx + 1, kRx + 2, clock};
+  if (iono_index_ >= 0) {
+    for (int q = 0; q < kMaxIonoParameters; ++q) b.cols.push_back(iono_index_ + q);
+  }
   const double iono_m = m.iono_ref_m +
                         (iono_index_ >= 0 ? m.iono_shape.dot(x.segment<kMaxIonoParameters>(iono_index_)) : 0.0);
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -612,7 +507,10 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
         predicted_pseudorange_m(g, x(clock) + (bias >= 0 ? x(bias) : 0.0), c.sat_clock_m, m.tropo_m + k * iono_m);
     b.h.block<1, 3>(j, kRx) = g.los_sat_to_user.transpose();
     b.h(j, clock) = 1.0;
-    if (bias >= 0) b.h(j, bias) = 1.0;
+    if (bias >= 0) {
+      b.h(j, bias) = 1.0;
+      b.cols.push_back(bias);
+    }
     if (iono_index_ >= 0) b.h.block<1, kMaxIonoParameters>(j, iono_index_) = k * m.iono_shape.transpose();
     if (c.ionosphere_only) continue;
     // (S5): eps_i and the code's own bias as states.
@@ -620,8 +518,11 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
       if (e < 0) continue;
       b.predicted(j) += x(e);
       b.h(j, e) = 1.0;
+      b.cols.push_back(e);
     }
   }
+  std::sort(b.cols.begin(), b.cols.end());
+  b.cols.erase(std::unique(b.cols.begin(), b.cols.end()), b.cols.end());
   return b;
 }
 
@@ -653,7 +554,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     blocks.push_back(Prepared{i, code_block(x_, sat, m), satellite_covariance(sat, white_part(sat, m))});
     const Prepared& b = blocks.back();
     v.push_back(sat.codes.front().pseudorange_m - b.block.predicted(0));
-    s.push_back(projected_covariance(b.block.h.topRows(1))(0, 0) + b.c(0, 0));
+    s.push_back(projected_variance(b.block, 0) + b.c(0, 0));
   }
   const Eigen::VectorXd x_before_jump = x_;
   if (epoch.clock_reset) {
@@ -669,9 +570,10 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     const PointSatellite& sat = epoch.satellites[b.i];
     Eigen::VectorXd nu(b.block.predicted.size());
     for (Eigen::Index j = 0; j < nu.size(); ++j) nu(j) = sat.codes[static_cast<std::size_t>(j)].pseudorange_m;
-    nu -= b.block.predicted + b.block.h * (x_ - x0);
+    nu -= b.block.predicted;
+    for (const Eigen::Index j : b.block.cols) nu -= b.block.h.col(j) * (x_(j) - x0(j));
     const int codes = static_cast<int>(nu.size());
-    if (update_block(b.block.h, nu, b.c)) {
+    if (update_block(b.block, nu, b.c)) {
       rep.pseudoranges_used += codes;
     } else {
       rep.pseudoranges_rejected += codes;

@@ -21,7 +21,9 @@
 // H_d = D H, nu_d = D nu, S_d = D S D^T. x, P and x0 are updated, and, when
 // the filter records for its smoother, X and P0 too, so that the epoch's
 // record (smoother.hpp, vector_joint_record) holds the joint the difference
-// left. H touches the two positions only, so the joint is never formed.
+// left. H touches the two positions only, so the joint is never formed, and
+// the update's outer products have rank 6 (the two positions' columns)
+// however many rows there are.
 #include "phase_gate.hpp"
 #include "wns/nav/gnss_only_filter.hpp"
 #include "wns/nav/range_model.hpp"
@@ -74,23 +76,26 @@ void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, doub
     nu(i) = d.delta_m - row.predicted;
     r(i) = phase_difference_variance(d, dt_s, o_.phase_sigma_a_m, o_.phase_sigma_b_m, o_.phase_delay_rate_sigma_mps);
   }
-  // The joint's covariance with the rows: A = cov(x, H y) (n x m), B = cov(x0, H y) (n0 x m).
-  const Eigen::MatrixXd a = p_.middleCols<3>(kRx) * g_now.transpose() +
-                            cross_.middleCols<3>(kRx) * g_before.transpose();
-  const Eigen::MatrixXd b = cross_.middleRows<3>(kRx).transpose() * g_now.transpose() +
-                            before_p_.middleCols<3>(kRx) * g_before.transpose();
-  Eigen::MatrixXd s = g_now * a.middleRows<3>(kRx) + g_before * b.middleRows<3>(kRx);
+  // The joint's covariance with the rows through the positions' columns: A = cov(x, H y) = F G^T (n x m)
+  // and B = cov(x0, H y) = E G^T (n0 x m), with G = [G_now | G_before] (m x 6),
+  // F = [P(:, r) X(:, r0)] and E = [X(r, :)^T P0(:, r0)].
+  Eigen::MatrixXd f(x_.size(), 6);
+  f << p_.middleCols<3>(kRx), cross_.middleCols<3>(kRx);
+  Eigen::MatrixXd e(before_x_.size(), 6);
+  e << cross_.middleRows<3>(kRx).transpose(), before_p_.middleCols<3>(kRx);
+  Eigen::MatrixXd g(6, m);  // G^T
+  g << g_now.transpose(), g_before.transpose();
+  const Eigen::MatrixXd a = f * g;
+  Eigen::MatrixXd s = g_now * a.middleRows<3>(kRx) + g_before * (e.middleRows<3>(kRx) * g);
   s.diagonal() += r;
   const std::vector<int> keep = consistent_rows(s, nu, o_.gate_alpha);
   if (keep.empty()) {
     rep.phase_rejected += given;
     return;
   }
-  // (T4) differenced against the kept row of smallest variance: A D^T, B D^T, D nu, D S D^T.
+  // (T4) differenced against the kept row of smallest variance: G^T D^T, D nu and D S D^T.
   const DifferencedRows d = difference_rows(s, nu, r, keep);
-  const Eigen::MatrixXd ad = differenced_columns(a, d);
-  const Eigen::MatrixXd bd = differenced_columns(b, d);
-  const Eigen::VectorXd& nud = d.nu;
+  const Eigen::MatrixXd gd = differenced_columns(g, d);
   const Eigen::LLT<Eigen::MatrixXd> llt(d.s);
   if (llt.info() != Eigen::Success) {
     rep.phase_rejected += given;
@@ -98,17 +103,19 @@ void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, doub
   }
   rep.phase_rejected += given - static_cast<int>(keep.size());
   rep.phase_used += static_cast<int>(keep.size());
-  // x += A_d S_d^-1 nu_d, x0 += B_d S_d^-1 nu_d; with W = L^-1 A_d^T, V = L^-1 B_d^T:
-  // P -= W^T W, X -= W^T V, P0 -= V^T V (the last two only for the smoother's record).
-  const Eigen::VectorXd w_nu = llt.solve(nud);
-  x_.noalias() += ad * w_nu;
-  before_x_.noalias() += bd * w_nu;
-  const Eigen::MatrixXd w = llt.matrixL().solve(ad.transpose());
-  subtract_outer(w.transpose());
+  // x += F G_d S_d^-1 nu_d, x0 += E G_d S_d^-1 nu_d. With Z = L^-1 G_d^T and N = Z^T Z (6 x 6) the
+  // update's outer products, W^T W = F N F^T for W = L^-1 (F G_d)^T, have rank 6 whatever the rows:
+  // P -= F N F^T, X -= F N E^T, P0 -= E N E^T (the last two only for the smoother's record).
+  const Eigen::VectorXd k_nu = gd * llt.solve(d.nu);
+  x_.noalias() += f * k_nu;
+  before_x_.noalias() += e * k_nu;
+  const Eigen::MatrixXd z = llt.matrixL().solve(gd.transpose());
+  const Eigen::Matrix<double, 6, 6> n6 = z.transpose() * z;
+  subtract_symmetric_product(f * n6, f);
   if (!records_) return;
-  const Eigen::MatrixXd v = llt.matrixL().solve(bd.transpose());
-  cross_.noalias() -= w.transpose() * v;
-  before_p_.noalias() -= v.transpose() * v;
+  const Eigen::MatrixXd en = e * n6;
+  cross_.noalias() -= f * en.transpose();
+  before_p_.noalias() -= en * e.transpose();
   before_p_ = (0.5 * (before_p_ + before_p_.transpose())).eval();
 }
 

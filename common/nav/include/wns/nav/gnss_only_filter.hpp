@@ -40,6 +40,15 @@
 // nonzero columns of H_k), and P -= U U^T is one rank-k update when U is
 // full or the epoch is done: in exact arithmetic the same gates, gains and
 // states as writing P out after every block.
+//
+// (S7) The rates touch only the velocity and the drift, the columns S of
+// B = P(:, S) (4 of them). Each rate's gain lies in the span of B: after
+// rates 1..k-1, P_k-1 = P - B M B^T with M 4 x 4, so rate k takes
+//   g = h - M C h (C = B(S, :)),  s = h^T C g + r,
+//   x += B g nu / s,  M += g g^T / s,
+// the same gate and gain as on the whole covariance, and P -= B M B^T is
+// one rank-4 update after the last rate, however many there are. The phase
+// differences' update has rank 6 in the same way (gnss_only_phase.cpp (T4)).
 #pragma once
 
 #include "wns/nav/noise_scale.hpp"
@@ -229,6 +238,7 @@ class GnssOnlyFilter {
   struct Block {
     Eigen::VectorXd predicted;
     Eigen::MatrixXd h;
+    std::vector<Eigen::Index> cols;  ///< the columns where h is not zero, ascending
   };
   Block code_block(const Eigen::VectorXd& x, const PointSatellite& s, const PathModel& m) const;
 
@@ -256,10 +266,15 @@ class GnssOnlyFilter {
   void absorb_drift_step(const std::vector<SatelliteMeasurement>& rates, GnssOnlyReport& rep);
   void add_band_biases(const MultiFrequencyEpoch& epoch);
   /// The whitened block update with its chi-square gate; false when rejected.
-  bool update_block(const Eigen::MatrixXd& h, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
+  bool update_block(const Block& b, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
   double block_gate(int dof) const;
-  Eigen::MatrixXd covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h) const;
-  Eigen::MatrixXd projected_covariance(const Eigen::MatrixXd& h) const;
+  /// a = P H^T (n x m) on the pending covariance (S6), over H's nonzero columns cols.
+  void covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h, const std::vector<Eigen::Index>& cols,
+                                  Eigen::Ref<Eigen::MatrixXd> a);
+  /// h P h^T of a block's row r, on the pending covariance.
+  double projected_variance(const Block& b, Eigen::Index r) const;
+  /// The first m columns of the gain buffer (n rows).
+  Eigen::Ref<Eigen::MatrixXd> gain_buffer(Eigen::Index m);
   /// The rates, learning their noise when asked.
   void apply_rates(const std::vector<SatelliteMeasurement>& rates, bool learn_noise, GnssOnlyReport& rep);
   /// (T1)-(T4) on the joint of the state now and the clone of the previous epoch's.
@@ -269,6 +284,9 @@ class GnssOnlyFilter {
   bool update(const Eigen::RowVectorXd& h, double innovation, double variance, double* predicted_variance = nullptr);
   /// (S6) P -= W^T W given W^T (n x m), on the lower triangle, mirrored.
   void subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
+  /// P -= T B^T for a symmetric T B^T (n x n), on the lower triangle, mirrored.
+  void subtract_symmetric_product(const Eigen::Ref<const Eigen::MatrixXd>& t,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& b);
   /// (S6) Keeps W^T's columns in U for one later subtract_outer (flushing U first when it is full).
   void defer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
   /// (S6) P -= U U^T; no update is pending after it.
@@ -306,11 +324,12 @@ class GnssOnlyFilter {
   NoiseScale code_noise_;                ///< (N2) of the broadcast-model path's codes
   NoiseScale rate_noise_;                ///< and of its rates
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
-  /// (S6) The epoch's updates not yet subtracted from p_: the covariance is p_ - U U^T, U^T the first
-  /// pending_ rows of ut_ (U^T's columns, one per state, are contiguous).
+  /// (S6) The epoch's updates not yet subtracted from p_: the covariance is p_ - U U^T, U the first
+  /// pending_ columns of u_ (n rows).
   static constexpr Eigen::Index kPendingColumns = 32;
-  Eigen::MatrixXd ut_;
+  Eigen::MatrixXd u_;
   Eigen::Index pending_ = 0;
+  Eigen::MatrixXd gain_;  ///< a block's P H^T, then its W^T
   std::vector<VectorSmootherRecord>* records_ = nullptr;
   // The previous epoch's state (node k) as kept by check_start, its covariance, and its covariance with
   // the state now (rows: the state now): the phase differences' clone, and the smoother's record.
