@@ -116,6 +116,33 @@ TEST(BroadcastEphemeris, VelocityIsTheDerivativeOfPosition) {
   EXPECT_LT(s0.v_ecef_mps.norm(), 4.1e3);
 }
 
+// The analytic velocity against the central difference of the positions 1 s either side (its truncation
+// error, the third derivative over 6, is about 1e-5 m/s for these orbits), for every record of a
+// four-system navigation file, BeiDou GEO (its own rotation) included, and for a record with CNAV's A dot
+// and Delta n dot.
+TEST(BroadcastEphemeris, AnalyticVelocityIsTheDerivativeOfThePositionForEverySystemAndOrbit) {
+  const NavFile nav = read_rinex_nav(real_data(test::kNagoyaNav));
+  const auto difference = [](const Ephemeris& e) {
+    const GpsTime t = add_seconds(e.toe, 600.0);
+    const Eigen::Vector3d numeric =
+        (satellite_state(e, add_seconds(t, 1.0)).r_ecef_m - satellite_state(e, add_seconds(t, -1.0)).r_ecef_m) / 2.0;
+    return (satellite_state(e, t).v_ecef_mps - numeric).norm();
+  };
+  std::map<char, int> tested;
+  int geo = 0;
+  for (const Ephemeris& e : nav.ephemerides) {
+    EXPECT_LT(difference(e), 1e-4) << e.system << e.prn;
+    ++tested[e.system];
+    if (e.system == 'C' && (e.prn <= 5 || (e.prn >= 59 && e.prn <= 63))) ++geo;
+  }
+  for (const char system : {'G', 'E', 'C', 'J'}) EXPECT_GT(tested[system], 0) << system;
+  EXPECT_GT(geo, 0);
+  Ephemeris cnav = nav.ephemerides.front();
+  cnav.a_dot_mps = 0.02;
+  cnav.delta_n_dot_radps2 = 2e-13;
+  EXPECT_LT(difference(cnav), 1e-4);
+}
+
 TEST(BroadcastEphemeris, ClockHasTheRelativisticTermOfTheOrbit) {
   const NavFile nav = read_rinex_nav(real_data(test::kGeonetNav));
   const Ephemeris& e = nav.ephemerides.front();

@@ -30,7 +30,6 @@ PiercePointOffset klobuchar_pierce_offset(double azimuth_rad, double elevation_r
 double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic& user, double azimuth_rad,
                          double elevation_rad, double gps_tow_s) {
   // Angles in semicircles as in IS-GPS-200 Figure 20-4.
-  const double e = elevation_rad / kPi;
   const double phi_u = user.lat_rad / kPi;
   const double lambda_u = user.lon_rad / kPi;
   const double psi = klobuchar_earth_angle_sc(elevation_rad);  // Earth-centred angle

@@ -38,15 +38,17 @@ double eccentric_anomaly(double m, double e) {
 
 struct OrbitPoint {
   Eigen::Vector3d r;
+  Eigen::Vector3d v;
   double ek;
 };
 
 // IS-GPS-200 Table 20-IV; CNAV-type records (Table 30-II, BDS-SIS-ICD-B1C-1.0
 // Table 7-11) add A_k = A0 + Adot tk and n_A = n0 + Delta n0 + 1/2 Delta n0 dot tk.
 struct Anomaly {
-  double tk;  ///< time from the ephemeris epoch, s
-  double a;   ///< semi-major axis at t, m
-  double ek;  ///< eccentric anomaly, rad
+  double tk;      ///< time from the ephemeris epoch, s
+  double a;       ///< semi-major axis at t, m
+  double ek;      ///< eccentric anomaly, rad
+  double m_rate;  ///< dM/dt = n0 + Delta n + Delta n dot tk, rad/s
 };
 
 Anomaly anomaly_at(const Ephemeris& eph, const GpsTime& t) {
@@ -57,7 +59,7 @@ Anomaly anomaly_at(const Ephemeris& eph, const GpsTime& t) {
   const double a = a0 + eph.a_dot_mps * tk;                                     // semi-major axis at t
   const double n = n0 + eph.delta_n_radps + 0.5 * eph.delta_n_dot_radps2 * tk;  // corrected mean motion
   const double mk = eph.m0_rad + n * tk;                                        // mean anomaly
-  return {tk, a, eccentric_anomaly(mk, eph.e)};
+  return {tk, a, eccentric_anomaly(mk, eph.e), n0 + eph.delta_n_radps + eph.delta_n_dot_radps2 * tk};
 }
 
 // IS-GPS-200 20.3.3.3.3.1: dt_sv = af0 + af1 (t - toc) + af2 (t - toc)^2 + dt_r, dt_r = F e sqrt(A) sin E.
@@ -69,38 +71,70 @@ double clock_s(const Ephemeris& eph, const GpsTime& t, double ek) {
   return eph.af0_s + eph.af1_sps * dt + eph.af2_sps2 * dt * dt + relativistic_s(eph, ek);
 }
 
+// The orbit's position (IS-GPS-200 Table 20-IV) and its time derivative, term by term (the velocity
+// equations of IS-GPS-200 Table 20-IV and BDS-SIS-ICD 5.2.4.12): with E' = M' / (1 - e cos E) and
+// nu' = E' sqrt(1 - e^2) / (1 - e cos E), each harmonic correction C_s sin 2 phi + C_c cos 2 phi
+// changes at 2 (C_s cos 2 phi - C_c sin 2 phi) nu'.
 OrbitPoint orbit_position(const Ephemeris& eph, const GpsTime& t) {
   const SystemConstants k = constants_of(eph.system);
-  const auto [tk, a, ek] = anomaly_at(eph, t);
-  const double vk = std::atan2(std::sqrt(1.0 - eph.e * eph.e) * std::sin(ek), std::cos(ek) - eph.e);  // true anomaly
-  const double phik = vk + eph.omega_rad;  // argument of latitude
+  const auto [tk, a, ek, m_rate] = anomaly_at(eph, t);
+  const double sin_e = std::sin(ek);
+  const double cos_e = std::cos(ek);
+  const double one_minus_ecos = 1.0 - eph.e * cos_e;
+  const double root = std::sqrt(1.0 - eph.e * eph.e);
+  const double vk = std::atan2(root * sin_e, cos_e - eph.e);  // true anomaly
+  const double phik = vk + eph.omega_rad;                     // argument of latitude
   const double s2 = std::sin(2.0 * phik);
   const double c2 = std::cos(2.0 * phik);
-  const double uk = phik + eph.cus_rad * s2 + eph.cuc_rad * c2;  // corrected argument of latitude
-  const double rk = a * (1.0 - eph.e * std::cos(ek)) + eph.crs_m * s2 + eph.crc_m * c2;      // corrected radius
+  const double uk = phik + eph.cus_rad * s2 + eph.cuc_rad * c2;            // corrected argument of latitude
+  const double rk = a * one_minus_ecos + eph.crs_m * s2 + eph.crc_m * c2;  // corrected radius
   const double ik = eph.i0_rad + eph.idot_radps * tk + eph.cis_rad * s2 + eph.cic_rad * c2;  // corrected inclination
-  const double xp = rk * std::cos(uk);  // position in the orbital plane
-  const double yp = rk * std::sin(uk);
-  const double toe_s = eph.toe_sow_s;
+  const double e_rate = m_rate / one_minus_ecos;
+  const double nu_rate = e_rate * root / one_minus_ecos;
+  const double u_rate = nu_rate * (1.0 + 2.0 * (eph.cus_rad * c2 - eph.cuc_rad * s2));
+  const double r_rate = eph.a_dot_mps * one_minus_ecos + a * eph.e * sin_e * e_rate +
+                        2.0 * (eph.crs_m * c2 - eph.crc_m * s2) * nu_rate;
+  const double i_rate = eph.idot_radps + 2.0 * (eph.cis_rad * c2 - eph.cic_rad * s2) * nu_rate;
+  const double cu = std::cos(uk);
+  const double su = std::sin(uk);
+  const double xp = rk * cu;  // position in the orbital plane, and its rate
+  const double yp = rk * su;
+  const double xp_rate = r_rate * cu - rk * u_rate * su;
+  const double yp_rate = r_rate * su + rk * u_rate * cu;
+  const bool geo = is_beidou_geo(eph);
+  // Longitude of the ascending node: inertial-like for a BeiDou GEO (BDS-SIS-ICD 5.2.4.12), else corrected.
+  const double om_rate = geo ? eph.omega_dot_radps : eph.omega_dot_radps - k.omega_e_radps;
+  const double om = eph.omega0_rad + om_rate * tk - k.omega_e_radps * eph.toe_sow_s;
+  const double co = std::cos(om);
+  const double so = std::sin(om);
+  const double ci = std::cos(ik);
+  const double si = std::sin(ik);
+  const Eigen::Vector3d g(xp * co - yp * ci * so, xp * so + yp * ci * co, yp * si);
+  const Eigen::Vector3d g_rate(xp_rate * co - yp_rate * ci * so + yp * si * i_rate * so - g.y() * om_rate,
+                               xp_rate * so + yp_rate * ci * co - yp * si * i_rate * co + g.x() * om_rate,
+                               yp_rate * si + yp * ci * i_rate);
   OrbitPoint out;
   out.ek = ek;
-  if (is_beidou_geo(eph)) {
-    // BeiDou ICD 5.2.4.12: GEO in an inertial-like frame, then R_Z(we tk) R_X(-5 deg).
-    const double om = eph.omega0_rad + eph.omega_dot_radps * tk - k.omega_e_radps * toe_s;
-    const Eigen::Vector3d g(xp * std::cos(om) - yp * std::cos(ik) * std::sin(om),
-                            xp * std::sin(om) + yp * std::cos(ik) * std::cos(om), yp * std::sin(ik));
-    const double phi = -5.0 * 3.14159265358979323846 / 180.0;
-    const Eigen::Vector3d rx(g.x(), std::cos(phi) * g.y() + std::sin(phi) * g.z(),
-                             -std::sin(phi) * g.y() + std::cos(phi) * g.z());
-    const double z = k.omega_e_radps * tk;
-    out.r = Eigen::Vector3d(std::cos(z) * rx.x() + std::sin(z) * rx.y(), -std::sin(z) * rx.x() + std::cos(z) * rx.y(),
-                            rx.z());
+  if (!geo) {
+    out.r = g;
+    out.v = g_rate;
     return out;
   }
-  // Corrected longitude of ascending node.
-  const double om = eph.omega0_rad + (eph.omega_dot_radps - k.omega_e_radps) * tk - k.omega_e_radps * toe_s;
-  out.r = Eigen::Vector3d(xp * std::cos(om) - yp * std::cos(ik) * std::sin(om),
-                          xp * std::sin(om) + yp * std::cos(ik) * std::cos(om), yp * std::sin(ik));
+  // BeiDou GEO: then R_Z(we tk) R_X(-5 deg).
+  const double phi = -5.0 * 3.14159265358979323846 / 180.0;
+  const auto rot_x = [&](const Eigen::Vector3d& w) {
+    return Eigen::Vector3d(w.x(), std::cos(phi) * w.y() + std::sin(phi) * w.z(),
+                           -std::sin(phi) * w.y() + std::cos(phi) * w.z());
+  };
+  const Eigen::Vector3d rx = rot_x(g);
+  const Eigen::Vector3d rx_rate = rot_x(g_rate);
+  const double z = k.omega_e_radps * tk;
+  const double cz = std::cos(z);
+  const double sz = std::sin(z);
+  out.r = Eigen::Vector3d(cz * rx.x() + sz * rx.y(), -sz * rx.x() + cz * rx.y(), rx.z());
+  out.v = Eigen::Vector3d(cz * rx_rate.x() + sz * rx_rate.y() + k.omega_e_radps * (-sz * rx.x() + cz * rx.y()),
+                          -sz * rx_rate.x() + cz * rx_rate.y() - k.omega_e_radps * (cz * rx.x() + sz * rx.y()),
+                          rx_rate.z());
   return out;
 }
 
@@ -110,8 +144,7 @@ SatelliteState satellite_state(const Ephemeris& eph, const GpsTime& t) {
   SatelliteState s;
   const OrbitPoint p = orbit_position(eph, t);
   s.r_ecef_m = p.r;
-  const double h = 1e-3;
-  s.v_ecef_mps = (orbit_position(eph, add_seconds(t, h)).r - orbit_position(eph, add_seconds(t, -h)).r) / (2.0 * h);
+  s.v_ecef_mps = p.v;
   s.relativistic_s = relativistic_s(eph, p.ek);
   s.clock_s = clock_s(eph, t, p.ek);
   s.clock_drift_sps = eph.af1_sps + 2.0 * eph.af2_sps2 * seconds_between(t, eph.toc);
@@ -128,8 +161,11 @@ double l1_group_delay_s(const Ephemeris& eph) {
 SatelliteState state_at_transmission(const Ephemeris& eph, const GpsTime& t_rx, double pseudorange_m,
                                      GpsTime* t_tx_out) {
   GpsTime t_tx = add_seconds(t_rx, -pseudorange_m / nav::kSpeedOfLight_mps);
-  for (int i = 0; i < 2; ++i) {  // the clock alone: the orbit is needed only at the final time
-    t_tx = add_seconds(t_rx, -pseudorange_m / nav::kSpeedOfLight_mps - clock_s(eph, t_tx, anomaly_at(eph, t_tx).ek));
+  // The clock alone: the orbit is needed only at the final time. The relativistic term takes E at the
+  // first guess: over the clock's at most a millisecond E moves 1.5e-7 rad, the term a few 1e-15 s.
+  const double ek = anomaly_at(eph, t_tx).ek;
+  for (int i = 0; i < 2; ++i) {
+    t_tx = add_seconds(t_rx, -pseudorange_m / nav::kSpeedOfLight_mps - clock_s(eph, t_tx, ek));
   }
   if (t_tx_out) *t_tx_out = t_tx;
   return satellite_state(eph, t_tx);

@@ -223,13 +223,21 @@ GnssOnlyFilter::Row GnssOnlyFilter::pseudorange_row(const Eigen::VectorXd& x, in
   return r;
 }
 
-GnssOnlyFilter::Row GnssOnlyFilter::rate_row(const Eigen::VectorXd& x, const SatelliteMeasurement& m) {
+GnssOnlyFilter::RateRow GnssOnlyFilter::rate_at(const Eigen::VectorXd& x, const SatelliteMeasurement& m) {
   const RangeGeometry g = range_geometry(m.r_sat_ecef_m, x.segment<3>(kRx));
+  RateRow r;
+  r.h << g.los_sat_to_user, 1.0;
+  r.predicted = predicted_pseudorange_rate_mps(g, m.v_sat_ecef_mps, x.segment<3>(kVx), x(kDrift));
+  return r;
+}
+
+GnssOnlyFilter::Row GnssOnlyFilter::rate_row(const Eigen::VectorXd& x, const SatelliteMeasurement& m) {
+  static_assert(kDrift == kVx + 3, "the rate rows' states are contiguous");
+  const RateRow rate = rate_at(x, m);
   Row r;
   r.h = Eigen::RowVectorXd::Zero(x.size());
-  r.h.segment<3>(kVx) = g.los_sat_to_user.transpose();
-  r.h(kDrift) = 1.0;
-  r.predicted = predicted_pseudorange_rate_mps(g, m.v_sat_ecef_mps, x.segment<3>(kVx), x(kDrift));
+  r.h.segment<4>(kVx) = rate.h.transpose();
+  r.predicted = rate.predicted;
   return r;
 }
 
@@ -299,7 +307,6 @@ void GnssOnlyFilter::push_record() {
 void GnssOnlyFilter::prefit_rates(const std::vector<SatelliteMeasurement>& rates, std::vector<double>& v,
                                   std::vector<double>& s) const {
   if (!o_.use_doppler) return;
-  static_assert(kDrift == kVx + 3, "the rate rows' states are contiguous");
   Eigen::Matrix4d c = p_.block<4, 4>(kVx, kVx);
   if (pending_ > 0) {
     const auto u = u_.leftCols(pending_).middleRows<4>(kVx).transpose();
@@ -307,11 +314,10 @@ void GnssOnlyFilter::prefit_rates(const std::vector<SatelliteMeasurement>& rates
   }
   for (const SatelliteMeasurement& m : rates) {
     if (!m.has_doppler || bias_index(m.system) < 0) continue;
-    const Row row = rate_row(x_, m);
-    const Eigen::Vector4d h = row.h.segment<4>(kVx).transpose();
+    const RateRow row = rate_at(x_, m);
     const double sigma = rate_sigma_mps(m);
     v.push_back(m.pseudorange_rate_mps - row.predicted);
-    s.push_back(h.dot(c * h) + sigma * sigma);
+    s.push_back(row.h.dot(c * row.h) + sigma * sigma);
   }
 }
 

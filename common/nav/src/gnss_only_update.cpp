@@ -159,7 +159,6 @@ void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates,
   if (!o_.use_doppler) return;
   flush_pending();
   absorb_drift_step(rates, rep);
-  static_assert(kDrift == kVx + 3, "the rate rows' states are contiguous");
   const double scale = learn_noise ? rate_noise_.scale() : 1.0;
   const Eigen::MatrixXd b = p_.middleCols<4>(kVx);
   const Eigen::Matrix4d c = b.middleRows<4>(kVx);
@@ -167,8 +166,8 @@ void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates,
   bool applied = false;
   for (const SatelliteMeasurement& meas : rates) {
     if (!meas.has_doppler || bias_index(meas.system) < 0) continue;
-    const Row row = rate_row(x_, meas);
-    const Eigen::Vector4d h = row.h.segment<4>(kVx).transpose();
+    const RateRow row = rate_at(x_, meas);
+    const Eigen::Vector4d& h = row.h;
     const double sigma = rate_sigma_mps(meas);
     const double innovation = meas.pseudorange_rate_mps - row.predicted;
     const Eigen::Vector4d ch = c * h;

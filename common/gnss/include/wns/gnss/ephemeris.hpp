@@ -82,7 +82,7 @@ struct SatelliteState {
   double relativistic_s = 0.0;  ///< the relativistic part of clock_s
 };
 
-/// Position, velocity (central difference over 1 ms) and clock at GPS time t.
+/// Position, velocity (the analytic derivative of the orbit formulas) and clock at GPS time t.
 SatelliteState satellite_state(const Ephemeris& eph, const GpsTime& t);
 
 /// Group delay of the single-frequency signal the clock must be corrected

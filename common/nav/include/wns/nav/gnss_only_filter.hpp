@@ -221,6 +221,12 @@ class GnssOnlyFilter {
   /// rho' = -e.(v_sat - v_u) + cd; H = [0, e', 1 at cd]: the position enters
   /// only through e, a part per million of the velocity term, and is left out.
   static Row rate_row(const Eigen::VectorXd& x, const SatelliteMeasurement& m);
+  /// The same row over its four states only (kVx..kDrift, contiguous).
+  struct RateRow {
+    double predicted = 0.0;
+    Eigen::Vector4d h;
+  };
+  static RateRow rate_at(const Eigen::VectorXd& x, const SatelliteMeasurement& m);
   /// (T1) One phase difference at the state now (x) and the cloned state at t0 (x0), both of n states:
   /// predicted value and its row over [x, x0] (2n columns; the common receiver clock change left out).
   static Row phase_difference_row(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, const PhaseDifference& d);
