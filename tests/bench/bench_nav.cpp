@@ -1,5 +1,6 @@
 // Navigation core benchmarks: one step propagation, one GNSS update with 2,
-// 6 and 12 satellites (and with 6 and 12 satellites' carrier phase too), one GNSS-only filter epoch of 6 satellites on
+// 6 and 12 satellites (and with 6 and 12 satellites' carrier phase too, and in the default variant's
+// model with their multipath and the troposphere as states), one GNSS-only filter epoch of 6 satellites on
 // one band and of 30 on three (the point solver's model, gnss_only_filter.hpp), and a whole 100-run Monte Carlo of
 // paper A.
 #include "wns/nav/filter.hpp"
@@ -81,6 +82,23 @@ void BM_GnssUpdate(benchmark::State& state) {
   }
 }
 
+// The same update in the default variant's model: each satellite's multipath and the troposphere residual
+// as states (9 + n + 1), so that the update goes over the augmented state (WnsGpsFilter::dense_update).
+void BM_GnssUpdateDefaultVariant(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const nav::GnssEpoch e = epoch(n, 1000.0);
+  nav::FilterOptions o = options(nav::Discretization::kExactStep);
+  o.multipath_states = true;
+  o.troposphere_state = true;
+  nav::WnsGpsFilter f(o, kFrame, nav::FilterStart{1000.0, nav::Vec2::Zero(), 0.0, 0.0, 0.0});
+  f.on_epoch(e);  // the augmented states added, the clock converged
+  const nav::WnsGpsFilter converged = f;
+  for (auto _ : state) {
+    f = converged;
+    benchmark::DoNotOptimize(f.on_epoch(e));
+  }
+}
+
 /// The epoch at t + dt of a receiver standing at the origin, with its phase differenced against t.
 nav::GnssEpoch epoch_with_phase(int n_sats, double t, double dt) {
   nav::GnssEpoch before = epoch(n_sats, t);
@@ -132,6 +150,7 @@ void BM_FilterCopy(benchmark::State& state) {
 BENCHMARK(BM_FilterCopy);
 BENCHMARK(BM_GnssUpdate)->Arg(2)->Arg(6)->Arg(12);
 BENCHMARK(BM_GnssUpdateWithPhase)->Arg(6)->Arg(12);
+BENCHMARK(BM_GnssUpdateDefaultVariant)->Arg(6)->Arg(12);
 
 // An epoch of n satellites with `bands` codes each (L1, L2, L5), the models
 // as the runner makes them (ionosphere shape with gradients).

@@ -509,19 +509,18 @@ bool WnsGpsFilter::dense_update(const Eigen::MatrixXd& p_full, const Eigen::Matr
   const Eigen::Index nm = mp_m_.size();
   const Eigen::LLT<Eigen::MatrixXd> llt(s);
   if (llt.info() != Eigen::Success) return false;
-  const Eigen::MatrixXd k = llt.solve(hp).transpose();
-  const Eigen::VectorXd dx = k * z;
-  // Joseph form, P = (I - K H) P (I - K H)^T + K R K^T, expanded with P symmetric (for any K):
-  //   P - K (H P) - (H P)^T K^T + K S K^T,  S = H P H^T + R:
-  // O(n^2 m) instead of the n x n products' O(n^3).
-  const Eigen::MatrixXd khp = k * hp;
-  Eigen::MatrixXd p = p_full - khp - khp.transpose();
-  p.noalias() += (k * s) * k.transpose();
-  p = (0.5 * (p + p.transpose())).eval();
+  // With S = L L^T and W = L^-1 (H P): K = W^T L^-1, dx = W^T (L^-1 z), and the Joseph form with this K,
+  // P - K (H P) - (H P)^T K^T + K S K^T, is P - W^T W: one rank-m update of the lower triangle, mirrored.
+  const Eigen::MatrixXd w = llt.matrixL().solve(hp);
+  const Eigen::VectorXd wz = llt.matrixL().solve(z);
+  const Eigen::VectorXd dx = w.transpose() * wz;
+  Eigen::MatrixXd p = p_full;
+  p.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
+  p.triangularView<Eigen::StrictlyUpper>() = p.transpose();
   p_ = p.topLeftCorner(nb, nb);
   p_bm_ = p.topRightCorner(nb, nm);
   p_mm_ = p.bottomRightCorner(nm, nm);
-  nis = z.dot(llt.solve(z));
+  nis = wz.squaredNorm();
   correct(dx.head<kStateSize>());
   mp_m_ -= dx.tail(nm);
   return true;
