@@ -401,7 +401,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch, cons
     const double sigma = pseudorange_sigma_m(m);
     const double innovation = m.pseudorange_m - row.predicted;
     double hph = 0.0;
-    if (update(row.h, innovation, scale * sigma * sigma, &hph)) {
+    if (update(row.h, {kRx, kRx + 1, kRx + 2, b}, innovation, scale * sigma * sigma, &hph)) {
       ++rep.pseudoranges_used;
     } else {
       ++rep.pseudoranges_rejected;

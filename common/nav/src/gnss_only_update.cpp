@@ -12,15 +12,6 @@ namespace wns::nav {
 
 namespace {
 
-/// The columns where any row of h is not zero, ascending.
-std::vector<Eigen::Index> nonzero_columns(const Eigen::Ref<const Eigen::MatrixXd>& h) {
-  std::vector<Eigen::Index> out;
-  for (Eigen::Index j = 0; j < h.cols(); ++j) {
-    if ((h.col(j).array() != 0.0).any()) out.push_back(j);
-  }
-  return out;
-}
-
 /// a <- a L^-T for a lower-triangular L (m x m) and a (n x m), column by column: W^T for W = L^-1 a^T.
 void solve_lower_transposed_right(const Eigen::Ref<const Eigen::MatrixXd>& l, Eigen::Ref<Eigen::MatrixXd> a) {
   for (Eigen::Index r = 0; r < a.cols(); ++r) {
@@ -114,11 +105,12 @@ double GnssOnlyFilter::projected_variance(const Block& b, Eigen::Index r) const 
 }
 
 // A scalar row on the pending covariance (S6).
-bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, double innovation, double variance,
-                            double* predicted_variance) {
+bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, const std::vector<Eigen::Index>& cols, double innovation,
+                            double variance, double* predicted_variance) {
   Eigen::Ref<Eigen::MatrixXd> ph = gain_buffer(1);
-  covariance_times_transpose(h, nonzero_columns(h), ph);
-  const double s = h.dot(ph.col(0)) + variance;
+  covariance_times_transpose(h, cols, ph);
+  double s = variance;
+  for (const Eigen::Index j : cols) s += h(j) * ph(j, 0);
   if (predicted_variance) *predicted_variance = s - variance;
   if (!(s > 0.0) || innovation * innovation / s > gate_) return false;
   x_.noalias() += ph.col(0) * (innovation / s);

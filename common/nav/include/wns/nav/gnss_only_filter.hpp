@@ -287,7 +287,9 @@ class GnssOnlyFilter {
   void apply_phase_differences(const PhaseDifferences& phase, double dt_s, GnssOnlyReport& rep);
   bool check_start(double t_s, GnssOnlyReport& rep);
   /// Scalar update with the 1-dof gate; false when rejected. predicted_variance (when given): h P h'.
-  bool update(const Eigen::RowVectorXd& h, double innovation, double variance, double* predicted_variance = nullptr);
+  /// cols: the columns where h is not zero.
+  bool update(const Eigen::RowVectorXd& h, const std::vector<Eigen::Index>& cols, double innovation, double variance,
+              double* predicted_variance = nullptr);
   /// (S6) P -= W^T W given W^T (n x m), on the lower triangle, mirrored.
   void subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
   /// P -= T B^T for a symmetric T B^T (n x n), on the lower triangle, mirrored.
