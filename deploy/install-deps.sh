@@ -13,8 +13,9 @@ packages=(
 if [ "${1:-}" != "demo" ]; then
   # The tests, benchmarks and tools: GoogleTest, Google Benchmark, the
   # Discovery Server, headless Chromium for the dashboard, gpsbabel for the
-  # exports, openssl for the DDS Security PKI, tcpdump for the wire checks.
-  packages+=(googletest libgtest-dev libbenchmark-dev fastdds-tools python3 chromium gpsbabel openssl tcpdump)
+  # exports, openssl for the DDS Security PKI, tcpdump for the wire checks,
+  # nftables for the three-host test's lossy links.
+  packages+=(googletest libgtest-dev libbenchmark-dev fastdds-tools python3 chromium gpsbabel openssl tcpdump nftables)
 fi
 missing=()
 for p in "${packages[@]}"; do

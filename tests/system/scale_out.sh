@@ -5,6 +5,15 @@
 # discovery client of the server (deploy/dds/discovery-client.xml.in) and
 # talks UDP over its host's address only.
 #
+# The two fusion hosts drop 3% of the UDP datagrams they receive from the
+# gateways' host (nftables, at random): a lost step, epoch, history sample or
+# discovery message is repaired by DDS within the takeover bound (the
+# reliable writers' heartbeat period in deploy/dds/wns-qos.xml, 0.25 s; with
+# Fast DDS's default of 3 s a loss held a wearer's input back for up to 3 s).
+# The traffic between the fusion hosts is not dropped: a checkpoint lost in
+# the last moments before a cut or a kill leaves the successor an older one,
+# and it poses those steps again (docs/scale-out.md, "No pose twice").
+#
 # What is checked, at --rate 5 (500 steps per wearer in 50 s):
 #   - both instances run wearers (rendezvous hashing splits them);
 #   - fusion-2's link is cut for 6 s: fusion-1 stops hearing it and takes its
@@ -50,6 +59,13 @@ on() {  # on HOST NAME COMMAND...: starts NAME on host HOST with that host's mul
   start "$name" nsenter -t "${HOLD[$host]}" -n "$@" --config "$WORK/multi-host$host.json"
 }
 
+LOSS_PERMILLE=30
+for i in 1 2; do
+  nsenter -t "${HOLD[$i]}" -n sh -c "nft add table inet loss && \
+    nft add chain inet loss input '{ type filter hook input priority 0; }' && \
+    nft add rule inet loss input ip saddr $SERVER meta l4proto udp numgen random mod 1000 '<' $LOSS_PERMILLE counter drop" ||
+    fail "host $i: no nftables rule to drop datagrams (nft from the nftables package)"
+done
 sed "s/@SERVER_ADDRESS@/$SERVER/" "$DEPLOY/dds/discovery-server.xml.in" > "$WORK/discovery-server.xml"
 start server nsenter -t "${HOLD[0]}" -n fastdds discovery -x "$WORK/discovery-server.xml"
 sleep 1
@@ -72,6 +88,9 @@ kill -KILL "$PID_fa"
 wait "$PID_sensor" "$PID_gnss" || fail "a gateway failed"
 wait "$PID_fb" || fail "fusion-2 failed"
 wait "$PID_echo" || true
+for i in 1 2; do
+  echo "host $i dropped $(nsenter -t "${HOLD[$i]}" -n nft list chain inet loss input | grep -o 'packets [0-9]*')"
+done
 grep "instances alive" "$WORK/fa.log" "$WORK/fb.log" | sed 's/^.*wns-fusion info: /  /'
 tail -n 1 "$WORK/fb.log"
 grep -q "no input since an instance went silent" "$WORK/fb.log" || fail "fusion-2, cut off, did not wait for input"
