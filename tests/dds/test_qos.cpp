@@ -19,9 +19,10 @@ double heartbeat_period_s(wns::dds::Participant& p, const std::string& topic, co
 
 }  // namespace
 
-// Steps, epochs and poses: at most 0.25 s (the three-host test's takeovers
-// under loss stayed within 1.6 s of the 2.5 s bound with it; 3 s failed), and
-// above 0.1 s, which collapsed an overloaded recorder's link with repairs.
+// Steps, epochs and poses: at most 0.25 s (with it the three-host test's
+// longest pose silence under loss was at most 1.6 s against its 2.5 s bound;
+// with 3 s it failed), and above 0.1 s, which collapsed an overloaded
+// recorder's link with repairs.
 // Checkpoints between fusion instances: at most 0.1 s.
 TEST(DdsQosProfiles, ReliableWritersHeartbeatOftenEnoughForTheTakeoverBound) {
   wns::dds::DdsOptions o;
