@@ -2,6 +2,7 @@
 #   PREFIX/bin                    the services and tools
 #   PREFIX/share/wns-gps/dds      the Fast DDS profiles (QoS, loopback, LAN, discovery client template)
 #   PREFIX/lib/systemd/system     the units (deploy/systemd)
+#   PREFIX/lib/sysctl.d           the UDP receive buffer limit the profiles need
 #   /etc/wns-gps                  one configuration per service (conffiles in the package)
 # The package is built from the targets it installs only:
 #   cmake --build B --target wns-package && (cd B && cpack -G DEB)
@@ -20,6 +21,9 @@ set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE PARENT_SCOPE)
 
 install(FILES dds/wns-qos.xml dds/loopback.xml dds/lan.xml dds/discovery-client.xml.in dds/discovery-server.xml.in
         DESTINATION ${CMAKE_INSTALL_DATADIR}/wns-gps/dds)
+
+# The UDP receive buffer the profiles ask for (net.core.rmem_max).
+install(FILES sysctl/60-wns-gps.conf DESTINATION lib/sysctl.d)
 
 # The units and configurations name /usr/bin and /usr/share; another prefix
 # gets its own paths written in.

@@ -12,6 +12,8 @@
         <transport_id>udp_lan</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>192.168.10.2</address></interfaceWhiteList>
+        <!-- 4 MiB, as in loopback.xml; net.core.rmem_max must allow it (deploy/sysctl). -->
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>shm</transport_id>

@@ -27,6 +27,28 @@ void add_sim_keys(service::Config& c) {
   c.add_bool("sim.skip_past", true, "on a late start, skip what is already past instead of sending it at once");
 }
 
+void add_leave_keys(service::Config& c, const std::string& what) {
+  c.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last " + what + ", wait this long before leaving");
+  c.add_double("run.ack_timeout_s", 2.0, 0.0, 3600.0, "s",
+               "before leaving, wait at most this long for the reliable readers to acknowledge every " + what);
+}
+
+bool flush_before_leaving(const service::Config& c, const std::vector<const dds::WearerWriters*>& writers) {
+  const auto start = std::chrono::steady_clock::now();
+  const double timeout_s = c.get_double("run.ack_timeout_s");
+  std::string unacknowledged;
+  bool all = true;
+  for (const dds::WearerWriters* w : writers) {
+    const double spent_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    all = w->wait_for_acknowledgments(std::max(0.0, timeout_s - spent_s), &unacknowledged) && all;
+  }
+  if (!all) {
+    service::log_warn("leaving with samples that reliable readers did not acknowledge within run.ack_timeout_s: " +
+                      unacknowledged);
+  }
+  return all;
+}
+
 std::map<std::string, std::string> with_sim_flags(std::map<std::string, std::string> flag_keys) {
   flag_keys.insert({{"--scenario", "sim.scenario"},
                     {"--wearers", "sim.wearers"},
@@ -136,6 +158,7 @@ int run_gateway(const service::Config& config, const SimSetup& setup, const std:
     pacer.sleep_for(config.get_double("run.linger_s"));
   }
   notifier.stopping();
+  flush_before_leaving(config, {writers.get()});
   service::log_info(what + " sent " + std::to_string(counts.sent) + ", skipped as past " +
                     std::to_string(counts.skipped));
   return service::kExitOk;

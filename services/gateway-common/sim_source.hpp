@@ -32,6 +32,15 @@ SimSetup load_sim(const service::Config& config);
 /// The start time, rate and skip_past keys (load_sim reads them too).
 void load_timing(const service::Config& config, SimSetup& setup);
 
+/// run.linger_s and run.ack_timeout_s: how a gateway leaves (`what`: "step" or "epoch").
+void add_leave_keys(service::Config& config, const std::string& what);
+/// Before a gateway leaves: waits at most run.ack_timeout_s for every matched
+/// reliable reader to acknowledge what `writers` sent, so that a sample lost on
+/// the wire just before the end is asked for again and resent rather than
+/// lost with the process. Logs a warning naming the writers that were not
+/// acknowledged in time; returns whether all were.
+bool flush_before_leaving(const service::Config& config, const std::vector<const dds::WearerWriters*>& writers);
+
 /// One event of one wearer in data time.
 struct Scheduled {
   double t_s = 0.0;

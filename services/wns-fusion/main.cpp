@@ -14,6 +14,7 @@
 #include "wns/dds/convert.hpp"
 #include "wns/dds/participant.hpp"
 #include "wns/dds/shards.hpp"
+#include "wns/dds/take.hpp"
 #include "wns/fusion/membership.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
@@ -227,21 +228,20 @@ class FusionNode {
   // The others' checkpoints: each wearer's newest since the last call.
   void take_checkpoints(double now) {
     checkpoints_taken_s_ = now;
-    msg::FusionCheckpoint m;
-    fdds::SampleInfo info;
-    while (checkpoints_in_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || m.instance_id().to_string() == share_.instance_id) continue;
-      fusion::Checkpoint c;
-      const std::string problem = wns::dds::from_msg(m, c);
-      if (!problem.empty()) {
-        ++counters_.checkpoints_rejected;
-        log_warn("checkpoint of " + m.device_id().to_string() + " from " + m.instance_id().to_string() +
-                 " rejected: " + problem);
-        continue;
-      }
-      week_[c.device_id] = m.gps_week();
-      engine_.add_checkpoint(c);
-    }
+    wns::dds::take_batches<msg::FusionCheckpoint>(*checkpoints_in_,
+                                                  [this](const msg::FusionCheckpoint& m, const fdds::SampleInfo&) {
+                                                    if (m.instance_id().to_string() == share_.instance_id) return;
+                                                    fusion::Checkpoint c;
+                                                    const std::string problem = wns::dds::from_msg(m, c);
+                                                    if (!problem.empty()) {
+                                                      ++counters_.checkpoints_rejected;
+                                                      log_warn("checkpoint of " + m.device_id().to_string() + " from " +
+                                                               m.instance_id().to_string() + " rejected: " + problem);
+                                                      return;
+                                                    }
+                                                    week_[c.device_id] = m.gps_week();
+                                                    engine_.add_checkpoint(c);
+                                                  });
   }
 
   void takeover_if_proven(double now) {
@@ -361,10 +361,7 @@ class FusionNode {
   }
 
   void drain_steps(fdds::DataReader* reader) {
-    msg::StepEvent m;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+    wns::dds::take_batches<msg::StepEvent>(*reader, [this](const msg::StepEvent& m, const fdds::SampleInfo& info) {
       nav::StepEvent s;
       const std::string id = m.device_id().to_string();
       const std::string problem = wns::dds::from_msg(m, s);
@@ -372,7 +369,7 @@ class FusionNode {
         ++counters_.rejected;
         log_warn("step from " + id + " rejected: " + problem);
         engine_.reject(id, wns::fusion::Stream::kSteps, "malformed step: " + problem);
-        continue;
+        return;
       }
       note_week(id, m.gps_week());
       ++counters_.steps;
@@ -380,7 +377,7 @@ class FusionNode {
       week_[id] = m.gps_week();
       step_instances_[info.instance_handle] = id;
       publish(engine_.add_step(id, s));
-    }
+    });
   }
 
   // Steps and epochs pair on time of week. A step of another week than the
@@ -401,10 +398,7 @@ class FusionNode {
   }
 
   void drain_epochs(fdds::DataReader* reader) {
-    msg::GnssEpoch m;
-    fdds::SampleInfo info;
-    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
+    wns::dds::take_batches<msg::GnssEpoch>(*reader, [this](const msg::GnssEpoch& m, const fdds::SampleInfo& info) {
       nav::GnssEpoch e;
       const std::string id = m.device_id().to_string();
       const std::string problem = wns::dds::from_msg(m, e);
@@ -412,7 +406,7 @@ class FusionNode {
         ++counters_.rejected;
         log_warn("GNSS epoch from " + id + " rejected: " + problem);
         engine_.reject(id, wns::fusion::Stream::kEpochs, "malformed epoch: " + problem);
-        continue;
+        return;
       }
       ++counters_.epochs;
       note_input();
@@ -420,7 +414,7 @@ class FusionNode {
       epoch_week_[id] = m.gps_week();
       epoch_instances_[info.instance_handle] = id;
       publish(engine_.add_epoch(id, e));
-    }
+    });
   }
 
   // The gateways' writers (one per shard with shards), summed over this

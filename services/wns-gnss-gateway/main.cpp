@@ -71,6 +71,7 @@ int run_live(const service::Config& config) {
     std::cerr << "wns-gnss-gateway: " << e.what() << "\n";
     return service::kExitConfig;
   }
+  gateway::flush_before_leaving(config, {writers.get()});
   service::log_info("epochs sent " + std::to_string(sent) + " of " + std::to_string(number));
   return status;
 }
@@ -89,7 +90,7 @@ void declare_keys(service::Config& config) {
       });
   gnss_gateway::add_rinex_keys(config);
   gnss_gateway::add_ubx_keys(config);
-  config.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last epoch, wait this long before leaving");
+  gateway::add_leave_keys(config, "epoch");
 }
 
 }  // namespace

@@ -55,6 +55,8 @@ void add_keys(wns::service::Config& c) {
             "samples taken from DDS and not yet written, at the most; past it a best-effort sample is "
             "dropped and counted, a reliable one left in its reader (which holds its writer back)");
   c.add_double("record.pass_period_s", 0.02, 0.001, 1.0, "s", "the queue is written out this often");
+  c.add_double("record.drain_period_s", 0.005, 0.0005, 1.0, "s",
+               "the readers are emptied into the queue this often (their histories hold what comes meanwhile)");
   c.add_int("record.best_effort_depth", 512, 1, 1000000, "",
             "history per wearer of a best-effort topic's reader (KEEP_LAST)");
   c.add_int("record.reliable_samples", 4096, 1, 1000000, "",
@@ -156,9 +158,23 @@ std::string queue_text(const wns::record::TakeQueue::Counters& q,
   return text + ")";
 }
 
+/// What DDS reported lost before the readers, per topic; empty while nothing was.
+std::string lost_text(const std::vector<std::unique_ptr<wns::record::ReaderDrain>>& drains,
+                      const std::vector<const wns::dds::TopicInfo*>& topics, std::uint64_t& total) {
+  total = 0;
+  std::string per_topic;
+  for (std::size_t i = 0; i < drains.size(); ++i) {
+    const std::uint64_t n = drains[i]->lost();
+    if (n == 0) continue;
+    total += n;
+    per_topic += (per_topic.empty() ? "" : ", ") + topics[i]->topic + " " + std::to_string(n);
+  }
+  return total == 0 ? std::string() : "; " + std::to_string(total) + " lost before the readers (" + per_topic + ")";
+}
+
 /// What the recording holds and lost, per topic and in all.
 void log_summary(const wns::record::RecordingFiles& files, const std::vector<const wns::dds::TopicInfo*>& topics,
-                 std::uint64_t rejected, const wns::record::TakeQueue::Counters& queue) {
+                 std::uint64_t rejected, const wns::record::TakeQueue::Counters& queue, const std::string& lost) {
   std::string counts;
   std::string dropped;
   for (std::size_t i = 0; i < topics.size(); ++i) {
@@ -168,7 +184,7 @@ void log_summary(const wns::record::RecordingFiles& files, const std::vector<con
   log_info("recorded " + std::to_string(files.messages()) + " samples (" + counts + "), " +
            std::to_string(files.bytes()) + " bytes in " + std::to_string(files.files().size()) + " file(s), " +
            std::to_string(rejected) + " rejected, " + std::to_string(files.dropped()) + " dropped on write errors (" +
-           dropped + "); " + queue_text(queue, topics));
+           dropped + "); " + queue_text(queue, topics) + lost);
 }
 
 /// The writing thread's loop: every pass period the queue (and what a full queue left in the reliable readers)
@@ -191,28 +207,35 @@ int record_until_stopped(const wns::service::Config& config, const std::vector<c
       std::min(config.get_double("record.pass_period_s"), std::chrono::duration<double>(watchdog.period()).count());
   wns::record::RecordingSession session(files, session_options(config), std::chrono::steady_clock::now());
   std::uint64_t dropped_said = 0;
+  std::uint64_t lost_said = 0;
   const auto report = [&]() {
     for (const wns::record::SessionLog& l : session.take_log())
       (l.level == wns::record::SessionLog::Level::kError ? log_error : log_info)(l.text);
     if (session.new_status().empty()) return;
     const wns::record::TakeQueue::Counters q = queue.counters();
-    notifier.status(session.new_status() + "; " + queue_text(q, topics));
+    std::uint64_t lost = 0;
+    const std::string lost_now = lost_text(drains, topics, lost);
+    notifier.status(session.new_status() + "; " + queue_text(q, topics) + lost_now);
     if (q.dropped_total > dropped_said) log_warn("the recorder falls behind: " + queue_text(q, topics));
+    if (lost > lost_said) log_warn("samples lost before the recorder's readers" + lost_now);
     dropped_said = q.dropped_total;
+    lost_said = lost;
   };
   std::vector<wns::record::Taken> batch;
+  std::vector<wns::record::ReaderDrain*> drain_ptrs;
+  for (const auto& d : drains) drain_ptrs.push_back(d.get());
+  wns::record::DrainThread drainer(drain_ptrs, readers, config.get_double("record.drain_period_s"));
   try {
     for (bool last = false; !last;) {
       fdds::ConditionSeq active;
       waitset.wait(active, eprosima::fastrtps::Duration_t(wait_s));
       watchdog.kick();
       last = stop.get_trigger_value();
-      batch.clear();
-      queue.take_all(batch);
-      // What a full queue left in the reliable readers (a best-effort one drops instead).
-      for (std::size_t i = 0; i < readers.size(); ++i) {
-        if (drains[i]->reliable()) drains[i]->drain(*readers[i]);
+      if (last) {
+        drainer.stop();
+        drainer.drain_all();  // what came since the thread's last pass
       }
+      batch.clear();
       queue.take_all(batch);
       const auto now = std::chrono::steady_clock::now();
       session.pass(batch, now);
@@ -222,6 +245,7 @@ int record_until_stopped(const wns::service::Config& config, const std::vector<c
       if (reason != "duration") log_info(reason + ": closing the recording");
       break;
     }
+    drainer.stop();
     notifier.stopping();
     session.close();
     report();
@@ -270,7 +294,8 @@ int main(int argc, char** argv) {
   participant.reset();  // no reader thread touches the queue any more
   std::uint64_t rejected = 0;
   for (const auto& d : drains) rejected += d->rejected();
-  log_summary(*files, topics, rejected, queue.counters());
+  std::uint64_t lost = 0;
+  log_summary(*files, topics, rejected, queue.counters(), lost_text(drains, topics, lost));
   // Samples lost to write errors make the run a failed one, for scripts and for systemd.
   if (files->dropped() > 0 && status == wns::service::kExitOk) status = wns::service::kExitRuntimeError;
   for (const std::string& f : files->files()) std::cout << f << "\n";

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
                                  : "must be sim, udp, tcp, serial or csv";
                     });
   sensor_gateway::add_device_keys(config);
-  config.add_double("run.linger_s", 1.0, 0.0, 3600.0, "s", "after the last step, wait this long before leaving");
+  gateway::add_leave_keys(config, "step");
   const service::CliSpec spec{
       "wns-sensor-gateway", "Publishes each wearer's IMU batches and detected steps.",
       gateway::with_sim_flags({{"--input", "input.kind"}, {"--udp-port", "udp.port"}, {"--csv", "csv.path"}})};
@@ -66,11 +66,13 @@ int main(int argc, char** argv) {
                                   known);
       wns::dds::WearerWriters steps(participant, wns::dds::topic::kSteps, wns::dds::step_type(), "event_writer", shards,
                                     known);
-      return sensor_gateway::run_device_input(config, imu, steps, [&](std::function<void()> stop) {
+      const int status = sensor_gateway::run_device_input(config, imu, steps, [&](std::function<void()> stop) {
         const std::lock_guard<std::mutex> lock(stop_mutex);
         stop_input = std::move(stop);
         if (stop_requested) stop_input();
       });
+      gateway::flush_before_leaving(config, {&steps, &imu});
+      return status;
     } catch (const wns::dds::DdsError& e) {
       service::log_error(e.what());
       return service::kExitDds;

@@ -11,7 +11,10 @@ bin=$(realpath "$1")
 export bin wearers=${2:-100} rate=${3:-10} seconds=${4:-20} compression=${5:-zstd}
 work=$(mktemp -d)
 export work
-trap 'rm -rf "$work"' EXIT
+trap '[ "${KEEP_WORK:-0}" = 1 ] && echo "kept $work" >&2 || rm -rf "$work"' EXIT
+rmem_max=$(cat /proc/sys/net/core/rmem_max)
+[ "$rmem_max" -ge 4194304 ] || echo "run_record_bench: net.core.rmem_max is $rmem_max, below the 4194304 the profiles ask for \
+(deploy/sysctl/60-wns-gps.conf): expect best-effort samples lost on full sockets" >&2
 export FASTRTPS_DEFAULT_PROFILES_FILE=$(realpath "$(dirname "$0")/../../deploy/dds/loopback.xml")
 unshare -n bash -c '
 set -euo pipefail

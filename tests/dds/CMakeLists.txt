@@ -1,11 +1,11 @@
 # Real DDS in one process over the loopback profile: partitions by shard
-# (test_dds_shards) and the QoS profiles' reliable writer timings as Fast DDS
-# reads them (test_dds_qos).
+# (test_dds_shards), taking in batches (test_dds_take) and the QoS profiles'
+# reliable writer timings as Fast DDS reads them (test_dds_qos).
 # Under AddressSanitizer (deploy/run-tests.sh WNS_SANITIZE=1), deleting a
 # DataWriter trips ASan's new-delete-type-mismatch inside Debian's Fast DDS
 # 2.9 (RTPSWriter's destructor frees an 88-byte object as 56 bytes); that one
 # check is off for these tests, every other stays on. No effect without ASan.
-foreach(name shards qos)
+foreach(name shards qos take)
   add_executable(test_dds_${name} test_${name}.cpp)
   target_link_libraries(test_dds_${name} PRIVATE wns_dds GTest::gtest GTest::gtest_main wns_warnings)
   target_compile_definitions(test_dds_${name} PRIVATE

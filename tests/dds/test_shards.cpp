@@ -26,10 +26,11 @@ namespace {
 constexpr std::uint32_t kShards = 4;
 constexpr const char* kTopic = "test_shards_steps";
 
-wns::dds::DdsOptions options() {
+// A domain per test, apart from the other tests' participants (ctest runs them side by side).
+wns::dds::DdsOptions options(int domain_id = 231) {
   wns::dds::DdsOptions o;
   o.profile_files = {WNS_QOS_FILE, WNS_LOOPBACK_FILE};
-  o.domain_id = 231;  // apart from the other tests' participants
+  o.domain_id = domain_id;
   return o;
 }
 
@@ -89,4 +90,42 @@ TEST(DdsShards, EachShardsReaderGetsItsOwnWearersAndTheEveryPartitionReaderGetsA
   EXPECT_EQ(got_shard, of_k0);
   EXPECT_EQ(got_plain, std::set<std::string>{"plain-0"});
   EXPECT_GE(sharded.matched_readers(), 2);  // the shard reader (on k0's writer) and the every-partition reader
+}
+
+// Before a gateway leaves it waits for its readers' acknowledgments
+// (gateway::flush_before_leaving): once the wait returns true, every sample
+// written is in the matched reader already, so none is lost with the process.
+TEST(DdsShards, AcknowledgedMeansEverySampleWrittenIsInTheMatchedReader) {
+  std::vector<std::string> ids;
+  for (int i = 0; i < 40; ++i) ids.push_back("acked-" + std::to_string(i));
+  wns::dds::Participant subscriber(options(228));
+  fdds::DataReader* every = subscriber.reader(kTopic, wns::dds::step_type(), "event_reader");
+  wns::dds::Participant publisher(options(228));
+  wns::dds::WearerWriters sharded(publisher, kTopic, wns::dds::step_type(), "event_writer", kShards, ids);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < until && sharded.matched_readers() < static_cast<int>(kShards)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(sharded.matched_readers(), static_cast<int>(kShards));
+  wns::nav::StepEvent s;
+  s.t_s = 1.0;
+  std::set<std::string> want;
+  for (int step = 0; step < 5; ++step) {
+    s.index = step + 1;
+    for (const std::string& id : ids) {
+      wns::msg::StepEvent m = wns::dds::to_msg(id, 2000, s);
+      ASSERT_EQ(sharded.for_device(id)->write(&m), true);
+      want.insert(id + "#" + std::to_string(step + 1));
+    }
+  }
+  std::string unacknowledged;
+  ASSERT_TRUE(sharded.wait_for_acknowledgments(20.0, &unacknowledged)) << unacknowledged;
+  EXPECT_EQ(unacknowledged, "");
+  std::set<std::string> got;
+  wns::msg::StepEvent m;
+  fdds::SampleInfo info;
+  while (every->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) got.insert(m.device_id().to_string() + "#" + std::to_string(m.index()));
+  }
+  EXPECT_EQ(got, want);
 }

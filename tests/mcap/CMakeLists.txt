@@ -18,6 +18,16 @@ target_link_libraries(sample_navpose_files PRIVATE wns_record_files wns_idl wns_
 add_executable(test_record_files test_record_files.cpp test_take_queue.cpp)
 target_link_libraries(test_record_files PRIVATE wns_record_files wns_mcap wns_test_support wns_warnings)
 gtest_discover_tests(test_record_files)
+# The recorder's readers and drain thread over real DDS (loopback profile); the
+# ASan option as in tests/dds (a Fast DDS 2.9 deletion mismatch).
+add_executable(test_record_drain test_reader_drain.cpp)
+target_link_libraries(test_record_drain PRIVATE wns_record_files wns_dds wns_idl GTest::gtest GTest::gtest_main
+                      wns_warnings)
+target_compile_definitions(test_record_drain PRIVATE
+  WNS_QOS_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/wns-qos.xml"
+  WNS_LOOPBACK_FILE="${CMAKE_SOURCE_DIR}/deploy/dds/loopback.xml")
+gtest_discover_tests(test_record_drain DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 90 ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 find_program(NODE node)
 find_program(NPM npm)
 if(NODE AND NPM)

@@ -67,7 +67,9 @@ for i in 1 2; do
     fail "host $i: no nftables rule to drop datagrams (nft from the nftables package)"
 done
 sed "s/@SERVER_ADDRESS@/$SERVER/" "$DEPLOY/dds/discovery-server.xml.in" > "$WORK/discovery-server.xml"
-start server nsenter -t "${HOLD[0]}" -n fastdds discovery -x "$WORK/discovery-server.xml"
+# fast-discovery-server itself: `fastdds discovery` (the unit's command) runs it as a child that a
+# signal to the Python wrapper would leave running after the test.
+start server nsenter -t "${HOLD[0]}" -n fast-discovery-server -x "$WORK/discovery-server.xml"
 sleep 1
 T0=$(start_at 8)
 on 0 echo "$BIN/wns-echo" --format json --set echo.receipt=true --timeout 12

@@ -182,6 +182,7 @@ fdds::DataReader* RawParticipant::reader(const TopicInfo& t, const fdds::DataRea
   fdds::DataReader* r = subscriber_->create_datareader(topic(t), qos, listener,
                                                        listener ? fdds::StatusMask::data_available()
                                                                       << fdds::StatusMask::subscription_matched()
+                                                                      << fdds::StatusMask::sample_lost()
                                                                 : fdds::StatusMask::none());
   if (r == nullptr) throw wns::dds::DdsError("cannot create a reader on " + t.topic + " with the QoS asked for");
   return r;

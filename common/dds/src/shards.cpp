@@ -4,6 +4,9 @@
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 
+#include <algorithm>
+#include <chrono>
+
 namespace wns::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -49,6 +52,26 @@ int WearerWriters::matched_readers() const {
     n += st.current_count;
   }
   return n;
+}
+
+bool WearerWriters::wait_for_acknowledgments(double timeout_s, std::string* unacknowledged) const {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  bool all = true;
+  for (std::size_t k = 0; k < by_shard_.size(); ++k) {
+    if (by_shard_[k] == nullptr) continue;
+    const double left_s =
+        std::max(0.0, std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count());
+    if (by_shard_[k]->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(left_s)) ==
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      continue;
+    }
+    all = false;
+    if (unacknowledged != nullptr) {
+      if (!unacknowledged->empty()) *unacknowledged += ", ";
+      *unacknowledged += topic_name_ + (shards_ == 0 ? std::string() : " in " + shard_partition(k));
+    }
+  }
+  return all;
 }
 
 }  // namespace wns::dds

@@ -31,6 +31,11 @@ class WearerWriters {
   std::vector<eprosima::fastdds::dds::DataWriter*> all() const;
   /// The readers matched, summed over the writers.
   int matched_readers() const;
+  /// Blocks until every matched reliable reader has acknowledged every sample
+  /// written so far, at most timeout_s in all (best-effort writers return at
+  /// once). True when all were acknowledged in time; on a timeout, the
+  /// writers that were not, by partition, in `unacknowledged`.
+  bool wait_for_acknowledgments(double timeout_s, std::string* unacknowledged = nullptr) const;
 
  private:
   Participant& participant_;
