@@ -14,7 +14,6 @@
 #include "wns/dds/convert.hpp"
 #include "wns/dds/participant.hpp"
 #include "wns/dds/shards.hpp"
-#include "wns/dds/take.hpp"
 #include "wns/fusion/membership.hpp"
 #include "wns/service/cli.hpp"
 #include "wns/service/log.hpp"
@@ -228,20 +227,21 @@ class FusionNode {
   // The others' checkpoints: each wearer's newest since the last call.
   void take_checkpoints(double now) {
     checkpoints_taken_s_ = now;
-    wns::dds::take_batches<msg::FusionCheckpoint>(*checkpoints_in_,
-                                                  [this](const msg::FusionCheckpoint& m, const fdds::SampleInfo&) {
-                                                    if (m.instance_id().to_string() == share_.instance_id) return;
-                                                    fusion::Checkpoint c;
-                                                    const std::string problem = wns::dds::from_msg(m, c);
-                                                    if (!problem.empty()) {
-                                                      ++counters_.checkpoints_rejected;
-                                                      log_warn("checkpoint of " + m.device_id().to_string() + " from " +
-                                                               m.instance_id().to_string() + " rejected: " + problem);
-                                                      return;
-                                                    }
-                                                    week_[c.device_id] = m.gps_week();
-                                                    engine_.add_checkpoint(c);
-                                                  });
+    msg::FusionCheckpoint m;
+    fdds::SampleInfo info;
+    while (checkpoints_in_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || m.instance_id().to_string() == share_.instance_id) continue;
+      fusion::Checkpoint c;
+      const std::string problem = wns::dds::from_msg(m, c);
+      if (!problem.empty()) {
+        ++counters_.checkpoints_rejected;
+        log_warn("checkpoint of " + m.device_id().to_string() + " from " + m.instance_id().to_string() +
+                 " rejected: " + problem);
+        continue;
+      }
+      week_[c.device_id] = m.gps_week();
+      engine_.add_checkpoint(c);
+    }
   }
 
   void takeover_if_proven(double now) {
@@ -361,7 +361,10 @@ class FusionNode {
   }
 
   void drain_steps(fdds::DataReader* reader) {
-    wns::dds::take_batches<msg::StepEvent>(*reader, [this](const msg::StepEvent& m, const fdds::SampleInfo& info) {
+    msg::StepEvent m;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
       nav::StepEvent s;
       const std::string id = m.device_id().to_string();
       const std::string problem = wns::dds::from_msg(m, s);
@@ -369,7 +372,7 @@ class FusionNode {
         ++counters_.rejected;
         log_warn("step from " + id + " rejected: " + problem);
         engine_.reject(id, wns::fusion::Stream::kSteps, "malformed step: " + problem);
-        return;
+        continue;
       }
       note_week(id, m.gps_week());
       ++counters_.steps;
@@ -377,7 +380,7 @@ class FusionNode {
       week_[id] = m.gps_week();
       step_instances_[info.instance_handle] = id;
       publish(engine_.add_step(id, s));
-    });
+    }
   }
 
   // Steps and epochs pair on time of week. A step of another week than the
@@ -398,7 +401,10 @@ class FusionNode {
   }
 
   void drain_epochs(fdds::DataReader* reader) {
-    wns::dds::take_batches<msg::GnssEpoch>(*reader, [this](const msg::GnssEpoch& m, const fdds::SampleInfo& info) {
+    msg::GnssEpoch m;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
       nav::GnssEpoch e;
       const std::string id = m.device_id().to_string();
       const std::string problem = wns::dds::from_msg(m, e);
@@ -406,7 +412,7 @@ class FusionNode {
         ++counters_.rejected;
         log_warn("GNSS epoch from " + id + " rejected: " + problem);
         engine_.reject(id, wns::fusion::Stream::kEpochs, "malformed epoch: " + problem);
-        return;
+        continue;
       }
       ++counters_.epochs;
       note_input();
@@ -414,7 +420,7 @@ class FusionNode {
       epoch_week_[id] = m.gps_week();
       epoch_instances_[info.instance_handle] = id;
       publish(engine_.add_epoch(id, e));
-    });
+    }
   }
 
   // The gateways' writers (one per shard with shards), summed over this
