@@ -10,7 +10,7 @@
 // arriving sample costs the wearers times the samples. Measured at 300 wearers
 // at ten times their live rate: taking on each arrival, the recorder used a
 // whole core and lost 31,000 to 131,000 of 900,000 samples, reliable ones
-// among them; from a drain thread, 0.9 of a core and 390 to 637 IMU batches
+// among them; from a drain thread, 0.9 of a core and 147 to 939 IMU batches
 // (docs/benchmarks.md, "Recording throughput").
 #pragma once
 
