@@ -12,7 +12,6 @@
 namespace wns::record {
 
 namespace fdds = eprosima::fastdds::dds;
-using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
@@ -56,11 +55,11 @@ void ReaderDrain::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus
 
 void ReaderDrain::drain(fdds::DataReader& reader) {
   dds::take_batches<dds::RawSample>(
-      reader, [this](const dds::RawSample& sample, const fdds::SampleInfo& info) { keep(sample, info); },
+      reader, [this](dds::RawSample& sample, const fdds::SampleInfo& info) { keep(sample, info); },
       [this] { return !(reliable_ && queue_.full()); });
 }
 
-void ReaderDrain::keep(const dds::RawSample& sample, const fdds::SampleInfo& info) {
+void ReaderDrain::keep(dds::RawSample& sample, const fdds::SampleInfo& info) {
   if (sample.bytes.size() < 4) {
     ++rejected_;
     service::log_warn("a " + topic_ + " sample of " + std::to_string(sample.bytes.size()) +
@@ -69,7 +68,8 @@ void ReaderDrain::keep(const dds::RawSample& sample, const fdds::SampleInfo& inf
   }
   const std::int64_t received = info.reception_timestamp.to_ns();
   Taken t{topic_index_, received > 0 ? static_cast<std::uint64_t>(received) : now_ns(),
-          static_cast<std::uint64_t>(std::max<std::int64_t>(info.source_timestamp.to_ns(), 0)), sample.bytes};
+          static_cast<std::uint64_t>(std::max<std::int64_t>(info.source_timestamp.to_ns(), 0)),
+          std::move(sample.bytes)};
   if (queue_.push(t)) return;
   if (reliable_) {
     queue_.push_past_capacity(t);  // taken already: kept, never dropped

@@ -53,15 +53,15 @@ class ReaderDrain : public eprosima::fastdds::dds::DataReaderListener {
   /// Takes what the reader holds into the queue (a reliable topic: until the queue is full).
   void drain(eprosima::fastdds::dds::DataReader& reader);
 
-  bool reliable() const { return reliable_; }
   /// Samples too short for an encapsulation header, said on the log and not recorded.
   std::uint64_t rejected() const { return rejected_.load(); }
   /// Samples reported lost by DDS (on_sample_lost).
   std::uint64_t lost() const { return lost_.load(); }
 
  private:
-  /// One taken sample into the queue (a best-effort one dropped and counted when it is full).
-  void keep(const dds::RawSample& sample, const eprosima::fastdds::dds::SampleInfo& info);
+  /// One taken sample into the queue (a best-effort one dropped and counted when it is full); its
+  /// bytes are moved out of the loaned sample, which the next deserialization fills anew.
+  void keep(dds::RawSample& sample, const eprosima::fastdds::dds::SampleInfo& info);
 
   std::size_t topic_index_;
   std::string topic_;

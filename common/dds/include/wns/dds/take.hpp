@@ -15,7 +15,8 @@ namespace wns::dds {
 
 /// Takes every sample the reader holds, a batch of at most the reader's
 /// max_samples_per_read per take (loaned, returned after each batch), and
-/// calls on_sample(sample, info) for each one with valid data. Stops after a
+/// calls on_sample(sample, info) for each one with valid data (the sample a
+/// loaned T&, whose contents on_sample may move out). Stops after a
 /// batch shorter than that limit, without another walk to learn there is
 /// nothing more, or when `more()` says no (checked before each take).
 /// Returns the samples taken.
