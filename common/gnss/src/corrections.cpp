@@ -12,7 +12,8 @@ constexpr double kPi = 3.14159265358979323846;
 double klobuchar_obliquity(double elevation_rad) {
   // IS-GPS-200 Figure 20-4: F = 1 + 16 (0.53 - E)^3, E in semicircles.
   const double e = elevation_rad / kPi;
-  return 1.0 + 16.0 * std::pow(0.53 - e, 3.0);
+  const double d = 0.53 - e;
+  return 1.0 + 16.0 * d * d * d;
 }
 
 double klobuchar_earth_angle_sc(double elevation_rad) {
@@ -42,11 +43,12 @@ double klobuchar_delay_m(const KlobucharParameters& p, const wns::nav::Geodetic&
   t = std::fmod(t, 86400.0);
   if (t < 0.0) t += 86400.0;
   const double f = klobuchar_obliquity(elevation_rad);
-  double amp = 0.0;
-  double per = 0.0;
-  for (int n = 0; n < 4; ++n) {
-    amp += p.alpha[static_cast<std::size_t>(n)] * std::pow(phi_m, n);
-    per += p.beta[static_cast<std::size_t>(n)] * std::pow(phi_m, n);
+  // AMP = sum alpha_n phi_m^n and PER = sum beta_n phi_m^n, in Horner's form.
+  double amp = p.alpha[3];
+  double per = p.beta[3];
+  for (int n = 2; n >= 0; --n) {
+    amp = amp * phi_m + p.alpha[static_cast<std::size_t>(n)];
+    per = per * phi_m + p.beta[static_cast<std::size_t>(n)];
   }
   if (amp < 0.0) amp = 0.0;
   if (per < 72000.0) per = 72000.0;

@@ -66,11 +66,19 @@ double GnssOnlyFilter::block_gate(int dof) const {
   return chi2_quantile(dof, 1.0 - o_.gate_alpha);
 }
 
+// A key of what an appended state is, packed so that the lookups (a dozen per satellite and epoch) scan
+// one integer per state.
+std::uint64_t GnssOnlyFilter::Appended::key(bool satellite_error, char system, int id, int band) {
+  return (static_cast<std::uint64_t>(satellite_error) << 56) |
+         (static_cast<std::uint64_t>(static_cast<unsigned char>(system)) << 48) |
+         (static_cast<std::uint64_t>(static_cast<std::uint32_t>(id)) << 16) |
+         static_cast<std::uint64_t>(static_cast<std::uint16_t>(band));
+}
+
 int GnssOnlyFilter::appended_index(bool satellite_error, char system, int id, int band) const {
-  for (std::size_t k = 0; k < appended_.size(); ++k) {
-    const Appended& a = appended_[k];
-    if (a.satellite_error == satellite_error && a.system == system && a.id == id && a.band == band)
-      return first_appended_state_ + static_cast<int>(k);
+  const std::uint64_t key = Appended::key(satellite_error, system, id, band);
+  for (std::size_t k = 0; k < appended_keys_.size(); ++k) {
+    if (appended_keys_[k] == key) return first_appended_state_ + static_cast<int>(k);
   }
   return -1;
 }
@@ -83,6 +91,7 @@ int GnssOnlyFilter::satellite_error_index(char system, int prn, int band) const 
 
 void GnssOnlyFilter::append_state(const Appended& a, double variance) {
   appended_.push_back(a);
+  appended_keys_.push_back(Appended::key(a.satellite_error, a.system, a.id, a.band));
   const Eigen::Index n = x_.size();
   x_.conservativeResize(n + 1);
   x_(n) = 0.0;
@@ -105,6 +114,7 @@ void GnssOnlyFilter::start(double t_s, const Vec3& r_ecef_m, const Eigen::Matrix
                            const std::string& solved_systems, const Eigen::VectorXd& biases_m, double bias_sigma_m,
                            double unsolved_bias_sigma_m) {
   appended_.clear();
+  appended_keys_.clear();
   x_ = Eigen::VectorXd::Zero(first_appended_state_);
   p_ = Eigen::MatrixXd::Zero(first_appended_state_, first_appended_state_);
   cross_.resize(0, 0);
@@ -303,15 +313,11 @@ void GnssOnlyFilter::push_record() {
 }
 
 // A rate's row has entries only at the velocity and the drift (kVx..kDrift, contiguous): h P h' needs the
-// 4 x 4 block of the pending covariance (S6), p_ - U U^T there, formed once.
+// 4 x 4 block of the covariance, from its lower triangle (S6).
 void GnssOnlyFilter::prefit_rates(const std::vector<SatelliteMeasurement>& rates, std::vector<double>& v,
                                   std::vector<double>& s) const {
   if (!o_.use_doppler) return;
-  Eigen::Matrix4d c = p_.block<4, 4>(kVx, kVx);
-  if (pending_ > 0) {
-    const auto u = u_.leftCols(pending_).middleRows<4>(kVx).transpose();
-    c.noalias() -= u.transpose() * u;
-  }
+  const Eigen::Matrix4d c = p_.block<4, 4>(kVx, kVx).selfadjointView<Eigen::Lower>();
   for (const SatelliteMeasurement& m : rates) {
     if (!m.has_doppler || bias_index(m.system) < 0) continue;
     const RateRow row = rate_at(x_, m);
@@ -409,7 +415,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const GnssEpoch& epoch, cons
     if (o_.adapt_noise) code_noise_.add(innovation, hph, sigma * sigma);
   }
   apply_rates(epoch.satellites, o_.adapt_noise, rep);
-  flush_pending();
+  mirror_lower();
   check_rejections(rep);
   if (o_.adapt_noise) {
     code_noise_.refresh();
@@ -453,6 +459,7 @@ void GnssOnlyFilter::assign_satellite_error(char system, int prn, int band, doub
     return;
   }
   *left = a;
+  appended_keys_[static_cast<std::size_t>(left - appended_.begin())] = Appended::key(true, system, prn, band);
   const Eigen::Index j = first_appended_state_ + (left - appended_.begin());
   x_(j) = 0.0;
   p_.row(j).setZero();
@@ -477,27 +484,31 @@ void GnssOnlyFilter::assign_satellite_errors(const MultiFrequencyEpoch& epoch) {
 
 // (S5) The white part of a satellite's model: without eps_i, and each code's sigma without its bias, where
 // the filter holds them as states.
-PathModel GnssOnlyFilter::white_part(const PointSatellite& sat, const PathModel& m) const {
-  PathModel white = m;
+void GnssOnlyFilter::white_part(const PointSatellite& sat, const PathModel& m, PathModel& white) const {
+  white = m;
   if (satellite_error_index(sat.system, sat.prn) >= 0) white.common_sigma_m = 0.0;
   for (std::size_t j = 0; j < sat.codes.size() && j < m.code_bias_sigma_m.size(); ++j) {
     if (satellite_error_index(sat.system, sat.prn, sat.codes[j].band) < 0) continue;
     const double b = m.code_bias_sigma_m[j];
     white.code_sigma_m[j] = std::sqrt(std::max(m.code_sigma_m[j] * m.code_sigma_m[j] - b * b, 1e-6));
   }
-  return white;
 }
 
 GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const PointSatellite& s,
                                                  const PathModel& m) const {
+  Block b;
+  code_block(x, s, m, b);
+  return b;
+}
+
+void GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const PointSatellite& s, const PathModel& m, Block& b) const {
   const RangeGeometry g = range_geometry(s.r_sat_ecef_m, x.segment<3>(kRx));
   const Eigen::Index n = static_cast<Eigen::Index>(s.codes.size());
   const int clock = bias_index(s.system);
   const int error = satellite_error_index(s.system, s.prn);
-  Block b;
   b.predicted.resize(n);
-  b.h = Eigen::MatrixXd::Zero(n, x.size());
-  b.cols = {kRx, kRx + 1, kRx + 2, clock};
+  b.h.setZero(n, x.size());
+  b.cols.assign({kRx, kRx + 1, kRx + 2, clock});
   if (iono_index_ >= 0) {
     for (int q = 0; q < kMaxIonoParameters; ++q) b.cols.push_back(iono_index_ + q);
   }
@@ -529,7 +540,6 @@ GnssOnlyFilter::Block GnssOnlyFilter::code_block(const Eigen::VectorXd& x, const
   }
   std::sort(b.cols.begin(), b.cols.end());
   b.cols.erase(std::unique(b.cols.begin(), b.cols.end()), b.cols.end());
-  return b;
 }
 
 // Every block is linearized once, at the predicted state x0 (after any clock
@@ -539,14 +549,13 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
   if (!check_start(t_s, rep)) return rep;
   add_band_biases(epoch);
   assign_satellite_errors(epoch);
-  struct Prepared {
-    std::size_t i;
-    Block block;
-    Eigen::MatrixXd c;
-  };
-  std::vector<Prepared> blocks;
+  // The blocks' buffers are the filter's own, kept from epoch to epoch: an epoch allocates nothing once
+  // the satellites' count and codes have been seen.
+  std::size_t count = 0;
   std::vector<double> v;
   std::vector<double> s;
+  v.reserve(epoch.satellites.size());
+  s.reserve(epoch.satellites.size());
   for (std::size_t i = 0; i < epoch.satellites.size(); ++i) {
     const PointSatellite& sat = epoch.satellites[i];
     const PathModel& m = epoch.models[i];
@@ -557,8 +566,12 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     if (!m.usable || sat.codes.empty() || sat.codes.front().ionosphere_only ||
         m.code_sigma_m.size() != sat.codes.size())
       continue;
-    blocks.push_back(Prepared{i, code_block(x_, sat, m), satellite_covariance(sat, white_part(sat, m))});
-    const Prepared& b = blocks.back();
+    if (prepared_.size() <= count) prepared_.resize(count + 1);
+    Prepared& b = prepared_[count++];
+    b.i = i;
+    code_block(x_, sat, m, b.block);
+    white_part(sat, m, white_);
+    satellite_covariance(sat, white_, b.c);
     v.push_back(sat.codes.front().pseudorange_m - b.block.predicted(0));
     s.push_back(projected_variance(b.block, 0) + b.c(0, 0));
   }
@@ -571,12 +584,12 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
   if (phase) apply_phase_differences(*phase, t_s - before_t_s_, rep);
   push_record();
   // A jump moved only clock states, whose rows are 1: the linearization point moves with it.
-  const Eigen::VectorXd x0 = x_before_jump;
-  for (Prepared& b : blocks) {
+  const Eigen::VectorXd& x0 = x_before_jump;
+  for (std::size_t k = 0; k < count; ++k) {
+    Prepared& b = prepared_[k];
     const PointSatellite& sat = epoch.satellites[b.i];
-    Eigen::VectorXd nu(b.block.predicted.size());
-    for (Eigen::Index j = 0; j < nu.size(); ++j) nu(j) = sat.codes[static_cast<std::size_t>(j)].pseudorange_m;
-    nu -= b.block.predicted;
+    Eigen::VectorXd& nu = b.block.predicted;  // the predicted values, turned into the innovations
+    for (Eigen::Index j = 0; j < nu.size(); ++j) nu(j) = sat.codes[static_cast<std::size_t>(j)].pseudorange_m - nu(j);
     for (const Eigen::Index j : b.block.cols) nu -= b.block.h.col(j) * (x_(j) - x0(j));
     const int codes = static_cast<int>(nu.size());
     if (update_block(b.block, nu, b.c)) {
@@ -586,7 +599,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     }
   }
   apply_rates(epoch.rates, false, rep);
-  flush_pending();
+  mirror_lower();
   check_rejections(rep);
   return rep;
 }

@@ -1,22 +1,64 @@
 // The GNSS-only filter's measurement updates (gnss_only_filter.hpp (S6), (S7)): the codes' blocks on the
-// pending covariance, the scalar rows, and the rates in the four dimensions they touch. Every product runs
+// covariance's lower triangle, the scalar rows, and the rates in the four dimensions they touch. Every product runs
 // over the nonzero columns of H and writes into buffers the filter keeps, so that an epoch of a hundred
 // rows pays the n^2 per row of the covariance and little else.
 #include "wns/nav/gnss_only_filter.hpp"
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
+
+// The two kernels below are built for the baseline x86-64 and for x86-64-v3 (AVX2, FMA), and the loader
+// picks the one the processor runs (GCC function multi-versioning): a package built for every x86-64 uses
+// the wider registers where they exist. Elsewhere they are built once.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define WNS_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define WNS_VECTOR_CLONES
+#endif
 
 namespace wns::nav {
 
 namespace {
 
+/// P -= W^T W on the lower triangle of P (n x n, column-major, leading dimension n), W^T = w (n x m, leading
+/// dimension ld), in threes of W^T's columns so that each element of P is loaded and stored once per three.
+WNS_VECTOR_CLONES void subtract_lower_outer(double* p, Eigen::Index n, const double* w, Eigen::Index ld,
+                                            Eigen::Index m) {
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double* pj = p + j * n;
+    Eigen::Index r = 0;
+    for (; r + 2 < m; r += 3) {
+      const double* w0 = w + r * ld;
+      const double* w1 = w0 + ld;
+      const double* w2 = w1 + ld;
+      const double c0 = w0[j];
+      const double c1 = w1[j];
+      const double c2 = w2[j];
+      for (Eigen::Index i = j; i < n; ++i) pj[i] -= c0 * w0[i] + c1 * w1[i] + c2 * w2[i];
+    }
+    for (; r < m; ++r) {
+      const double* w0 = w + r * ld;
+      const double c0 = w0[j];
+      for (Eigen::Index i = j; i < n; ++i) pj[i] -= c0 * w0[i];
+    }
+  }
+}
+
+/// a += c P(:, j) for P held in its lower triangle (n x n, column-major, leading dimension n): P(i, j) for
+/// i < j is row j's element i.
+WNS_VECTOR_CLONES void add_lower_column(const double* p, Eigen::Index n, Eigen::Index j, double c, double* a) {
+  for (Eigen::Index i = 0; i < j; ++i) a[i] += c * p[i * n + j];
+  const double* pj = p + j * n;
+  for (Eigen::Index i = j; i < n; ++i) a[i] += c * pj[i];
+}
+
 /// a <- a L^-T for a lower-triangular L (m x m) and a (n x m), column by column: W^T for W = L^-1 a^T.
 void solve_lower_transposed_right(const Eigen::Ref<const Eigen::MatrixXd>& l, Eigen::Ref<Eigen::MatrixXd> a) {
   for (Eigen::Index r = 0; r < a.cols(); ++r) {
     for (Eigen::Index q = 0; q < r; ++q) a.col(r) -= l(r, q) * a.col(q);
-    a.col(r) /= l(r, r);
+    a.col(r) *= 1.0 / l(r, r);  // one division, not n
   }
 }
 
@@ -31,56 +73,27 @@ void GnssOnlyFilter::subtract_symmetric_product(const Eigen::Ref<const Eigen::Ma
   p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();
 }
 
-// (S6) P - U U' as one rank-k update.
-void GnssOnlyFilter::subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
-  subtract_symmetric_product(w_t, w_t);
+// (S6) P -= W^T W on the lower triangle only; the upper triangle is stale until mirror_lower().
+void GnssOnlyFilter::subtract_lower(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
+  subtract_lower_outer(p_.data(), p_.rows(), w_t.data(), w_t.outerStride(), w_t.cols());
+  upper_stale_ = true;
 }
 
-void GnssOnlyFilter::defer(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
-  const Eigen::Index n = p_.rows();
-  if (u_.rows() != n || u_.cols() < kPendingColumns) u_.resize(n, kPendingColumns);
-  // A pending column costs each later row n more; past about n / 2 of them the flush is the cheaper.
-  const Eigen::Index cap = std::min(kPendingColumns, std::max<Eigen::Index>(4, n / 2));
-  if (pending_ + w_t.cols() > cap) flush_pending();
-  if (w_t.cols() > cap) {
-    subtract_outer(w_t);
-    return;
-  }
-  u_.middleCols(pending_, w_t.cols()) = w_t;
-  pending_ += w_t.cols();
+void GnssOnlyFilter::mirror_lower() {
+  if (!upper_stale_) return;
+  p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();
+  upper_stale_ = false;
 }
 
-void GnssOnlyFilter::flush_pending() {
-  if (pending_ == 0) return;
-  subtract_outer(u_.leftCols(pending_));
-  pending_ = 0;
-}
-
-// P H^T over H's nonzero columns `cols` (a satellite's codes touch a dozen of the states), on the pending
-// covariance (S6): P0 H^T - U (U^T H^T), into a (n x m). Plain loops over contiguous columns: at a
-// dozen columns and a few rows, a product's set-up would cost more than its arithmetic.
+// P H^T over H's nonzero columns `cols` (a satellite's codes touch a dozen of the states), from the lower
+// triangle of P (S6): P(i, j) for i < j is P(j, i). Plain loops: at a dozen columns and a few rows, a
+// product's set-up would cost more than its arithmetic.
 void GnssOnlyFilter::covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h,
                                                 const std::vector<Eigen::Index>& cols, Eigen::Ref<Eigen::MatrixXd> a) {
-  const Eigen::Index n = p_.rows();
-  const Eigen::Index m = h.rows();
   a.setZero();
   for (const Eigen::Index j : cols) {
-    const double* pj = p_.col(j).data();
-    for (Eigen::Index r = 0; r < m; ++r) {
-      const double c = h(r, j);
-      if (c == 0.0) continue;
-      double* ar = a.col(r).data();
-      for (Eigen::Index i = 0; i < n; ++i) ar[i] += c * pj[i];
-    }
-  }
-  for (Eigen::Index q = 0; q < pending_; ++q) {
-    const double* uq = u_.col(q).data();
-    for (Eigen::Index r = 0; r < m; ++r) {
-      double c = 0.0;  // (U^T H^T)(q, r)
-      for (const Eigen::Index j : cols) c += uq[j] * h(r, j);
-      if (c == 0.0) continue;
-      double* ar = a.col(r).data();
-      for (Eigen::Index i = 0; i < n; ++i) ar[i] -= c * uq[i];
+    for (Eigen::Index r = 0; r < h.rows(); ++r) {
+      if (h(r, j) != 0.0) add_lower_column(p_.data(), p_.rows(), j, h(r, j), a.col(r).data());
     }
   }
 }
@@ -90,21 +103,24 @@ Eigen::Ref<Eigen::MatrixXd> GnssOnlyFilter::gain_buffer(Eigen::Index m) {
   return gain_.leftCols(m);
 }
 
-// h P h' of row r of a block, on the pending covariance (S6), over the block's nonzero columns.
+// h P h' of row r of a block, over the block's nonzero columns.
 double GnssOnlyFilter::projected_variance(const Block& b, Eigen::Index r) const {
-  double s = 0.0;
-  for (const Eigen::Index i : b.cols) {
-    for (const Eigen::Index j : b.cols) s += b.h(r, i) * p_(i, j) * b.h(r, j);
+  // h P h' = sum_i h_i^2 P_ii + 2 sum_{i > j} h_i P_ij h_j, from the lower triangle (cols ascend).
+  double diagonal = 0.0;
+  double below = 0.0;
+  for (std::size_t a = 0; a < b.cols.size(); ++a) {
+    const Eigen::Index i = b.cols[a];
+    const double hi = b.h(r, i);
+    if (hi == 0.0) continue;
+    diagonal += hi * hi * p_(i, i);
+    double row = 0.0;
+    for (std::size_t q = 0; q < a; ++q) row += p_(i, b.cols[q]) * b.h(r, b.cols[q]);
+    below += hi * row;
   }
-  for (Eigen::Index q = 0; q < pending_; ++q) {
-    double c = 0.0;
-    for (const Eigen::Index j : b.cols) c += u_(j, q) * b.h(r, j);
-    s -= c * c;
-  }
-  return s;
+  return diagonal + 2.0 * below;
 }
 
-// A scalar row on the pending covariance (S6).
+// A scalar row on the covariance's lower triangle (S6).
 bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, const std::vector<Eigen::Index>& cols, double innovation,
                             double variance, double* predicted_variance) {
   Eigen::Ref<Eigen::MatrixXd> ph = gain_buffer(1);
@@ -117,7 +133,7 @@ bool GnssOnlyFilter::update(const Eigen::RowVectorXd& h, const std::vector<Eigen
   // Joseph form, P = (I - K H) P (I - K H)' + K R K', for one row with K = P H' / s:
   // P - K (P H')' - (P H') K' + s K K' = P - u u' with u = P H' / sqrt(s).
   ph /= std::sqrt(s);
-  defer(ph);
+  subtract_lower(ph);
   return true;
 }
 
@@ -129,19 +145,25 @@ bool GnssOnlyFilter::update_block(const Block& b, const Eigen::VectorXd& innovat
   const Eigen::Index m = innovation.size();
   Eigen::Ref<Eigen::MatrixXd> a = gain_buffer(m);
   covariance_times_transpose(b.h, b.cols, a);
-  Eigen::MatrixXd s = c;
-  for (const Eigen::Index j : b.cols) {
+  // S = H A + C over H's nonzero columns (the filter's buffer: no allocation once it has had the size).
+  block_s_ = c;
+  for (Eigen::Index q = 0; q < m; ++q) {
+    const double* aq = a.col(q).data();
     for (Eigen::Index r = 0; r < m; ++r) {
-      if (b.h(r, j) != 0.0) s.row(r) += b.h(r, j) * a.row(j);
+      double sum = 0.0;
+      for (const Eigen::Index j : b.cols) sum += b.h(r, j) * aq[j];
+      block_s_(r, q) += sum;
     }
   }
-  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(s);
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(block_s_);
   if (llt.info() != Eigen::Success) return false;
-  const Eigen::VectorXd v = llt.matrixL().solve(innovation);
+  block_v_ = innovation;
+  llt.matrixL().solveInPlace(block_v_);
+  const Eigen::VectorXd& v = block_v_;
   if (v.squaredNorm() > block_gate(static_cast<int>(m))) return false;
   solve_lower_transposed_right(llt.matrixLLT(), a);  // a = W^T
   x_.noalias() += a * v;
-  defer(a);
+  subtract_lower(a);
   return true;
 }
 
@@ -149,7 +171,7 @@ bool GnssOnlyFilter::update_block(const Block& b, const Eigen::VectorXd& innovat
 void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, bool learn_noise,
                                  GnssOnlyReport& rep) {
   if (!o_.use_doppler) return;
-  flush_pending();
+  mirror_lower();
   absorb_drift_step(rates, rep);
   const double scale = learn_noise ? rate_noise_.scale() : 1.0;
   const Eigen::MatrixXd b = p_.middleCols<4>(kVx);

@@ -287,19 +287,28 @@ void fill_solution(const std::vector<PointSatellite>& sats, const std::vector<bo
 }  // namespace
 
 Eigen::MatrixXd satellite_covariance(const PointSatellite& sat, const PathModel& m) {
+  Eigen::MatrixXd c;
+  satellite_covariance(sat, m, c);
+  return c;
+}
+
+// (S2), with k_j = (f_ref / f_j)^2 (1 for an ionosphere-only row) and u_j = 1 (0 for one).
+void satellite_covariance(const PointSatellite& sat, const PathModel& m, Eigen::MatrixXd& c) {
   const Eigen::Index n = static_cast<Eigen::Index>(sat.codes.size());
-  Eigen::VectorXd k(n);
-  Eigen::VectorXd u(n);
+  const auto k = [&](Eigen::Index j) {
+    const PointCode& code = sat.codes[static_cast<std::size_t>(j)];
+    const double ratio = kIonoReference_hz / code.frequency_hz;
+    return code.ionosphere_only ? 1.0 : ratio * ratio;
+  };
+  const auto u = [&](Eigen::Index j) { return sat.codes[static_cast<std::size_t>(j)].ionosphere_only ? 0.0 : 1.0; };
+  const double iono_var = m.iono_sigma_m * m.iono_sigma_m;
+  const double common_var = m.common_sigma_m * m.common_sigma_m;
+  c.resize(n, n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    const PointCode& c = sat.codes[static_cast<std::size_t>(j)];
-    const double ratio = kIonoReference_hz / c.frequency_hz;
-    k(j) = c.ionosphere_only ? 1.0 : ratio * ratio;
-    u(j) = c.ionosphere_only ? 0.0 : 1.0;
+    for (Eigen::Index i = 0; i < n; ++i) c(i, j) = iono_var * k(i) * k(j) + common_var * u(i) * u(j);
+    const double sigma = m.code_sigma_m[static_cast<std::size_t>(j)];
+    c(j, j) += sigma * sigma;
   }
-  // (S2)
-  const Eigen::VectorXd sigma2 = Eigen::Map<const Eigen::VectorXd>(m.code_sigma_m.data(), n).array().square();
-  return Eigen::MatrixXd(sigma2.asDiagonal()) + m.iono_sigma_m * m.iono_sigma_m * k * k.transpose() +
-         m.common_sigma_m * m.common_sigma_m * u * u.transpose();
 }
 
 LookAngle look_angle(const Vec3& r_sat, const Vec3& r_user, const Eigen::Matrix3d& ned_from_ecef) {

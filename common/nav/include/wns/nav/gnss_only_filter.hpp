@@ -33,13 +33,15 @@
 // reach them (gnss_only_phase.cpp, (T1)-(T4)).
 //
 // (S6) The codes and rates of an epoch are applied one block (or row) after
-// another, each gated on the covariance the ones before it left, but that
-// covariance is not written out after each: after blocks 1..k-1,
-//   P_k-1 = P - U U^T,  U = [W_1^T ... W_k-1^T],  W_j = L_j^-1 A_j^T,
-// so block k's A_k = P_k-1 H_k^T = P H_k^T - U (U^T H_k^T) costs n (k + the
-// nonzero columns of H_k), and P -= U U^T is one rank-k update when U is
-// full or the epoch is done: in exact arithmetic the same gates, gains and
-// states as writing P out after every block.
+// another, each gated on the covariance the ones before it left. Through the
+// code blocks only the lower triangle of P is kept: block k's
+//   A_k = P_k-1 H_k^T
+// reads P(i, j) for i < j as P(j, i), over the nonzero columns of H_k, and
+//   P_k = P_k-1 - W_k^T W_k,  W_k = L_k^-1 A_k^T,
+// is written on the lower triangle, three columns of W_k^T at a time; the
+// upper triangle is mirrored once, after the last block. In exact arithmetic
+// the same gates, gains and states as writing the whole of P after every
+// block, for half its cost.
 //
 // (S7) The rates touch only the velocity and the drift, the columns S of
 // B = P(:, S) (4 of them). Each rate's gain lies in the span of B: after
@@ -60,6 +62,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -247,6 +250,8 @@ class GnssOnlyFilter {
     std::vector<Eigen::Index> cols;  ///< the columns where h is not zero, ascending
   };
   Block code_block(const Eigen::VectorXd& x, const PointSatellite& s, const PathModel& m) const;
+  /// The same into b, whose buffers are reused.
+  void code_block(const Eigen::VectorXd& x, const PointSatellite& s, const PathModel& m, Block& b) const;
 
   /// The transition and process noise over dt (exposed for the tests).
   Eigen::MatrixXd transition(double dt_s) const;
@@ -274,10 +279,10 @@ class GnssOnlyFilter {
   /// The whitened block update with its chi-square gate; false when rejected.
   bool update_block(const Block& b, const Eigen::VectorXd& innovation, const Eigen::MatrixXd& c);
   double block_gate(int dof) const;
-  /// a = P H^T (n x m) on the pending covariance (S6), over H's nonzero columns cols.
+  /// a = P H^T (n x m) from P's lower triangle (S6), over H's nonzero columns cols.
   void covariance_times_transpose(const Eigen::Ref<const Eigen::MatrixXd>& h, const std::vector<Eigen::Index>& cols,
                                   Eigen::Ref<Eigen::MatrixXd> a);
-  /// h P h^T of a block's row r, on the pending covariance.
+  /// h P h^T of a block's row r, from P's lower triangle.
   double projected_variance(const Block& b, Eigen::Index r) const;
   /// The first m columns of the gain buffer (n rows).
   Eigen::Ref<Eigen::MatrixXd> gain_buffer(Eigen::Index m);
@@ -290,15 +295,13 @@ class GnssOnlyFilter {
   /// cols: the columns where h is not zero.
   bool update(const Eigen::RowVectorXd& h, const std::vector<Eigen::Index>& cols, double innovation, double variance,
               double* predicted_variance = nullptr);
-  /// (S6) P -= W^T W given W^T (n x m), on the lower triangle, mirrored.
-  void subtract_outer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
   /// P -= T B^T for a symmetric T B^T (n x n), on the lower triangle, mirrored.
   void subtract_symmetric_product(const Eigen::Ref<const Eigen::MatrixXd>& t,
                                   const Eigen::Ref<const Eigen::MatrixXd>& b);
-  /// (S6) Keeps W^T's columns in U for one later subtract_outer (flushing U first when it is full).
-  void defer(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
-  /// (S6) P -= U U^T; no update is pending after it.
-  void flush_pending();
+  /// (S6) P -= W^T W given W^T (n x m), on the lower triangle only: the upper one is stale after it.
+  void subtract_lower(const Eigen::Ref<const Eigen::MatrixXd>& w_t);
+  /// (S6) The upper triangle copied from the lower one, when it is stale.
+  void mirror_lower();
   /// q += Q(dt) on Q's nonzero entries.
   void add_process_noise(Eigen::Ref<Eigen::MatrixXd> q, double dt_s) const;
   double pseudorange_sigma_m(const SatelliteMeasurement& m) const;
@@ -319,8 +322,10 @@ class GnssOnlyFilter {
     int band = -1;             ///< satellite error: -1 for eps_i, else the band of the code's bias
     double last_seen_s = 0.0;  ///< satellite error: the last epoch that used it
     double sigma_m = 0.0;      ///< satellite error: its stationary sigma as last modelled
+    static std::uint64_t key(bool satellite_error, char system, int id, int band);
   };
-  std::vector<Appended> appended_;  ///< the state first_appended_state_ + k
+  std::vector<Appended> appended_;            ///< the state first_appended_state_ + k
+  std::vector<std::uint64_t> appended_keys_;  ///< appended_[k]'s key
   int first_appended_state_ = 0;
   int appended_index(bool satellite_error, char system, int id, int band) const;
   void append_state(const Appended& a, double variance);
@@ -328,16 +333,23 @@ class GnssOnlyFilter {
   void assign_satellite_error(char system, int prn, int band, double sigma_m);
   /// Gives each usable satellite of the epoch its error state (S5), reusing one left for satellite_error_reuse_s.
   void assign_satellite_errors(const MultiFrequencyEpoch& epoch);
-  PathModel white_part(const PointSatellite& sat, const PathModel& m) const;
+  void white_part(const PointSatellite& sat, const PathModel& m, PathModel& white) const;
+  /// An epoch's code blocks and their noise (the first of them; buffers kept from epoch to epoch).
+  struct Prepared {
+    std::size_t i = 0;  ///< the satellite
+    Block block;
+    Eigen::MatrixXd c;
+  };
+  std::vector<Prepared> prepared_;
+  PathModel white_;
   NoiseScale code_noise_;                ///< (N2) of the broadcast-model path's codes
   NoiseScale rate_noise_;                ///< and of its rates
   std::array<double, 8> block_gates_{};  ///< chi2 thresholds of blocks of 1-8 codes
-  /// (S6) The epoch's updates not yet subtracted from p_: the covariance is p_ - U U^T, U the first
-  /// pending_ columns of u_ (n rows).
-  static constexpr Eigen::Index kPendingColumns = 32;
-  Eigen::MatrixXd u_;
-  Eigen::Index pending_ = 0;
-  Eigen::MatrixXd gain_;  ///< a block's P H^T, then its W^T
+  /// (S6) Through an epoch's code blocks only p_'s lower triangle is up to date.
+  bool upper_stale_ = false;
+  Eigen::MatrixXd gain_;     ///< a block's P H^T, then its W^T
+  Eigen::MatrixXd block_s_;  ///< a block's S, then its Cholesky factor
+  Eigen::VectorXd block_v_;  ///< a block's whitened innovation L^-1 nu
   std::vector<VectorSmootherRecord>* records_ = nullptr;
   // The previous epoch's state (node k) as kept by check_start, its covariance, and its covariance with
   // the state now (rows: the state now): the phase differences' clone, and the smoother's record.

@@ -173,6 +173,8 @@ struct PointSolution {
 /// (S2) of one satellite's rows: diag(sigma_ij^2) + sigma_I^2 k k^T + sigma_eps^2 u u^T
 /// (m.code_sigma_m has one sigma per code).
 Eigen::MatrixXd satellite_covariance(const PointSatellite& s, const PathModel& m);
+/// The same into c, whose storage is reused when it has the size already.
+void satellite_covariance(const PointSatellite& s, const PathModel& m, Eigen::MatrixXd& c);
 
 /// The look angles of a satellite from a user (ECEF); not located when the
 /// user is far from the Earth's surface.
