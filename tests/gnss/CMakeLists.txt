@@ -1,6 +1,7 @@
 # Decoders (known answers from the real files, corrupted and truncated
 # input) and acceptance figures on the real data in tests/data.
 add_executable(test_gnss_decoders
+  test_fields.cpp
   test_gnss_time.cpp
   test_rinex_obs.cpp
   test_rinex_nav.cpp

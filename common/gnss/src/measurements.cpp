@@ -46,9 +46,11 @@ std::vector<PickedCode> pick_codes(const ObsSatellite& sat, const MeasurementOpt
 
 // The Doppler or strength of the same signal: the code's first letter replaced (P1 -> D1).
 const ObsValue* companion(const ObsSatellite& sat, const std::string& code, char type) {
-  std::string c = code;
+  char c[8];
+  if (code.empty() || code.size() > sizeof c) return nullptr;
+  code.copy(c, code.size());
   c[0] = type;
-  return sat.find(c);
+  return sat.find(std::string_view(c, code.size()));
 }
 
 bool plausible(const ObsValue& v, const ObsSatellite& sat, CandidateSet& out) {

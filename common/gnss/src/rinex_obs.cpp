@@ -9,9 +9,13 @@
 
 namespace wns::gnss {
 
-const ObsValue* ObsSatellite::find(const std::string& code) const {
+// Codes are three characters: compared in a loop, which costs less than a call of memcmp each.
+const ObsValue* ObsSatellite::find(std::string_view code) const {
   for (const ObsValue& v : values) {
-    if (v.code == code) return &v;
+    if (v.code.size() != code.size()) continue;
+    std::size_t i = 0;
+    while (i < code.size() && v.code[i] == code[i]) ++i;
+    if (i == code.size()) return &v;
   }
   return nullptr;
 }

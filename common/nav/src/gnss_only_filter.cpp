@@ -308,6 +308,7 @@ bool GnssOnlyFilter::check_start(double t_s, GnssOnlyReport& rep) {
 
 void GnssOnlyFilter::push_record() {
   if (!records_) return;
+  mirror_lower();
   const Eigen::Index n = before_x_.size();
   records_->push_back(vector_joint_record(before_x_, before_p_, cross_.topRows(n), x_.head(n), p_.topLeftCorner(n, n)));
 }

@@ -22,33 +22,56 @@ namespace wns::nav {
 
 namespace {
 
-/// P -= W^T W on the lower triangle of P (n x n, column-major, leading dimension n), W^T = w (n x m, leading
-/// dimension ld), in threes of W^T's columns so that each element of P is loaded and stored once per three.
-WNS_VECTOR_CLONES void subtract_lower_outer(double* p, Eigen::Index n, const double* w, Eigen::Index ld,
-                                            Eigen::Index m) {
+/// P -= T B^T on the lower triangle of P (n x n, column-major, leading dimension n), for T and B (n x m,
+/// leading dimensions lt and lb) whose product is symmetric, in threes of their columns (the last two or
+/// one together) so that each element of P is loaded and stored once per three.
+WNS_VECTOR_CLONES void subtract_lower_product(double* p, Eigen::Index n, const double* t, Eigen::Index lt,
+                                              const double* b, Eigen::Index lb, Eigen::Index m) {
   for (Eigen::Index j = 0; j < n; ++j) {
     double* pj = p + j * n;
     Eigen::Index r = 0;
     for (; r + 2 < m; r += 3) {
-      const double* w0 = w + r * ld;
-      const double* w1 = w0 + ld;
-      const double* w2 = w1 + ld;
-      const double c0 = w0[j];
-      const double c1 = w1[j];
-      const double c2 = w2[j];
-      for (Eigen::Index i = j; i < n; ++i) pj[i] -= c0 * w0[i] + c1 * w1[i] + c2 * w2[i];
+      const double* t0 = t + r * lt;
+      const double* t1 = t0 + lt;
+      const double* t2 = t1 + lt;
+      const double c0 = b[r * lb + j];
+      const double c1 = b[(r + 1) * lb + j];
+      const double c2 = b[(r + 2) * lb + j];
+      for (Eigen::Index i = j; i < n; ++i) pj[i] -= c0 * t0[i] + c1 * t1[i] + c2 * t2[i];
     }
-    for (; r < m; ++r) {
-      const double* w0 = w + r * ld;
-      const double c0 = w0[j];
-      for (Eigen::Index i = j; i < n; ++i) pj[i] -= c0 * w0[i];
+    if (m - r == 2) {
+      const double* t0 = t + r * lt;
+      const double* t1 = t0 + lt;
+      const double c0 = b[r * lb + j];
+      const double c1 = b[(r + 1) * lb + j];
+      for (Eigen::Index i = j; i < n; ++i) pj[i] -= c0 * t0[i] + c1 * t1[i];
+    } else if (m - r == 1) {
+      const double* t0 = t + r * lt;
+      const double c0 = b[r * lb + j];
+      for (Eigen::Index i = j; i < n; ++i) pj[i] -= c0 * t0[i];
     }
   }
 }
 
-/// a += c P(:, j) for P held in its lower triangle (n x n, column-major, leading dimension n): P(i, j) for
-/// i < j is row j's element i.
-WNS_VECTOR_CLONES void add_lower_column(const double* p, Eigen::Index n, Eigen::Index j, double c, double* a) {
+/// a0 += c0 P(:, j) and a1 += c1 P(:, j) for P held in its lower triangle (n x n, column-major, leading
+/// dimension n): P(i, j) for i < j is row j's element i. Each element of P is loaded once for both.
+WNS_VECTOR_CLONES void add_lower_column_twice(const double* __restrict p, Eigen::Index n, Eigen::Index j, double c0,
+                                              double* __restrict a0, double c1, double* __restrict a1) {
+  for (Eigen::Index i = 0; i < j; ++i) {
+    const double v = p[i * n + j];
+    a0[i] += c0 * v;
+    a1[i] += c1 * v;
+  }
+  const double* pj = p + j * n;
+  for (Eigen::Index i = j; i < n; ++i) {
+    a0[i] += c0 * pj[i];
+    a1[i] += c1 * pj[i];
+  }
+}
+
+/// a += c P(:, j), the same with one column.
+WNS_VECTOR_CLONES void add_lower_column(const double* __restrict p, Eigen::Index n, Eigen::Index j, double c,
+                                        double* __restrict a) {
   for (Eigen::Index i = 0; i < j; ++i) a[i] += c * p[i * n + j];
   const double* pj = p + j * n;
   for (Eigen::Index i = j; i < n; ++i) a[i] += c * pj[i];
@@ -64,18 +87,18 @@ void solve_lower_transposed_right(const Eigen::Ref<const Eigen::MatrixXd>& l, Ei
 
 }  // namespace
 
-// P -= T B^T where T B^T is symmetric (T = B M, or T = B = W^T), on the lower triangle column by
-// column, mirrored: P stays exactly symmetric.
+// P -= T B^T where T B^T is symmetric (T = B M, or T = B = W^T), on the lower triangle; mirrored once,
+// at the end of the epoch, P is exactly symmetric.
 void GnssOnlyFilter::subtract_symmetric_product(const Eigen::Ref<const Eigen::MatrixXd>& t,
                                                 const Eigen::Ref<const Eigen::MatrixXd>& b) {
-  const Eigen::Index n = p_.rows();
-  for (Eigen::Index j = 0; j < n; ++j) p_.col(j).tail(n - j).noalias() -= t.bottomRows(n - j) * b.row(j).transpose();
-  p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();
+  subtract_lower_product(p_.data(), p_.rows(), t.data(), t.outerStride(), b.data(), b.outerStride(), t.cols());
+  upper_stale_ = true;
 }
 
 // (S6) P -= W^T W on the lower triangle only; the upper triangle is stale until mirror_lower().
 void GnssOnlyFilter::subtract_lower(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
-  subtract_lower_outer(p_.data(), p_.rows(), w_t.data(), w_t.outerStride(), w_t.cols());
+  subtract_lower_product(p_.data(), p_.rows(), w_t.data(), w_t.outerStride(), w_t.data(), w_t.outerStride(),
+                         w_t.cols());
   upper_stale_ = true;
 }
 
@@ -92,9 +115,17 @@ void GnssOnlyFilter::covariance_times_transpose(const Eigen::Ref<const Eigen::Ma
                                                 const std::vector<Eigen::Index>& cols, Eigen::Ref<Eigen::MatrixXd> a) {
   a.setZero();
   for (const Eigen::Index j : cols) {
+    Eigen::Index pending = -1;  // a row with h(r, j) != 0 waiting for a second one
     for (Eigen::Index r = 0; r < h.rows(); ++r) {
-      if (h(r, j) != 0.0) add_lower_column(p_.data(), p_.rows(), j, h(r, j), a.col(r).data());
+      if (h(r, j) == 0.0) continue;
+      if (pending < 0) {
+        pending = r;
+        continue;
+      }
+      add_lower_column_twice(p_.data(), p_.rows(), j, h(pending, j), a.col(pending).data(), h(r, j), a.col(r).data());
+      pending = -1;
     }
+    if (pending >= 0) add_lower_column(p_.data(), p_.rows(), j, h(pending, j), a.col(pending).data());
   }
 }
 
@@ -171,10 +202,16 @@ bool GnssOnlyFilter::update_block(const Block& b, const Eigen::VectorXd& innovat
 void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates, bool learn_noise,
                                  GnssOnlyReport& rep) {
   if (!o_.use_doppler) return;
-  mirror_lower();
   absorb_drift_step(rates, rep);
   const double scale = learn_noise ? rate_noise_.scale() : 1.0;
-  const Eigen::MatrixXd b = p_.middleCols<4>(kVx);
+  // B = P(:, S) from the lower triangle (S6): the upper one is stale after the code blocks.
+  const Eigen::Index n = p_.rows();
+  Eigen::MatrixXd b(n, 4);
+  for (Eigen::Index c = 0; c < 4; ++c) {
+    const Eigen::Index j = kVx + c;
+    for (Eigen::Index i = 0; i < j; ++i) b(i, c) = p_(j, i);
+    b.col(c).tail(n - j) = p_.col(j).tail(n - j);
+  }
   const Eigen::Matrix4d c = b.middleRows<4>(kVx);
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   bool applied = false;

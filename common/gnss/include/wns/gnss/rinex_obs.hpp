@@ -17,6 +17,7 @@
 #include <istream>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wns::gnss {
@@ -33,7 +34,7 @@ struct ObsSatellite {
   int prn = 0;
   std::vector<ObsValue> values;  ///< only the fields present in the file
 
-  const ObsValue* find(const std::string& code) const;
+  const ObsValue* find(std::string_view code) const;
 };
 
 /// The first code of the list the satellite has.

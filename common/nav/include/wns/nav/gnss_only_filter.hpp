@@ -295,7 +295,7 @@ class GnssOnlyFilter {
   /// cols: the columns where h is not zero.
   bool update(const Eigen::RowVectorXd& h, const std::vector<Eigen::Index>& cols, double innovation, double variance,
               double* predicted_variance = nullptr);
-  /// P -= T B^T for a symmetric T B^T (n x n), on the lower triangle, mirrored.
+  /// P -= T B^T for a symmetric T B^T (n x n), on the lower triangle only (S6).
   void subtract_symmetric_product(const Eigen::Ref<const Eigen::MatrixXd>& t,
                                   const Eigen::Ref<const Eigen::MatrixXd>& b);
   /// (S6) P -= W^T W given W^T (n x m), on the lower triangle only: the upper one is stale after it.
