@@ -71,20 +71,23 @@ bool is_blank(std::string_view field) {
 
 namespace {
 
-// A fixed-point number, [-]digits[.digits] with at most 15 digits in all: the integer N of its digits is
-// exact in a double, and so is 10^k for its k decimals, so N / 10^k is the correctly rounded value, the
-// same double std::from_chars gives. Anything else (an exponent, more digits) is not taken here.
-std::optional<double> fixed_point(std::string_view s) {
+// A fixed-point field, blanks then [-]digits[.digits] then blanks, with at most 15 digits in all, read in
+// one pass: the integer N of its digits is exact in a double, and so is 10^k for its k decimals, so
+// N / 10^k is the correctly rounded value, the same double std::from_chars gives. Anything else (an
+// exponent, a '+', more digits, a blank inside) is left to the general path.
+std::optional<double> fixed_point(std::string_view f) {
   static constexpr double kPowersOfTen[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                             1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   std::size_t i = 0;
-  const bool negative = !s.empty() && s[0] == '-';
+  const std::size_t end = f.size();
+  while (i < end && blank_char(f[i])) ++i;
+  const bool negative = i < end && f[i] == '-';
   if (negative) ++i;
   std::int64_t n = 0;
   int digits = 0;
   int decimals = -1;  // -1: no point yet
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
+  for (; i < end && !blank_char(f[i]); ++i) {
+    const char c = f[i];
     if (c == '.' && decimals < 0) {
       decimals = 0;
       continue;
@@ -93,7 +96,8 @@ std::optional<double> fixed_point(std::string_view s) {
     n = 10 * n + (c - '0');
     if (decimals >= 0) ++decimals;
   }
-  if (digits == 0) return std::nullopt;
+  while (i < end && blank_char(f[i])) ++i;
+  if (digits == 0 || i != end) return std::nullopt;
   const double v = static_cast<double>(n) / kPowersOfTen[std::max(decimals, 0)];
   return negative ? -v : v;
 }
@@ -101,8 +105,8 @@ std::optional<double> fixed_point(std::string_view s) {
 }  // namespace
 
 std::optional<double> parse_real(std::string_view field) {
+  if (const std::optional<double> v = fixed_point(field)) return v;
   const std::string_view s = number_text(field);
-  if (const std::optional<double> v = fixed_point(s)) return v;
   // RINEX fields are at most 19 characters (D19.12); a longer one is not a field.
   constexpr std::size_t kMaxChars = 64;
   if (s.empty() || s.size() > kMaxChars) return std::nullopt;

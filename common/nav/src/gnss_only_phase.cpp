@@ -42,16 +42,26 @@ constexpr double kSameEpoch_s = 1.0e-3;
 
 }  // namespace
 
-GnssOnlyFilter::Row GnssOnlyFilter::phase_difference_row(const Eigen::VectorXd& x, const Eigen::VectorXd& x0,
-                                                         const PhaseDifference& d) {
+GnssOnlyFilter::PhaseRow GnssOnlyFilter::phase_difference_at(const Eigen::VectorXd& x, const Eigen::VectorXd& x0,
+                                                             const PhaseDifference& d) {
   const RangeGeometry now = range_geometry(d.r_sat_ecef_m, x.segment<3>(kRx));
   const RangeGeometry before = range_geometry(d.r_sat_before_ecef_m, x0.segment<3>(kRx));
-  Row r;
-  r.h = Eigen::RowVectorXd::Zero(x.size() + x0.size());
-  r.h.segment<3>(kRx) = now.los_sat_to_user.transpose();
-  r.h.segment<3>(x.size() + kRx) = -before.los_sat_to_user.transpose();
+  PhaseRow r;
+  r.h_now = now.los_sat_to_user.transpose();
+  r.h_before = -before.los_sat_to_user.transpose();
   // (T1) without the common clock change.
   r.predicted = now.range_m - before.range_m - (d.sat_clock_m - d.sat_clock_before_m) + d.delay_change_m;
+  return r;
+}
+
+GnssOnlyFilter::Row GnssOnlyFilter::phase_difference_row(const Eigen::VectorXd& x, const Eigen::VectorXd& x0,
+                                                         const PhaseDifference& d) {
+  const PhaseRow at = phase_difference_at(x, x0, d);
+  Row r;
+  r.h = Eigen::RowVectorXd::Zero(x.size() + x0.size());
+  r.h.segment<3>(kRx) = at.h_now;
+  r.h.segment<3>(x.size() + kRx) = at.h_before;
+  r.predicted = at.predicted;
   return r;
 }
 
@@ -70,9 +80,9 @@ void GnssOnlyFilter::apply_phase_differences(const PhaseDifferences& phase, doub
   Eigen::VectorXd r(m);
   for (Eigen::Index i = 0; i < m; ++i) {
     const PhaseDifference& d = phase.satellites[static_cast<std::size_t>(i)];
-    const Row row = phase_difference_row(x_, before_x_, d);
-    g_now.row(i) = row.h.segment<3>(kRx);
-    g_before.row(i) = row.h.segment<3>(x_.size() + kRx);
+    const PhaseRow row = phase_difference_at(x_, before_x_, d);
+    g_now.row(i) = row.h_now;
+    g_before.row(i) = row.h_before;
     nu(i) = d.delta_m - row.predicted;
     r(i) = phase_difference_variance(d, dt_s, o_.phase_sigma_a_m, o_.phase_sigma_b_m, o_.phase_delay_rate_sigma_mps);
   }

@@ -233,6 +233,13 @@ class GnssOnlyFilter {
   /// (T1) One phase difference at the state now (x) and the cloned state at t0 (x0), both of n states:
   /// predicted value and its row over [x, x0] (2n columns; the common receiver clock change left out).
   static Row phase_difference_row(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, const PhaseDifference& d);
+  /// The same row over its six states only: the position now (x's kRx..) and the position then (x0's).
+  struct PhaseRow {
+    double predicted = 0.0;
+    Eigen::RowVector3d h_now;
+    Eigen::RowVector3d h_before;
+  };
+  static PhaseRow phase_difference_at(const Eigen::VectorXd& x, const Eigen::VectorXd& x0, const PhaseDifference& d);
   /// Index of a system's clock bias in the state, -1 when it has none.
   int bias_index(char system) const;
   /// Index of the first ionosphere parameter q_0 (q_N, q_E follow), -1 when none is estimated.
