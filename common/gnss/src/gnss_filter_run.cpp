@@ -150,6 +150,8 @@ std::optional<wns::nav::PhaseDifferences> GnssFilterRunner::phase_of(const Candi
 wns::nav::MultiFrequencyEpoch GnssFilterRunner::multi_frequency_epoch(const CandidateSet& cs) const {
   wns::nav::MultiFrequencyEpoch e;
   e.satellites = point_satellites(cs);
+  e.models.reserve(cs.satellites.size());
+  e.rates.reserve(cs.satellites.size());
   const Eigen::Vector3d r = filter_.position_ecef_m();
   const wns::nav::Geodetic user = wns::nav::geodetic_from_ecef(r);
   const Eigen::Matrix3d ned = wns::nav::LocalFrame::ned_from_ecef_rotation(user);

@@ -26,6 +26,7 @@ bool allowed(const MeasurementOptions& o, Band b) {
 // One code per band: the attribute first in the band's preference list; bands in rank order.
 std::vector<PickedCode> pick_codes(const ObsSatellite& sat, const MeasurementOptions& o) {
   std::vector<PickedCode> picked;
+  picked.reserve(4);
   for (const ObsValue& v : sat.values) {
     if (v.code.empty() || (v.code[0] != 'C' && v.code[0] != 'P')) continue;
     const ObsCode c = parse_obs_code(sat.system, v.code);
@@ -126,6 +127,7 @@ CandidateSet build_candidates(const ObsEpoch& epoch, const std::vector<Ephemeris
                               const MeasurementOptions& options) {
   CandidateSet out;
   out.time = epoch.time;
+  out.satellites.reserve(epoch.satellites.size());
   for (const ObsSatellite& sat : epoch.satellites) {
     if (options.systems.find(sat.system) == std::string::npos) {
       ++out.skipped_system;
@@ -135,6 +137,7 @@ CandidateSet build_candidates(const ObsEpoch& epoch, const std::vector<Ephemeris
     std::vector<PickedCode> codes = pick_codes(sat, options);
     if (!codes.empty()) eph = select_ephemeris(ephemerides, sat.system, sat.prn, epoch.time, options.selection);
     std::vector<PickedCode> usable;
+    usable.reserve(codes.size());
     for (const PickedCode& p : codes) {
       if (!plausible(*p.code, sat, out)) continue;
       if (eph && !signal_healthy(*eph, p.band->band)) {
@@ -158,6 +161,7 @@ CandidateSet build_candidates(const ObsEpoch& epoch, const std::vector<Ephemeris
     c.ephemeris = eph;
     c.state = state_at_transmission(*eph, epoch.time, usable.front().code->value);
     set_first_band(c, measurement_of(sat, usable.front(), *eph, c.state.clock_s));
+    c.other_signals.reserve(usable.size() - 1);
     for (std::size_t k = 1; k < usable.size(); ++k)
       c.other_signals.push_back(measurement_of(sat, usable[k], *eph, c.state.clock_s));
     out.satellites.push_back(std::move(c));

@@ -31,6 +31,7 @@ std::vector<wns::nav::PointSatellite> point_satellites(const CandidateSet& cs) {
     s.system = c.system;
     s.prn = c.prn;
     s.r_sat_ecef_m = c.state.r_ecef_m;
+    s.codes.reserve(c.other_signals.size() + 2);
     s.codes.push_back(code_of(c.pseudorange_m, c.frequency_hz, c.sat_clock_m, c.band));
     for (const SignalMeasurement& m : c.other_signals)
       s.codes.push_back(code_of(m.pseudorange_m, m.frequency_hz, m.sat_clock_m, m.band));
@@ -95,6 +96,8 @@ wns::nav::PathModel point_path_model(const Candidate& c, const CandidateSet& cs,
   const double ura = c.ephemeris ? c.ephemeris->accuracy_m : 0.0;
   const double tropo_sigma = o.weights.tropo_sigma_zenith_m * mapping;
   p.common_sigma_m = std::sqrt(ura * ura + tropo_sigma * tropo_sigma);
+  p.code_sigma_m.reserve(c.other_signals.size() + 2);
+  p.code_bias_sigma_m.reserve(c.other_signals.size() + 2);
   p.code_sigma_m.push_back(code_sigma_m(c, c.first, el, o));
   p.code_bias_sigma_m.push_back(code_bias_sigma_m(c, c.first, o));
   for (const SignalMeasurement& m : c.other_signals) {
