@@ -576,7 +576,7 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
     v.push_back(sat.codes.front().pseudorange_m - b.block.predicted(0));
     s.push_back(projected_variance(b.block, 0) + b.c(0, 0));
   }
-  const Eigen::VectorXd x_before_jump = x_;
+  const Eigen::VectorXd x0 = x_;  // the linearization point, before any clock jump
   if (epoch.clock_reset) {
     reset_clock(std::move(v), prefit_rates(epoch.rates), rep);
   } else {
@@ -585,7 +585,6 @@ GnssOnlyReport GnssOnlyFilter::on_epoch(double t_s, const MultiFrequencyEpoch& e
   if (phase) apply_phase_differences(*phase, t_s - before_t_s_, rep);
   push_record();
   // A jump moved only clock states, whose rows are 1: the linearization point moves with it.
-  const Eigen::VectorXd& x0 = x_before_jump;
   for (std::size_t k = 0; k < count; ++k) {
     Prepared& b = prepared_[k];
     const PointSatellite& sat = epoch.satellites[b.i];

@@ -97,9 +97,7 @@ void GnssOnlyFilter::subtract_symmetric_product(const Eigen::Ref<const Eigen::Ma
 
 // (S6) P -= W^T W on the lower triangle only; the upper triangle is stale until mirror_lower().
 void GnssOnlyFilter::subtract_lower(const Eigen::Ref<const Eigen::MatrixXd>& w_t) {
-  subtract_lower_product(p_.data(), p_.rows(), w_t.data(), w_t.outerStride(), w_t.data(), w_t.outerStride(),
-                         w_t.cols());
-  upper_stale_ = true;
+  subtract_symmetric_product(w_t, w_t);
 }
 
 void GnssOnlyFilter::mirror_lower() {
@@ -205,13 +203,8 @@ void GnssOnlyFilter::apply_rates(const std::vector<SatelliteMeasurement>& rates,
   absorb_drift_step(rates, rep);
   const double scale = learn_noise ? rate_noise_.scale() : 1.0;
   // B = P(:, S) from the lower triangle (S6): the upper one is stale after the code blocks.
-  const Eigen::Index n = p_.rows();
-  Eigen::MatrixXd b(n, 4);
-  for (Eigen::Index c = 0; c < 4; ++c) {
-    const Eigen::Index j = kVx + c;
-    for (Eigen::Index i = 0; i < j; ++i) b(i, c) = p_(j, i);
-    b.col(c).tail(n - j) = p_.col(j).tail(n - j);
-  }
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(p_.rows(), 4);
+  for (Eigen::Index c = 0; c < 4; ++c) add_lower_column(p_.data(), p_.rows(), kVx + c, 1.0, b.col(c).data());
   const Eigen::Matrix4d c = b.middleRows<4>(kVx);
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   bool applied = false;

@@ -341,7 +341,8 @@ class GnssOnlyFilter {
   /// Gives each usable satellite of the epoch its error state (S5), reusing one left for satellite_error_reuse_s.
   void assign_satellite_errors(const MultiFrequencyEpoch& epoch);
   void white_part(const PointSatellite& sat, const PathModel& m, PathModel& white) const;
-  /// An epoch's code blocks and their noise (the first of them; buffers kept from epoch to epoch).
+  /// An epoch's code blocks and their noise: the first ones of prepared_ are this epoch's, the buffers of
+  /// every one kept from epoch to epoch.
   struct Prepared {
     std::size_t i = 0;  ///< the satellite
     Block block;
