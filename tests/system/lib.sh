@@ -34,6 +34,13 @@ start() {  # start NAME COMMAND...: runs in the background, logs to $WORK/NAME.l
   echo "$! $name" >> "$WORK/pids.txt"
 }
 start_at() { echo $(( $(date +%s) + ${1:-3} )); }
+wait_for_line() {  # wait_for_line FILE PATTERN SECONDS: until FILE has a line matching PATTERN (grep -E), else fail
+  local file=$1 pattern=$2 deadline=$(( $(date +%s) + $3 ))
+  until grep -Eq "$pattern" "$file" 2>/dev/null; do
+    [ "$(date +%s)" -lt "$deadline" ] || fail "no line matching '$pattern' in $(basename "$file") within $3 s"
+    sleep 0.1
+  done
+}
 stop() {  # stop NAME: asks the observer NAME to finish (SIGTERM) and waits; its exit status
   local pid_var="PID_${1//-/_}"
   kill -TERM "${!pid_var}" 2>/dev/null || true

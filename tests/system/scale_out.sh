@@ -71,10 +71,19 @@ sed "s/@SERVER_ADDRESS@/$SERVER/" "$DEPLOY/dds/discovery-server.xml.in" > "$WORK
 # signal to the Python wrapper would leave running after the test.
 start server nsenter -t "${HOLD[0]}" -n fast-discovery-server -x "$WORK/discovery-server.xml"
 sleep 1
-T0=$(start_at 8)
-on 0 echo "$BIN/wns-echo" --format json --set echo.receipt=true --timeout 12
+on 0 echo "$BIN/wns-echo" --format json --set echo.receipt=true
 on 1 fa "$BIN/wns-fusion" --scenario "$S" --set fusion.instance_id=fusion-1
 on 2 fb "$BIN/wns-fusion" --scenario "$S" --set fusion.instance_id=fusion-2 --exit-after-idle 10
+# The walk starts once the two instances have heard each other through the
+# server, not after a fixed time: on a loaded machine, with 3% of the
+# server's datagrams dropped, an instance has once settled alone and found
+# the others only 18 s later, after the walk's first 64 steps (the gateways'
+# history) had gone by.
+STARTED=$(date +%s.%N)
+wait_for_line "$WORK/fa.log" "instances alive: fusion-1, fusion-2" 60
+wait_for_line "$WORK/fb.log" "instances alive: fusion-1, fusion-2" 60
+awk -v a="$STARTED" -v b="$(date +%s.%N)" 'BEGIN { printf "the two instances heard each other %.1f s after they started\n", b - a }'
+T0=$(start_at 8)
 on 0 gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 8 --rate 5 --start-at "$T0"
 on 0 sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 8 --rate 5 --start-at "$T0"
 
@@ -89,11 +98,11 @@ KILL=$(date +%s.%N)
 kill -KILL "$PID_fa"
 wait "$PID_sensor" "$PID_gnss" || fail "a gateway failed"
 wait "$PID_fb" || fail "fusion-2 failed"
-wait "$PID_echo" || true
+stop echo || fail "wns-echo failed"
 for i in 1 2; do
   echo "host $i dropped $(nsenter -t "${HOLD[$i]}" -n nft list chain inet loss input | grep -o 'packets [0-9]*')"
 done
-grep "instances alive" "$WORK/fa.log" "$WORK/fb.log" | sed 's/^.*wns-fusion info: /  /'
+grep "instances alive" "$WORK/fa.log" "$WORK/fb.log" | sed 's|^.*/\(f[ab]\)\.log:[0-9.]* wns-fusion info: |  \1: |'
 tail -n 1 "$WORK/fb.log"
 grep -q "no input since an instance went silent" "$WORK/fb.log" || fail "fusion-2, cut off, did not wait for input"
 grep "wait on standby" "$WORK/fb.log" | sed 's/^.*wns-fusion warn: /  /' || true
