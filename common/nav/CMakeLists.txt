@@ -8,6 +8,7 @@ add_library(wns_nav
   src/gnss_only_phase.cpp
   src/gnss_only_update.cpp
   src/geodesy.cpp
+  src/covariance_kernels.cpp
   src/measurement_model.cpp
   src/phase_gate.cpp
   src/mechanization.cpp

@@ -3,6 +3,8 @@
 #include "wns/nav/chi2.hpp"
 #include "wns/nav/measurement_model.hpp"
 
+#include "covariance_kernels.hpp"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -490,11 +492,11 @@ void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<Augm
     for (int j = 0; j < ar.n; ++j) hf(i, nb + ar.col[j]) = ar.coef[j];
   }
   double nis = 0.0;
-  const Eigen::MatrixXd p = full_covariance();
-  const Eigen::MatrixXd hp = hf * p;
-  Eigen::MatrixXd s = hp * hf.transpose();
+  Eigen::MatrixXd p = full_covariance();
+  Eigen::MatrixXd pht = covariance_times_transpose(p, hf);
+  Eigen::MatrixXd s = hf.lazyProduct(pht);
   s.diagonal() += r_diag;
-  if (!dense_update(p, hp, s, z, nis)) {
+  if (!dense_update(p, pht, s, z, nis)) {
     report.warnings.push_back("innovation covariance not positive definite: update skipped");
     return;
   }
@@ -503,20 +505,21 @@ void WnsGpsFilter::joseph_update_augmented(const MatH& h, const std::vector<Augm
   report.nis_dof = static_cast<int>(m);
 }
 
-bool WnsGpsFilter::dense_update(const Eigen::MatrixXd& p_full, const Eigen::MatrixXd& hp, const Eigen::MatrixXd& s,
+bool WnsGpsFilter::dense_update(Eigen::MatrixXd& p, Eigen::MatrixXd& pht, const Eigen::MatrixXd& s,
                                 const Eigen::VectorXd& z, double& nis) {
   const Eigen::Index nb = kStateSize;
   const Eigen::Index nm = mp_m_.size();
+  const Eigen::Index n = p.rows();
   const Eigen::LLT<Eigen::MatrixXd> llt(s);
   if (llt.info() != Eigen::Success) return false;
   // With S = L L^T and W = L^-1 (H P): K = W^T L^-1, dx = W^T (L^-1 z), and the Joseph form with this K,
   // P - K (H P) - (H P)^T K^T + K S K^T, is P - W^T W: one rank-m update of the lower triangle, mirrored.
-  const Eigen::MatrixXd w = llt.matrixL().solve(hp);
+  // W^T = (P H^T) L^-T, in place of P H^T.
+  solve_lower_transposed_right(llt.matrixLLT(), pht);
   const Eigen::VectorXd wz = llt.matrixL().solve(z);
-  const Eigen::VectorXd dx = w.transpose() * wz;
-  Eigen::MatrixXd p = p_full;
-  p.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);
-  p.triangularView<Eigen::StrictlyUpper>() = p.transpose();
+  const Eigen::VectorXd dx = pht * wz;
+  subtract_lower_product(p.data(), n, pht.data(), pht.outerStride(), pht.data(), pht.outerStride(), pht.cols());
+  mirror_lower(p);
   p_ = p.topLeftCorner(nb, nb);
   p_bm_ = p.topRightCorner(nb, nm);
   p_mm_ = p.bottomRightCorner(nm, nm);

@@ -28,6 +28,7 @@
 // node (no step in between: walking slowly, or standing) needs no clone: both
 // points are functions of the state now, D + V lever and D + V lever_before,
 // and the row's clone part goes onto the WNS states through clone_rows().
+#include "covariance_kernels.hpp"
 #include "phase_gate.hpp"
 #include "wns/nav/filter.hpp"
 #include "wns/nav/measurement_model.hpp"
@@ -144,21 +145,21 @@ void WnsGpsFilter::gate_and_update_phase(const Eigen::MatrixXd& hf, const Eigen:
                                          UpdateReport& report) {
   const auto m = static_cast<int>(z.size());
   // (P3) gated together, the clock's change eliminated; then differenced against one row.
-  const Eigen::MatrixXd p = full_covariance();
-  const Eigen::MatrixXd hp = hf * p;
-  Eigen::MatrixXd s = hp * hf.transpose();
+  Eigen::MatrixXd p = full_covariance();
+  const Eigen::MatrixXd pht = covariance_times_transpose(p, hf);
+  Eigen::MatrixXd s = hf.lazyProduct(pht);
   s += r;
   const std::vector<int> keep = consistent_rows(s, z, options_.gate_alpha);
   if (keep.empty()) {
     report.phase_rejected += m;
     return;
   }
-  // D H P, D z and D S D^T (D = [-1 | I] over the kept rows) from the undifferenced ones.
+  // P (D H)^T, D z and D S D^T (D = [-1 | I] over the kept rows) from the undifferenced ones.
   const DifferencedRows d = difference_rows(s, z, r.diagonal(), keep);
-  const Eigen::MatrixXd hp_d = differenced_columns(hp.transpose(), d).transpose();
+  Eigen::MatrixXd pht_d = differenced_columns(pht, d);
   double nis = 0.0;
   // (P4)
-  if (!dense_update(p, hp_d, d.s, d.nu, nis)) {
+  if (!dense_update(p, pht_d, d.s, d.nu, nis)) {
     report.phase_rejected += m;
     return;
   }

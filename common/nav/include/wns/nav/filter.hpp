@@ -284,10 +284,10 @@ class WnsGpsFilter {
   static Eigen::Matrix<double, 2, kStateSize> clone_rows(double lever_s);
   /// The nominal moved distance there: D + V lever (clone_rows() applied to the nominal).
   Vec2 moved_at(double lever_s) const { return nominal_.d_ne_m + nominal_.v_ne_mps * lever_s; }
-  /// The update of every state (the 9 and the augmented ones, full covariance p_full) by rows H with
-  /// hp = H P, innovation z and its covariance s = H P H^T + R.
-  bool dense_update(const Eigen::MatrixXd& p_full, const Eigen::MatrixXd& hp, const Eigen::MatrixXd& s,
-                    const Eigen::VectorXd& z, double& nis);
+  /// The update of every state (the 9 and the augmented ones, full covariance p) by rows H with
+  /// pht = P H^T, innovation z and its covariance s = H P H^T + R. Both p and pht are used as workspace.
+  bool dense_update(Eigen::MatrixXd& p, Eigen::MatrixXd& pht, const Eigen::MatrixXd& s, const Eigen::VectorXd& z,
+                    double& nis);
   ProcessNoise step_noise(const StepEvent& step) const;
   /// Returns each augmented state's transition a_i (x_i <- a_i x_i + w_i).
   Eigen::VectorXd propagate_augmented(const Mat9& phi, double dt_s);
