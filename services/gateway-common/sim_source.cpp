@@ -24,7 +24,9 @@ void add_sim_keys(service::Config& c) {
   c.add_double("sim.start_unix_s", 0.0, 0.0, 1e11, "s",
                "wall-clock Unix time of the scenario's start (0: 2 s after start-up); give paired gateways the same");
   c.add_double("sim.rate", 1.0, 0.0, 10000.0, "", "replay speed (1 real time; 0 as fast as possible)");
-  c.add_bool("sim.skip_past", true, "on a late start, skip what is already past instead of sending it at once");
+  c.add_bool("sim.skip_past", true,
+             "on a late start, skip what is already past instead of sending it at once (once sending, what "
+             "falls due while the gateway is held up is sent, never skipped)");
 }
 
 void add_leave_keys(service::Config& c, const std::string& what) {
@@ -106,12 +108,16 @@ std::vector<Scheduled> schedule_epochs(const std::vector<sim::SimulatedWearer>& 
 PublishCounts publish_paced(const std::vector<Scheduled>& schedule, const SimSetup& setup, service::Pacer& pacer,
                             const std::function<bool(const Scheduled&)>& write) {
   PublishCounts counts;
+  // A late start skips what is already past; once sending, a gateway held up (a loaded machine, a
+  // stopped process) sends what fell due meanwhile at once: nothing is dropped mid-walk.
+  bool sending = false;
   for (const Scheduled& item : schedule) {
     const double wall = setup.start_unix_s + (item.t_s - setup.scenario.gps_tow_s) / std::max(setup.rate, 1e-9);
-    if (setup.skip_past && setup.rate > 0.0 && wall < service::Pacer::now_unix_s() - 0.5) {
+    if (!sending && setup.skip_past && setup.rate > 0.0 && wall < service::Pacer::now_unix_s() - 0.5) {
       ++counts.skipped;
       continue;
     }
+    sending = true;
     if (!pacer.wait_until(item.t_s)) break;
     if (write(item)) ++counts.sent;
   }

@@ -12,9 +12,9 @@ T0=$(start_at 4)
 start echo "$BIN/wns-echo" --format json --status true
 start fusion "$BIN/wns-fusion" --scenario "$S" --exit-after-idle 4 --set fusion.status_period_s=0.5
 start gnss "$BIN/wns-gnss-gateway" --scenario "$S" --wearers 2 --rate 5 --start-at "$T0"
-# A resumed simulated gateway sends what fell due while it was stopped (by
-# default it skips what is past, which is meant for a late start).
-start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 2 --rate 5 --start-at "$T0" --set sim.skip_past=false
+# A resumed simulated gateway sends what fell due while it was stopped, with
+# the defaults: sim.skip_past skips only what is past at a late start.
+start sensor "$BIN/wns-sensor-gateway" --scenario "$S" --wearers 2 --rate 5 --start-at "$T0"
 sleep $(( T0 - $(date +%s) + 6 ))
 kill -STOP "$PID_sensor"
 sleep 4
