@@ -1,9 +1,9 @@
 // The covariance kernels (covariance_kernels.hpp).
 #include "covariance_kernels.hpp"
 
-// The two kernels below are built for the baseline x86-64 and for x86-64-v3 (AVX2, FMA), and the loader
-// picks the one the processor runs (GCC function multi-versioning): a package built for every x86-64 uses
-// the wider registers where they exist. Elsewhere they are built once.
+// The kernels below marked WNS_VECTOR_CLONES are built for the baseline x86-64 and for x86-64-v3 (AVX2, FMA), and the
+// loader picks the one the processor runs (GCC function multi-versioning): a package built for every x86-64 uses the
+// wider registers where they exist. Elsewhere they are built once.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 #define WNS_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else

@@ -28,7 +28,7 @@ void GnssOnlyFilter::subtract_lower(const Eigen::Ref<const Eigen::MatrixXd>& w_t
 
 void GnssOnlyFilter::mirror_lower() {
   if (!upper_stale_) return;
-  p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose();
+  wns::nav::mirror_lower(p_);
   upper_stale_ = false;
 }
 
